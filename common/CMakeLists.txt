@@ -1,0 +1,5 @@
+# common: errors with their exit codes, atomic files, logging, and the TOML profiles of config/.
+spiraldnc_library(common "${CMAKE_CURRENT_SOURCE_DIR}")
+target_link_libraries(common PUBLIC spdlog::spdlog fmt::fmt PRIVATE tomlplusplus::tomlplusplus)
+target_compile_definitions(common PUBLIC SPIRALDNC_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config"
+                           SPIRALDNC_VERSION="${PROJECT_VERSION}")

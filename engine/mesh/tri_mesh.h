@@ -1,0 +1,20 @@
+#pragma once
+// TriMesh: the one mesh type of the engine (OpenMesh array kernel, double precision, mm).
+// The design mesh and the offset (cutter-location) mesh are both TriMesh; which one a function takes is
+// said by its parameter name (design_mesh / offset_mesh).
+#include <OpenMesh/Core/Mesh/TriMesh_ArrayKernelT.hh>
+
+namespace engine {
+
+struct MeshTraits : public OpenMesh::DefaultTraits {
+  using Point = OpenMesh::Vec3d;
+  using Normal = OpenMesh::Vec3d;
+  VertexAttributes(OpenMesh::Attributes::Normal | OpenMesh::Attributes::Status);
+  FaceAttributes(OpenMesh::Attributes::Normal | OpenMesh::Attributes::Status);
+  EdgeAttributes(OpenMesh::Attributes::Status);
+  HalfedgeAttributes(OpenMesh::Attributes::PrevHalfedge);
+};
+
+using TriMesh = OpenMesh::TriMesh_ArrayKernelT<MeshTraits>;
+
+}  // namespace engine

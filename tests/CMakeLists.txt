@@ -1,0 +1,26 @@
+# Tests mirror the source folders: tests/<lib>/... tests <lib>/.... One GoogleTest executable per library.
+include(GoogleTest)
+
+function(spiraldnc_test_suite name dir)
+  file(GLOB_RECURSE sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*_test.cpp")
+  if(NOT sources)
+    return()
+  endif()
+  file(GLOB_RECURSE support CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp")
+  add_executable(${name} ${sources} ${support})
+  target_include_directories(${name} PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
+  target_link_libraries(${name} PRIVATE ${ARGN} GTest::gtest GTest::gmock GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE
+    SPIRALDNC_BINARY="${PROJECT_BINARY_DIR}/spiraldnc"
+    SPIRALDNC_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    SPIRALDNC_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden")
+  spiraldnc_target(${name})
+  add_dependencies(${name} spiraldnc)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+endfunction()
+
+spiraldnc_test_suite(common_tests common common)
+spiraldnc_test_suite(engine_tests engine engine)
+spiraldnc_test_suite(simulator_tests simulator simulator engine)
+spiraldnc_test_suite(dnc_tests dnc dnc simulator engine)
+spiraldnc_test_suite(app_tests app app)
