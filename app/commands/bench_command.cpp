@@ -1,9 +1,18 @@
-#include "app/commands/command_table.h"
+#include "app/commands/bench/bench_table.h"
 
 namespace app {
 
 void add_bench_command(CLI::App& root, CommandTable& table) {
-  table.push_back(not_built_command(root, "bench", "Measure speed and memory of the stages"));
+  CLI::App* bench = root.add_subcommand("bench", "Measure speed and memory of the stages (one JSON line each)");
+  bench->require_subcommand(1, 1);
+  add_dropcutter_bench(*bench, table);
+  add_refine_bench(*bench, table);
+  add_plan_bench(*bench, table);
+  add_post_bench(*bench, table);
+  add_zmap_bench(*bench, table);
+  add_table1_bench(*bench, table);
+  add_sim_bench(*bench, table);
+  add_stream_bench(*bench, table);
 }
 
 }  // namespace app
