@@ -1,0 +1,55 @@
+#pragma once
+// DropCutter: the exact ball-end drop-cutter over a design mesh.
+//
+//        |  x, y fixed          drop(x, y) lowers a ball of radius r along the vertical line through (x, y)
+//       .-.                     and returns the lowest TIP height at which the ball touches the mesh without
+//      ( + )  <- centre         penetrating it: max over triangles of the highest centre height at which the
+//       `-'   <- tip            ball touches that triangle's facet, one of its edges or a vertex, minus r.
+//    ___/\_____ mesh            Contacts are solved in closed form (no sampling): exact to rounding, << 1e-4 mm.
+//
+// Triangles are binned over XY (TriangleBins); in each bin they are sorted by top height so the search
+// stops as soon as no remaining triangle can lift the ball higher than the best contact found.
+#include <cstdint>
+#include <vector>
+
+#include "engine/geometry/cc_point.h"
+#include "engine/geometry/drop_triangle.h"
+#include "engine/geometry/triangle_bins.h"
+#include "engine/mesh/tri_mesh.h"
+
+namespace engine {
+
+struct DropResult {
+  bool hit = false;     // false: no triangle within r of the vertical line (tip_z_mm is meaningless then)
+  double tip_z_mm = 0;  // tool tip height (ball centre - r)
+  CCPoint contact;      // where the ball touches
+};
+
+class DropCutter {
+ public:
+  /// Indexes the (non-deleted) faces of `design_mesh` for a ball of `radius_mm` (> 0, else InputError).
+  /// The mesh is copied into the index: the DropCutter does not keep a reference to it.
+  DropCutter(const TriMesh& design_mesh, double radius_mm);
+
+  /// Lowest tip height at (x, y) where the ball touches but does not penetrate. const and thread-safe.
+  DropResult drop(double x_mm, double y_mm) const;
+
+  /// Like drop(), but also reports contact only if it lifts the tip above `floor_tip_z_mm`; cheaper when a
+  /// caller already knows a lower bound (the search stops earlier). hit=false when nothing is above it.
+  DropResult drop_above(double x_mm, double y_mm, double floor_tip_z_mm) const;
+
+  double radius_mm() const { return radius_mm_; }
+  Vec3 bounds_min_mm() const { return bins_.bounds_min_mm(); }  // of the mesh (not expanded by r)
+  Vec3 bounds_max_mm() const { return bins_.bounds_max_mm(); }
+  std::size_t triangle_count() const { return triangles_.size(); }
+
+ private:
+  double radius_mm_;
+  std::vector<DropTriangle> triangles_;
+  TriangleBins bins_;
+};
+
+/// Reference: the same drop against every triangle, no index (for tests and audits). O(faces).
+DropResult drop_brute_force(const TriMesh& design_mesh, double radius_mm, double x_mm, double y_mm);
+
+}  // namespace engine
