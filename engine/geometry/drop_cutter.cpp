@@ -1,0 +1,78 @@
+#include "engine/geometry/drop_cutter.h"
+
+#include <cmath>
+#include <limits>
+
+#include "common/error.h"
+
+namespace engine {
+namespace {
+
+Vec3 to_vec3(const TriMesh::Point& p) { return {p[0], p[1], p[2]}; }
+
+std::vector<DropTriangle> prepare_triangles(const TriMesh& mesh) {
+  std::vector<DropTriangle> triangles;
+  triangles.reserve(mesh.n_faces());
+  for (const auto face : mesh.faces()) {
+    if (mesh.has_face_status() && mesh.status(face).deleted()) continue;
+    Vec3 corner[3];
+    int k = 0;
+    for (const auto vertex : mesh.fv_range(face)) {
+      if (k == 3) break;
+      corner[k++] = to_vec3(mesh.point(vertex));
+    }
+    if (k != 3) continue;
+    triangles.push_back(make_drop_triangle(corner[0], corner[1], corner[2], face.idx()));
+  }
+  return triangles;
+}
+
+void check_radius(double radius_mm) {
+  if (!(radius_mm > 0) || !std::isfinite(radius_mm))
+    throw common::InputError("drop-cutter radius must be a positive number of mm, got " +
+                             std::to_string(radius_mm));
+}
+
+DropResult finish(double best_centre_z, const CCPoint& contact, double radius_mm) {
+  DropResult result;
+  if (contact.contact == CCPoint::Contact::None) return result;
+  result.hit = true;
+  result.tip_z_mm = best_centre_z - radius_mm;
+  result.contact = contact;
+  return result;
+}
+
+}  // namespace
+
+DropCutter::DropCutter(const TriMesh& design_mesh, double radius_mm)
+    : radius_mm_((check_radius(radius_mm), radius_mm)),
+      triangles_(prepare_triangles(design_mesh)),
+      bins_(triangles_, radius_mm) {}
+
+DropResult DropCutter::drop(double x_mm, double y_mm) const {
+  return drop_above(x_mm, y_mm, -std::numeric_limits<double>::infinity());
+}
+
+DropResult DropCutter::drop_above(double x_mm, double y_mm, double floor_tip_z_mm) const {
+  double best_centre_z = floor_tip_z_mm + radius_mm_;
+  CCPoint contact;
+  for (const std::uint32_t index : bins_.candidates(x_mm, y_mm)) {
+    const DropTriangle& tri = triangles_[index];
+    // Candidates come highest first: once the best contact is above every remaining triangle's reach,
+    // none of them can lift the ball further.
+    if (tri.z_max + radius_mm_ <= best_centre_z) break;
+    drop_on_triangle(tri, x_mm, y_mm, radius_mm_, best_centre_z, contact);
+  }
+  return finish(best_centre_z, contact, radius_mm_);
+}
+
+DropResult drop_brute_force(const TriMesh& design_mesh, double radius_mm, double x_mm, double y_mm) {
+  check_radius(radius_mm);
+  double best_centre_z = -std::numeric_limits<double>::infinity();
+  CCPoint contact;
+  for (const DropTriangle& tri : prepare_triangles(design_mesh))
+    drop_on_triangle(tri, x_mm, y_mm, radius_mm, best_centre_z, contact);
+  return finish(best_centre_z, contact, radius_mm);
+}
+
+}  // namespace engine

@@ -1,0 +1,113 @@
+#include "engine/geometry/drop_triangle.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace engine {
+namespace {
+
+// Facets steeper than this (|n.z| below it) are left to their edges and vertices: the facet solution
+// divides by n.z, and near-vertical facets are touched at their rim anyway.
+constexpr double kMinFacetNormalZ = 1e-9;
+
+// Relative slack when testing whether a contact lies inside a facet or on a segment; a contact that falls
+// just outside is found again, exactly, by the neighbouring edge or vertex.
+constexpr double kInsideSlack = 1e-12;
+
+bool offer(double centre_z, CCPoint::Contact kind, Vec3 cc, std::int64_t face, double& best_centre_z,
+           CCPoint& contact) {
+  if (!(centre_z > best_centre_z)) return false;
+  best_centre_z = centre_z;
+  contact = CCPoint{cc, kind, face};
+  return true;
+}
+
+bool vertex_drop(const DropTriangle& tri, double x, double y, double r, double& best, CCPoint& contact) {
+  bool improved = false;
+  for (const Vec3& v : tri.v) {
+    const double dx = x - v.x, dy = y - v.y;
+    const double d2 = dx * dx + dy * dy;
+    if (d2 > r * r) continue;
+    improved |= offer(v.z + std::sqrt(r * r - d2), CCPoint::Contact::Vertex, v, tri.face, best, contact);
+  }
+  return improved;
+}
+
+// Ball against segment p -> q, solved in the vertical plane of the segment (see header).
+bool edge_drop(Vec3 p, Vec3 q, std::int64_t face, double x, double y, double r, double& best,
+               CCPoint& contact) {
+  const double ex = q.x - p.x, ey = q.y - p.y, ez = q.z - p.z;
+  const double length_xy = std::sqrt(ex * ex + ey * ey);
+  if (length_xy <= 1e-12 * (1 + std::abs(ez))) return false;  // vertical: its top vertex is the contact
+  const double ux = ex / length_xy, uy = ey / length_xy;
+  const double wx = x - p.x, wy = y - p.y;
+  const double d = wx * uy - wy * ux;  // signed XY distance from the segment's line
+  if (d * d >= r * r) return false;
+  const double s = std::sqrt(r * r - d * d);  // radius of the ball's section in the edge's vertical plane
+  const double t_centre = wx * ux + wy * uy;  // along the edge from p, in XY mm
+  const double m = ez / length_xy;            // slope dz per XY mm
+  const double root = std::sqrt(1 + m * m);
+  const double t_contact = t_centre + s * m / root;
+  if (t_contact < -kInsideSlack * length_xy || t_contact > length_xy * (1 + kInsideSlack)) return false;
+  const double centre_z = p.z + m * t_centre + s * root;
+  const double f = t_contact / length_xy;
+  const Vec3 cc{p.x + ex * f, p.y + ey * f, p.z + ez * f};
+  return offer(centre_z, CCPoint::Contact::Edge, cc, face, best, contact);
+}
+
+bool facet_drop(const DropTriangle& tri, double x, double y, double r, double& best, CCPoint& contact) {
+  const Vec3 n = tri.normal_up;
+  if (n.z < kMinFacetNormalZ) return false;
+  const Vec3 a = tri.v[0];
+  // Centre c = (x, y, zc) with n.(c - a) = r; contact = c - r n.
+  const double centre_z = a.z + (r - n.x * (x - a.x) - n.y * (y - a.y)) / n.z;
+  if (!(centre_z > best)) return false;
+  const Vec3 cc{x - r * n.x, y - r * n.y, centre_z - r * n.z};
+  // Inside test by barycentric coordinates in XY (the facet projects one-to-one since n.z > 0).
+  const Vec3 b = tri.v[1], c = tri.v[2];
+  const double det = (b.x - a.x) * (c.y - a.y) - (c.x - a.x) * (b.y - a.y);
+  if (det == 0) return false;
+  const double l1 = ((cc.x - a.x) * (c.y - a.y) - (c.x - a.x) * (cc.y - a.y)) / det;
+  const double l2 = ((b.x - a.x) * (cc.y - a.y) - (cc.x - a.x) * (b.y - a.y)) / det;
+  if (l1 < -kInsideSlack || l2 < -kInsideSlack || l1 + l2 > 1 + kInsideSlack) return false;
+  return offer(centre_z, CCPoint::Contact::Facet, cc, tri.face, best, contact);
+}
+
+}  // namespace
+
+DropTriangle make_drop_triangle(Vec3 a, Vec3 b, Vec3 c, std::int64_t face) {
+  DropTriangle tri{};
+  tri.v[0] = a;
+  tri.v[1] = b;
+  tri.v[2] = c;
+  Vec3 n = (b - a).cross(c - a);
+  const double length = n.norm();
+  n = length > 0 ? n * (1 / length) : Vec3{};
+  if (n.z < 0) n = n * -1.0;
+  tri.normal_up = n;
+  tri.x_min = std::min({a.x, b.x, c.x});
+  tri.x_max = std::max({a.x, b.x, c.x});
+  tri.y_min = std::min({a.y, b.y, c.y});
+  tri.y_max = std::max({a.y, b.y, c.y});
+  tri.z_max = std::max({a.z, b.z, c.z});
+  tri.face = face;
+  return tri;
+}
+
+bool drop_on_triangle(const DropTriangle& tri, double x_mm, double y_mm, double radius_mm,
+                      double& best_centre_z, CCPoint& contact) {
+  const double r = radius_mm;
+  if (x_mm < tri.x_min - r || x_mm > tri.x_max + r || y_mm < tri.y_min - r || y_mm > tri.y_max + r)
+    return false;
+  if (!(tri.z_max + r > best_centre_z)) return false;
+  // A facet contact is the highest contact with this triangle when it exists (the ball rests on the
+  // plane); otherwise the highest of the edge and vertex contacts is.
+  if (facet_drop(tri, x_mm, y_mm, r, best_centre_z, contact)) return true;
+  bool improved = vertex_drop(tri, x_mm, y_mm, r, best_centre_z, contact);
+  improved |= edge_drop(tri.v[0], tri.v[1], tri.face, x_mm, y_mm, r, best_centre_z, contact);
+  improved |= edge_drop(tri.v[1], tri.v[2], tri.face, x_mm, y_mm, r, best_centre_z, contact);
+  improved |= edge_drop(tri.v[2], tri.v[0], tri.face, x_mm, y_mm, r, best_centre_z, contact);
+  return improved;
+}
+
+}  // namespace engine
