@@ -90,6 +90,15 @@ DropTriangle make_drop_triangle(Vec3 a, Vec3 b, Vec3 c, std::int64_t face) {
   tri.y_min = std::min({a.y, b.y, c.y});
   tri.y_max = std::max({a.y, b.y, c.y});
   tri.z_max = std::max({a.z, b.z, c.z});
+  tri.has_plane = n.z >= kMinFacetNormalZ;
+  if (tri.has_plane) {
+    tri.inv_normal_z = 1 / n.z;
+    tri.plane_gx = -n.x / n.z;
+    tri.plane_gy = -n.y / n.z;
+    tri.plane_z0 = a.z - tri.plane_gx * a.x - tri.plane_gy * a.y;
+  } else {
+    tri.inv_normal_z = tri.plane_gx = tri.plane_gy = tri.plane_z0 = 0;
+  }
   tri.face = face;
   return tri;
 }
@@ -99,7 +108,17 @@ bool drop_on_triangle(const DropTriangle& tri, double x_mm, double y_mm, double 
   const double r = radius_mm;
   if (x_mm < tri.x_min - r || x_mm > tri.x_max + r || y_mm < tri.y_min - r || y_mm > tri.y_max + r)
     return false;
-  if (!(tri.z_max + r > best_centre_z)) return false;
+  // Bound from the plane: every contact with the triangle is a contact with its plane, and the ball
+  // resting on the plane is the highest of those. So if that is not above the best, nothing here is.
+  if (tri.has_plane &&
+      !(tri.plane_z0 + tri.plane_gx * x_mm + tri.plane_gy * y_mm + r * tri.inv_normal_z > best_centre_z))
+    return false;
+  // Bound from the XY box: a corner or edge at XY distance >= d lifts the centre at most sqrt(r^2 - d^2)
+  // above the top corner.
+  const double dx = std::max({tri.x_min - x_mm, x_mm - tri.x_max, 0.0});
+  const double dy = std::max({tri.y_min - y_mm, y_mm - tri.y_max, 0.0});
+  const double d2 = dx * dx + dy * dy;
+  if (d2 > r * r || !(tri.z_max + std::sqrt(r * r - d2) > best_centre_z)) return false;
   // A facet contact is the highest contact with this triangle when it exists (the ball rests on the
   // plane); otherwise the highest of the edge and vertex contacts is.
   if (facet_drop(tri, x_mm, y_mm, r, best_centre_z, contact)) return true;

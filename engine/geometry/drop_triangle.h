@@ -20,6 +20,10 @@ struct DropTriangle {
   Vec3 normal_up;                 // unit normal with z >= 0 (zero vector for a degenerate triangle)
   double x_min, x_max, y_min, y_max;  // XY bounding box of the corners
   double z_max;                   // top corner height: no contact lifts the centre above z_max + r
+  // Plane z = plane_z0 + plane_gx x + plane_gy y and 1 / n.z, for the cheap bound "the ball resting on the
+  // plane is the highest contact with the triangle": centre z <= plane(x, y) + r / n.z. Unused if vertical.
+  double plane_z0, plane_gx, plane_gy, inv_normal_z;
+  bool has_plane;
   std::int64_t face;              // face index in the design mesh
 };
 

@@ -1,9 +1,126 @@
+// `spiraldnc bench dropcutter MESH --radius R --grid G [--threads N] [--dump FILE]`: drops the ball on the
+// regular XY grid x = xmin + i*G (up to xmax), y likewise, over the mesh's bounding box and prints one JSON
+// line {points, hits, seconds, points_per_s, cpu_seconds, points_per_cpu_s, ...}; --dump writes "x y z" (tool tip) for each hit.
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <memory>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+#include <sys/resource.h>
+
 #include "app/commands/bench/bench_table.h"
+#include "common/atomic_file.h"
+#include "common/error.h"
+#include "engine/geometry/drop_cutter.h"
+#include "engine/mesh/mesh_loader.h"
 
 namespace app {
+namespace {
+
+struct DropcutterOptions {
+  std::string mesh_path;
+  double radius_mm = 0;
+  double grid_mm = 0;
+  int threads = 2;
+  std::string dump_path;
+};
+
+// CPU seconds of this process (all threads): on a shared machine wall time also counts other jobs.
+double process_cpu_seconds() {
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  return static_cast<double>(usage.ru_utime.tv_sec + usage.ru_stime.tv_sec) +
+         1e-6 * static_cast<double>(usage.ru_utime.tv_usec + usage.ru_stime.tv_usec);
+}
+
+// Grid positions min + i * step for i = 0.. while within max (a hair of slack for rounding).
+std::vector<double> axis(double min_mm, double max_mm, double step_mm) {
+  std::vector<double> values;
+  const double count = std::floor((max_mm - min_mm) / step_mm + 1e-9);
+  for (std::int64_t i = 0; i <= static_cast<std::int64_t>(count); ++i) values.push_back(min_mm + i * step_mm);
+  return values;
+}
+
+int run_dropcutter(const DropcutterOptions& options) {
+  if (!(options.radius_mm > 0) || !std::isfinite(options.radius_mm))
+    throw common::InputError("--radius must be a positive number of mm");
+  if (!(options.grid_mm > 0) || !std::isfinite(options.grid_mm))
+    throw common::InputError("--grid must be a positive number of mm");
+  if (options.threads < 1 || options.threads > 256) throw common::InputError("--threads must be 1..256");
+
+  const engine::LoadedMesh loaded = engine::load_mesh(options.mesh_path);
+  const auto index_start = std::chrono::steady_clock::now();
+  const engine::DropCutter cutter(loaded.mesh, options.radius_mm);
+  const double index_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - index_start).count();
+
+  const engine::Vec3 lo = cutter.bounds_min_mm(), hi = cutter.bounds_max_mm();
+  if ((hi.x - lo.x) / options.grid_mm > 1e5 || (hi.y - lo.y) / options.grid_mm > 1e5)
+    throw common::InputError("--grid " + std::to_string(options.grid_mm) + " mm gives more than 1e5 points per row");
+  const std::vector<double> xs = axis(lo.x, hi.x, options.grid_mm), ys = axis(lo.y, hi.y, options.grid_mm);
+  const std::size_t points = xs.size() * ys.size();
+
+  // Rows interleaved over the threads; each result slot is written by one thread only.
+  std::vector<double> tip_z(points, 0);
+  std::vector<char> hit(points, 0);
+  const auto start = std::chrono::steady_clock::now();
+  const double cpu_start = process_cpu_seconds();
+  auto work = [&](int first_row) {
+    for (std::size_t j = static_cast<std::size_t>(first_row); j < ys.size(); j += options.threads)
+      for (std::size_t i = 0; i < xs.size(); ++i) {
+        const engine::DropResult r = cutter.drop(xs[i], ys[j]);
+        hit[j * xs.size() + i] = r.hit;
+        tip_z[j * xs.size() + i] = r.tip_z_mm;
+      }
+  };
+  std::vector<std::thread> pool;
+  for (int t = 1; t < options.threads; ++t) pool.emplace_back(work, t);
+  work(0);
+  for (auto& thread : pool) thread.join();
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double cpu_seconds = process_cpu_seconds() - cpu_start;
+
+  std::size_t hits = 0;
+  for (const char h : hit) hits += h ? 1 : 0;
+  if (!options.dump_path.empty()) {
+    common::AtomicFileWriter dump(options.dump_path);
+    char line[96];
+    for (std::size_t j = 0; j < ys.size(); ++j)
+      for (std::size_t i = 0; i < xs.size(); ++i) {
+        if (!hit[j * xs.size() + i]) continue;
+        const int n = std::snprintf(line, sizeof line, "%.6f %.6f %.6f\n", xs[i], ys[j], tip_z[j * xs.size() + i]);
+        dump.write(std::string_view(line, static_cast<std::size_t>(n)));
+      }
+    dump.commit();
+  }
+
+  const nlohmann::json figures = {
+      {"bench", "dropcutter"}, {"mesh", options.mesh_path}, {"triangles", cutter.triangle_count()},
+      {"radius_mm", options.radius_mm}, {"grid_mm", options.grid_mm}, {"threads", options.threads},
+      {"points", points}, {"hits", hits}, {"index_seconds", index_seconds}, {"seconds", seconds},
+      {"points_per_s", seconds > 0 ? static_cast<double>(points) / seconds : 0.0},
+      {"cpu_seconds", cpu_seconds},
+      {"points_per_cpu_s", cpu_seconds > 0 ? static_cast<double>(points) / cpu_seconds : 0.0}};
+  std::cout << figures.dump() << "\n";
+  return common::kExitOk;
+}
+
+}  // namespace
 
 void add_dropcutter_bench(CLI::App& bench, CommandTable& table) {
-  table.push_back(not_built_command(bench, "dropcutter", "Drop a ball cutter on a grid over a mesh"));
+  auto options = std::make_shared<DropcutterOptions>();
+  CLI::App* sub = bench.add_subcommand("dropcutter", "Drop a ball cutter on a grid over a mesh");
+  sub->add_option("mesh", options->mesh_path, "Mesh file (.stl .obj .ply .off), mm")->required();
+  sub->add_option("--radius", options->radius_mm, "Ball radius, mm")->required();
+  sub->add_option("--grid", options->grid_mm, "Grid step in X and Y, mm")->required();
+  sub->add_option("--threads", options->threads, "Worker threads (default 2)");
+  sub->add_option("--dump", options->dump_path, "Write 'x y z' (tool tip, mm) for each point that touches the mesh");
+  table.push_back({sub, [options]() { return run_dropcutter(*options); }});
 }
 
 }  // namespace app

@@ -1,0 +1,113 @@
+#include "engine/mesh/mesh_analysis.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <vector>
+
+#include "engine/geometry/triangle_bins.h"
+
+namespace engine {
+namespace {
+
+Vec3 to_vec3(const TriMesh::Point& p) { return {p[0], p[1], p[2]}; }
+
+std::int64_t count_components(const TriMesh& mesh) {
+  std::vector<char> seen(mesh.n_faces(), 0);
+  std::vector<TriMesh::FaceHandle> stack;
+  std::int64_t components = 0;
+  for (const auto seed : mesh.faces()) {
+    if (seen[static_cast<std::size_t>(seed.idx())]) continue;
+    ++components;
+    seen[static_cast<std::size_t>(seed.idx())] = 1;
+    stack.assign(1, seed);
+    while (!stack.empty()) {
+      const auto face = stack.back();
+      stack.pop_back();
+      for (const auto other : mesh.ff_range(face)) {
+        if (seen[static_cast<std::size_t>(other.idx())]) continue;
+        seen[static_cast<std::size_t>(other.idx())] = 1;
+        stack.push_back(other);
+      }
+    }
+  }
+  return components;
+}
+
+std::int64_t count_boundary_loops(const TriMesh& mesh) {
+  std::vector<char> seen(mesh.n_halfedges(), 0);
+  std::int64_t loops = 0;
+  for (const auto start : mesh.halfedges()) {
+    if (!mesh.is_boundary(start) || seen[static_cast<std::size_t>(start.idx())]) continue;
+    ++loops;
+    auto h = start;
+    // Bounded walk: a consistent kernel closes every loop within n_halfedges steps.
+    for (std::size_t steps = 0; steps <= mesh.n_halfedges() && !seen[static_cast<std::size_t>(h.idx())]; ++steps) {
+      seen[static_cast<std::size_t>(h.idx())] = 1;
+      h = mesh.next_halfedge_handle(h);
+    }
+  }
+  return loops;
+}
+
+// Is the point `p` strictly below some other face (a vertical ray up from p hits it)?
+bool covered_from_above(const std::vector<DropTriangle>& triangles, const TriangleBins& bins, Vec3 p,
+                        std::size_t self, double tolerance_mm) {
+  for (const std::uint32_t index : bins.candidates(p.x, p.y)) {
+    const DropTriangle& t = triangles[index];
+    if (t.z_max <= p.z + tolerance_mm) break;  // sorted by falling top height
+    if (index == self || p.x < t.x_min || p.x > t.x_max || p.y < t.y_min || p.y > t.y_max) continue;
+    const Vec3 a = t.v[0], b = t.v[1], c = t.v[2];
+    const double det = (b.x - a.x) * (c.y - a.y) - (c.x - a.x) * (b.y - a.y);
+    if (std::abs(det) < 1e-300) continue;
+    const double l1 = ((p.x - a.x) * (c.y - a.y) - (c.x - a.x) * (p.y - a.y)) / det;
+    const double l2 = ((b.x - a.x) * (p.y - a.y) - (p.x - a.x) * (b.y - a.y)) / det;
+    if (l1 < 0 || l2 < 0 || l1 + l2 > 1) continue;
+    const double z = a.z + l1 * (b.z - a.z) + l2 * (c.z - a.z);
+    if (z > p.z + tolerance_mm) return true;
+  }
+  return false;
+}
+
+}  // namespace
+
+MeshAnalysis analyse_mesh(const TriMesh& mesh) {
+  MeshAnalysis analysis;
+  analysis.components = count_components(mesh);
+  analysis.boundary_loops = count_boundary_loops(mesh);
+  for (const auto vertex : mesh.vertices()) {
+    if (mesh.is_isolated(vertex) || mesh.is_manifold(vertex)) continue;
+    if (analysis.non_manifold_vertices++ == 0) analysis.first_non_manifold_vertex_mm = to_vec3(mesh.point(vertex));
+  }
+
+  std::vector<DropTriangle> triangles;
+  triangles.reserve(mesh.n_faces());
+  constexpr double inf = std::numeric_limits<double>::infinity();
+  Vec3 lo{inf, inf, inf}, hi{-inf, -inf, -inf};
+  for (const auto face : mesh.faces()) {
+    Vec3 v[3];
+    int k = 0;
+    for (const auto vertex : mesh.fv_range(face)) v[k++] = to_vec3(mesh.point(vertex));
+    triangles.push_back(make_drop_triangle(v[0], v[1], v[2], face.idx()));
+    for (const Vec3& p : v) {
+      lo = {std::min(lo.x, p.x), std::min(lo.y, p.y), std::min(lo.z, p.z)};
+      hi = {std::max(hi.x, p.x), std::max(hi.y, p.y), std::max(hi.z, p.z)};
+    }
+  }
+  const TriangleBins bins(triangles, 0);
+  const double tolerance_mm = 1e-9 * (1 + (triangles.empty() ? 0 : distance(lo, hi)));
+  for (const auto face : mesh.faces()) {
+    const auto i = static_cast<std::size_t>(face.idx());
+    const DropTriangle& t = triangles[i];
+    const Vec3 centroid = (t.v[0] + t.v[1] + t.v[2]) * (1.0 / 3);
+    const bool down = mesh.normal(face)[2] < -1e-9;
+    const bool under = !down && covered_from_above(triangles, bins, centroid, i, tolerance_mm);
+    if (down) ++analysis.faces_facing_down;
+    if (under) ++analysis.faces_under_other_faces;
+    if ((down || under) && analysis.faces_facing_down + analysis.faces_under_other_faces == 1)
+      analysis.first_hidden_face_mm = centroid;
+  }
+  return analysis;
+}
+
+}  // namespace engine

@@ -1,0 +1,24 @@
+#pragma once
+// Facts about an assembled mesh the report needs: edge-connected components, boundary loops,
+// non-manifold vertices, and faces a 3-axis cutter coming from +Z cannot reach.
+#include <cstdint>
+
+#include "engine/geometry/vec3.h"
+#include "engine/mesh/tri_mesh.h"
+
+namespace engine {
+
+struct MeshAnalysis {
+  std::int64_t components = 0;
+  std::int64_t boundary_loops = 0;
+  std::int64_t non_manifold_vertices = 0;  // vertices with more than one face fan
+  Vec3 first_non_manifold_vertex_mm;
+  std::int64_t faces_facing_down = 0;      // n.z < -1e-9: the face looks away from the spindle
+  std::int64_t faces_under_other_faces = 0;  // facing up, but another face lies above its centroid
+  Vec3 first_hidden_face_mm;               // centroid of the first face of either kind
+};
+
+/// Analyses `mesh` (face normals must be up to date). O(faces) plus one vertical ray per face.
+MeshAnalysis analyse_mesh(const TriMesh& mesh);
+
+}  // namespace engine

@@ -1,0 +1,45 @@
+#include "engine/mesh/mesh_assembly.h"
+
+namespace engine {
+
+AssembledMesh assemble_mesh(const TriangleSoup& soup) {
+  AssembledMesh result;
+  TriMesh& mesh = result.mesh;
+  mesh.reserve(soup.points_mm.size(), soup.triangles.size() * 3 / 2, soup.triangles.size());
+  for (const Vec3& p : soup.points_mm) mesh.add_vertex({p.x, p.y, p.z});
+  for (const auto& triangle : soup.triangles) {
+    TriMesh::VertexHandle corner[3];
+    for (int k = 0; k < 3; ++k) corner[k] = TriMesh::VertexHandle(static_cast<int>(triangle[k]));
+    // OpenMesh reports a refused face on its own log stream and returns an invalid handle.
+    if (mesh.add_face(corner[0], corner[1], corner[2]).is_valid()) continue;
+    for (auto& vertex : corner) vertex = mesh.add_vertex(mesh.point(vertex));
+    mesh.add_face(corner[0], corner[1], corner[2]);
+    ++result.faces_split_off;
+  }
+  mesh.update_face_normals();
+  mesh.update_vertex_normals();
+  return result;
+}
+
+TriangleSoup soup_from_mesh(const TriMesh& mesh) {
+  TriangleSoup soup;
+  soup.points_mm.reserve(mesh.n_vertices());
+  for (const auto vertex : mesh.vertices()) {
+    const auto& p = mesh.point(vertex);
+    soup.points_mm.push_back({p[0], p[1], p[2]});
+  }
+  soup.triangles.reserve(mesh.n_faces());
+  for (const auto face : mesh.faces()) {
+    if (mesh.has_face_status() && mesh.status(face).deleted()) continue;
+    std::array<std::int64_t, 3> triangle{};
+    int k = 0;
+    for (const auto vertex : mesh.fv_range(face)) {
+      if (k < 3) triangle[k] = vertex.idx();
+      ++k;
+    }
+    if (k == 3) soup.triangles.push_back(triangle);
+  }
+  return soup;
+}
+
+}  // namespace engine

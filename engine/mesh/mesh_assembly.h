@@ -1,0 +1,23 @@
+#pragma once
+// Building the TriMesh from a cleaned, oriented soup. A face OpenMesh's half-edge kernel refuses (a third
+// face on an edge, a fan that would make a vertex complex) is added on its own copies of its corners:
+// the non-manifold edge or vertex is split apart there, and the surface stays complete.
+#include <cstdint>
+
+#include "engine/mesh/tri_mesh.h"
+#include "engine/mesh/triangle_soup.h"
+
+namespace engine {
+
+struct AssembledMesh {
+  TriMesh mesh;                     // face and vertex normals updated
+  std::int64_t faces_split_off = 0; // faces added on copied corners
+};
+
+/// Builds the mesh; face i of the result is soup triangle i.
+AssembledMesh assemble_mesh(const TriangleSoup& soup);
+
+/// The mesh's faces as a soup (deleted faces skipped), for re-preparing an in-memory mesh.
+TriangleSoup soup_from_mesh(const TriMesh& mesh);
+
+}  // namespace engine

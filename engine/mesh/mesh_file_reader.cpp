@@ -1,0 +1,102 @@
+#include "engine/mesh/mesh_file_reader.h"
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <sstream>
+#include <string>
+#include <system_error>
+
+#include <OpenMesh/Core/IO/MeshIO.hh>
+
+#include "common/atomic_file.h"
+#include "common/error.h"
+#include "engine/mesh/soup_importer.h"
+#include "engine/mesh/stl_check.h"
+
+namespace engine {
+namespace {
+
+std::string lower_extension(const std::filesystem::path& path) {
+  std::string ext = path.extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  return ext;
+}
+
+bool is_non_finite_word(std::string word) {
+  if (!word.empty() && (word[0] == '+' || word[0] == '-')) word.erase(0, 1);
+  std::transform(word.begin(), word.end(), word.begin(), [](unsigned char c) { return std::tolower(c); });
+  return word == "nan" || word.starts_with("nan(") || word == "inf" || word == "infinity" ||
+         word == "1.#inf" || word == "1.#qnan" || word == "1.#ind";
+}
+
+// Text readers stop or read zeros at "nan"/"inf", so such words are caught before parsing (line named).
+void reject_non_finite_words(const std::filesystem::path& path, const std::string& ext) {
+  const std::string text = common::read_file(path);
+  if (std::find(text.begin(), text.begin() + std::min<std::size_t>(text.size(), 4096), '\0') !=
+      text.begin() + std::min<std::size_t>(text.size(), 4096))
+    return;  // binary (PLY binary): checked after reading
+  std::istringstream lines(text);
+  std::string line;
+  for (int number = 1; std::getline(lines, line); ++number) {
+    if (ext == ".obj" && !line.starts_with("v ")) continue;
+    std::istringstream words(line.substr(0, line.find('#')));
+    for (std::string word; words >> word;) {
+      if (is_non_finite_word(word))
+        throw common::InputError(path.string() + ":" + std::to_string(number) + ": non-finite coordinate '" +
+                                 word + "'");
+    }
+    if (ext == ".ply" && line.starts_with("format binary")) return;
+  }
+}
+
+}  // namespace
+
+SoupFile read_mesh_file(const std::filesystem::path& path) {
+  const std::string name = path.string();
+  std::error_code error;
+  if (!std::filesystem::exists(path, error)) throw common::InputError(name + ": no such file");
+  if (std::filesystem::is_directory(path, error)) throw common::InputError(name + ": is a folder, not a mesh file");
+  const std::string ext = lower_extension(path);
+  if (ext != ".stl" && ext != ".obj" && ext != ".ply" && ext != ".off")
+    throw common::InputError(name + ": unknown mesh format '" + ext + "' (use .stl, .obj, .ply or .off)");
+  if (std::filesystem::file_size(path, error) == 0) throw common::InputError(name + ": empty file");
+
+  std::int64_t stl_triangles = -1;
+  bool binary_stl = false;
+  if (ext == ".stl") {
+    const StlCheck check = check_stl_file(path);
+    stl_triangles = check.triangles;
+    binary_stl = check.binary;
+  }
+  if (!binary_stl) reject_non_finite_words(path, ext);
+
+  SoupImporter importer;
+  OpenMesh::IO::Options options;
+  if (binary_stl) options += OpenMesh::IO::Options::Binary;
+  if (!OpenMesh::IO::IOManager().read(name, importer, options))
+    throw common::InputError(name + ": cannot read as a " + ext.substr(1) + " mesh (unreadable or malformed)");
+  if (importer.bad_indices() > 0)
+    throw common::InputError(name + ": " + std::to_string(importer.bad_indices()) +
+                             " faces name a vertex that does not exist");
+
+  SoupFile file;
+  file.soup = std::move(importer.soup());
+  for (std::size_t i = 0; i < file.soup.points_mm.size(); ++i) {
+    const Vec3 p = file.soup.points_mm[i];
+    if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
+      throw common::InputError(name + ": non-finite coordinate in vertex " + std::to_string(i + 1));
+  }
+  file.triangles_in = static_cast<std::int64_t>(file.soup.triangles.size());
+  if (ext == ".stl")
+    file.merged_by_reader =
+        std::max<std::int64_t>(0, 3 * file.triangles_in - static_cast<std::int64_t>(file.soup.points_mm.size()));
+  if (stl_triangles > file.triangles_in) {
+    file.dropped_by_reader = stl_triangles - file.triangles_in;
+    file.triangles_in = stl_triangles;
+  }
+  if (file.triangles_in == 0) throw common::InputError(name + ": empty mesh (no triangles)");
+  return file;
+}
+
+}  // namespace engine

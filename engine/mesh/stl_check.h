@@ -1,0 +1,19 @@
+#pragma once
+// Checks an STL file before OpenMesh reads it: OpenMesh takes a binary STL whose size disagrees with its
+// triangle count for ASCII and reads garbage, and feeds NaN corners into its vertex map.
+#include <cstdint>
+#include <filesystem>
+
+namespace engine {
+
+struct StlCheck {
+  bool binary = false;
+  std::int64_t triangles = 0;  // from the header (binary) or the count of "endfacet" (ASCII)
+};
+
+/// Classifies `path` as ASCII or binary STL and checks it. Throws InputError naming the file for a binary
+/// STL shorter than 84 bytes or whose size is not 84 + 50 * (header triangle count), and for a non-finite
+/// corner coordinate in a binary STL (naming the triangle).
+StlCheck check_stl_file(const std::filesystem::path& path);
+
+}  // namespace engine

@@ -1,0 +1,17 @@
+#pragma once
+// TriangleSoup: triangles as corner indices into a point list, before any topology is built. The loader
+// welds, cleans and orients a soup, then assembles the TriMesh from it.
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "engine/geometry/vec3.h"
+
+namespace engine {
+
+struct TriangleSoup {
+  std::vector<Vec3> points_mm;
+  std::vector<std::array<std::int64_t, 3>> triangles;  // indices into points_mm
+};
+
+}  // namespace engine
