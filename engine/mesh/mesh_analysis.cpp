@@ -62,7 +62,9 @@ bool covered_from_above(const std::vector<DropTriangle>& triangles, const Triang
     if (std::abs(det) < 1e-300) continue;
     const double l1 = ((p.x - a.x) * (c.y - a.y) - (c.x - a.x) * (p.y - a.y)) / det;
     const double l2 = ((b.x - a.x) * (p.y - a.y) - (p.x - a.x) * (b.y - a.y)) / det;
-    if (l1 < 0 || l2 < 0 || l1 + l2 > 1) continue;
+    // Strictly inside: a wall below a face's rim (a box side under its top edge) stays reachable.
+    constexpr double kRim = 1e-9;
+    if (l1 <= kRim || l2 <= kRim || l1 + l2 >= 1 - kRim) continue;
     const double z = a.z + l1 * (b.z - a.z) + l2 * (c.z - a.z);
     if (z > p.z + tolerance_mm) return true;
   }
