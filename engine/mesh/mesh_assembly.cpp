@@ -1,5 +1,7 @@
 #include "engine/mesh/mesh_assembly.h"
 
+#include <OpenMesh/Core/System/omstream.hh>
+
 namespace engine {
 
 AssembledMesh assemble_mesh(const TriangleSoup& soup) {
@@ -7,6 +9,9 @@ AssembledMesh assemble_mesh(const TriangleSoup& soup) {
   TriMesh& mesh = result.mesh;
   mesh.reserve(soup.points_mm.size(), soup.triangles.size() * 3 / 2, soup.triangles.size());
   for (const Vec3& p : soup.points_mm) mesh.add_vertex({p.x, p.y, p.z});
+  // OpenMesh prints "complex edge" for each refused face; the loader reports them as one warning instead.
+  const bool was_enabled = ::omerr().is_enabled();
+  ::omerr().disable();
   for (const auto& triangle : soup.triangles) {
     TriMesh::VertexHandle corner[3];
     for (int k = 0; k < 3; ++k) corner[k] = TriMesh::VertexHandle(static_cast<int>(triangle[k]));
@@ -16,6 +21,7 @@ AssembledMesh assemble_mesh(const TriangleSoup& soup) {
     mesh.add_face(corner[0], corner[1], corner[2]);
     ++result.faces_split_off;
   }
+  if (was_enabled) ::omerr().enable();
   mesh.update_face_normals();
   mesh.update_vertex_normals();
   return result;

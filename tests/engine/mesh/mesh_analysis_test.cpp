@@ -1,0 +1,120 @@
+// Components, boundary loops and the warnings of mesh preparation, on generated surfaces and small soups.
+#include "engine/mesh/mesh_analysis.h"
+
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "engine/mesh/height_field_mesh.h"
+#include "engine/mesh/mesh_loader.h"
+#include "engine/mesh/mesh_writer.h"
+#include "support/temp_dir.h"
+
+namespace engine {
+namespace {
+
+MeshLoadOptions quiet() {
+  MeshLoadOptions options;
+  options.log_warnings = false;
+  return options;
+}
+
+TriMesh soup(const std::vector<Vec3>& points, const std::vector<std::array<int, 3>>& faces) {
+  // Each face on its own vertices, as an STL would list them.
+  TriMesh mesh;
+  for (const auto& f : faces) {
+    TriMesh::VertexHandle v[3];
+    for (int k = 0; k < 3; ++k) v[k] = mesh.add_vertex({points[f[k]].x, points[f[k]].y, points[f[k]].z});
+    mesh.add_face(v[0], v[1], v[2]);
+  }
+  return mesh;
+}
+
+bool has_warning(const MeshReport& report, const std::string& words) {
+  for (const auto& line : report.warnings)
+    if (line.find(words) != std::string::npos) return true;
+  return false;
+}
+
+TEST(MeshAnalysis, ComponentsAndBoundaryLoopsOfGeneratedSurfaces) {
+  struct Case {
+    const char* name;
+    std::int64_t components, loops;
+  };
+  for (const Case& c : {Case{"dome", 1, 1}, Case{"two-areas", 2, 2}, Case{"holed", 1, 2}, Case{"jittered", 1, 1},
+                        Case{"long-thin", 1, 1}}) {
+    const LoadedMesh loaded = prepare_mesh(make_named_surface(c.name, 20), c.name, quiet());
+    EXPECT_EQ(loaded.report.components, c.components) << c.name;
+    EXPECT_EQ(loaded.report.boundary_loops, c.loops) << c.name;
+    EXPECT_EQ(loaded.report.faces_flipped, 0) << c.name;
+    EXPECT_EQ(loaded.report.faces_not_visible_from_top, 0) << c.name;
+    EXPECT_TRUE(loaded.report.warnings.empty()) << c.name << ": " << loaded.report.warnings.front();
+  }
+}
+
+TEST(MeshAnalysis, SoupFileOfTwoAreasIsWeldedBackIntoTwoAreas) {
+  test_support::TempDir dir;
+  const TriMesh source = make_named_surface("two-areas", 16);
+  write_mesh(source, dir.path() / "two.stl");
+  const LoadedMesh loaded = load_mesh(dir.path() / "two.stl", quiet());
+  EXPECT_EQ(loaded.report.vertices, static_cast<std::int64_t>(source.n_vertices()));
+  EXPECT_EQ(loaded.report.welded_vertices, 3 * static_cast<std::int64_t>(source.n_faces()) -
+                                               static_cast<std::int64_t>(source.n_vertices()));
+  EXPECT_EQ(loaded.report.components, 2);
+  EXPECT_EQ(loaded.report.boundary_loops, 2);
+}
+
+TEST(MeshAnalysis, UpsideDownSurfaceIsTurnedOver) {
+  TriMesh mesh = make_named_surface("saddle", 8);
+  TriMesh reversed;
+  for (const auto v : mesh.vertices()) reversed.add_vertex(mesh.point(v));
+  for (const auto f : mesh.faces()) {
+    std::vector<TriMesh::VertexHandle> corners(mesh.fv_range(f).begin(), mesh.fv_range(f).end());
+    reversed.add_face(corners[0], corners[2], corners[1]);
+  }
+  const LoadedMesh loaded = prepare_mesh(reversed, "reversed", quiet());
+  EXPECT_EQ(loaded.report.faces_flipped, 128);
+  for (const auto f : loaded.mesh.faces()) EXPECT_GT(loaded.mesh.normal(f)[2], 0);
+}
+
+TEST(MeshAnalysis, DegenerateAndDuplicateTrianglesAreDroppedWithAWarning) {
+  const std::vector<Vec3> p = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, {2, 0, 0}};
+  // Square, a zero-area sliver along its bottom edge (0,1,4 are collinear), and the first face again.
+  const LoadedMesh loaded = prepare_mesh(soup(p, {{0, 1, 2}, {0, 2, 3}, {0, 1, 4}, {0, 1, 2}}), "soup", quiet());
+  EXPECT_EQ(loaded.report.triangles_in, 4);
+  EXPECT_EQ(loaded.report.triangles_kept, 2);
+  EXPECT_EQ(loaded.report.degenerate_dropped, 2);
+  EXPECT_TRUE(has_warning(loaded.report, "1 degenerate (zero-area) triangles dropped, first at (0.0000, 0.0000, 0.0000)"));
+  EXPECT_TRUE(has_warning(loaded.report, "1 duplicate triangles dropped"));
+  EXPECT_EQ(loaded.report.vertices, 4);
+}
+
+TEST(MeshAnalysis, NonManifoldEdgeIsSplitAndReported) {
+  // Three faces on the edge (0,0,0)-(1,0,0): two in the plane and a fin standing up.
+  const std::vector<Vec3> p = {{0, 0, 0}, {1, 0, 0}, {0.5, 1, 0}, {0.5, -1, 0}, {0.5, 0, 1}};
+  const LoadedMesh loaded = prepare_mesh(soup(p, {{0, 1, 2}, {1, 0, 3}, {0, 1, 4}}), "fin", quiet());
+  EXPECT_EQ(loaded.report.non_manifold_edges, 1);
+  EXPECT_EQ(loaded.report.triangles_kept, 3);  // split apart, not lost
+  EXPECT_TRUE(has_warning(loaded.report, "1 non-manifold edges"));
+  EXPECT_TRUE(has_warning(loaded.report, "first at (0.0000, 0.0000, 0.0000)"));
+}
+
+TEST(MeshAnalysis, BowtieVertexIsReported) {
+  // Two triangles touching only at the origin.
+  const std::vector<Vec3> p = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {-1, 0, 0}, {-1, -1, 0}};
+  const LoadedMesh loaded = prepare_mesh(soup(p, {{0, 1, 2}, {0, 3, 4}}), "bowtie", quiet());
+  EXPECT_EQ(loaded.report.non_manifold_vertices, 1);
+  EXPECT_EQ(loaded.report.components, 2);
+  EXPECT_TRUE(has_warning(loaded.report, "1 non-manifold vertices"));
+}
+
+TEST(MeshAnalysis, DirectAnalysisOfAHoledPlate) {
+  const MeshAnalysis analysis = analyse_mesh(make_named_surface("holed", 24));
+  EXPECT_EQ(analysis.components, 1);
+  EXPECT_EQ(analysis.boundary_loops, 2);
+  EXPECT_EQ(analysis.non_manifold_vertices, 0);
+  EXPECT_EQ(analysis.faces_facing_down + analysis.faces_under_other_faces, 0);
+}
+
+}  // namespace
+}  // namespace engine
