@@ -1,0 +1,24 @@
+#pragma once
+// CutterLocator: where a ball of radius r rests on the design mesh at a given (x, y). The exact mode of the
+// refinement needs only this, so it can be fed by the exact drop-cutter (engine::DropCutter, branch mesh,
+// through drop_cutter_locator) or, in tests, by an analytic surface.
+#include <optional>
+
+#include "engine/geometry/vec3.h"
+
+namespace engine {
+
+struct CutterLocation {
+  Vec3 cl_point;   // ball centre (tip + r z)
+  Vec3 contact;    // CC point: where the ball touches the mesh
+};
+
+class CutterLocator {
+ public:
+  virtual ~CutterLocator() = default;
+  /// The lowest non-gouging ball position at (x, y), or nothing when the ball touches no part of the mesh.
+  /// Must be safe to call from several threads at once.
+  virtual std::optional<CutterLocation> locate(double x_mm, double y_mm) const = 0;
+};
+
+}  // namespace engine

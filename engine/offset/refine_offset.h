@@ -1,0 +1,97 @@
+#pragma once
+// The offset + local subdivision stage (seed paper Sec. 2.2-2.3), as one call for the planner:
+//
+//   design mesh --normals, curvature--> interval L per vertex --offset by r--> CL mesh (ball centres)
+//     --[exact: drop-cutter at each (x, y)]--> --[coarsen towards L]--> --local Loop subdivision-->
+//     --[exact: every vertex re-dropped, long edges split again]--> RefinedOffset
+//
+// Edge constraint: an offset edge is long when the distance between the CONTACT points of its two ends exceeds
+// the smaller interval of the two (not its own CL length: in concave regions CL edges span contact points
+// farther apart than themselves; notes/path-interval.md).
+#include <cstddef>
+#include <filesystem>
+#include <vector>
+
+#include "engine/geometry/path_interval.h"
+#include "engine/geometry/vec3.h"
+#include "engine/mesh/tri_mesh.h"
+#include "engine/offset/cutter_locator.h"
+
+namespace engine {
+
+class DropCutter;
+
+/// paper: positions as the seed computes them (vertex + r n, Loop positions for new vertices).
+/// exact: every vertex then moved to the exact drop-cutter CL point at its (x, y) (no CL point gouges).
+enum class RefineMode { paper, exact };
+
+/// Parses "paper" | "exact"; InputError naming the value otherwise.
+RefineMode parse_refine_mode(const std::string& name);
+
+struct RefineOptions {
+  double radius_mm = 4;                        // ball radius r
+  double scallop_mm = 0.01;                    // scallop height h
+  IntervalModel model = IntervalModel::exact_eq2;
+  RefineMode mode = RefineMode::exact;
+  std::size_t vertex_limit = 5000000;          // MachineProfile::vertex_limit; InputError beyond it
+  bool coarsen = true;                         // collapse edges far shorter than L (dense scans, fine CAD)
+};
+
+/// Per offset vertex, parallel to the offset mesh's vertex indices.
+struct OffsetVertexData {
+  Vec3 contact;                       // CC point on the design surface (the CL point is the mesh vertex)
+  double interval_mm = 0;             // required interval L at the contact point
+  double curvature_radius_mm = 0;     // signed R (+inf flat); new vertices: the smaller-|L| parent's
+  bool concave_unreachable = false;   // R < 0 and |R| <= r: the ball cannot follow the surface here
+};
+
+struct RefineStats {
+  std::size_t triangles_in = 0;
+  std::size_t offset_vertices = 0;
+  std::size_t offset_edges = 0;
+  std::size_t offset_triangles = 0;
+  double max_edge_over_interval = 0;  // contact distance / min(L_a, L_b) over all edges; <= 1 after refinement
+  double p99_edge_over_interval = 0;
+  double median_edge_over_interval = 0;
+  double min_interval_mm = 0;
+  double normals_curvature_s = 0;     // seconds per stage
+  double offset_s = 0;
+  double coarsen_s = 0;
+  double subdivide_s = 0;
+  double exact_s = 0;
+  double total_s = 0;
+  double peak_memory_mb = 0;          // process peak RSS (VmHWM) after the stage
+  double paper_vs_exact_max_mm = 0;   // exact mode: max distance a paper-mode CL point moved to become exact
+  std::size_t concave_flags = 0;      // design vertices with R < 0 and |R| <= r
+  std::size_t vertices_added = 0;     // by subdivision
+  std::size_t vertices_removed = 0;   // by coarsening
+  std::size_t generations = 0;        // subdivision passes over the triangle list
+  std::size_t unreachable_vertices = 0;  // exact mode: CL points where the drop-cutter found no contact
+};
+
+struct RefinedOffset {
+  TriMesh offset_mesh;                         // vertex positions are CL points (ball centres), mm
+  std::vector<OffsetVertexData> vertex_data;   // indexed by offset_mesh vertex index
+  RefineStats stats;
+};
+
+/// Runs the whole stage on `design_mesh` (faces towards +Z). `locator` is required in exact mode (InputError
+/// otherwise) and unused in paper mode. Throws InputError for bad radius/scallop and for a refinement that would
+/// exceed options.vertex_limit. Known limits: see coarsen.h and local_loop.h.
+RefinedOffset refine_offset_mesh(const TriMesh& design_mesh, const RefineOptions& options,
+                                 const CutterLocator* locator);
+
+/// Same, with the mesh branch's exact drop-cutter (built over design_mesh with radius options.radius_mm).
+RefinedOffset refine_offset_mesh(const TriMesh& design_mesh, const RefineOptions& options,
+                                 const DropCutter* drop_cutter);
+
+/// Writes the refined offset mesh (CL points) as binary PLY with OpenMesh IO, atomically; RuntimeError on failure.
+void export_offset_ply(const RefinedOffset& refined, const std::filesystem::path& path);
+
+/// The statistics as one JSON object (keys as in RefineStats), for reports and benchmarks.
+std::string refine_stats_json(const RefineStats& stats);
+
+/// Tool tip of a CL point: centre - r z (programs are written in tool tip coordinates).
+inline Vec3 tool_tip(Vec3 cl_point, double radius_mm) { return {cl_point.x, cl_point.y, cl_point.z - radius_mm}; }
+
+}  // namespace engine
