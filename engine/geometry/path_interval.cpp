@@ -50,6 +50,8 @@ double flat_interval_mm(double r, double h) { return 2 * std::sqrt((2 * r - h) *
 //   = [2(r+R)(h+R) - B][2(r+R)(h+R) + B] = h (2r - h) (4R^2 + 4R(r + h) + 2rh + h^2),  B = R^2+2rR+(h+R)^2.
 double exact_interval_mm(double r, double h, double big_r) {
   const double radicand = h * (2 * r - h) * (4 * big_r * big_r + 4 * big_r * (r + h) + 2 * r * h + h * h);
+  // Negative only for concave r < |R| < r + h/2: the centres' circle is so small that no spacing leaves h.
+  if (radicand <= 0) return 2 * std::abs(big_r);
   return std::abs(big_r) * std::sqrt(radicand) / ((r + big_r) * (h + big_r));
 }
 

@@ -26,6 +26,7 @@ void validate_interval_inputs(double radius_mm, double scallop_mm);
 /// L in mm for ball radius r, scallop h and signed surface radius R (infinite R = flat) under `model`.
 /// Where the ball cannot follow a concave surface (|R| <= r, see ball_fits_concave) the formulas diverge; the
 /// flat value Eq. 3 is returned there (smaller than any concave value, so conservative) and callers flag it.
+/// Eq. 2 for concave r < |R| < r + h/2 has no real root (no spacing leaves h): 2|R| is returned there.
 /// Inputs must satisfy validate_interval_inputs.
 double path_interval_mm(double radius_mm, double scallop_mm, double surface_radius_mm, IntervalModel model);
 

@@ -10,6 +10,7 @@
 // farther apart than themselves; notes/path-interval.md).
 #include <cstddef>
 #include <filesystem>
+#include <string>
 #include <vector>
 
 #include "engine/geometry/path_interval.h"
@@ -67,6 +68,8 @@ struct RefineStats {
   std::size_t vertices_removed = 0;   // by coarsening
   std::size_t generations = 0;        // subdivision passes over the triangle list
   std::size_t unreachable_vertices = 0;  // exact mode: CL points where the drop-cutter found no contact
+  std::size_t contact_jump_edges = 0;    // edges left whole below the CL floor (triangle_list.h), not in max/p99
+  std::size_t long_edges_left = 0;       // edges still over their interval (0 unless exact rounds ran out)
 };
 
 struct RefinedOffset {

@@ -1,0 +1,23 @@
+#pragma once
+// Exact mode: move CL points to where the ball really rests on the design mesh at their (x, y), so no CL
+// point gouges. The (x, y) is kept; z and the contact point come from the CutterLocator (drop-cutter).
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "engine/offset/cutter_locator.h"
+#include "engine/subdivide/triangle_list.h"
+
+namespace engine {
+
+struct SnapStats {
+  std::size_t snapped = 0;
+  std::size_t unreachable = 0;  // (x, y) where the ball touches nothing: position kept, counted
+  double max_move_mm = 0;       // largest distance a vertex moved (paper position -> exact)
+};
+
+/// Snaps every vertex v with (*only)[v] != 0 (every vertex when only is null); clears those flags.
+/// Runs on up to two threads (the locator must be thread-safe).
+SnapStats snap_to_exact(TriangleList& list, const CutterLocator& locator, std::vector<std::uint8_t>* only);
+
+}  // namespace engine

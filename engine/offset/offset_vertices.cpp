@@ -1,0 +1,51 @@
+#include "engine/offset/offset_vertices.h"
+
+#include "engine/geometry/curvature.h"
+#include "engine/geometry/vertex_normals.h"
+
+namespace engine {
+
+VertexIntervals compute_vertex_intervals(const TriMesh& design_mesh, double radius_mm, double scallop_mm,
+                                         IntervalModel model) {
+  validate_interval_inputs(radius_mm, scallop_mm);
+  VertexIntervals result;
+  result.normals = angle_weighted_normals(design_mesh);
+  const std::vector<double> curvature = mean_curvature_per_mm(design_mesh, result.normals);
+  const std::size_t n = design_mesh.n_vertices();
+  result.curvature_radius_mm.resize(n);
+  result.interval_mm.resize(n);
+  result.concave_unreachable.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const double radius = curvature_radius_mm(curvature[i]);
+    result.curvature_radius_mm[i] = radius;
+    result.interval_mm[i] = path_interval_mm(radius_mm, scallop_mm, radius, model);
+    result.concave_unreachable[i] = ball_fits_concave(radius_mm, radius) ? 0 : 1;
+    result.concave_flags += result.concave_unreachable[i];
+  }
+  return result;
+}
+
+TriangleList offset_design_mesh(const TriMesh& design_mesh, const VertexIntervals& intervals, double radius_mm) {
+  TriangleList list;
+  const std::size_t n = design_mesh.n_vertices();
+  list.cl_points.reserve(n);
+  for (const auto vertex : design_mesh.vertices()) {
+    const std::size_t i = static_cast<std::size_t>(vertex.idx());
+    const OpenMesh::Vec3d point = design_mesh.point(vertex);
+    list.add_vertex(point + radius_mm * intervals.normals[i], point, intervals.interval_mm[i],
+                    intervals.curvature_radius_mm[i], intervals.concave_unreachable[i] != 0);
+  }
+  list.triangles.reserve(design_mesh.n_faces());
+  for (const auto face : design_mesh.faces()) {
+    std::array<std::uint32_t, 3> triangle{};
+    int count = 0;
+    for (const auto vertex : design_mesh.fv_range(face)) {
+      if (count < 3) triangle[count] = static_cast<std::uint32_t>(vertex.idx());
+      ++count;
+    }
+    if (count == 3) list.triangles.push_back(triangle);
+  }
+  return list;
+}
+
+}  // namespace engine

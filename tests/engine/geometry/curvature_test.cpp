@@ -1,0 +1,111 @@
+#include "engine/geometry/curvature.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include "engine/geometry/vertex_normals.h"
+#include "engine/mesh/height_field_mesh.h"
+
+namespace {
+
+using engine::TriMesh;
+
+// Sorted signed radii of the vertices that pass `keep`.
+std::vector<double> radii(const TriMesh& mesh, bool boundary) {
+  const auto normals = engine::angle_weighted_normals(mesh);
+  const auto curvature = engine::mean_curvature_per_mm(mesh, normals);
+  std::vector<double> out;
+  for (const auto v : mesh.vertices()) {
+    if (mesh.is_boundary(v) == boundary) out.push_back(engine::curvature_radius_mm(curvature[v.idx()]));
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+TEST(VertexNormals, DomeNormalsPointAwayFromTheSphereCentre) {
+  const TriMesh mesh = engine::make_named_surface("dome", 20);
+  const auto normals = engine::angle_weighted_normals(mesh);
+  for (const auto v : mesh.vertices()) {
+    OpenMesh::Vec3d radial = mesh.point(v) - OpenMesh::Vec3d(0, 0, -80);
+    radial.normalize();
+    if (!mesh.is_boundary(v)) {
+      EXPECT_GT(OpenMesh::dot(normals[v.idx()], radial), std::cos(0.01));
+    }
+    EXPECT_NEAR(normals[v.idx()].norm(), 1, 1e-12);
+  }
+}
+
+TEST(VertexNormals, AngleWeightingIgnoresHowAFanIsSplit) {
+  // Apex at the origin; one side of the fan split into many slivers must not tilt the normal towards it.
+  TriMesh mesh;
+  const auto apex = mesh.add_vertex({0, 0, 0});
+  std::vector<TriMesh::VertexHandle> ring;
+  ring.push_back(mesh.add_vertex({1, 0, 0}));   // face 1: in plane z = 0
+  for (int i = 0; i <= 10; ++i) {                // faces 2..: plane z = -y (tilted), split into 10 slivers
+    const double x = 1.0 - 2.0 * i / 10;
+    ring.push_back(mesh.add_vertex({x, 1, -1}));
+  }
+  mesh.add_face(apex, ring[0], ring[1]);
+  for (std::size_t i = 1; i + 1 < ring.size(); ++i) mesh.add_face(apex, ring[i], ring[i + 1]);
+  const auto normals = engine::angle_weighted_normals(mesh);
+  TriMesh coarse;
+  const auto a = coarse.add_vertex({0, 0, 0}), b = coarse.add_vertex({1, 0, 0});
+  const auto c = coarse.add_vertex({1, 1, -1}), d = coarse.add_vertex({-1, 1, -1});
+  coarse.add_face(a, b, c);
+  coarse.add_face(a, c, d);
+  const auto coarse_normals = engine::angle_weighted_normals(coarse);
+  EXPECT_NEAR((normals[0] - coarse_normals[0]).norm(), 0, 1e-9);
+}
+
+TEST(Curvature, DomeIsConvexWithItsSphereRadius) {
+  const TriMesh mesh = engine::make_named_surface("dome", 30);
+  for (const bool boundary : {false, true}) {
+    const auto r = radii(mesh, boundary);
+    ASSERT_FALSE(r.empty());
+    EXPECT_GT(r.front(), 0) << boundary;
+    EXPECT_NEAR(r[r.size() / 2], 80, 80 * 0.02) << boundary;
+    EXPECT_NEAR(r.front(), 80, 80 * (boundary ? 0.15 : 0.05)) << boundary;
+    EXPECT_NEAR(r.back(), 80, 80 * (boundary ? 0.15 : 0.05)) << boundary;
+  }
+}
+
+TEST(Curvature, BowlIsConcaveWithNegativeRadius) {
+  const auto r = radii(engine::make_named_surface("bowl", 30), false);
+  EXPECT_LT(r.back(), 0);
+  EXPECT_NEAR(r[r.size() / 2], -80, 80 * 0.02);
+}
+
+TEST(Curvature, SaddleHasNearZeroMeanCurvature) {
+  // z = (x^2 - y^2) / 160: principal curvatures +-1/80 at the centre, mean 0; |H| stays small everywhere.
+  const TriMesh mesh = engine::make_named_surface("saddle", 30);
+  const auto normals = engine::angle_weighted_normals(mesh);
+  const auto curvature = engine::mean_curvature_per_mm(mesh, normals);
+  for (const auto v : mesh.vertices()) {
+    const auto p = mesh.point(v);
+    if (std::hypot(p[0], p[1]) < 15) {
+      EXPECT_LT(std::abs(curvature[v.idx()]), 0.1 / 80) << p;
+    }
+  }
+}
+
+TEST(Curvature, RobustOnObtuseJitteredAndLongThinTriangles) {
+  for (const char* name : {"jittered", "long-thin"}) {
+    const auto r = radii(engine::make_named_surface(name, 30), false);
+    ASSERT_FALSE(r.empty());
+    EXPECT_NEAR(r[r.size() / 2], 80, 80 * 0.05) << name;
+    EXPECT_GT(r[r.size() / 20], 0) << name;  // 95 % convex despite the noise
+  }
+}
+
+TEST(Curvature, FlatIsInfiniteRadius) {
+  engine::GridSpec grid;
+  grid.cells_x = grid.cells_y = 5;
+  const TriMesh mesh = engine::make_height_field_mesh([](double x, double y) { return 0.3 * x + 0.1 * y; }, grid);
+  for (const double radius : radii(mesh, false)) EXPECT_GT(std::abs(radius), 1e9);
+  for (const double radius : radii(mesh, true)) EXPECT_GT(std::abs(radius), 1e9);
+}
+
+}  // namespace
