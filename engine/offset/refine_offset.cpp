@@ -62,6 +62,7 @@ RefinedOffset refine_offset_mesh(const TriMesh& design_mesh, const RefineOptions
     stage = Clock::now();
     const SnapStats snap = snap_to_exact(list, *locator, nullptr);
     stats.paper_vs_exact_max_mm = snap.max_move_mm;
+    stats.offset_vs_exact_max_mm = snap.max_move_mm;
     stats.unreachable_vertices = snap.unreachable;
     stats.exact_s += seconds_since(stage);
   }

@@ -62,7 +62,8 @@ struct RefineStats {
   double exact_s = 0;
   double total_s = 0;
   double peak_memory_mb = 0;          // process peak RSS (VmHWM) after the stage
-  double paper_vs_exact_max_mm = 0;   // exact mode: max distance a paper-mode CL point moved to become exact
+  double paper_vs_exact_max_mm = 0;   // exact mode: max distance a paper-mode CL point (offset or Loop) moved
+  double offset_vs_exact_max_mm = 0;  // exact mode: the same over the offset vertices only (vertex + r n)
   std::size_t concave_flags = 0;      // design vertices with R < 0 and |R| <= r
   std::size_t vertices_added = 0;     // by subdivision
   std::size_t vertices_removed = 0;   // by coarsening

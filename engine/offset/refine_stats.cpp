@@ -79,6 +79,7 @@ std::string refine_stats_json(const RefineStats& s) {
       {"total_s", s.total_s},
       {"peak_memory_mb", s.peak_memory_mb},
       {"paper_vs_exact_max_mm", s.paper_vs_exact_max_mm},
+      {"offset_vs_exact_max_mm", s.offset_vs_exact_max_mm},
       {"concave_flags", s.concave_flags},
       {"vertices_added", s.vertices_added},
       {"vertices_removed", s.vertices_removed},
