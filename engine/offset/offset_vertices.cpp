@@ -29,18 +29,25 @@ TriangleList offset_design_mesh(const TriMesh& design_mesh, const VertexInterval
   TriangleList list;
   const std::size_t n = design_mesh.n_vertices();
   list.cl_points.reserve(n);
+  list.contacts.reserve(n);
+  list.interval_mm.reserve(n);
+  list.curvature_radius_mm.reserve(n);
+  list.concave_unreachable.reserve(n);
+  // Deleted vertices (a loader that dropped some without garbage collection) are skipped: list indices are
+  // then renumbered through this map.
+  std::vector<std::uint32_t> list_index(n, 0);
   for (const auto vertex : design_mesh.vertices()) {
     const std::size_t i = static_cast<std::size_t>(vertex.idx());
     const OpenMesh::Vec3d point = design_mesh.point(vertex);
-    list.add_vertex(point + radius_mm * intervals.normals[i], point, intervals.interval_mm[i],
-                    intervals.curvature_radius_mm[i], intervals.concave_unreachable[i] != 0);
+    list_index[i] = list.add_vertex(point + radius_mm * intervals.normals[i], point, intervals.interval_mm[i],
+                                    intervals.curvature_radius_mm[i], intervals.concave_unreachable[i] != 0);
   }
   list.triangles.reserve(design_mesh.n_faces());
   for (const auto face : design_mesh.faces()) {
     std::array<std::uint32_t, 3> triangle{};
     int count = 0;
     for (const auto vertex : design_mesh.fv_range(face)) {
-      if (count < 3) triangle[count] = static_cast<std::uint32_t>(vertex.idx());
+      if (count < 3) triangle[count] = list_index[static_cast<std::size_t>(vertex.idx())];
       ++count;
     }
     if (count == 3) list.triangles.push_back(triangle);

@@ -23,7 +23,8 @@ struct VertexIntervals {
 VertexIntervals compute_vertex_intervals(const TriMesh& design_mesh, double radius_mm, double scallop_mm,
                                          IntervalModel model);
 
-/// CL point = vertex + r * normal for every design vertex; triangles in the design's face order.
+/// CL point = vertex + r * normal for every design vertex; triangles in the design's face order. List index i
+/// is design vertex i when the design has no deleted elements (then the list has exactly its counts).
 TriangleList offset_design_mesh(const TriMesh& design_mesh, const VertexIntervals& intervals, double radius_mm);
 
 }  // namespace engine

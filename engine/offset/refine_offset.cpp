@@ -69,7 +69,7 @@ RefinedOffset refine_offset_mesh(const TriMesh& design_mesh, const RefineOptions
 
   if (options.coarsen) {
     stage = Clock::now();
-    const CoarsenResult coarsened = coarsen_offset(list, CoarsenOptions{});
+    const CoarsenResult coarsened = coarsen_offset(list, CoarsenOptions{}, &design_mesh);
     stats.vertices_removed = coarsened.vertices_removed;
     stats.coarsen_s = seconds_since(stage);
   }
@@ -92,8 +92,8 @@ RefinedOffset refine_offset_mesh(const TriMesh& design_mesh, const RefineOptions
   }
 
   RefinedOffset refined;
-  std::size_t skipped = 0;
-  refined.offset_mesh = to_tri_mesh(list, &skipped);
+  stage = Clock::now();
+  const std::size_t skipped = build_tri_mesh(list, &refined.offset_mesh);
   if (skipped > 0) {
     throw common::RuntimeError("refined offset mesh: " + std::to_string(skipped) +
                                " triangles would make a non-manifold edge (the design mesh is not manifold there)");
@@ -105,6 +105,7 @@ RefinedOffset refine_offset_mesh(const TriMesh& design_mesh, const RefineOptions
                               list.concave_unreachable[v] != 0};
   }
   fill_edge_stats(list, refined.offset_mesh, &stats);
+  stats.mesh_and_stats_s = seconds_since(stage);
   stats.total_s = seconds_since(start);
   stats.peak_memory_mb = peak_memory_mb();
   refined.stats = stats;

@@ -60,6 +60,7 @@ struct RefineStats {
   double coarsen_s = 0;
   double subdivide_s = 0;
   double exact_s = 0;
+  double mesh_and_stats_s = 0;        // building the OpenMesh result and these statistics
   double total_s = 0;
   double peak_memory_mb = 0;          // process peak RSS (VmHWM) after the stage
   double paper_vs_exact_max_mm = 0;   // exact mode: max distance a paper-mode CL point (offset or Loop) moved

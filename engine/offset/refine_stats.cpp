@@ -76,6 +76,7 @@ std::string refine_stats_json(const RefineStats& s) {
       {"coarsen_s", s.coarsen_s},
       {"subdivide_s", s.subdivide_s},
       {"exact_s", s.exact_s},
+      {"mesh_and_stats_s", s.mesh_and_stats_s},
       {"total_s", s.total_s},
       {"peak_memory_mb", s.peak_memory_mb},
       {"paper_vs_exact_max_mm", s.paper_vs_exact_max_mm},

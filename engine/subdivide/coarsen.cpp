@@ -135,11 +135,16 @@ std::size_t rebuild_list(const TriMesh& mesh, TriangleList& list) {
 
 }  // namespace
 
-CoarsenResult coarsen_offset(TriangleList& list, const CoarsenOptions& options) {
+CoarsenResult coarsen_offset(TriangleList& list, const CoarsenOptions& options, const TriMesh* same_topology) {
   CoarsenResult result;
-  std::size_t refused = 0;
-  TriMesh mesh = to_tri_mesh(list, &refused);
-  if (refused > 0) return result;
+  TriMesh mesh;
+  if (same_topology != nullptr && same_topology->n_vertices() == list.vertex_count() &&
+      same_topology->n_faces() == list.triangles.size()) {
+    mesh = *same_topology;
+    for (const auto v : mesh.vertices()) mesh.set_point(v, list.cl_points[static_cast<std::size_t>(v.idx())]);
+  } else if (build_tri_mesh(list, &mesh) > 0) {
+    return result;
+  }
   Collapser collapser(mesh, list, options);
   for (result.passes = 1; result.passes <= options.max_passes; ++result.passes) {
     std::size_t collapsed = 0;

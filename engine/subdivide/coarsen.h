@@ -30,7 +30,10 @@ struct CoarsenResult {
 };
 
 /// Coarsens `list` in place (vertices renumbered, triangle order kept for the survivors). A list OpenMesh
-/// cannot take as a manifold mesh is left as it is (0 removed).
-CoarsenResult coarsen_offset(TriangleList& list, const CoarsenOptions& options);
+/// cannot take as a manifold mesh is left as it is (0 removed). `same_topology`, when given, is a mesh whose
+/// vertex i and face j are the list's (the design mesh the list was offset from): it is copied instead of
+/// rebuilding the connectivity face by face, which is several times faster.
+CoarsenResult coarsen_offset(TriangleList& list, const CoarsenOptions& options,
+                             const TriMesh* same_topology = nullptr);
 
 }  // namespace engine

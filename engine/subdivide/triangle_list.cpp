@@ -40,8 +40,8 @@ VertexTriangles build_vertex_triangles(const TriangleList& list) {
   return rows;
 }
 
-TriMesh to_tri_mesh(const TriangleList& list, std::size_t* skipped) {
-  TriMesh mesh;
+std::size_t build_tri_mesh(const TriangleList& list, TriMesh* out) {
+  TriMesh& mesh = *out;
   mesh.reserve(list.vertex_count(), list.triangles.size() * 3 / 2 + 16, list.triangles.size());
   for (const auto& point : list.cl_points) mesh.add_vertex(point);
   std::size_t refused = 0;
@@ -51,8 +51,7 @@ TriMesh to_tri_mesh(const TriangleList& list, std::size_t* skipped) {
                                     TriMesh::VertexHandle(static_cast<int>(triangle[2])));
     if (!face.is_valid()) ++refused;
   }
-  if (skipped != nullptr) *skipped = refused;
-  return mesh;
+  return refused;
 }
 
 }  // namespace engine

@@ -42,8 +42,8 @@ struct VertexTriangles {
 };
 VertexTriangles build_vertex_triangles(const TriangleList& list);
 
-/// Builds the OpenMesh mesh of the list (vertex i of the list = vertex i of the mesh). Triangles OpenMesh
-/// refuses (complex edges) are skipped and counted in *skipped.
-TriMesh to_tri_mesh(const TriangleList& list, std::size_t* skipped);
+/// Builds the OpenMesh mesh of the list into *mesh, which must be empty (vertex i of the list = vertex i of
+/// the mesh). Triangles OpenMesh refuses (complex edges) are skipped and counted; returns that count.
+std::size_t build_tri_mesh(const TriangleList& list, TriMesh* mesh);
 
 }  // namespace engine

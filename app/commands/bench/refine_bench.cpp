@@ -1,9 +1,88 @@
+// `spiraldnc bench refine`: curvature + offset + coarsening + local subdivision on a surface of about
+// --triangles triangles that the benchmark generates itself (a dome of radius 0.8 * span, as the test
+// surfaces), printing the stage statistics as one JSON line. Paper mode: exact mode adds the drop-cutter,
+// which `bench dropcutter` measures on its own.
+#include <sys/resource.h>
+
+#include <cmath>
+#include <iostream>
+#include <memory>
+
 #include "app/commands/bench/bench_table.h"
+#include "common/error.h"
+#include "engine/mesh/height_field_mesh.h"
+#include "engine/offset/refine_offset.h"
 
 namespace app {
 
+namespace {
+
+// CPU seconds (user + system, all threads) this process has used: on a shared machine the wall clock
+// mostly measures the other jobs, so the bench reports both.
+double process_cpu_s() {
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  const auto seconds = [](const timeval& t) { return static_cast<double>(t.tv_sec) + t.tv_usec * 1e-6; };
+  return seconds(usage.ru_utime) + seconds(usage.ru_stime);
+}
+
+struct RefineBenchOptions {
+  std::size_t triangles = 1000000;
+  double span_mm = 100;
+  double radius_mm = 4;
+  double scallop_mm = 0.01;
+  std::string model = "eq2";
+  bool no_coarsen = false;
+  std::size_t vertex_limit = 20000000;
+};
+
+int run_refine_bench(const RefineBenchOptions& options) {
+  if (options.triangles < 2) throw common::InputError("--triangles must be at least 2");
+  if (!(options.span_mm > 0) || !std::isfinite(options.span_mm)) {
+    throw common::InputError("--span must be a positive number of mm");
+  }
+  const int cells = static_cast<int>(std::lround(std::sqrt(static_cast<double>(options.triangles) / 2)));
+  engine::GridSpec grid;
+  grid.x_min_mm = grid.y_min_mm = -options.span_mm / 2;
+  grid.x_max_mm = grid.y_max_mm = options.span_mm / 2;
+  grid.cells_x = grid.cells_y = std::max(cells, 1);
+  const double sphere_mm = 0.8 * options.span_mm;
+  const engine::TriMesh design = engine::make_height_field_mesh(
+      [sphere_mm](double x, double y) { return std::sqrt(std::max(sphere_mm * sphere_mm - x * x - y * y, 0.0)) - sphere_mm; },
+      grid);
+
+  engine::RefineOptions refine;
+  refine.radius_mm = options.radius_mm;
+  refine.scallop_mm = options.scallop_mm;
+  refine.model = engine::parse_interval_model(options.model);
+  refine.mode = engine::RefineMode::paper;
+  refine.coarsen = !options.no_coarsen;
+  refine.vertex_limit = options.vertex_limit;
+  const double cpu_before_s = process_cpu_s();
+  const engine::RefinedOffset refined =
+      engine::refine_offset_mesh(design, refine, static_cast<const engine::CutterLocator*>(nullptr));
+  const double stage_cpu_s = process_cpu_s() - cpu_before_s;
+  std::string json = engine::refine_stats_json(refined.stats);
+  json.pop_back();  // add the bench's own parameters to the stage's object
+  std::cout << json << ",\"stage_cpu_s\":" << stage_cpu_s << ",\"bench\":\"refine\",\"span_mm\":" << options.span_mm << ",\"radius_mm\":" << options.radius_mm
+            << ",\"scallop_mm\":" << options.scallop_mm << ",\"model\":\"" << options.model
+            << "\",\"coarsen\":" << (refine.coarsen ? "true" : "false") << "}" << std::endl;
+  return common::kExitOk;
+}
+
+}  // namespace
+
 void add_refine_bench(CLI::App& bench, CommandTable& table) {
-  table.push_back(not_built_command(bench, "refine", "Curvature, offset and local subdivision of a generated surface"));
+  auto options = std::make_shared<RefineBenchOptions>();
+  CLI::App* sub = bench.add_subcommand("refine", "Curvature, offset and local subdivision of a generated surface");
+  sub->add_option("--triangles", options->triangles, "Triangles of the generated dome (default 1000000)");
+  sub->add_option("--span", options->span_mm, "Width of the dome's square footprint, mm (default 100)");
+  sub->add_option("--radius", options->radius_mm, "Ball radius r, mm (default 4)");
+  sub->add_option("--scallop", options->scallop_mm, "Scallop height h, mm (default 0.01)");
+  sub->add_option("--model", options->model, "Interval model eq2 | eq3 | eq4 (default eq2)");
+  sub->add_flag("--no-coarsen", options->no_coarsen, "Skip the coarsening of edges far below the interval");
+  sub->add_option("--vertex-limit", options->vertex_limit, "Offset vertex limit (default 20000000)");
+  table.push_back({sub, [options]() { return run_refine_bench(*options); }});
 }
 
 }  // namespace app
