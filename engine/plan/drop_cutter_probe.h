@@ -1,0 +1,23 @@
+#pragma once
+// DropCutterProbe: the TipProbe of the real pipeline, the exact ball drop-cutter over the design mesh.
+#include "engine/geometry/drop_cutter.h"
+#include "engine/plan/tip_probe.h"
+
+namespace engine {
+
+class DropCutterProbe : public TipProbe {
+ public:
+  /// Keeps a reference to `drop_cutter`, which must outlive the probe.
+  explicit DropCutterProbe(const DropCutter& drop_cutter) : drop_cutter_(drop_cutter) {}
+  std::optional<double> tip_z_mm(double x_mm, double y_mm) const override {
+    const DropResult d = drop_cutter_.drop(x_mm, y_mm);
+    if (!d.hit) return std::nullopt;
+    return d.tip_z_mm;
+  }
+  double radius_mm() const override { return drop_cutter_.radius_mm(); }
+
+ private:
+  const DropCutter& drop_cutter_;
+};
+
+}  // namespace engine

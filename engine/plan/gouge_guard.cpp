@@ -1,0 +1,51 @@
+#include "engine/plan/gouge_guard.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace engine {
+namespace {
+
+struct Deepest {
+  double depth_mm = 0;
+  Vec3 drop_tip;  // probe point at the deepest sample
+};
+
+Deepest deepest_sample(const TipProbe& probe, const Vec3& a, const Vec3& b, const GougeGuardOptions& o) {
+  const double xy = std::hypot(b.x - a.x, b.y - a.y);
+  Deepest d;
+  if (xy < 1e-9) return d;  // vertical: below-ness at an end is the end's own business
+  const int n = std::max(o.samples_per_segment, static_cast<int>(std::ceil(xy / o.max_sample_spacing_mm)));
+  for (int k = 1; k <= n; ++k) {
+    const double t = static_cast<double>(k) / (n + 1);
+    const Vec3 p = a + (b - a) * t;
+    const auto z = probe.tip_z_mm(p.x, p.y);
+    if (z && *z - p.z > d.depth_mm) d = {*z - p.z, {p.x, p.y, *z}};
+  }
+  return d;
+}
+
+double refine(const TipProbe& probe, const Vec3& a, const Vec3& b, const GougeGuardOptions& o, int depth,
+              std::vector<Vec3>& inserted) {
+  const Deepest d = deepest_sample(probe, a, b, o);
+  const double xy = std::hypot(b.x - a.x, b.y - a.y);
+  if (d.depth_mm <= o.tolerance_mm || depth >= o.max_depth || xy < o.min_segment_mm) return d.depth_mm;
+  refine(probe, a, d.drop_tip, o, depth + 1, inserted);
+  inserted.push_back(d.drop_tip);
+  refine(probe, d.drop_tip, b, o, depth + 1, inserted);
+  return d.depth_mm;
+}
+
+}  // namespace
+
+double segment_gouge_mm(const TipProbe& probe, const Vec3& a_tip, const Vec3& b_tip,
+                        const GougeGuardOptions& options) {
+  return deepest_sample(probe, a_tip, b_tip, options).depth_mm;
+}
+
+double refine_segment(const TipProbe& probe, const Vec3& a_tip, const Vec3& b_tip, const GougeGuardOptions& options,
+                      std::vector<Vec3>& inserted) {
+  return refine(probe, a_tip, b_tip, options, 0, inserted);
+}
+
+}  // namespace engine

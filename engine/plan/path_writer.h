@@ -1,0 +1,66 @@
+#pragma once
+// PathWriter: turns cutter locations into tool-tip moves for both planners, so the rules live in one place:
+//   - tip = CL - r z (ball end), moves in program order into an engine::ToolPath;
+//   - entering from the safe height: G0 above the point, G1 down at the plunge feed;
+//   - retract / re-entry (the paper's two extra CL positions): G0 up to the safe height above the last point,
+//     G0 across above the new start (checked against the part), G1 down at the plunge feed;
+//   - exact mode: every feed segment passes the gouge guard (drop points inserted) and every CL tip below the
+//     probe is lifted onto it;
+//   - resume marks at every row start and after at most `resume_interval_s` of machining.
+#include <cstdint>
+
+#include "engine/plan/gouge_guard.h"
+#include "engine/plan/tip_probe.h"
+#include "engine/toolpath/tool_path.h"
+
+namespace engine {
+
+struct PathSettings {
+  double radius_mm = 4;
+  double safe_z_mm = 10;                // tip height of retracts and of the rapids between rows
+  double feed_mm_per_min = 1500;
+  double plunge_feed_mm_per_min = 300;
+  double resume_interval_s = 5;         // at most this much feed time between resume marks
+  bool exact = true;                    // gouge guard on feed moves (needs `probe`)
+  GougeGuardOptions gouge;
+  const TipProbe* probe = nullptr;      // exact mode; also checks the rapids at the safe height when given
+};
+
+struct PathStats {
+  std::size_t retracts = 0;             // climbs to the safe height inside the job (not the final one)
+  std::size_t inserted_points = 0;      // exact mode: drop points added inside segments
+  std::size_t lifted_points = 0;        // exact mode: CL tips raised onto the probe by more than the tolerance
+  double max_gouge_found_mm = 0;        // deepest chord dip found before refinement
+};
+
+class PathWriter {
+ public:
+  /// Throws InputError when exact mode has no probe or the settings are not positive.
+  explicit PathWriter(const PathSettings& settings);
+
+  /// A new row start reached from the safe height (first point of the job or of a new area / pass).
+  void enter_from_safe_height(const Vec3& cl_mm, std::int64_t cl_index);
+  /// Retract above the current point, rapid above `cl_mm`, re-enter (counts one retract).
+  void retract_and_reenter(const Vec3& cl_mm, std::int64_t cl_index);
+  /// One cutting step to `cl_mm`; `row_start` marks a resume point.
+  void feed_to_cl(const Vec3& cl_mm, std::int64_t cl_index, bool row_start);
+  /// Final retract to the safe height; returns the finished path.
+  ToolPath finish();
+
+  const PathStats& stats() const { return stats_; }
+  bool started() const { return started_; }
+
+ private:
+  Vec3 tip_of(const Vec3& cl_mm);
+  void push(Move m, bool resume_here);
+  void rapid_at_safe_height_to(const Vec3& tip);
+  PathSettings settings_;
+  PathStats stats_;
+  ToolPath path_;
+  Vec3 at_tip_;
+  bool started_ = false;
+  double feed_s_since_resume_ = 0;
+  std::vector<Vec3> inserted_;
+};
+
+}  // namespace engine

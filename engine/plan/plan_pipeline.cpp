@@ -1,0 +1,116 @@
+#include "engine/plan/plan_pipeline.h"
+
+#include <chrono>
+
+#include "common/error.h"
+#include "engine/geometry/drop_cutter.h"
+#include "engine/plan/drop_cutter_probe.h"
+#include "engine/plan/parallel_planner.h"
+#include "engine/plan/spiral_path.h"
+#include "engine/plan/visible_region.h"
+
+namespace engine {
+namespace {
+
+class StageClock {
+ public:
+  explicit StageClock(PlanSummary& s) : s_(s), t_(std::chrono::steady_clock::now()) {}
+  void lap(const char* name) {
+    const auto now = std::chrono::steady_clock::now();
+    s_.stage_seconds.emplace_back(name, std::chrono::duration<double>(now - t_).count());
+    t_ = now;
+  }
+
+ private:
+  PlanSummary& s_;
+  std::chrono::steady_clock::time_point t_;
+};
+
+void add_totals(PlanSummary& s, const ToolPath& path, const PathStats& stats, double rapid_mm_per_min) {
+  const ToolPathTotals t = path.totals(rapid_mm_per_min);
+  s.feed_length_mm = t.feed_length_mm;
+  s.rapid_length_mm = t.rapid_length_mm;
+  s.machining_time_s = t.machining_time_s;
+  s.resume_points = t.resume_points;
+  s.retracts = stats.retracts;
+  s.inserted_points = stats.inserted_points;
+  s.max_gouge_found_mm = stats.max_gouge_found_mm;
+}
+
+}  // namespace
+
+PlanStrategy parse_plan_strategy(const std::string& name) {
+  if (name == "spiral") return PlanStrategy::spiral;
+  if (name == "parallel") return PlanStrategy::parallel;
+  throw common::InputError("--strategy '" + name + "': expected spiral or parallel");
+}
+
+PlanResult run_plan_pipeline(const TriMesh& design_mesh, const PlanRequest& request) {
+  validate_interval_inputs(request.radius_mm, request.scallop_mm);
+  PlanResult result;
+  PlanSummary& s = result.summary;
+  s.strategy = request.strategy == PlanStrategy::spiral ? "spiral" : "parallel";
+  s.mode = request.mode == RefineMode::exact ? "exact" : "paper";
+  s.radius_mm = request.radius_mm;
+  s.scallop_mm = request.scallop_mm;
+  s.triangles_in = design_mesh.n_faces();
+  s.interval_flat_mm = path_interval_mm(request.radius_mm, request.scallop_mm, INFINITY, IntervalModel::flat_eq3);
+  StageClock clock(s);
+
+  const VisibleRegion visible = extract_visible_from_top(design_mesh);
+  s.area_in_mm2 = visible.area_in_mm2;
+  s.area_left_out_mm2 = visible.area_left_out_mm2;
+  if (visible.mesh.n_faces() == 0) throw common::InputError("no part of the mesh is visible from +Z");
+  const DropCutter drop_cutter(visible.mesh, request.radius_mm);
+  const DropCutterProbe probe(drop_cutter);
+  clock.lap("visible_and_index");
+
+  PathSettings settings = request.path;
+  settings.radius_mm = request.radius_mm;
+  settings.exact = request.mode == RefineMode::exact;
+  settings.probe = &probe;
+  if (request.strategy == PlanStrategy::parallel) {
+    ParallelOptions o;
+    o.spacing_mm = request.parallel_spacing_mm > 0 ? request.parallel_spacing_mm : s.interval_flat_mm;
+    o.sampling_mm = request.parallel_sampling_mm > 0 ? request.parallel_sampling_mm : o.spacing_mm / 4;
+    o.bounds_min_mm = drop_cutter.bounds_min_mm();
+    o.bounds_max_mm = drop_cutter.bounds_max_mm();
+    ParallelToolPath planned = plan_parallel(probe, o, settings);
+    clock.lap("plan");
+    s.cl_points = planned.cl_points;
+    s.rows = planned.passes;
+    s.areas = 1;
+    s.max_step_over_interval = o.spacing_mm / s.interval_flat_mm;
+    add_totals(s, planned.path, planned.stats, request.rapid_mm_per_min);
+    result.path = std::move(planned.path);
+    return result;
+  }
+
+  RefineOptions refine;
+  refine.radius_mm = request.radius_mm;
+  refine.scallop_mm = request.scallop_mm;
+  refine.model = request.model;
+  refine.mode = request.mode;
+  refine.vertex_limit = request.vertex_limit;
+  refine.coarsen = request.coarsen;
+  result.refined = refine_offset_mesh(visible.mesh, refine, &drop_cutter);
+  s.offset_vertices = result.refined->offset_mesh.n_vertices();
+  clock.lap("refine");
+  if (request.stop_after_subdivide) return result;
+
+  const CLGraph graph(result.refined->offset_mesh);
+  const SpiralPlan rows = plan_spiral_rows(graph);
+  clock.lap("spiral_rows");
+  SpiralToolPath planned = spiral_tool_path(graph, rows, settings);
+  clock.lap("moves");
+  s.cl_points = graph.vertex_count();
+  s.rows = rows.rows.size();
+  s.corner_escapes = rows.corner_escapes;
+  s.areas = rows.areas;
+  s.max_step_over_interval = max_step_over_interval(planned.path, result.refined->vertex_data);
+  add_totals(s, planned.path, planned.stats, request.rapid_mm_per_min);
+  result.path = std::move(planned.path);
+  return result;
+}
+
+}  // namespace engine

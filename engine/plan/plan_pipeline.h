@@ -1,0 +1,43 @@
+#pragma once
+// The one place the planning chain is spelled out:
+//   design mesh -> visible from +Z -> drop-cutter -> [spiral] offset + local subdivision -> spiral rows -> moves
+//                                                 -> [parallel] drive planes, drop-cutter samples -> moves
+#include <optional>
+
+#include "engine/offset/refine_offset.h"
+#include "engine/plan/path_writer.h"
+#include "engine/plan/plan_summary.h"
+
+namespace engine {
+
+enum class PlanStrategy { spiral, parallel };
+
+/// Parses "spiral" | "parallel"; InputError naming the value otherwise.
+PlanStrategy parse_plan_strategy(const std::string& name);
+
+struct PlanRequest {
+  double radius_mm = 4;
+  double scallop_mm = 0.01;
+  PlanStrategy strategy = PlanStrategy::spiral;
+  RefineMode mode = RefineMode::exact;         // exact: CL points exact and every segment gouge-guarded
+  IntervalModel model = IntervalModel::exact_eq2;
+  std::size_t vertex_limit = 5000000;
+  bool coarsen = true;
+  PathSettings path;                           // feeds, safe Z, resume interval, gouge tolerance
+  double rapid_mm_per_min = 10000;             // for the machining time estimate
+  double parallel_spacing_mm = 0;              // 0: Eq. 3 flat interval
+  double parallel_sampling_mm = 0;             // 0: a quarter of the spacing
+  bool stop_after_subdivide = false;           // refined offset mesh only, no tool path
+};
+
+struct PlanResult {
+  ToolPath path;                               // empty when stopped after subdivision
+  PlanSummary summary;                         // triangles_in, seconds and memory filled by the caller too
+  std::optional<RefinedOffset> refined;        // spiral strategy: the offset mesh the spiral walked
+};
+
+/// Runs the chain on `design_mesh` (faces oriented towards +Z). InputError for bad radius/scallop, a vertex
+/// limit exceeded, a safe height that does not clear the part, or nothing visible from +Z.
+PlanResult run_plan_pipeline(const TriMesh& design_mesh, const PlanRequest& request);
+
+}  // namespace engine

@@ -1,0 +1,44 @@
+#pragma once
+// PlanSummary: what `spiraldnc plan` reports about a tool path (the JSON report, --report plan.json), and the
+// measurements behind it that need the planner's own data (step over interval, peak memory).
+#include <string>
+#include <vector>
+
+#include "engine/offset/refine_offset.h"
+#include "engine/plan/cl_graph.h"
+#include "engine/plan/spiral_planner.h"
+#include "engine/toolpath/tool_path.h"
+
+namespace engine {
+
+struct PlanSummary {
+  std::string strategy;                 // "spiral" | "parallel"
+  std::string mode;                     // "exact" | "paper"
+  double radius_mm = 0, scallop_mm = 0;
+  std::size_t triangles_in = 0;         // design mesh faces as loaded
+  std::size_t offset_vertices = 0;      // spiral: refined offset mesh vertices
+  std::size_t cl_points = 0;            // cutter locations used (mesh vertices or drop samples)
+  std::size_t inserted_points = 0;      // exact mode: drop points added inside segments
+  double feed_length_mm = 0, rapid_length_mm = 0;
+  std::size_t rows = 0, retracts = 0, corner_escapes = 0, areas = 0, resume_points = 0;
+  double max_step_over_interval = 0;    // spiral: contact distance of a step / smaller interval of its ends
+  double max_gouge_found_mm = 0;        // exact mode: deepest chord dip found (and removed)
+  double machining_time_s = 0;          // programmed feeds + rapids at the machine's rate
+  double area_in_mm2 = 0, area_left_out_mm2 = 0;  // design area, and the part not visible from +Z
+  double interval_flat_mm = 0;          // Eq. 3 at this radius and scallop (the parallel spacing default)
+  double seconds = 0;                   // wall time, load to program
+  double peak_memory_mb = 0;            // process peak resident set (VmHWM)
+  std::vector<std::pair<std::string, double>> stage_seconds;  // load, visible, refine, plan, write ...
+};
+
+/// The summary as a JSON object (keys as the fields above), pretty-printed.
+std::string plan_summary_json(const PlanSummary& summary);
+
+/// Largest (distance between the contact points of a step's two ends) / min(interval of the two ends) over the
+/// consecutive CL vertices of feed moves in `path`; `vertex_data` as refine_offset_mesh returns it.
+double max_step_over_interval(const ToolPath& path, const std::vector<OffsetVertexData>& vertex_data);
+
+/// Peak resident set of this process in MB (VmHWM of /proc/self/status; 0 where unavailable).
+double peak_memory_mb();
+
+}  // namespace engine

@@ -1,0 +1,19 @@
+#pragma once
+// TipProbe: what the planner asks of the design surface in exact mode and for the parallel baseline: the
+// lowest tool-tip height at (x, y) at which the ball touches the design mesh without cutting into it (an exact
+// drop-cutter). The pipeline implements it with engine::DropCutter; tests may use analytic surfaces.
+#include <optional>
+
+namespace engine {
+
+class TipProbe {
+ public:
+  virtual ~TipProbe() = default;
+  /// Tip height (mm) of the ball dropped onto the design mesh at (x, y); nothing where the ball misses it.
+  /// Must be const and thread-safe.
+  virtual std::optional<double> tip_z_mm(double x_mm, double y_mm) const = 0;
+  /// Ball radius (mm) the heights are for.
+  virtual double radius_mm() const = 0;
+};
+
+}  // namespace engine
