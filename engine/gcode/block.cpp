@@ -1,0 +1,29 @@
+#include "engine/gcode/block.h"
+
+#include <charconv>
+
+namespace engine {
+
+bool Block::has_words() const {
+  if (kind != BlockKind::Normal) return false;
+  for (const auto& w : g) {
+    if (w) return true;
+  }
+  for (const auto& w : m) {
+    if (w) return true;
+  }
+  return n || non_modal || x || y || z || i || j || k || cr || f || s || t || d;
+}
+
+long resume_index_of_comment(const std::string& comment) {
+  static constexpr std::string_view kTag = "RESUME ";
+  if (comment.size() <= kTag.size() || comment.compare(0, kTag.size(), kTag) != 0) return -1;
+  long k = -1;
+  const char* first = comment.data() + kTag.size();
+  const char* last = comment.data() + comment.size();
+  const auto [ptr, ec] = std::from_chars(first, last, k);
+  if (ec != std::errc() || ptr != last || k < 0) return -1;
+  return k;
+}
+
+}  // namespace engine

@@ -1,0 +1,1 @@
+#include "engine/gcode/gcode_writer.h"

@@ -1,0 +1,123 @@
+#pragma once
+// GcodeWriter: the post-processor. A MoveSink that writes an 802D main program (7-bit ASCII, LF ends):
+//
+//   %_N_NAME_MPF                     header and path lines (the program name is checked)
+//   ;$PATH=/_N_MPF_DIR
+//   ;comments                        settings, tool, tolerance (optional)
+//   N10 G90 G17 G71 G94              safe start block (MachineProfile [post])
+//   N20 G500                         cancel offsets, when the profile has a block for it
+//   N30 T1 D1                        tool call
+//   N40 S12000 M3                    spindle
+//   N50 G0 Z10                       to safe height first, then XY, then the moves from the tool path
+//   ;RESUME 0                        before every move flagged resume_point (also in the sidecar)
+//   N60 G1 X.. Y.. Z.. F1500 ...     moves: modal G and F omitted, unchanged coordinates omitted
+//   N.. G0 Z10                       retract to safe height
+//   N.. M5 / N.. M30
+//
+// Numbers: fixed `decimals`, trailing zeros and a leading "0" dropped ("X-.5", "Z10"), "-0" written as "0".
+// Compaction (merging, arcs) is PathMerger's job; GcodeWriter writes every move it is given.
+#include <cstddef>
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include "common/machine_profile.h"
+#include "common/port_profile.h"
+#include "common/tool_profile.h"
+#include "engine/gcode/modal_state.h"
+#include "engine/toolpath/move_sink.h"
+
+namespace engine {
+
+struct PostSettings {
+  std::string program_name = "SPIRAL";       // checked by program_name_problem()
+  std::size_t program_name_max_chars = 24;
+  std::size_t block_length_max_chars = 512;
+  bool block_numbers = true;
+  long block_number_start = 10;
+  long block_number_step = 10;
+  int decimals = 3;                          // X Y Z I J K (mm); F and S get max(decimals, 0) too, trimmed
+  std::string safe_start_block = "G90 G17 G71 G94";
+  std::string cancel_offsets_block;          // e.g. "G500"; empty: none
+  long tool_number = 1;
+  long offset_number = 1;
+  double spindle_rpm = 12000;
+  bool spindle_cw = true;                    // M3, else M4
+  double safe_z_mm = 10;                     // approach from and retract to this program Z
+  bool resume_comments = true;               // ";RESUME k" lines
+  std::vector<std::string> header_comments;  // written after the path line as ";text" (7-bit checked)
+  double rapid_mm_per_min = 8000;            // time estimate of G0 moves
+  double rate_window_s = 1.0;                // window of the peak bytes/s figure
+};
+
+/// Settings from the machine profile ([post], safe_z, rapid) and the tool (T, D); spindle from [job].
+PostSettings post_settings_for(const common::MachineProfile& machine, const common::ToolProfile& tool,
+                               const std::string& program_name);
+
+/// One resume point as written: ";RESUME k" is the line before block `block_number` at `byte_offset`.
+struct WrittenResumePoint {
+  long resume_index = 0;
+  long block_number = -1;        // N of the block after the comment (-1 without block numbers)
+  std::size_t line = 0;          // 1-based line of that block
+  std::size_t byte_offset = 0;   // offset of the ";RESUME k" line's first byte
+  ModalState state_before;       // state in force before that block
+};
+
+struct PostReport {
+  std::size_t bytes = 0;
+  std::size_t lines = 0;
+  std::size_t blocks = 0;              // lines with words
+  std::size_t motion_blocks = 0;
+  std::size_t resume_points = 0;
+  double machining_time_s = 0;         // programmed feeds, rapids at rapid_mm_per_min, no acceleration
+  double feed_time_s = 0;
+  double mean_bytes_per_s = 0;         // bytes of the cutting blocks / their time at the programmed feed
+  double peak_bytes_per_s = 0;         // highest over any rate_window_s of machining time
+  std::size_t longest_block_chars = 0;
+};
+
+/// A warning line when streaming needs more than the port carries (the axes would dwell and mark the part),
+/// naming both rates; empty when the line keeps up.
+std::string line_rate_warning(const PostReport& report, const common::PortProfile& port);
+
+class GcodeWriter : public MoveSink {
+ public:
+  /// Throws common::InputError when the settings are invalid (program name, decimals, N start/step,
+  /// non-ASCII comments). `out` must outlive the writer.
+  GcodeWriter(PostSettings settings, std::ostream& out);
+
+  void begin(const Vec3& start_tip_mm) override;  // header, safe start, tool, spindle, approach
+  void move(const Move& m) override;              // one block (two when a resume comment precedes it)
+  void end() override;                            // retract, M5, M30
+
+  const PostReport& report() const { return report_; }
+  const std::vector<WrittenResumePoint>& resume_points() const { return resume_points_; }
+
+  /// "X1.5" style number formatting at `decimals`, exposed for tests and the resume preamble.
+  static std::string format_number(double value, int decimals);
+
+ private:
+  void write_line(const std::string& text);          // adds LF, counts bytes, lines, checks length/ASCII
+  void write_block(const std::string& words);        // prefixes N when numbering, updates counts
+  void write_motion(const Move& m);
+  void account_time(double seconds, std::size_t bytes, bool cutting);
+
+  PostSettings settings_;
+  std::ostream& out_;
+  PostReport report_;
+  ModalState state_;                                 // what the control will have after the last block
+  bool motion_known_ = false;                        // no motion word written yet: first G must be written
+  bool xyz_known_[3] = {false, false, false};
+  long next_block_number_ = 0;
+  long next_resume_index_ = 0;
+  bool began_ = false;
+  bool ended_ = false;
+  std::vector<WrittenResumePoint> resume_points_;
+  struct WindowEntry { double t_end_s; std::size_t bytes; };
+  std::vector<WindowEntry> window_;                  // blocks inside the current rate window
+  std::size_t window_head_ = 0;
+  std::size_t window_bytes_ = 0;
+  double cutting_bytes_ = 0;
+};
+
+}  // namespace engine

@@ -1,0 +1,14 @@
+#pragma once
+// Compact fixed-point numbers for program words: rounded to `decimals`, trailing zeros and a leading "0"
+// dropped, "-0" written as "0": 10.000 -> "10", -0.500 -> "-.5", 0.0004 (3 decimals) -> "0".
+#include <string>
+
+namespace engine {
+
+/// `value` rounded half away from zero to `decimals` (0..6) places, in the compact form above.
+std::string format_decimal(double value, int decimals);
+
+/// `value` rounded to `decimals` places as a double (what a reader of format_decimal() gets back).
+double round_to_decimals(double value, int decimals);
+
+}  // namespace engine

@@ -1,0 +1,319 @@
+#include "engine/gcode/parser.h"
+
+#include <cctype>
+#include <charconv>
+#include <cmath>
+#include <string>
+
+#include "engine/gcode/program_name.h"
+
+namespace engine {
+namespace {
+
+char upper(char c) { return static_cast<char>(std::toupper(static_cast<unsigned char>(c))); }
+bool is_control(char c) { return static_cast<unsigned char>(c) < 0x20; }
+bool is_digit(char c) { return c >= '0' && c <= '9'; }
+
+GcodeError make_error(std::size_t line, std::size_t column, GcodeErrorKind kind, std::string reason) {
+  return GcodeError{line, column, kind, std::move(reason)};
+}
+
+// Lexes the words of one Normal line into a Block. Each method returns false after setting error_.
+class WordLexer {
+ public:
+  WordLexer(std::string_view text, Block& block, const DialectLimits& limits)
+      : text_(text), block_(block), limits_(limits) {}
+
+  bool run() {
+    while (skip_blanks()) {
+      if (text_[pos_] == ';') {
+        block_.comment = printable(text_.substr(pos_ + 1));
+        return true;
+      }
+      if (!word()) return false;
+    }
+    return true;
+  }
+  GcodeError error_;
+
+ private:
+  static std::string printable(std::string_view s) {
+    std::string out;
+    for (char c : s) {
+      if (!is_control(c)) out.push_back(c);
+    }
+    return out;
+  }
+  bool skip_blanks() {
+    while (pos_ < text_.size() && (text_[pos_] == ' ' || text_[pos_] == '\t' || is_control(text_[pos_]))) ++pos_;
+    return pos_ < text_.size();
+  }
+  std::size_t column() const { return pos_ + 1; }
+  char peek(std::size_t ahead = 0) const {
+    // Control bytes inside a word are skipped like the control does.
+    std::size_t p = pos_;
+    for (;;) {
+      while (p < text_.size() && is_control(text_[p])) ++p;
+      if (p >= text_.size()) return '\0';
+      if (ahead == 0) return text_[p];
+      --ahead;
+      ++p;
+    }
+  }
+  std::string token_at(std::size_t start) const {
+    std::size_t end = start;
+    while (end < text_.size() && text_[end] != ' ' && text_[end] != '\t' && text_[end] != ';' && end - start < 16) {
+      ++end;
+    }
+    return printable(text_.substr(start, end - start));
+  }
+  bool fail(std::size_t col, GcodeErrorKind kind, std::string reason) {
+    error_ = make_error(block_.line_number, col, kind, std::move(reason));
+    return false;
+  }
+
+  bool word() {
+    const std::size_t start = pos_;
+    const char letter = upper(text_[pos_]);
+    if (letter == 'C' && upper(peek(1)) == 'R' && peek(2) == '=') {
+      advance(3);
+      return real_word(block_.cr, "CR=", start);
+    }
+    if (letter == 'S' && upper(peek(1)) == 'U' && upper(peek(2)) == 'P' && upper(peek(3)) == 'A' &&
+        !std::isalnum(static_cast<unsigned char>(peek(4)))) {
+      advance(4);
+      return non_modal(NonModal::Supa, "SUPA", start);
+    }
+    const bool letter_ok = std::string_view("NGMXYZIJKFSTD").find(letter) != std::string_view::npos;
+    if (!letter_ok || std::isalpha(static_cast<unsigned char>(peek(1))) != 0) {
+      return fail(start + 1, GcodeErrorKind::UnknownWord, "unknown word '" + token_at(start) + "'");
+    }
+    advance(1);
+    switch (letter) {
+      case 'X': return real_word(block_.x, "X", start);
+      case 'Y': return real_word(block_.y, "Y", start);
+      case 'Z': return real_word(block_.z, "Z", start);
+      case 'I': return real_word(block_.i, "I", start);
+      case 'J': return real_word(block_.j, "J", start);
+      case 'K': return real_word(block_.k, "K", start);
+      case 'F': return real_word(block_.f, "F", start);
+      case 'S': return real_word(block_.s, "S", start);
+      case 'N': return int_word(block_.n, "N", start, limits_.block_number_max);
+      case 'T': return int_word(block_.t, "T", start, limits_.tool_number_max);
+      case 'D': return int_word(block_.d, "D", start, limits_.offset_number_max);
+      case 'G': return g_word(start);
+      default: return m_word(start);
+    }
+  }
+  void advance(std::size_t chars) {
+    while (chars > 0 && pos_ < text_.size()) {
+      if (!is_control(text_[pos_])) --chars;
+      ++pos_;
+    }
+  }
+  // Collects the characters of a number (control bytes skipped); returns them and moves past.
+  std::string number_text() {
+    std::string s;
+    while (pos_ < text_.size()) {
+      const char c = text_[pos_];
+      if (is_control(c)) { ++pos_; continue; }
+      if (is_digit(c) || c == '.' || ((c == '-' || c == '+') && s.empty())) {
+        s.push_back(c);
+        ++pos_;
+        continue;
+      }
+      break;
+    }
+    return s;
+  }
+  bool real_word(Word<double>& w, const char* name, std::size_t start) {
+    if (w) return fail(start + 1, GcodeErrorKind::RepeatedWord, std::string("repeated word ") + name);
+    if (peek() == '=' && name[1] == '\0') advance(1);  // "X=10" is accepted as "X10"
+    const std::string s = number_text();
+    if (s.empty() || s == "+" || s == "-") {
+      return fail(start + 1, GcodeErrorKind::MissingValue, std::string("missing value after ") + name);
+    }
+    double v = 0;
+    const char* first = s.data() + (s[0] == '+' ? 1 : 0);
+    const auto [ptr, ec] = std::from_chars(first, s.data() + s.size(), v);
+    const bool has_digit = s.find_first_of("0123456789") != std::string::npos;
+    if (ec != std::errc() || ptr != s.data() + s.size() || !has_digit || s.size() > 20 || !std::isfinite(v)) {
+      return fail(start + 1, GcodeErrorKind::BadNumber, std::string("bad number ") + name + s);
+    }
+    if (!in_range(name, v)) {
+      return fail(start + 1, GcodeErrorKind::OutOfRange, std::string("value out of range: ") + name + s);
+    }
+    w.value = v;
+    w.column = start + 1;
+    return true;
+  }
+  bool in_range(const char* name, double v) const {
+    const char c = name[0];
+    if (c == 'F') return v >= 0 && v <= std::max(limits_.feed_max, limits_.dwell_max_s);
+    if (c == 'S') return v >= 0 && v <= limits_.spindle_max_rpm;
+    return std::fabs(v) <= limits_.coordinate_max_abs_mm;
+  }
+  bool unsigned_int(const char* name, std::size_t start, long max, long& out) {
+    const std::string s = number_text();
+    if (s.empty()) return fail(start + 1, GcodeErrorKind::MissingValue, std::string("missing value after ") + name);
+    if (s.find_first_not_of("0123456789") != std::string::npos) {
+      return fail(start + 1, GcodeErrorKind::BadNumber, std::string("bad number ") + name + s + ": an integer is required");
+    }
+    long v = 0;
+    const auto [ptr, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
+    if (ec != std::errc() || ptr != s.data() + s.size() || v > max) {
+      return fail(start + 1, GcodeErrorKind::OutOfRange,
+                  std::string("value out of range: ") + name + s + " (at most " + std::to_string(max) + ")");
+    }
+    out = v;
+    return true;
+  }
+  bool int_word(Word<long>& w, const char* name, std::size_t start, long max) {
+    if (w) return fail(start + 1, GcodeErrorKind::RepeatedWord, std::string("repeated word ") + name);
+    long v = 0;
+    if (!unsigned_int(name, start, max, v)) return false;
+    w.value = v;
+    w.column = start + 1;
+    return true;
+  }
+  bool non_modal(NonModal kind, const char* name, std::size_t start) {
+    if (block_.non_modal) {
+      return fail(start + 1, GcodeErrorKind::ModalGroupConflict,
+                  std::string(name) + " and another non-modal function (G4/G53/SUPA) in one block");
+    }
+    block_.non_modal.value = kind;
+    block_.non_modal.column = start + 1;
+    return true;
+  }
+  bool g_word(std::size_t start) {
+    long code = 0;
+    if (!unsigned_int("G", start, 9999, code)) return false;
+    if (code == 4) return non_modal(NonModal::Dwell, "G4", start);
+    if (code == 53) return non_modal(NonModal::MachineCoords, "G53", start);
+    GGroup group;
+    switch (code) {
+      case 0: case 1: case 2: case 3: group = GGroup::Motion; break;
+      case 17: case 18: case 19: group = GGroup::Plane; break;
+      case 90: case 91: group = GGroup::Distance; break;
+      case 70: case 71: case 700: case 710: group = GGroup::Units; break;
+      case 94: case 95: group = GGroup::FeedMode; break;
+      case 500: case 54: case 55: case 56: case 57: group = GGroup::WorkOffset; break;
+      default:
+        return fail(start + 1, GcodeErrorKind::UnknownWord, "unknown word 'G" + std::to_string(code) + "'");
+    }
+    return put_code(block_.g_word(group), static_cast<int>(code), 'G', start);
+  }
+  bool m_word(std::size_t start) {
+    long code = 0;
+    if (!unsigned_int("M", start, 9999, code)) return false;
+    MGroup group;
+    switch (code) {
+      case 3: case 4: case 5: group = MGroup::Spindle; break;
+      case 0: case 1: case 2: case 17: case 30: group = MGroup::Stop; break;
+      case 7: case 8: case 9: group = MGroup::Coolant; break;
+      case 6: group = MGroup::ToolChange; break;
+      default:
+        return fail(start + 1, GcodeErrorKind::UnknownWord, "unknown word 'M" + std::to_string(code) + "'");
+    }
+    return put_code(block_.m_word(group), static_cast<int>(code), 'M', start);
+  }
+  bool put_code(Word<int>& w, int code, char letter, std::size_t start) {
+    std::string name(1, letter);
+    name += std::to_string(code);
+    if (w && *w == code) return fail(start + 1, GcodeErrorKind::RepeatedWord, "repeated word " + name);
+    if (w) {
+      std::string reason(1, letter);
+      reason += std::to_string(*w);
+      reason += " and " + name + " are in one modal group";
+      return fail(start + 1, GcodeErrorKind::ModalGroupConflict, reason);
+    }
+    w.value = code;
+    w.column = start + 1;
+    return true;
+  }
+
+  std::string_view text_;
+  Block& block_;
+  const DialectLimits& limits_;
+  std::size_t pos_ = 0;
+};
+
+// "%_N_NAME_MPF" (or _SPF) in column 1.
+ParseResult parse_header(std::string_view text, Block block, const DialectLimits& limits) {
+  const std::size_t line = block.line_number;
+  std::string clean;
+  for (char c : text) {
+    if (!is_control(c)) clean.push_back(c);
+  }
+  while (!clean.empty() && (clean.back() == ' ' || clean.back() == '\t')) clean.pop_back();
+  if (clean.size() < 9 || clean.compare(0, 4, "%_N_") != 0) {
+    return {make_error(line, 1, GcodeErrorKind::BadHeader, "bad header '" + clean + "': expected %_N_NAME_MPF")};
+  }
+  const std::string suffix = clean.substr(clean.size() - 4);
+  if (suffix != "_MPF" && suffix != "_SPF") {
+    return {make_error(line, clean.size() - 3, GcodeErrorKind::BadHeader,
+                       "bad header '" + clean + "': the name must end in _MPF or _SPF")};
+  }
+  const std::string name = clean.substr(4, clean.size() - 8);
+  if (const std::string problem = program_name_problem(name, limits.program_name_max_chars); !problem.empty()) {
+    return {make_error(line, 5, GcodeErrorKind::BadHeader, "bad header: " + problem)};
+  }
+  block.kind = BlockKind::Header;
+  block.program_name = name;
+  block.program_suffix = suffix.substr(1);
+  return {std::move(block)};
+}
+
+ParseResult parse_path(std::string_view text, Block block) {
+  std::string value(text.substr(7));
+  while (!value.empty() && (value.back() == ' ' || value.back() == '\t')) value.pop_back();
+  for (std::size_t i = 0; i < value.size(); ++i) {
+    const char c = value[i];
+    if (std::isalnum(static_cast<unsigned char>(c)) == 0 && c != '_' && c != '/') {
+      return {make_error(block.line_number, 8 + i, GcodeErrorKind::BadHeader,
+                         "bad path line: '" + std::string(1, c) + "' in " + value)};
+    }
+  }
+  if (value.compare(0, 4, "/_N_") != 0) {
+    return {make_error(block.line_number, 8, GcodeErrorKind::BadHeader,
+                       "bad path line: '" + value + "' does not start with /_N_")};
+  }
+  block.kind = BlockKind::Path;
+  block.path = value;
+  block.comment = std::string(text.substr(1));
+  return {std::move(block)};
+}
+
+}  // namespace
+
+GcodeError block_too_long_error(std::size_t line_number, std::size_t length_chars, const DialectLimits& limits) {
+  return make_error(line_number, limits.block_length_max_chars + 1, GcodeErrorKind::BlockTooLong,
+                    "block too long: " + std::to_string(length_chars) + " characters, the limit is " +
+                        std::to_string(limits.block_length_max_chars));
+}
+
+ParseResult parse_block(std::string_view line, std::size_t line_number, const DialectLimits& limits) {
+  Block block;
+  block.line_number = line_number;
+  for (std::size_t i = 0; i < line.size(); ++i) {
+    const auto u = static_cast<unsigned char>(line[i]);
+    if (u >= 0x7F) {
+      return {make_error(line_number, i + 1, GcodeErrorKind::IllegalCharacter,
+                         "illegal character (byte " + std::to_string(u) + "): only 7-bit ASCII is accepted")};
+    }
+    if (u >= 0x20) ++block.length_chars;
+  }
+  if (block.length_chars > limits.block_length_max_chars) {
+    return {block_too_long_error(line_number, block.length_chars, limits)};
+  }
+  std::size_t first = 0;
+  while (first < line.size() && is_control(line[first])) ++first;
+  const std::string_view text = line.substr(first);
+  if (!text.empty() && text[0] == '%') return parse_header(text, std::move(block), limits);
+  if (text.compare(0, 7, ";$PATH=") == 0) return parse_path(text, std::move(block));
+  WordLexer lexer(line, block, limits);
+  if (!lexer.run()) return {lexer.error_};
+  return {std::move(block)};
+}
+
+}  // namespace engine

@@ -1,0 +1,1 @@
+#include "engine/gcode/path_merger.h"

@@ -1,0 +1,69 @@
+#pragma once
+// PathMerger: a MoveSink filter that makes programs compact before they are written. Consecutive G1 moves at
+// one feed are merged while every dropped point lies within `chord_tolerance_mm` of the merged segment; with
+// `fit_arcs`, runs of points in one Z-plane (or on a helix) become a G2/G3 when all points and the chords
+// between them stay within the same tolerance of the arc. Every merged segment or arc is re-checked with the
+// SegmentGuard (when one is given); a refused merge is split at its middle point and retried, down to the
+// original segments, which are trusted (they come from the planner with its gouge guarantee).
+//
+//     A ---- P1 ---- P2 ---- P3 ---- Q      dropped P1..P3: |Pi - segment AQ| <= tol, and guard(A, Q)
+//     A ------------------------------ Q
+//
+// Moves flagged resume_point, rapids, arcs and feed changes end a run; their start points are kept exactly.
+// Memory: at most `max_run_points` points are held before the run is flushed.
+#include <cstddef>
+#include <vector>
+
+#include "engine/gcode/segment_guard.h"
+#include "engine/toolpath/move_sink.h"
+
+namespace engine {
+
+struct MergeOptions {
+  double chord_tolerance_mm = 0.002;
+  bool fit_arcs = false;
+  double arc_radius_min_mm = 0.5;      // smaller fitted circles are refused (noise, not geometry)
+  double arc_radius_max_mm = 5000;     // larger ones are left as lines (I J K would lose precision)
+  std::size_t max_run_points = 4096;
+  const SegmentGuard* guard = nullptr; // nullptr: no gouge re-check (only for paths with no surface)
+};
+
+struct MergeStats {
+  std::size_t moves_in = 0;
+  std::size_t moves_out = 0;
+  std::size_t arcs_out = 0;
+  std::size_t guard_checks = 0;
+  std::size_t guard_refusals = 0;      // merges refused by the guard (then split)
+};
+
+class PathMerger : public MoveSink {
+ public:
+  /// `downstream` receives the merged moves; it must outlive the merger.
+  PathMerger(MoveSink& downstream, MergeOptions options);
+
+  void begin(const Vec3& start_tip_mm) override;
+  void move(const Move& m) override;
+  void end() override;
+
+  const MergeStats& stats() const { return stats_; }
+
+ private:
+  void flush_run();
+  void emit_lines(std::size_t first, std::size_t last);
+  bool fits_line(std::size_t first, std::size_t last) const;
+  bool try_emit_arc(std::size_t first, std::size_t last);
+  std::size_t longest_arc_end(std::size_t first, std::size_t last) const;
+  bool guard_line(const Vec3& a, const Vec3& b);
+  void emit(const Move& m);
+
+  MoveSink& downstream_;
+  MergeOptions options_;
+  MergeStats stats_;
+  Vec3 position_;                      // tip at the end of the last move received
+  std::vector<Move> run_;              // run_[0] is the anchor (its end_tip_mm is the run's start point)
+};
+
+/// Distance from `p` to the segment a-b (mm).
+double distance_to_segment_mm(const Vec3& p, const Vec3& a, const Vec3& b);
+
+}  // namespace engine

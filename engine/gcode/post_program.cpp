@@ -1,0 +1,1 @@
+#include "engine/gcode/post_program.h"

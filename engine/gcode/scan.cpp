@@ -1,0 +1,1 @@
+#include "engine/gcode/scan.h"

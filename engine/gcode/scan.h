@@ -1,0 +1,59 @@
+#pragma once
+// scan_to_block: for resume. Reads a program up to block N and returns the modal state in force just before
+// it, and the last resume point at or before it, for programs spiraldnc wrote and for foreign ones:
+//   - ";RESUME k" comments (written by GcodeWriter before each tool-path resume point): the next block with
+//     words is a resume point;
+//   - any program: a block that starts with the tool at or above the safe height (after a retract, or a G0
+//     positioning there) is a resume point: re-entering it needs no move through material.
+// The streamer resends the header, the resume point's modal_words(), a retract to safe Z, an XY positioning
+// above state_before.position_tip_mm, and then the program from the resume point's line.
+#include <cstddef>
+#include <filesystem>
+#include <istream>
+#include <optional>
+
+#include "engine/gcode/dialect.h"
+#include "engine/gcode/modal_state.h"
+
+namespace engine {
+
+/// How the target block is named: by its N word, or by its 1-based line number (programs without N).
+struct BlockTarget {
+  enum class By { BlockNumber, Line } by = By::BlockNumber;
+  long value = 0;
+  static BlockTarget block_number(long n) { return {By::BlockNumber, n}; }
+  static BlockTarget line(long line_number) { return {By::Line, line_number}; }
+};
+
+struct ResumePoint {
+  long resume_index = -1;        // k of ";RESUME k"; -1 when found by the safe-height rule
+  long block_number = -1;        // N word of the resume block (-1: the block has none)
+  std::size_t line = 0;          // 1-based line of the resume block
+  std::size_t byte_offset = 0;   // offset of that line's first byte: resend from here
+  ModalState state_before;       // state in force before the resume block (position = its start point)
+};
+
+struct ScanResult {
+  bool found = false;            // the target block exists (when false the other fields describe the end)
+  std::size_t line = 0;          // line of the target block
+  std::size_t byte_offset = 0;   // offset of the target block's first byte
+  ModalState state_before;       // state in force just before the target block
+  std::optional<ResumePoint> resume_point;  // last resume point at or before the target
+  std::size_t blocks_scanned = 0;
+};
+
+struct ScanOptions {
+  DialectLimits limits;
+  double safe_z_mm = 10;         // MachineProfile::safe_z_mm: a block starting at or above is re-enterable
+  Vec3 start_tip_mm;             // tip before the first block
+};
+
+/// Scans `program` up to the target in constant memory. Throws GcodeInputError (exit 2) when a block before
+/// the target is invalid: a resume must not start from a state the control would not have reached.
+ScanResult scan_to_block(std::istream& program, BlockTarget target, const ScanOptions& options = {});
+
+/// As above from a file; throws common::InputError naming the file when it cannot be opened.
+ScanResult scan_file_to_block(const std::filesystem::path& program, BlockTarget target,
+                              const ScanOptions& options = {});
+
+}  // namespace engine
