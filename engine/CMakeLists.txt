@@ -4,7 +4,7 @@ file(GLOB_RECURSE gcode_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/g
      "${CMAKE_CURRENT_SOURCE_DIR}/toolpath/*.cpp")
 spiraldnc_static_library(engine_gcode ${gcode_sources})
 target_include_directories(engine_gcode PUBLIC "${PROJECT_SOURCE_DIR}")
-target_link_libraries(engine_gcode PUBLIC common)
+target_link_libraries(engine_gcode PUBLIC common PRIVATE nlohmann_json::nlohmann_json)
 spiraldnc_target(engine_gcode)
 
 # engine: mesh -> offset -> subdivide -> plan -> post, and the Z-map verification.

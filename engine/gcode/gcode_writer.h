@@ -24,6 +24,7 @@
 #include "common/machine_profile.h"
 #include "common/port_profile.h"
 #include "common/tool_profile.h"
+#include "engine/gcode/dialect.h"
 #include "engine/gcode/modal_state.h"
 #include "engine/toolpath/move_sink.h"
 
@@ -44,6 +45,7 @@ struct PostSettings {
   double spindle_rpm = 12000;
   bool spindle_cw = true;                    // M3, else M4
   double safe_z_mm = 10;                     // approach from and retract to this program Z
+  double plunge_feed_mm_per_min = 300;       // approach from safe Z down to a start point below it
   bool resume_comments = true;               // ";RESUME k" lines
   std::vector<std::string> header_comments;  // written after the path line as ";text" (7-bit checked)
   double rapid_mm_per_min = 8000;            // time estimate of G0 moves
@@ -59,7 +61,7 @@ struct WrittenResumePoint {
   long resume_index = 0;
   long block_number = -1;        // N of the block after the comment (-1 without block numbers)
   std::size_t line = 0;          // 1-based line of that block
-  std::size_t byte_offset = 0;   // offset of the ";RESUME k" line's first byte
+  std::size_t byte_offset = 0;   // offset of that block's first byte (just after the ";RESUME k" line)
   ModalState state_before;       // state in force before that block
 };
 
@@ -74,6 +76,9 @@ struct PostReport {
   double mean_bytes_per_s = 0;         // bytes of the cutting blocks / their time at the programmed feed
   double peak_bytes_per_s = 0;         // highest over any rate_window_s of machining time
   std::size_t longest_block_chars = 0;
+  std::size_t prologue_moves = 0;      // moves of the approach written by begin() (before the tool path)
+  std::size_t epilogue_moves = 0;      // moves of the retract written by end()
+  std::size_t skipped_moves = 0;       // moves that did not change the position at `decimals` (not written)
 };
 
 /// A warning line when streaming needs more than the port carries (the axes would dwell and mark the part),
@@ -97,17 +102,21 @@ class GcodeWriter : public MoveSink {
   static std::string format_number(double value, int decimals);
 
  private:
-  void write_line(const std::string& text);          // adds LF, counts bytes, lines, checks length/ASCII
-  void write_block(const std::string& words);        // prefixes N when numbering, updates counts
-  void write_motion(const Move& m);
-  void account_time(double seconds, std::size_t bytes, bool cutting);
+  void write_line(const std::string& text);          // adds LF, counts bytes and lines
+  // Prefixes N when numbering, writes, and applies the block to state_ through the parser and ModalState
+  // (so the writer tracks the control exactly as a reader will). Returns the bytes written.
+  std::size_t write_block(const std::string& words, const char* what);
+  std::string motion_words(const Move& m) const;     // empty: nothing would change at `decimals`
+  void account(double seconds, std::size_t bytes, bool cutting);
 
   PostSettings settings_;
   std::ostream& out_;
   PostReport report_;
   ModalState state_;                                 // what the control will have after the last block
+  DialectLimits limits_;
   bool motion_known_ = false;                        // no motion word written yet: first G must be written
-  bool xyz_known_[3] = {false, false, false};
+  bool xyz_known_[3] = {false, false, false};        // axis written once: its position is the control's
+  bool resume_pending_ = false;                      // a resume point waits for the next written move
   long next_block_number_ = 0;
   long next_resume_index_ = 0;
   bool began_ = false;
@@ -117,6 +126,7 @@ class GcodeWriter : public MoveSink {
   std::vector<WindowEntry> window_;                  // blocks inside the current rate window
   std::size_t window_head_ = 0;
   std::size_t window_bytes_ = 0;
+  double clock_s_ = 0;
   double cutting_bytes_ = 0;
 };
 

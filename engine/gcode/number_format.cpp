@@ -36,4 +36,13 @@ std::string format_decimal(double value, int decimals) {
   return out;
 }
 
+std::string join(std::initializer_list<std::string_view> pieces) {
+  std::size_t size = 0;
+  for (auto p : pieces) size += p.size();
+  std::string out;
+  out.reserve(size);
+  for (auto p : pieces) out.append(p);
+  return out;
+}
+
 }  // namespace engine

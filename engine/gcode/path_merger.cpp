@@ -1,1 +1,192 @@
 #include "engine/gcode/path_merger.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+namespace engine {
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+
+// Signed sweep from angle a0 to a1 in the given direction, in (0, 2 pi) for ccw and (-2 pi, 0) for cw.
+double sweep_between(double a0, double a1, bool clockwise) {
+  double s = a1 - a0;
+  if (clockwise) {
+    while (s >= 0) s -= 2 * kPi;
+    while (s < -2 * kPi) s += 2 * kPi;
+  } else {
+    while (s <= 0) s += 2 * kPi;
+    while (s > 2 * kPi) s -= 2 * kPi;
+  }
+  return s;
+}
+
+bool same_feed(double a, double b) { return std::fabs(a - b) <= 1e-9 * std::max(1.0, std::fabs(a)); }
+
+}  // namespace
+
+double distance_to_segment_mm(const Vec3& p, const Vec3& a, const Vec3& b) {
+  const Vec3 ab = b - a;
+  const double len2 = ab.dot(ab);
+  if (len2 <= 0) return distance(p, a);
+  const double t = std::clamp((p - a).dot(ab) / len2, 0.0, 1.0);
+  return distance(p, a + ab * t);
+}
+
+PathMerger::PathMerger(MoveSink& downstream, MergeOptions options) : downstream_(downstream), options_(options) {
+  options_.max_run_points = std::max<std::size_t>(options_.max_run_points, 3);
+  options_.max_span_points = std::max<std::size_t>(options_.max_span_points, 2);
+}
+
+void PathMerger::begin(const Vec3& start_tip_mm) {
+  position_ = start_tip_mm;
+  run_.clear();
+  downstream_.begin(start_tip_mm);
+}
+
+void PathMerger::emit(const Move& m) {
+  ++stats_.moves_out;
+  if (m.kind == MoveKind::ArcCw || m.kind == MoveKind::ArcCcw) ++stats_.arcs_out;
+  downstream_.move(m);
+}
+
+void PathMerger::move(const Move& m) {
+  ++stats_.moves_in;
+  const bool joins = !run_.empty() && m.kind == MoveKind::Feed && !m.resume_point &&
+                     same_feed(m.feed_mm_per_min, run_.back().feed_mm_per_min) && run_.size() < options_.max_run_points;
+  if (joins) {
+    run_.push_back(m);
+  } else {
+    flush_run();
+    if (m.kind == MoveKind::Feed) {
+      Move anchor = feed_to(position_, m.feed_mm_per_min);
+      run_.push_back(anchor);
+      run_.push_back(m);
+    } else {
+      emit(m);
+    }
+  }
+  position_ = m.end_tip_mm;
+}
+
+void PathMerger::end() {
+  flush_run();
+  downstream_.end();
+}
+
+bool PathMerger::fits_line(std::size_t first, std::size_t last) const {
+  const Vec3& a = run_[first].end_tip_mm;
+  const Vec3& b = run_[last].end_tip_mm;
+  for (std::size_t k = first + 1; k < last; ++k) {
+    if (distance_to_segment_mm(run_[k].end_tip_mm, a, b) > options_.chord_tolerance_mm) return false;
+  }
+  return true;
+}
+
+std::size_t PathMerger::longest_line_end(std::size_t first) const {
+  std::size_t last = first + 1;
+  const std::size_t limit = std::min(run_.size() - 1, first + options_.max_span_points);
+  while (last < limit && fits_line(first, last + 1)) ++last;
+  return last;
+}
+
+// Circle through the first, middle and last point in XY; every point within tolerance in XY radius and in Z
+// (linear in angle: a helix), points progressing one way, and each original chord's sagitta within tolerance.
+bool PathMerger::fit_arc(std::size_t first, std::size_t last, ArcFit& fit) const {
+  const Vec3& p0 = run_[first].end_tip_mm;
+  const Vec3& p1 = run_[(first + last) / 2].end_tip_mm;
+  const Vec3& p2 = run_[last].end_tip_mm;
+  const double ax = p1.x - p0.x, ay = p1.y - p0.y, bx = p2.x - p0.x, by = p2.y - p0.y;
+  const double det = 2 * (ax * by - ay * bx);
+  if (std::fabs(det) < 1e-12) return false;
+  const double a2 = ax * ax + ay * ay, b2 = bx * bx + by * by;
+  const Vec3 c{p0.x + (by * a2 - ay * b2) / det, p0.y + (ax * b2 - bx * a2) / det, p0.z};
+  const double r = std::hypot(p0.x - c.x, p0.y - c.y);
+  if (r < options_.arc_radius_min_mm || r > options_.arc_radius_max_mm) return false;
+  const bool cw = det < 0;
+  const double a0 = std::atan2(p0.y - c.y, p0.x - c.x);
+  const double total = sweep_between(a0, std::atan2(p2.y - c.y, p2.x - c.x), cw);
+  if (std::fabs(total) > kPi) return false;
+  const double tol = options_.chord_tolerance_mm;
+  double previous = 0;
+  for (std::size_t k = first + 1; k <= last; ++k) {
+    const Vec3& p = run_[k].end_tip_mm;
+    const double s = k == last ? total : sweep_between(a0, std::atan2(p.y - c.y, p.x - c.x), cw);
+    if (std::fabs(s) < std::fabs(previous) - 1e-12 || std::fabs(s) > std::fabs(total) + 1e-12) return false;
+    const double dr = std::hypot(p.x - c.x, p.y - c.y) - r;
+    const double dz = p.z - (p0.z + (p2.z - p0.z) * s / total);
+    if (std::hypot(dr, dz) > tol) return false;
+    const double half = std::fabs(s - previous) / 2;
+    if (r * (1 - std::cos(half)) > tol) return false;
+    previous = s;
+  }
+  fit.centre = c;
+  fit.clockwise = cw;
+  return true;
+}
+
+std::size_t PathMerger::longest_arc_end(std::size_t first, ArcFit& fit) const {
+  std::size_t best = first;
+  const std::size_t limit = std::min(run_.size() - 1, first + options_.max_span_points);
+  ArcFit candidate;
+  for (std::size_t last = first + 3; last <= limit; ++last) {
+    if (!fit_arc(first, last, candidate)) {
+      if (best != first) break;  // grew as far as it fits
+      if (last >= first + 6) break;
+      continue;
+    }
+    best = last;
+    fit = candidate;
+  }
+  return best;
+}
+
+void PathMerger::emit_from_run(std::size_t first, std::size_t last, const ArcFit* arc) {
+  const Move& end = run_[last];
+  Move m = arc ? arc_to(arc->clockwise, end.end_tip_mm, arc->centre, end.feed_mm_per_min)
+               : feed_to(end.end_tip_mm, end.feed_mm_per_min);
+  m.cl_index = end.cl_index;
+  m.resume_point = run_[first + 1].resume_point;
+  emit(m);
+}
+
+void PathMerger::flush_run() {
+  if (run_.size() < 2) {
+    run_.clear();
+    return;
+  }
+  const double tol = options_.chord_tolerance_mm;
+  std::size_t first = 0;
+  while (first + 1 < run_.size()) {
+    std::size_t last = longest_line_end(first);
+    if (options_.fit_arcs) {
+      ArcFit fit;
+      const std::size_t arc_last = longest_arc_end(first, fit);
+      if (arc_last > last) {
+        ++stats_.guard_checks;
+        const bool clear = !options_.guard || options_.guard->arc_clear(run_[first].end_tip_mm,
+                                                   run_[arc_last].end_tip_mm, fit.centre, fit.clockwise, tol);
+        if (clear) {
+          emit_from_run(first, arc_last, &fit);
+          first = arc_last;
+          continue;
+        }
+        ++stats_.guard_refusals;
+      }
+    }
+    // Re-check the merged line; halve it until the guard accepts it (one original segment is trusted).
+    while (last > first + 1 && options_.guard) {
+      ++stats_.guard_checks;
+      if (options_.guard->segment_clear(run_[first].end_tip_mm, run_[last].end_tip_mm)) break;
+      ++stats_.guard_refusals;
+      last = first + (last - first) / 2;
+      while (last > first + 1 && !fits_line(first, last)) --last;  // the shorter span keeps the tolerance
+    }
+    emit_from_run(first, last, nullptr);
+    first = last;
+  }
+  run_.clear();
+}
+
+}  // namespace engine

@@ -25,6 +25,7 @@ struct MergeOptions {
   double arc_radius_min_mm = 0.5;      // smaller fitted circles are refused (noise, not geometry)
   double arc_radius_max_mm = 5000;     // larger ones are left as lines (I J K would lose precision)
   std::size_t max_run_points = 4096;
+  std::size_t max_span_points = 400;   // points one merged segment or arc may replace (bounds the O(n*span) cost)
   const SegmentGuard* guard = nullptr; // nullptr: no gouge re-check (only for paths with no surface)
 };
 
@@ -48,12 +49,16 @@ class PathMerger : public MoveSink {
   const MergeStats& stats() const { return stats_; }
 
  private:
+  struct ArcFit {
+    Vec3 centre;
+    bool clockwise = false;
+  };
   void flush_run();
-  void emit_lines(std::size_t first, std::size_t last);
+  std::size_t longest_line_end(std::size_t first) const;
   bool fits_line(std::size_t first, std::size_t last) const;
-  bool try_emit_arc(std::size_t first, std::size_t last);
-  std::size_t longest_arc_end(std::size_t first, std::size_t last) const;
-  bool guard_line(const Vec3& a, const Vec3& b);
+  std::size_t longest_arc_end(std::size_t first, ArcFit& fit) const;
+  bool fit_arc(std::size_t first, std::size_t last, ArcFit& fit) const;
+  void emit_from_run(std::size_t first, std::size_t last, const ArcFit* arc);
   void emit(const Move& m);
 
   MoveSink& downstream_;

@@ -1,1 +1,105 @@
 #include "engine/gcode/scan.h"
+
+#include <fstream>
+
+#include "engine/gcode/line_splitter.h"
+#include "engine/gcode/parser.h"
+
+namespace engine {
+namespace {
+
+// Walks the lines up to the target, keeping the state before each block and the last resume point.
+class ScanLoop {
+ public:
+  ScanLoop(BlockTarget target, const ScanOptions& options) : target_(target), options_(options) {
+    state_.position_tip_mm = options.start_tip_mm;
+  }
+
+  // Returns true when the target was reached (result_ is then complete).
+  bool line(const LineSplitter& splitter) {
+    const std::size_t number = splitter.line_number();
+    if (splitter.line_length() > options_.limits.block_length_max_chars) {
+      throw GcodeInputError("", block_too_long_error(number, splitter.line_length(), options_.limits));
+    }
+    ParseResult parsed = parse_block(splitter.line(), number, options_.limits);
+    if (!parsed.ok()) throw GcodeInputError("", parsed.error());
+    const Block& block = parsed.block();
+    const bool words = block.has_words();
+    const bool is_target = target_.by == BlockTarget::By::Line
+                               ? static_cast<long>(number) == target_.value
+                               : (block.n && *block.n == target_.value);
+    if (!words) {
+      if (const long k = resume_index_of_comment(block.comment); k >= 0) pending_resume_ = k;
+      if (is_target) return reached(splitter);
+      return false;
+    }
+    const bool safe_height = z_known_ && state_.position_tip_mm.z >= options_.safe_z_mm - 1e-9;
+    if (!state_.program_ended && (pending_resume_ >= 0 || (safe_height && state_.distance == DistanceMode::Absolute))) {
+      ResumePoint rp;
+      rp.resume_index = pending_resume_;
+      rp.block_number = block.n ? *block.n : -1;
+      rp.line = number;
+      rp.byte_offset = splitter.line_offset();
+      rp.state_before = state_;
+      result_.resume_point = rp;
+    }
+    pending_resume_ = -1;
+    if (is_target) return reached(splitter);
+    ModalState::Effect effect = state_.apply(block, options_.limits);
+    if (!effect.ok()) throw GcodeInputError("", *effect.error);
+    if (block.z) z_known_ = true;
+    ++result_.blocks_scanned;
+    return false;
+  }
+
+  ScanResult finish() {
+    result_.state_before = state_;
+    return std::move(result_);
+  }
+
+ private:
+  bool reached(const LineSplitter& splitter) {
+    result_.found = true;
+    result_.line = splitter.line_number();
+    result_.byte_offset = splitter.line_offset();
+    return true;
+  }
+
+  BlockTarget target_;
+  const ScanOptions& options_;
+  ModalState state_;
+  ScanResult result_;
+  long pending_resume_ = -1;
+  bool z_known_ = false;
+};
+
+}  // namespace
+
+ScanResult scan_to_block(std::istream& program, BlockTarget target, const ScanOptions& options) {
+  LineSplitter splitter(options.limits.block_length_max_chars + 1);
+  ScanLoop loop(target, options);
+  char buffer[1 << 14];
+  bool done = false;
+  while (!done && program) {
+    program.read(buffer, sizeof buffer);
+    const std::streamsize got = program.gcount();
+    for (std::streamsize i = 0; i < got && !done; ++i) {
+      if (splitter.push(buffer[i])) done = loop.line(splitter);
+    }
+  }
+  if (program.bad()) throw common::RuntimeError("read error while scanning the program");
+  if (!done && splitter.finish()) loop.line(splitter);
+  return loop.finish();
+}
+
+ScanResult scan_file_to_block(const std::filesystem::path& program, BlockTarget target, const ScanOptions& options) {
+  std::ifstream in(program, std::ios::binary);
+  if (!in) throw common::InputError(program.string() + ": cannot open the program");
+  try {
+    return scan_to_block(in, target, options);
+  } catch (const GcodeInputError& e) {
+    throw GcodeInputError(program.string(), e.error());
+  }
+}
+
+}  // namespace engine
