@@ -196,8 +196,11 @@ std::string GcodeWriter::motion_words(const Move& m) const {
   if (!axes.empty()) add(axes);
   if (arc) {
     // I J from the control's (rounded) start point, so the end lies on the circle within the rounding.
-    add(join({"I", format_decimal(m.arc_centre_mm.x - at.x, dec)}));
-    add(join({"J", format_decimal(m.arc_centre_mm.y - at.y, dec)}));
+    // A zero I or J is left out (the control takes a missing centre word as 0); never both.
+    const std::string i = format_decimal(m.arc_centre_mm.x - at.x, dec);
+    const std::string j = format_decimal(m.arc_centre_mm.y - at.y, dec);
+    if (i != "0" || j == "0") add(join({"I", i}));
+    if (j != "0") add(join({"J", j}));
   }
   if (m.kind != MoveKind::Rapid && format_decimal(m.feed_mm_per_min, dec) != format_decimal(state_.feed, dec)) {
     add(join({"F", format_decimal(m.feed_mm_per_min, dec)}));

@@ -65,7 +65,7 @@ Effect arc_move(const Block& b, const ModalState& s, const Vec3& from, const Vec
   if (b.k) return fail(line, b.k.column, GcodeErrorKind::BadArc, "K is not an arc centre word in G17");
   const bool ij = b.i || b.j;
   if (ij && b.cr) return fail(line, b.cr.column, GcodeErrorKind::BadArc, "arc with both I/J and CR=");
-  if (!ij && !b.cr) return fail(line, col, GcodeErrorKind::BadArc, "arc needs I and J or CR=");
+  if (!ij && !b.cr) return fail(line, col, GcodeErrorKind::BadArc, "arc needs a centre (I, J) or a radius (CR=)");
   const bool cw = s.motion == MotionMode::ArcCw;
   const double k = geometry_scale(s.units);
   Vec3 centre;

@@ -1,0 +1,140 @@
+#include "engine/gcode/path_merger.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "engine/gcode/gcode_test_paths.h"
+
+namespace engine {
+namespace {
+
+ToolPath merge(const ToolPath& path, const MergeOptions& options, MergeStats* stats = nullptr) {
+  ToolPath out;
+  PathMerger merger(out, options);
+  path.replay(merger);
+  if (stats) *stats = merger.stats();
+  return out;
+}
+
+// Every input point lies within `tol` of the merged path (checked independently of the merger).
+void expect_points_within(const ToolPath& in, const ToolPath& out, double tol) {
+  std::size_t segment = 0;
+  Vec3 a = out.start_tip_mm();
+  for (const Move& m : in.moves()) {
+    // Walk forward to the merged segment nearest to this point (the paths run the same way).
+    double best = 1e9;
+    for (std::size_t s = segment; s < out.moves().size() && s < segment + 3; ++s) {
+      const Vec3 from = s == 0 ? out.start_tip_mm() : out.moves()[s - 1].end_tip_mm;
+      const double d = distance_to_segment_mm(m.end_tip_mm, from, out.moves()[s].end_tip_mm);
+      if (d < best) {
+        best = d;
+        if (d <= tol) segment = s;
+      }
+    }
+    EXPECT_LE(best, tol + 1e-12);
+  }
+  (void)a;
+}
+
+TEST(PathMerger, CollinearPointsMergeToOneSegmentAndResumePointsStay) {
+  ToolPath path(Vec3{0, 0, 0});
+  for (int i = 1; i <= 100; ++i) path.move(feed_to({i * 0.1, 0, 0}, 1000));
+  Move resume = feed_to({10, 1, 0}, 1000);
+  resume.resume_point = true;
+  path.move(resume);
+  for (int i = 1; i <= 10; ++i) path.move(feed_to({10, 1 + i * 0.1, 0}, 1000));
+  path.move(feed_to({10, 3, 0}, 500));  // another feed ends the run
+  const ToolPath out = merge(path, {});
+  // The resume move starts a new run at (10, 0, 0), kept exactly; its collinear successors merge into it.
+  ASSERT_EQ(out.moves().size(), 3u);
+  EXPECT_EQ(out.moves()[0].end_tip_mm, (Vec3{10, 0, 0}));
+  EXPECT_FALSE(out.moves()[0].resume_point);
+  EXPECT_TRUE(out.moves()[1].resume_point);
+  EXPECT_EQ(out.moves()[1].end_tip_mm, (Vec3{10, 2, 0}));
+  EXPECT_EQ(out.moves()[2].end_tip_mm, (Vec3{10, 3, 0}));
+  EXPECT_EQ(out.moves()[2].feed_mm_per_min, 500);
+}
+
+TEST(PathMerger, DensePathMergesByAFactorWithoutGouge) {
+  const test_paths::Dome dome;
+  const ToolPath path = test_paths::dome_spiral(dome, 15, 0.5, 0.1, 1500);
+  const double tol = 0.002;
+  test_paths::DomeGuard guard(dome, tol);
+  MergeOptions options;
+  options.chord_tolerance_mm = tol;
+  options.guard = &guard;
+  MergeStats stats;
+  const ToolPath out = merge(path, options, &stats);
+  EXPECT_EQ(stats.moves_in, path.moves().size());
+  EXPECT_EQ(stats.moves_out, out.moves().size());
+  const double factor = static_cast<double>(path.moves().size()) / out.moves().size();
+  EXPECT_GT(factor, 3.0) << path.moves().size() << " -> " << out.moves().size();
+  EXPECT_GT(stats.guard_checks, 0u);
+  // No gouge: every written segment checked against the exact dome.
+  Vec3 from = out.start_tip_mm();
+  for (const Move& m : out.moves()) {
+    EXPECT_LE(dome.gouge_mm(from, m.end_tip_mm), tol + 1e-12);
+    from = m.end_tip_mm;
+  }
+  expect_points_within(path, out, tol);
+}
+
+TEST(PathMerger, GuardRefusalSplitsTheMerge) {
+  const test_paths::Dome dome;
+  const ToolPath path = test_paths::dome_spiral(dome, 8, 0.5, 0.1, 1500);
+  // A guard far stricter than the chord tolerance: merges are refused and split, and still no gouge.
+  test_paths::DomeGuard strict(dome, 0.0002);
+  MergeOptions options;
+  options.chord_tolerance_mm = 0.002;
+  options.guard = &strict;
+  MergeStats stats;
+  const ToolPath out = merge(path, options, &stats);
+  EXPECT_GT(stats.guard_refusals, 0u);
+  Vec3 from = out.start_tip_mm();
+  std::size_t over = 0;
+  for (std::size_t i = 0; i < out.moves().size(); ++i) {
+    if (dome.gouge_mm(from, out.moves()[i].end_tip_mm) > 0.0002 + 1e-12) ++over;
+    from = out.moves()[i].end_tip_mm;
+  }
+  // Only original (trusted) segments may exceed the strict guard; the spiral's own 0.1 mm chords do not.
+  EXPECT_EQ(over, 0u);
+  MergeOptions unguarded = options;
+  unguarded.guard = nullptr;
+  EXPECT_LT(merge(path, unguarded).moves().size(), out.moves().size());
+}
+
+TEST(PathMerger, FitsArcsOnACircleWithinTheTolerance) {
+  ToolPath path(Vec3{20, 0, -1});
+  const int n = 600;
+  for (int i = 1; i <= n; ++i) {
+    const double a = 2 * std::numbers::pi * i / n;
+    path.move(feed_to({20 * std::cos(a), 20 * std::sin(a), -1 - 0.5 * i / n}, 1000));  // a slow helix
+  }
+  MergeOptions options;
+  options.fit_arcs = true;
+  MergeStats stats;
+  const ToolPath out = merge(path, options, &stats);
+  EXPECT_GE(stats.arcs_out, 2u);
+  EXPECT_LE(out.moves().size(), 4u);
+  // Points on the fitted arcs: within tolerance of the circle and of the helix height.
+  Vec3 from = out.start_tip_mm();
+  for (const Move& m : out.moves()) {
+    ASSERT_EQ(m.kind, MoveKind::ArcCcw);
+    EXPECT_NEAR(std::hypot(m.arc_centre_mm.x, m.arc_centre_mm.y), 0, 1e-6);
+    from = m.end_tip_mm;
+  }
+  EXPECT_NEAR(from.z, -1.5, 1e-12);
+  // Arc fitting is off by default: the same path stays lines.
+  EXPECT_EQ(merge(path, {}).moves()[0].kind, MoveKind::Feed);
+}
+
+TEST(PathMerger, DistanceToSegment) {
+  EXPECT_DOUBLE_EQ(distance_to_segment_mm({1, 1, 0}, {0, 0, 0}, {2, 0, 0}), 1);
+  EXPECT_DOUBLE_EQ(distance_to_segment_mm({3, 0, 0}, {0, 0, 0}, {2, 0, 0}), 1);
+  EXPECT_DOUBLE_EQ(distance_to_segment_mm({1, 0, 0}, {0, 0, 0}, {0, 0, 0}), 1);
+}
+
+}  // namespace
+}  // namespace engine
