@@ -29,7 +29,7 @@ double refine(const TipProbe& probe, const Vec3& a, const Vec3& b, const GougeGu
               std::vector<Vec3>& inserted) {
   const Deepest d = deepest_sample(probe, a, b, o);
   const double xy = std::hypot(b.x - a.x, b.y - a.y);
-  if (d.depth_mm <= o.tolerance_mm || depth >= o.max_depth || xy < o.min_segment_mm) return d.depth_mm;
+  if (d.depth_mm <= o.refine_fraction * o.tolerance_mm || depth >= o.max_depth || xy < o.min_segment_mm) return d.depth_mm;
   refine(probe, a, d.drop_tip, o, depth + 1, inserted);
   inserted.push_back(d.drop_tip);
   refine(probe, d.drop_tip, b, o, depth + 1, inserted);

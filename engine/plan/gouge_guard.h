@@ -18,6 +18,8 @@ struct GougeGuardOptions {
   double tolerance_mm = 0.002;          // MachineProfile::gouge_tolerance_mm
   int samples_per_segment = 8;          // at least this many interior samples on every segment
   double max_sample_spacing_mm = 0.25;  // and no farther apart than this in XY
+  double refine_fraction = 0.5;         // refine until sampled depths <= this fraction of the tolerance (the
+                                        // margin covers dips between samples)
   double min_segment_mm = 0.005;        // segments shorter than this in XY are not split further
   int max_depth = 16;                   // recursion limit per branch
 };
@@ -27,7 +29,7 @@ double segment_gouge_mm(const TipProbe& probe, const Vec3& a_tip, const Vec3& b_
                         const GougeGuardOptions& options);
 
 /// Appends to `inserted` (in order from a to b) the drop points that bring every sampled depth of the polyline
-/// a -> ... -> b to the tolerance or below. Returns the depth found before refinement. Known limit: when an end
+/// a -> ... -> b to refine_fraction * tolerance or below. Returns the depth found before refinement. Known limit: when an end
 /// itself lies below the probe the depth next to it cannot be removed; lift the ends first.
 double refine_segment(const TipProbe& probe, const Vec3& a_tip, const Vec3& b_tip, const GougeGuardOptions& options,
                       std::vector<Vec3>& inserted);

@@ -107,7 +107,8 @@ PlanResult run_plan_pipeline(const TriMesh& design_mesh, const PlanRequest& requ
   s.rows = rows.rows.size();
   s.corner_escapes = rows.corner_escapes;
   s.areas = rows.areas;
-  s.max_step_over_interval = max_step_over_interval(planned.path, result.refined->vertex_data);
+  s.max_step_over_interval =
+      max_step_over_interval(planned.path, result.refined->vertex_data, &s.contact_jump_steps);
   add_totals(s, planned.path, planned.stats, request.rapid_mm_per_min);
   result.path = std::move(planned.path);
   return result;

@@ -1,8 +1,9 @@
 #include "engine/plan/plan_summary.h"
 
 #include <algorithm>
-#include <fstream>
 #include <nlohmann/json.hpp>
+
+#include "engine/subdivide/triangle_list.h"
 
 namespace engine {
 
@@ -24,6 +25,7 @@ std::string plan_summary_json(const PlanSummary& s) {
   j["areas"] = s.areas;
   j["resume_points"] = s.resume_points;
   j["max_step_over_interval"] = s.max_step_over_interval;
+  j["contact_jump_steps"] = s.contact_jump_steps;
   j["max_gouge_found_mm"] = s.max_gouge_found_mm;
   j["machining_time_s"] = s.machining_time_s;
   j["area_in_mm2"] = s.area_in_mm2;
@@ -38,10 +40,14 @@ std::string plan_summary_json(const PlanSummary& s) {
   return j.dump(2) + "\n";
 }
 
-double max_step_over_interval(const ToolPath& path, const std::vector<OffsetVertexData>& vertex_data) {
+double max_step_over_interval(const ToolPath& path, const std::vector<OffsetVertexData>& vertex_data,
+                              std::size_t* jumps) {
   double worst = 0;
+  std::size_t jumped = 0;
+  Vec3 from_cl_tip, at_tip = path.start_tip_mm();
   std::int64_t previous = -1;
   for (const Move& m : path.moves()) {
+    at_tip = m.end_tip_mm;
     if (m.kind != MoveKind::Feed) {
       previous = -1;  // a rapid breaks the chain: the next plunge starts a new one
       continue;
@@ -51,19 +57,18 @@ double max_step_over_interval(const ToolPath& path, const std::vector<OffsetVert
       const auto& a = vertex_data.at(static_cast<std::size_t>(previous));
       const auto& b = vertex_data.at(static_cast<std::size_t>(m.cl_index));
       const double limit = std::min(a.interval_mm, b.interval_mm);
-      if (limit > 0) worst = std::max(worst, distance(a.contact, b.contact) / limit);
+      if (limit > 0) {
+        if (distance(from_cl_tip, at_tip) < kMinClEdgeOverInterval * limit)
+          ++jumped;
+        else
+          worst = std::max(worst, distance(a.contact, b.contact) / limit);
+      }
     }
     previous = m.cl_index;
+    from_cl_tip = at_tip;
   }
+  if (jumps) *jumps = jumped;
   return worst;
-}
-
-double peak_memory_mb() {
-  std::ifstream status("/proc/self/status");
-  std::string line;
-  while (std::getline(status, line))
-    if (line.rfind("VmHWM:", 0) == 0) return std::stod(line.substr(6)) / 1024.0;
-  return 0;
 }
 
 }  // namespace engine

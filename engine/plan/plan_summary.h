@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "engine/offset/refine_offset.h"
+#include "engine/offset/refine_stats.h"  // peak_memory_mb()
 #include "engine/plan/cl_graph.h"
 #include "engine/plan/spiral_planner.h"
 #include "engine/toolpath/tool_path.h"
@@ -22,6 +23,8 @@ struct PlanSummary {
   double feed_length_mm = 0, rapid_length_mm = 0;
   std::size_t rows = 0, retracts = 0, corner_escapes = 0, areas = 0, resume_points = 0;
   double max_step_over_interval = 0;    // spiral: contact distance of a step / smaller interval of its ends
+  std::size_t contact_jump_steps = 0;   // steps left out of that maximum: CL step below the floor of
+                                        // triangle_list.h (the ball bridges a concave corner; flagged there)
   double max_gouge_found_mm = 0;        // exact mode: deepest chord dip found (and removed)
   double machining_time_s = 0;          // programmed feeds + rapids at the machine's rate
   double area_in_mm2 = 0, area_left_out_mm2 = 0;  // design area, and the part not visible from +Z
@@ -35,10 +38,10 @@ struct PlanSummary {
 std::string plan_summary_json(const PlanSummary& summary);
 
 /// Largest (distance between the contact points of a step's two ends) / min(interval of the two ends) over the
-/// consecutive CL vertices of feed moves in `path`; `vertex_data` as refine_offset_mesh returns it.
-double max_step_over_interval(const ToolPath& path, const std::vector<OffsetVertexData>& vertex_data);
-
-/// Peak resident set of this process in MB (VmHWM of /proc/self/status; 0 where unavailable).
-double peak_memory_mb();
+/// consecutive CL vertices of feed moves in `path`; `vertex_data` as refine_offset_mesh returns it. Steps whose
+/// CL length is below kMinClEdgeOverInterval of the interval (contact jumps) are counted in *jumps instead,
+/// as the refine stage counts its edges.
+double max_step_over_interval(const ToolPath& path, const std::vector<OffsetVertexData>& vertex_data,
+                              std::size_t* jumps);
 
 }  // namespace engine
