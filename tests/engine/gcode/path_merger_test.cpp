@@ -138,3 +138,57 @@ TEST(PathMerger, DistanceToSegment) {
 
 }  // namespace
 }  // namespace engine
+
+namespace engine {
+namespace {
+
+// Distance from p to the XY arc (helix) of move m starting at `from`, at p's own angle (for a helix of small
+// pitch the nearest point is there, up to second order), clamped to the arc's ends.
+double distance_to_arc_mm(const Vec3& p, const Vec3& from, const Move& m) {
+  const Vec3 c = m.arc_centre_mm;
+  const double r = std::hypot(from.x - c.x, from.y - c.y);
+  const double a0 = std::atan2(from.y - c.y, from.x - c.x);
+  const double two_pi = 2 * std::numbers::pi;
+  const bool cw = m.kind == MoveKind::ArcCw;
+  auto sweep_to = [&](const Vec3& q) {
+    double s = std::atan2(q.y - c.y, q.x - c.x) - a0;
+    if (cw && s > 0) s -= two_pi;
+    if (!cw && s < 0) s += two_pi;
+    return s;
+  };
+  const double sweep = sweep_to(m.end_tip_mm);
+  const double s = sweep_to(p);
+  if (std::fabs(s) > std::fabs(sweep)) return std::min(distance(p, from), distance(p, m.end_tip_mm));
+  const double t = s / sweep, a = a0 + s;
+  const Vec3 q{c.x + r * std::cos(a), c.y + r * std::sin(a), from.z + (m.end_tip_mm.z - from.z) * t};
+  return distance(p, q);
+}
+
+TEST(PathMerger, ArcsFittedOnASpiralKeepEveryPointWithinTheTolerance) {
+  const test_paths::Dome dome;
+  const ToolPath path = test_paths::dome_spiral(dome, 12, 0.3, 0.1, 1500);
+  MergeOptions options;
+  options.fit_arcs = true;
+  const ToolPath out = merge(path, options);
+  std::size_t arcs = 0;
+  std::size_t k = 0;  // input move index
+  Vec3 from = out.start_tip_mm();
+  for (const Move& m : out.moves()) {
+    // Input points up to this move's end lie on it.
+    while (k < path.moves().size()) {
+      const Vec3& p = path.moves()[k].end_tip_mm;
+      const double d = (m.kind == MoveKind::Feed || m.kind == MoveKind::Rapid) ? distance_to_segment_mm(p, from, m.end_tip_mm)
+                                                                                 : distance_to_arc_mm(p, from, m);
+      ASSERT_LE(d, 0.002 + 1e-9) << "input point " << k;
+      ++k;
+      if (p == m.end_tip_mm) break;
+    }
+    arcs += m.kind == MoveKind::ArcCcw || m.kind == MoveKind::ArcCw;
+    from = m.end_tip_mm;
+  }
+  EXPECT_EQ(k, path.moves().size());
+  EXPECT_GT(arcs, 10u);
+}
+
+}  // namespace
+}  // namespace engine
