@@ -133,6 +133,9 @@ int run_post_bench(const PostBenchOptions& o) {
                    {"max_gouge_mm", max_gouge_mm},
                    {"gouge_free", max_gouge_mm <= o.tolerance_mm + 1e-12},
                    {"feed_mm_per_min", o.feed_mm_per_min},
+                   {"machining_time_s", after.report.machining_time_s},
+                   {"mean_bytes_per_s_before", before.report.mean_bytes_per_s},
+                   {"mean_bytes_per_s_after", after.report.mean_bytes_per_s},
                    {"peak_bytes_per_s_before", before.report.peak_bytes_per_s},
                    {"peak_bytes_per_s_after", after.report.peak_bytes_per_s},
                    {"merge_and_write_s", seconds}};
