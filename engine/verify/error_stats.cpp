@@ -1,0 +1,61 @@
+#include "engine/verify/error_stats.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "common/error.h"
+
+namespace engine {
+
+std::vector<double> error_field(const ZMap& machined, const std::vector<double>& design_top_mm) {
+  const auto& h = machined.heights_mm();
+  std::vector<double> error(h.size(), std::numeric_limits<double>::quiet_NaN());
+  for (std::size_t k = 0; k < h.size() && k < design_top_mm.size(); ++k) {
+    if (!std::isnan(design_top_mm[k])) error[k] = h[k] - design_top_mm[k];
+  }
+  return error;
+}
+
+ErrorStats error_stats(const ZMap& machined, const std::vector<double>& error_mm, double allowance_mm,
+                       double gouge_tolerance_mm) {
+  ErrorStats s;
+  s.allowance_mm = allowance_mm;
+  s.gouge_tolerance_mm = gouge_tolerance_mm;
+  std::vector<double> undercut;
+  undercut.reserve(error_mm.size());
+  std::size_t within = 0, under = 0, gouge = 0;
+  double sum = 0;
+  const auto& heights = machined.heights_mm();
+  for (std::size_t k = 0; k < error_mm.size(); ++k) {
+    const double e = error_mm[k];
+    if (std::isnan(e)) continue;
+    ++s.part_cells;
+    if (heights[k] < machined.stock_top_mm()) ++s.reached_cells;
+    if (machined.rapid_cut()[k]) ++s.rapid_cut_cells;
+    switch (classify_error(e, allowance_mm, gouge_tolerance_mm)) {
+      case CellVerdict::Within: ++within; break;
+      case CellVerdict::Undercut: ++under; break;
+      case CellVerdict::Gouge: ++gouge; break;
+      case CellVerdict::Outside: break;
+    }
+    const double u = std::max(0.0, e);
+    s.max_undercut_mm = std::max(s.max_undercut_mm, u);
+    s.max_overcut_mm = std::max(s.max_overcut_mm, -e);
+    sum += u;
+    undercut.push_back(u);
+  }
+  if (s.part_cells == 0) throw common::InputError("no cell of the Z-map grid lies on the design mesh");
+  const double n = static_cast<double>(s.part_cells);
+  s.mean_undercut_mm = sum / n;
+  const std::size_t rank = std::min(undercut.size() - 1, static_cast<std::size_t>(std::ceil(0.99 * n)) - 1);
+  std::nth_element(undercut.begin(), undercut.begin() + static_cast<std::ptrdiff_t>(rank), undercut.end());
+  s.p99_undercut_mm = undercut[rank];
+  s.within_allowance_pct = 100.0 * within / n;
+  s.undercut_pct = 100.0 * under / n;
+  s.gouge_pct = 100.0 * gouge / n;
+  s.coverage_pct = 100.0 * s.reached_cells / n;
+  return s;
+}
+
+}  // namespace engine

@@ -1,0 +1,68 @@
+#include "engine/verify/zmap_cutter.h"
+
+#include <algorithm>
+#include <thread>
+
+#include "engine/toolpath/tool_path.h"
+
+namespace engine {
+namespace {
+
+constexpr std::size_t kFlushMoves = 65536;
+
+}  // namespace
+
+ZMapCutter::ZMapCutter(ZMap& map, const CutterProfile& profile, int threads)
+    : map_(map), profile_(profile), threads_(std::max(1, threads)) {
+  pending_.reserve(kFlushMoves);
+}
+
+void ZMapCutter::begin(const Vec3& start_tip_mm) {
+  at_tip_mm_ = start_tip_mm;
+  chain_open_ = false;
+  last_was_cut_ = false;
+}
+
+void ZMapCutter::move(const Move& m) {
+  SweepPrimitive p;
+  p.from_tip_mm = at_tip_mm_;
+  p.to_tip_mm = m.end_tip_mm;
+  p.rapid = m.kind == MoveKind::Rapid;
+  p.starts_chain = !chain_open_;
+  if (m.kind == MoveKind::ArcCw || m.kind == MoveKind::ArcCcw) {
+    p.shape = SweepPrimitive::Shape::Arc;
+    p.arc = ArcSweep::from_move(at_tip_mm_, m);
+  }
+  const double length = move_length_mm(at_tip_mm_, m);
+  if (p.rapid) {
+    totals_.rapid_length_mm += length;
+    if (last_was_cut_ && m.end_tip_mm.z > at_tip_mm_.z) ++totals_.retracts;
+    last_was_cut_ = false;
+  } else {
+    totals_.feed_length_mm += length;
+    last_was_cut_ = true;
+  }
+  ++totals_.moves;
+  pending_.push_back(p);
+  chain_open_ = true;
+  at_tip_mm_ = m.end_tip_mm;
+  if (pending_.size() >= kFlushMoves) flush();
+}
+
+void ZMapCutter::end() { flush(); }
+
+void ZMapCutter::flush() {
+  if (pending_.empty()) return;
+  const int count = std::min(threads_, std::max(1, (map_.grid().cells_y + kRowChunk - 1) / kRowChunk));
+  const auto work = [this, count](int index) {
+    const RowBand band{index, count};
+    for (const SweepPrimitive& p : pending_) raster_sweep(map_, profile_, p, band);
+  };
+  std::vector<std::thread> helpers;
+  for (int t = 1; t < count; ++t) helpers.emplace_back(work, t);
+  work(0);
+  for (auto& h : helpers) h.join();
+  pending_.clear();
+}
+
+}  // namespace engine
