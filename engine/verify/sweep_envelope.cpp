@@ -173,33 +173,77 @@ double BallLineSweep::cylinder_mm(double qx_mm, double qy_mm) const {
   return c0_.z + s * e_ - z_slope_ * k;
 }
 
+double BallLineSweep::t_at(double qx_mm, double qy_mm) const {
+  if (!has_cylinder_) return kNotReached;
+  const double wx = qx_mm - c0_.x, wy = qy_mm - c0_.y;
+  const double rho = (a_ * wy - b_ * wx) / dxy_;
+  return (wx * a_ + wy * b_) / dxy2_ - t_slope_ * std::sqrt(std::max(0.0, r_ * r_ - rho * rho));
+}
+
 double BallLineSweep::envelope_mm(double qx_mm, double qy_mm) const {
   return std::min({start_ball_mm(qx_mm, qy_mm), end_ball_mm(qx_mm, qy_mm), cylinder_mm(qx_mm, qy_mm)});
 }
 
-bool BallLineSweep::cylinder_x_range(double y_mm, double& x_lo_mm, double& x_hi_mm) const {
-  if (!has_cylinder_) return false;
-  // rho(x) and s(x) are linear in x along a row: intersect |rho| <= r with the widened s range.
+int BallLineSweep::t_x_ranges(double y_mm, double t_lo, double t_hi, double x_lo_mm[3], double x_hi_mm[3]) const {
+  if (!has_cylinder_) return 0;
+  // Along a row, with x' = x - C0x: rho = rho0 + rho1 x', s = s0 + s1 x' (both linear), k = sqrt(r^2 - rho^2)
+  // and t = s - tau k. Wanted: |rho| <= r and t_lo <= t <= t_hi; t = c is, squared,
+  //   (s0 - c + s1 x')^2 = tau^2 (r^2 - (rho0 + rho1 x')^2), a quadratic in x'.
+  // Its roots (c = t_lo and c = t_hi) cut the |rho| <= r interval into pieces, each in or out as a whole.
   const double wy = y_mm - c0_.y;
-  const double spread = std::abs(t_slope_) * r_;
-  const double s_lo = -spread, s_hi = 1 + spread;
+  const double rho0 = a_ * wy / dxy_, rho1 = -b_ / dxy_;
+  const double s0 = wy * b_ / dxy2_, s1 = a_ / dxy2_;
+  const double tau = t_slope_;
   double lo = -std::numeric_limits<double>::infinity(), hi = std::numeric_limits<double>::infinity();
-  const auto clip = [&](double at_c0x, double slope, double v_lo, double v_hi) {
-    // v(x) = at_c0x + slope (x - c0x) within [v_lo, v_hi]
-    if (std::abs(slope) < 1e-300) {
-      if (at_c0x < v_lo || at_c0x > v_hi) { lo = 1; hi = 0; }
-      return;
-    }
-    double x1 = c0_.x + (v_lo - at_c0x) / slope, x2 = c0_.x + (v_hi - at_c0x) / slope;
+  if (std::abs(rho1) < 1e-300) {
+    if (std::abs(rho0) > r_) return 0;
+  } else {
+    lo = (-r_ - rho0) / rho1;
+    hi = (r_ - rho0) / rho1;
+    if (lo > hi) std::swap(lo, hi);
+  }
+  if (!std::isfinite(lo)) {  // rho constant along the row: t is linear in x', bounded by s alone
+    const double k = std::sqrt(std::max(0.0, r_ * r_ - rho0 * rho0));
+    if (std::abs(s1) < 1e-300) return 0;
+    double x1 = (t_lo + tau * k - s0) / s1, x2 = (t_hi + tau * k - s0) / s1;
     if (x1 > x2) std::swap(x1, x2);
-    lo = std::max(lo, x1);
-    hi = std::min(hi, x2);
-  };
-  clip(a_ * wy / dxy_, -b_ / dxy_, -r_, r_);
-  clip(wy * b_ / dxy2_, a_ / dxy2_, s_lo, s_hi);
-  x_lo_mm = lo;
-  x_hi_mm = hi;
-  return lo <= hi;
+    x_lo_mm[0] = c0_.x + x1;
+    x_hi_mm[0] = c0_.x + x2;
+    return 1;
+  }
+  double cuts[6] = {lo, hi};
+  int n = 2;
+  for (const double c : {t_lo, t_hi}) {
+    if (!std::isfinite(c)) continue;
+    const double qa = s1 * s1 + tau * tau * rho1 * rho1;
+    const double qb = 2 * (s1 * (s0 - c) + tau * tau * rho0 * rho1);
+    const double qc = (s0 - c) * (s0 - c) - tau * tau * (r_ * r_ - rho0 * rho0);
+    if (qa < 1e-300) continue;
+    // A double root (t linear in x when tau = 0) may round to a negative discriminant: keep it. A cut that
+    // is not a crossing only splits a piece in two, both judged by their midpoints.
+    const double root = std::sqrt(std::max(0.0, qb * qb - 4 * qa * qc));
+    for (const double x : {(-qb - root) / (2 * qa), (-qb + root) / (2 * qa)}) {
+      if (x > lo && x < hi) cuts[n++] = x;
+    }
+  }
+  for (int k = 1; k < n; ++k) {  // insertion sort of at most 6 values
+    for (int m = k; m > 0 && cuts[m - 1] > cuts[m]; --m) std::swap(cuts[m - 1], cuts[m]);
+  }
+  int count = 0;
+  for (int k = 0; k + 1 < n; ++k) {
+    const double mid = 0.5 * (cuts[k] + cuts[k + 1]);
+    const double rho = rho0 + rho1 * mid;
+    const double t = s0 + s1 * mid - tau * std::sqrt(std::max(0.0, r_ * r_ - rho * rho));
+    if (t < t_lo || t > t_hi) continue;
+    if (count > 0 && x_hi_mm[count - 1] >= c0_.x + cuts[k]) {  // touching pieces merge
+      x_hi_mm[count - 1] = c0_.x + cuts[k + 1];
+    } else if (count < 3) {
+      x_lo_mm[count] = c0_.x + cuts[k];
+      x_hi_mm[count] = c0_.x + cuts[k + 1];
+      ++count;
+    }
+  }
+  return count;
 }
 
 }  // namespace engine

@@ -65,8 +65,17 @@ class BallLineSweep {
   double cylinder_mm(double qx_mm, double qy_mm) const;
   /// The whole capsule: min of the three parts.
   double envelope_mm(double qx_mm, double qy_mm) const;
-  /// x interval of a row at y where the cylinder part may be valid (conservative); false when empty.
-  bool cylinder_x_range(double y_mm, double& x_lo_mm, double& x_hi_mm) const;
+  /// Axis parameter t of the infinite cylinder's lowest point above (qx, qy) (t in [0, 1]: the cylinder part
+  /// holds the capsule's lowest point there; t > 1: the end ball does); kNotReached without a cylinder.
+  double t_at(double qx_mm, double qy_mm) const;
+  /// The x intervals (at most 3) of the row at y where |rho| <= r and t_lo <= t_at <= t_hi (bounds may be
+  /// infinite); returns their number. Exact up to rounding: callers widen them by a cell.
+  int t_x_ranges(double y_mm, double t_lo, double t_hi, double x_lo_mm[3], double x_hi_mm[3]) const;
+  /// t_x_ranges for 0 <= t <= 1: where the cylinder part is valid.
+  int cylinder_x_ranges(double y_mm, double x_lo_mm[3], double x_hi_mm[3]) const {
+    return t_x_ranges(y_mm, 0, 1, x_lo_mm, x_hi_mm);
+  }
+  bool has_cylinder() const { return has_cylinder_; }
   const Vec3& start_centre_mm() const { return c0_; }
   const Vec3& end_centre_mm() const { return c1_; }
   double radius_mm() const { return r_; }

@@ -56,7 +56,9 @@ void ZMapCutter::flush() {
   const int count = std::min(threads_, std::max(1, (map_.grid().cells_y + kRowChunk - 1) / kRowChunk));
   const auto work = [this, count](int index) {
     const RowBand band{index, count};
-    for (const SweepPrimitive& p : pending_) raster_sweep(map_, profile_, p, band);
+    for (std::size_t k = 0; k < pending_.size(); ++k) {
+      raster_sweep(map_, profile_, pending_[k], k + 1 < pending_.size() ? &pending_[k + 1] : nullptr, band);
+    }
   };
   std::vector<std::thread> helpers;
   for (int t = 1; t < count; ++t) helpers.emplace_back(work, t);

@@ -42,6 +42,33 @@ TEST(BallLineSweepTest, ClosedFormCapsuleMatchesGenericConvexMinimum) {
   EXPECT_GT(reached, 1000);
 }
 
+TEST(BallLineSweepTest, CylinderRowRangesHoldEveryPointWhereTheCylinderIsValid) {
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(-3, 3);
+  int valid_points = 0;
+  for (int trial = 0; trial < 400; ++trial) {
+    const Vec3 a{u(rng), u(rng), u(rng)};
+    const double len = trial % 2 == 0 ? 0.05 : 3.0;  // short moves like a dense program, and long ones
+    Vec3 b = a + Vec3{u(rng), u(rng), u(rng)} * (len / 3);
+    if (trial % 3 == 0) b.z = a.z;  // level moves: t is linear in x, a double root
+    const BallLineSweep sweep(2.0, a, b);
+    for (int row = 0; row < 40; ++row) {
+      const double y = -5 + row * 0.25;
+      double lo[3], hi[3];
+      const int pieces = sweep.cylinder_x_ranges(y, lo, hi);
+      for (int k = 0; k < 2000; ++k) {
+        const double x = -6 + k * 0.006;
+        if (sweep.cylinder_mm(x, y) == kNotReached) continue;
+        ++valid_points;
+        bool inside = false;
+        for (int p = 0; p < pieces; ++p) inside = inside || (x >= lo[p] - 1e-9 && x <= hi[p] + 1e-9);
+        EXPECT_TRUE(inside) << "trial " << trial << " y " << y << " x " << x;
+      }
+    }
+  }
+  EXPECT_GT(valid_points, 10000);
+}
+
 TEST(BallLineSweepTest, HorizontalMoveLeavesACylindricalGroove) {
   const BallLineSweep sweep(4.0, {0, 0, 0}, {10, 0, 0});
   EXPECT_NEAR(sweep.envelope_mm(5, 0), 0, 1e-12);

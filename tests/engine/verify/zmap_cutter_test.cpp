@@ -2,7 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <random>
 
 #include "engine/toolpath/tool_path.h"
 
@@ -126,6 +128,46 @@ TEST(ZMapCutterTest, OneAndTwoThreadsCutTheSameMap) {
   path.replay(c1);
   path.replay(c2);
   EXPECT_EQ(one.heights_mm(), two.heights_mm());
+}
+
+TEST(ZMapCutterTest, SkippedEndBallsLeaveTheExactUnionOfCapsules) {
+  // A random walk of short and long moves with sharp turns, slopes, level moves, plunges and retracts; every
+  // cell must equal the minimum over all full capsules (brute force).
+  std::mt19937 rng(17);
+  std::uniform_real_distribution<double> step(-0.4, 0.4), dz(-0.15, 0.15);
+  const double r = 1.5;
+  ToolPath path({5, 5, 0});
+  Vec3 at{5, 5, 0};
+  for (int k = 0; k < 400; ++k) {
+    Vec3 next = k % 37 == 0 ? Vec3{at.x, at.y, at.z + dz(rng) * 10} : at + Vec3{step(rng), step(rng), dz(rng)};
+    if (k % 50 == 25) next = at + Vec3{step(rng) * 10, step(rng) * 10, 0};
+    if (k % 11 == 5) next.z = at.z;
+    next.x = std::clamp(next.x, 1.0, 9.0);
+    next.y = std::clamp(next.y, 1.0, 9.0);
+    path.move(feed_to(next, 500));
+    at = next;
+  }
+  ZMap map = flat_stock(10, 0.05, 5.0);
+  const BallCutter ball(r);
+  ZMapCutter cutter(map, ball, 2);
+  path.replay(cutter);
+  const ZMapGrid& g = map.grid();
+  std::vector<BallLineSweep> capsules;
+  Vec3 from = path.start_tip_mm();
+  for (const Move& m : path.moves()) {
+    capsules.emplace_back(r, from, m.end_tip_mm);
+    from = m.end_tip_mm;
+  }
+  int lowered = 0;
+  for (int j = 0; j < g.cells_y; ++j) {
+    for (int i = 0; i < g.cells_x; ++i) {
+      double expected = 5.0;
+      for (const auto& c : capsules) expected = std::min(expected, c.envelope_mm(g.x_mm(i), g.y_mm(j)));
+      ASSERT_NEAR(map.height_mm(i, j), expected, 1e-9) << i << "," << j;
+      lowered += expected < 5.0 ? 1 : 0;
+    }
+  }
+  EXPECT_GT(lowered, 10000);
 }
 
 TEST(ZMapCutterTest, FlatCutterLeavesAFlatBottomedSlot) {
