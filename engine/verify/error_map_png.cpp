@@ -98,7 +98,7 @@ void draw_scale_bar(RgbImage& img, const ErrorMapLayout& l, const ZMapGrid& g) {
   draw_text(img, x + length_px + 10, y - 4, label, kInk, kText);
 }
 
-void draw_legend(RgbImage& img, const ErrorMapLayout& l, const ErrorStats& s) {
+void draw_legend(RgbImage& img, const ErrorMapLayout& l, const ErrorStats& s, double grid_mm) {
   const int x = l.map_x_px + l.map_w_px + 20;
   int y = l.map_y_px;
   const auto swatch = [&](Rgb c, const std::string& line1, const std::string& line2) {
@@ -114,9 +114,9 @@ void draw_legend(RgbImage& img, const ErrorMapLayout& l, const ErrorStats& s) {
   swatch(kOutsideColour, "OFF THE PART", "");
   y += 10;
   for (const std::string& line :
-       {"MAX UNDER-CUT " + fixed(s.max_undercut_mm, 3), "MAX OVER-CUT  " + fixed(s.max_overcut_mm, 3),
-        "P99 UNDER-CUT " + fixed(s.p99_undercut_mm, 3), "WITHIN   " + fixed(s.within_allowance_pct, 1) + " %",
-        "COVERAGE " + fixed(s.coverage_pct, 1) + " %"}) {
+       {"MAX UNDER-CUT " + fixed(s.max_undercut_mm, 3) + " MM", "MAX OVER-CUT  " + fixed(s.max_overcut_mm, 3) + " MM",
+        "P99 UNDER-CUT " + fixed(s.p99_undercut_mm, 3) + " MM", "WITHIN   " + fixed(s.within_allowance_pct, 1) + " %",
+        "COVERAGE " + fixed(s.coverage_pct, 1) + " %", "GRID " + fixed(grid_mm, 3) + " MM, +Y UP"}) {
     draw_text(img, x, y, line, kInk, kText);
     y += kLineH;
   }
@@ -148,7 +148,7 @@ RgbImage render_error_map(const ZMap& machined, const std::vector<double>& error
   draw_text(img, kMargin, 10, title, kInk, kText);
   draw_map(img, l, machined, error_mm, stats);
   draw_scale_bar(img, l, machined.grid());
-  draw_legend(img, l, stats);
+  draw_legend(img, l, stats, machined.grid().cell_mm);
   return img;
 }
 
