@@ -1,9 +1,75 @@
+// `spiraldnc sim`: an 802D-class controller simulator on a pseudo-tty (docs/simulator.md).
+#include <iostream>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
 #include "app/commands/command_table.h"
+#include "common/error.h"
+#include "common/profile_locator.h"
+#include "simulator/session/sim_session.h"
 
 namespace app {
+namespace {
+
+struct SimArgs {
+  std::string profile = "siemens-802d";
+  std::string port_profile = "802d-default";
+  std::string link, trace, receive_to, report, control, mode = "execute";
+  int baud = 0;
+  double speed = 1;
+  bool once = false;
+  std::vector<std::string> faults;
+};
+
+std::optional<std::filesystem::path> path_or_none(const std::string& s) {
+  if (s.empty()) return std::nullopt;
+  return std::filesystem::path(s);
+}
+
+int run_sim(const SimArgs& a) {
+  simulator::SessionOptions o;
+  o.machine = common::load_machine_profile(common::locate_profile(common::ProfileKind::Machine, a.profile));
+  o.port = common::load_port_profile(common::locate_profile(common::ProfileKind::Port, a.port_profile));
+  o.baud = a.baud > 0 ? a.baud : o.port.baud;
+  if (!(a.speed > 0) || a.speed > 1e9) throw common::InputError("--speed " + std::to_string(a.speed) + ": must be in (0, 1e9]");
+  o.speed = a.speed;
+  o.mode = a.mode == "receive" ? simulator::SimMode::Receive : simulator::SimMode::Execute;
+  o.faults = simulator::parse_faults(a.faults);
+  o.link = path_or_none(a.link);
+  o.trace = path_or_none(a.trace);
+  o.receive_to = path_or_none(a.receive_to);
+  o.report = path_or_none(a.report);
+  o.control = path_or_none(a.control);
+  o.once = a.once;
+  if (o.receive_to && o.mode != simulator::SimMode::Receive)
+    throw common::InputError("--receive-to needs --mode receive");
+  return simulator::run_sim_session(o, std::cout).exit_code;
+}
+
+}  // namespace
 
 void add_sim_command(CLI::App& root, CommandTable& table) {
-  table.push_back(not_built_command(root, "sim", "Run an 802D-class controller simulator on a pseudo-tty"));
+  CLI::App* sub = root.add_subcommand("sim", "Run an 802D-class controller simulator on a pseudo-tty");
+  auto args = std::make_shared<SimArgs>();
+  sub->add_option("--profile", args->profile, "Machine profile NAME|PATH (travel, rapid, reload buffer)");
+  sub->add_option("--port-profile", args->port_profile, "Port profile NAME|PATH (framing, XON/XOFF, EOT)");
+  sub->add_option("--link", args->link, "Also make a symlink PATH to the pty slave (removed on exit)");
+  sub->add_option("--baud", args->baud, "Line rate for the wire model (default: the port profile's)")
+      ->check(CLI::Range(50, 100000000));
+  sub->add_option("--speed", args->speed, "Run execution K times faster than real time");
+  sub->add_option("--mode", args->mode, "execute (Execute from external) or receive (program input)")
+      ->check(CLI::IsMember({"execute", "receive"}));
+  sub->add_option("--trace", args->trace, "CSV of executed motion blocks: block,x,y,z,feed_mm_min");
+  sub->add_option("--receive-to", args->receive_to, "Receive mode: store the program here");
+  sub->add_option("--report", args->report, "JSON report of the HMI state at exit");
+  sub->add_flag("--once", args->once, "Exit after the program ends, an alarm, a reset or power off");
+  sub->add_option("--control", args->control, "Unix socket answering one JSON line per request (state, report)");
+  sub->add_option("--fault", args->faults,
+                  "drop-at-byte=N | reset-at-block=N | noise=P[@seed=S] | hold-xoff-ms=T@block=N | "
+                  "power-off-at-block=N (repeatable)");
+  table.push_back({sub, [args]() { return run_sim(*args); }});
 }
 
 }  // namespace app

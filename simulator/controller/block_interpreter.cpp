@@ -1,0 +1,40 @@
+#include "simulator/controller/block_interpreter.h"
+
+#include "engine/gcode/parser.h"
+
+namespace simulator {
+
+BlockInterpreter::BlockInterpreter(const common::MachineProfile& machine)
+    : limits_(engine::dialect_limits_for(machine)) {}
+
+BlockOutcome BlockInterpreter::interpret(std::string_view line, std::size_t line_number) {
+  BlockOutcome out;
+  engine::ParseResult parsed = engine::parse_block(line, line_number, limits_);
+  if (!parsed.ok()) {
+    out.error = parsed.error().message();
+    return out;
+  }
+  const engine::Block& block = parsed.block();
+  if (block.n) out.n_number = *block.n;
+  engine::ModalState::Effect effect = state_.apply(block, limits_);
+  if (!effect.ok()) {
+    out.error = effect.error->message();
+    return out;
+  }
+  out.move = effect.move;
+  out.dwell_s = effect.dwell_s;
+  out.program_end = effect.program_end;
+  return out;
+}
+
+std::string BlockInterpreter::too_long_reason(std::size_t line_number, std::size_t length_chars) const {
+  return engine::block_too_long_error(line_number, length_chars, limits_).message();
+}
+
+void BlockInterpreter::reset_keep_position() {
+  const engine::Vec3 tip = state_.position_tip_mm;
+  state_ = engine::ModalState{};
+  state_.position_tip_mm = tip;
+}
+
+}  // namespace simulator

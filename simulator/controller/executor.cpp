@@ -1,0 +1,97 @@
+#include "simulator/controller/executor.h"
+
+#include <algorithm>
+
+#include "engine/toolpath/tool_path.h"
+
+namespace simulator {
+
+Executor::Executor(const common::MachineProfile& machine, TraceWriter* trace) : machine_(machine), trace_(trace) {}
+
+double Executor::duration_s(const engine::Move& move) const {
+  const double length_mm = engine::move_length_mm(position_mm_, move);
+  const double rate = move.kind == engine::MoveKind::Rapid ? machine_.rapid_mm_per_min : move.feed_mm_per_min;
+  if (length_mm <= 0 || rate <= 0) return 0;
+  return length_mm / rate * 60.0;
+}
+
+void Executor::complete_until(double now_s) {
+  if (holding_ && end_s_ <= now_s) holding_ = false;
+  if (!pending_ || end_s_ > now_s) return;
+  position_mm_ = pending_->end_tip_mm;
+  if (trace_) trace_->row(current_block_, position_mm_, pending_->feed_mm_per_min);
+  ++motion_blocks_;
+  motion_started_ = true;
+  pending_.reset();
+}
+
+bool Executor::busy(double now_s) const { return (pending_ || holding_) && end_s_ > now_s; }
+
+std::optional<std::string> Executor::outside_travel(const engine::Move& move) const {
+  const auto check = [](const char* axis, double v, const common::AxisLimits& lim) -> std::optional<std::string> {
+    if (v < lim.min_mm || v > lim.max_mm)
+      return std::string(axis) + "=" + std::to_string(v) + " outside travel [" + std::to_string(lim.min_mm) +
+             ", " + std::to_string(lim.max_mm) + "]";
+    return std::nullopt;
+  };
+  if (auto e = check("X", move.end_tip_mm.x, machine_.x)) return e;
+  if (auto e = check("Y", move.end_tip_mm.y, machine_.y)) return e;
+  return check("Z", move.end_tip_mm.z, machine_.z);
+}
+
+void Executor::record_starvation(std::size_t block, double from_s, double to_s) {
+  const double d = to_s - from_s;
+  if (d <= 0) return;
+  ++starvation_count_;
+  starvation_total_s_ += d;
+  if (starvations_.size() < kMaxStarvationEvents) starvations_.push_back({block, position_mm_, from_s, d});
+}
+
+void Executor::start(std::size_t block, const BlockOutcome& outcome, double now_s) {
+  const double begin_s = std::max(free_at_s_, now_s);
+  if (motion_started_ && begin_s > free_at_s_) record_starvation(block, free_at_s_, begin_s);
+  current_block_ = block;
+  ++blocks_executed_;
+  start_s_ = begin_s;
+  end_s_ = begin_s + outcome.dwell_s;
+  if (outcome.move) {
+    start_pos_mm_ = position_mm_;
+    end_s_ += duration_s(*outcome.move);
+    if (outcome.move->kind != engine::MoveKind::Rapid) feed_mm_per_min_ = outcome.move->feed_mm_per_min;
+    pending_ = outcome.move;
+  }
+  holding_ = outcome.dwell_s > 0;
+  free_at_s_ = end_s_;
+}
+
+void Executor::hold(double now_s, double duration_s) {
+  const double begin_s = std::max(free_at_s_, now_s);
+  if (motion_started_ && begin_s > free_at_s_) record_starvation(current_block_ + 1, free_at_s_, begin_s);
+  holding_ = true;
+  start_s_ = begin_s;
+  end_s_ = begin_s + duration_s;
+  free_at_s_ = end_s_;
+}
+
+void Executor::abort(double now_s) {
+  complete_until(now_s);
+  if (pending_) {
+    // The axes stop on the way: linear interpolation of the move (exact for G0/G1, a chord for arcs).
+    const double span = end_s_ - start_s_;
+    const double f = span > 0 ? std::clamp((now_s - start_s_) / span, 0.0, 1.0) : 1.0;
+    position_mm_ = start_pos_mm_ + (pending_->end_tip_mm - start_pos_mm_) * f;
+    pending_.reset();
+  }
+  if (motion_started_ && now_s > free_at_s_) record_starvation(current_block_ + 1, free_at_s_, now_s);
+  holding_ = false;
+  motion_started_ = false;
+  free_at_s_ = std::max(now_s, start_s_);
+  end_s_ = free_at_s_;
+}
+
+double Executor::starved_for_s(double now_s) const {
+  if (!motion_started_ || busy(now_s)) return 0;
+  return std::max(0.0, now_s - free_at_s_);
+}
+
+}  // namespace simulator

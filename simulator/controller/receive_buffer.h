@@ -1,0 +1,74 @@
+#pragma once
+// ReceiveBuffer: the control's reload buffer for "Execute from external", with its XON/XOFF thresholds.
+// Pure logic (no I/O): the session feeds it the bytes taken off the wire and sends the flow characters it
+// asks for.
+//
+//   free space  |####################............|  capacity = MachineProfile::buffer_size_bytes
+//               <-- level (bytes held) --><- free ->
+//   free < xoff_free_below  -> XOFF (once);  free > xon_free_above -> XON (once, after an XOFF)
+//   a byte arriving with free == 0          -> overflow (the caller raises the alarm and aborts)
+//   operator hold (set_hold)                -> XOFF whatever the level, XON after it when there is room
+//
+// Bytes that arrive while our XOFF is in force are counted (total, and the longest run after one XOFF):
+// that is how much a sender overran the control.
+#include <cstddef>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace simulator {
+
+enum class FlowRequest { None, SendXon, SendXoff };
+
+struct ReceiveBufferConfig {
+  std::size_t capacity_bytes = 4096;
+  std::size_t xoff_free_below_bytes = 120;
+  std::size_t xon_free_above_bytes = 1024;
+};
+
+class ReceiveBuffer {
+ public:
+  /// Throws common::InputError when the thresholds do not fit the capacity (xon above xoff, both below it).
+  explicit ReceiveBuffer(const ReceiveBufferConfig& config);
+
+  /// Stores one byte. Returns false (and stores nothing) when the buffer is full: an overflow.
+  bool push(char byte);
+  /// The flow character to send now, if any (call after push() and after take_block()).
+  FlowRequest flow_request();
+  /// Bytes that may still be pushed before an XOFF becomes due (0 once XOFF is in force or due).
+  std::size_t bytes_until_xoff() const;
+
+  /// True when at least one whole block (ended by LF) is held.
+  bool has_block() const { return complete_blocks_ > 0; }
+  /// Removes and returns the oldest whole block without its LF; nullopt when none is complete.
+  std::optional<std::string> take_block();
+  /// Empties the buffer (control reset, program abort); an XON becomes due if XOFF was in force.
+  void clear();
+  /// Operator feed hold: while set, XOFF is due whatever the level (hold-xoff-ms fault).
+  void set_hold(bool hold) { hold_ = hold; }
+
+  std::size_t level_bytes() const { return size_; }
+  std::size_t free_bytes() const { return config_.capacity_bytes - size_; }
+  std::size_t capacity_bytes() const { return config_.capacity_bytes; }
+  bool xoff_in_force() const { return xoff_sent_; }
+  std::size_t bytes_after_xoff_total() const { return after_xoff_total_; }
+  std::size_t bytes_after_xoff_max() const { return after_xoff_max_; }
+  std::size_t xoff_count() const { return xoff_count_; }
+  std::size_t max_level_bytes() const { return max_level_; }
+
+ private:
+  ReceiveBufferConfig config_;
+  std::vector<char> ring_;
+  std::size_t head_ = 0;  // oldest byte
+  std::size_t size_ = 0;
+  std::size_t complete_blocks_ = 0;
+  bool xoff_sent_ = false;
+  bool hold_ = false;
+  std::size_t after_xoff_run_ = 0;
+  std::size_t after_xoff_total_ = 0;
+  std::size_t after_xoff_max_ = 0;
+  std::size_t xoff_count_ = 0;
+  std::size_t max_level_ = 0;
+};
+
+}  // namespace simulator

@@ -1,0 +1,59 @@
+#pragma once
+// PtyMaster: the controller's end of a pseudo-tty (RAII). The slave (/dev/pts/N) is what a sender opens as
+// its serial port. Linux facts this relies on (docs/simulator.md, shared notes):
+//   - termios calls on the master act on the slave: we set the slave raw with the port profile's framing
+//     (a pty reads back CS8 without parity and ignores the baud: there is no pacing, the WirePacer does it);
+//   - packet mode (TIOCPKT): every read is either one status byte (TIOCPKT_STOP/START/DOSTOP/NOSTOP...) or a
+//     TIOCPKT_DATA byte followed by data, so the simulator sees when the sender's kernel flow control (IXON on
+//     the slave) has stopped its output;
+//   - reading the master gives EIO while no process has the slave open (sender not there or gone).
+#include <cstddef>
+#include <string>
+
+#include "common/port_profile.h"
+
+namespace simulator {
+
+/// What one non-blocking read of the master returned.
+struct PtyRead {
+  enum class Kind { Data, Status, WouldBlock, NoSender };
+  Kind kind = Kind::WouldBlock;
+  std::size_t bytes = 0;      // Data: bytes stored in the caller's buffer
+  unsigned char status = 0;   // Status: TIOCPKT_* flags
+};
+
+class PtyMaster {
+ public:
+  /// Opens a new pty (posix_openpt, grantpt, unlockpt), non-blocking, packet mode, and sets the slave raw
+  /// with `port`'s data bits, parity, stop bits and handshake (CRTSCTS for rtscts; IXON left off: the
+  /// sender chooses its own flow control). `baud` is stored in termios (nearest standard rate).
+  /// Throws common::RuntimeError naming the failing call.
+  PtyMaster(const common::PortProfile& port, int baud);
+  ~PtyMaster();
+  PtyMaster(const PtyMaster&) = delete;
+  PtyMaster& operator=(const PtyMaster&) = delete;
+
+  /// The slave's path, e.g. "/dev/pts/7".
+  const std::string& slave_path() const { return slave_path_; }
+  /// The master descriptor (for Asio); -1 once closed.
+  int fd() const { return fd_; }
+  bool is_open() const { return fd_ >= 0; }
+
+  /// Reads at most `max_data` data bytes into `out` (which must hold max_data bytes), or one status packet.
+  PtyRead read(char* out, std::size_t max_data);
+  /// Writes bytes to the sender (XON/XOFF); returns false when the line is gone or the write would block.
+  bool write(const char* bytes, std::size_t count);
+  /// True when the slave currently has IXON set with VSTOP == `xoff_char` (its kernel obeys our XOFF).
+  bool sender_obeys_xoff(unsigned char xoff_char) const;
+  /// Closes the master: the sender's next read or write fails (a dead line).
+  void close();
+
+ private:
+  int fd_ = -1;
+  std::string slave_path_;
+};
+
+/// Maps a baud rate to the nearest termios speed constant not above it (B50..B230400; faster -> B230400).
+unsigned int termios_speed_for(int baud);
+
+}  // namespace simulator

@@ -1,0 +1,89 @@
+#include "simulator/session/control_server.h"
+
+#include <memory>
+#include <system_error>
+
+#include "common/error.h"
+
+namespace simulator {
+namespace {
+
+using boost::asio::local::stream_protocol;
+
+// One client: read a line, write the answer, repeat until the client closes.
+class ControlClient : public std::enable_shared_from_this<ControlClient> {
+ public:
+  ControlClient(stream_protocol::socket socket, const std::function<std::string(bool)>& answer)
+      : socket_(std::move(socket)), answer_(answer) {}
+  void start() { do_read(); }
+
+ private:
+  void do_read() {
+    auto self = shared_from_this();
+    boost::asio::async_read_until(socket_, boost::asio::dynamic_buffer(input_, 4096), '\n',
+                                  [self](boost::system::error_code ec, std::size_t n) {
+                                    if (ec) return;
+                                    std::string line = self->input_.substr(0, n - 1);
+                                    self->input_.erase(0, n);
+                                    if (!line.empty() && line.back() == '\r') line.pop_back();
+                                    self->output_ = answer_request(line, self->answer_) + "\n";
+                                    self->do_write();
+                                  });
+  }
+  void do_write() {
+    auto self = shared_from_this();
+    boost::asio::async_write(socket_, boost::asio::buffer(output_), [self](boost::system::error_code ec, std::size_t) {
+      if (!ec) self->do_read();
+    });
+  }
+  stream_protocol::socket socket_;
+  std::function<std::string(bool)> answer_;
+  std::string input_;
+  std::string output_;
+};
+
+}  // namespace
+
+std::string answer_request(const std::string& line, const std::function<std::string(bool)>& answer) {
+  std::string word;
+  for (char c : line)
+    if (c != ' ' && c != '\t' && c != '"' && c != '{' && c != '}') word.push_back(c);
+  if (word.empty() || word == "state" || word == "request:state") return answer(false);
+  if (word == "report" || word == "request:report") return answer(true);
+  std::string quoted;
+  for (char c : line.substr(0, 64))
+    if (c >= 0x20 && c < 0x7f && c != '"' && c != '\\') quoted.push_back(c);
+  return "{\"error\":\"unknown request '" + quoted + "' (state, report)\"}";
+}
+
+ControlServer::ControlServer(boost::asio::io_context& io, std::filesystem::path path,
+                             std::function<std::string(bool)> answer)
+    : path_(std::move(path)), answer_(std::move(answer)), acceptor_(io) {
+  std::error_code ec;
+  if (std::filesystem::is_socket(path_, ec)) std::filesystem::remove(path_, ec);
+  try {
+    acceptor_.open(stream_protocol());
+    acceptor_.bind(stream_protocol::endpoint(path_.string()));
+    acceptor_.listen();
+  } catch (const boost::system::system_error& e) {
+    throw common::InputError("--control " + path_.string() + ": " + e.code().message());
+  }
+  do_accept();
+}
+
+ControlServer::~ControlServer() {
+  boost::system::error_code ignored;
+  acceptor_.close(ignored);
+  std::error_code ec;
+  std::filesystem::remove(path_, ec);
+}
+
+void ControlServer::do_accept() {
+  acceptor_.async_accept([this](boost::system::error_code ec, stream_protocol::socket socket) {
+    if (ec) return;  // closed at exit
+    std::make_shared<ControlClient>(std::move(socket), answer_)->start();
+    do_accept();
+  });
+}
+
+}  // namespace simulator

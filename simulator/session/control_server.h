@@ -1,0 +1,35 @@
+#pragma once
+// ControlServer: the HMI over a Unix socket (`sim --control SOCKET`). Each request is one line; each answer
+// is one JSON line:
+//   "state" (or an empty line, or {"request":"state"})  -> the HmiState snapshot (no starvation events)
+//   "report" (or {"request":"report"})                   -> the snapshot with the starvation events
+//   anything else                                        -> {"error":"unknown request '...'"}
+// The socket file is created at start (a stale one is replaced) and removed when the server is destroyed.
+#include <utility>  // before Asio: Boost 1.74 awaitable.hpp uses std::exchange under C++20
+#include <boost/asio.hpp>
+#include <filesystem>
+#include <functional>
+#include <string>
+
+namespace simulator {
+
+class ControlServer {
+ public:
+  /// `answer(with_events)` returns the JSON line to send. Throws common::InputError when the socket
+  /// cannot be created at `path`.
+  ControlServer(boost::asio::io_context& io, std::filesystem::path path, std::function<std::string(bool)> answer);
+  ~ControlServer();
+  ControlServer(const ControlServer&) = delete;
+  ControlServer& operator=(const ControlServer&) = delete;
+
+ private:
+  void do_accept();
+  std::filesystem::path path_;
+  std::function<std::string(bool)> answer_;
+  boost::asio::local::stream_protocol::acceptor acceptor_;
+};
+
+/// The answer to one request line (without its LF), given the answering function.
+std::string answer_request(const std::string& line, const std::function<std::string(bool)>& answer);
+
+}  // namespace simulator
