@@ -1,0 +1,30 @@
+#pragma once
+// The streamer's BlockChecker built on engine's G-code module: parse_block, then ModalState::apply (which
+// refuses a block without changing the state). A block is marked as a resume point with the same rules as
+// engine::scan_to_block: the first block with words after a ";RESUME k" comment, or a block that starts
+// with the tool tip at or above the machine's safe Z.
+#include <memory>
+
+#include "common/machine_profile.h"
+#include "dnc/stream/block_checker.h"
+#include "engine/gcode/dialect.h"
+#include "engine/gcode/modal_state.h"
+
+namespace dnc {
+
+class GcodeBlockChecker : public BlockChecker {
+ public:
+  /// `state`: the state in force before the first line checked (power-on, or a resume's state_before).
+  GcodeBlockChecker(const common::MachineProfile& machine, engine::ModalState state);
+  // From BlockChecker
+  BlockVerdict check(std::string_view line, std::size_t line_number) override;
+  const engine::ModalState& state() const { return state_; }
+
+ private:
+  engine::DialectLimits limits_;
+  double safe_z_mm_;
+  engine::ModalState state_;
+  bool after_resume_comment_ = false;
+};
+
+}  // namespace dnc

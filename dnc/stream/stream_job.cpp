@@ -1,0 +1,270 @@
+#include "dnc/stream/stream_job.h"
+
+#include <spdlog/spdlog.h>
+
+#include <csignal>
+
+#include "common/error.h"
+
+namespace dnc {
+namespace {
+
+constexpr auto kTick = std::chrono::milliseconds(100);
+
+double seconds_between(std::chrono::steady_clock::time_point a, std::chrono::steady_clock::time_point b) {
+  return std::chrono::duration<double>(b - a).count();
+}
+
+}  // namespace
+
+StreamJob::StreamJob(SerialLine& line, ProgramFeed& feed, JournalWriter& journal, int segment,
+                     const StreamRequest& request, ProgressDisplay& display, std::uintmax_t total_wire_bytes)
+    : line_(line), feed_(feed), journal_(journal), segment_(segment), request_(request), display_(display),
+      total_wire_bytes_(total_wire_bytes), port_(io_, line.fd()), pace_timer_(io_), tick_timer_(io_),
+      signals_(io_, SIGINT, SIGTERM),
+      flow_(request.port.xon_char, request.port.xoff_char,
+            request.port.start_with_xon && request.port.handshake == common::Handshake::XonXoff, Clock::now()),
+      pacer_(PacerSettings{request.port.line_bytes_per_s(), request.max_in_flight_bytes, request.chunk_bytes}) {}
+
+StreamJob::~StreamJob() {
+  // LibSerial owns the descriptor: hand it back instead of closing it.
+  boost::system::error_code ignored;
+  port_.cancel(ignored);
+  port_.release();
+}
+
+StreamOutcome StreamJob::run() {
+  last_tick_ = Clock::now();
+  signals_.async_wait([this](const boost::system::error_code& ec, int n) { if (!ec) on_signal(n); });
+  do_read();
+  arm_tick();
+  do_write();
+  io_.run();
+  return outcome_;
+}
+
+void StreamJob::do_read() {
+  port_.async_read_some(boost::asio::buffer(rx_), [this](const boost::system::error_code& ec, std::size_t n) {
+    if (finished_ || ec == boost::asio::error::operation_aborted) return;
+    if (ec) {
+      finish(StreamStatus::LineLost, "line lost while reading (" + ec.message() + ")");
+      return;
+    }
+    const bool could_send = flow_.may_send();
+    const auto now = Clock::now();
+    flow_.on_received(std::string_view(rx_.data(), n), now);
+    if (!could_send && flow_.may_send()) {
+      spdlog::debug("XON: released");
+      warned_hold_ = false;
+      do_write();
+    }
+    if (stop_requested_ && !flow_.may_send() && !writing_) {
+      finish(StreamStatus::Interrupted, "interrupted by signal while the control held the line");
+      return;
+    }
+    do_read();
+  });
+}
+
+void StreamJob::do_write() {
+  if (finished_ || writing_ || timer_armed_ || all_written_ || !flow_.may_send()) return;
+  if (!piece_ || piece_pos_ == piece_->bytes.size()) {
+    if (stop_requested_) {
+      finish(StreamStatus::Interrupted, "interrupted by signal at a block boundary");
+      return;
+    }
+    try {
+      piece_ = feed_.next();
+    } catch (const std::exception& e) {
+      finish(StreamStatus::Rejected, e.what());
+      return;
+    }
+    piece_pos_ = 0;
+    if (!piece_) {
+      all_written_ = true;  // the tick completes the job once everything has drained
+      return;
+    }
+    if (piece_->check_error) {
+      if (request_.check == CheckMode::Strict) {
+        finish(StreamStatus::Rejected, request_.program.string() + ":" + std::to_string(piece_->line) + ": " +
+                                           *piece_->check_error + " (not sent)");
+        return;
+      }
+      spdlog::warn("{}:{}: {} (sent anyway: --check warn)", request_.program.string(), piece_->line,
+                   *piece_->check_error);
+    }
+  }
+  const auto now = Clock::now();
+  const std::size_t remaining = piece_->bytes.size() - piece_pos_;
+  const std::size_t room = pacer_.allowance(now, line_.output_queue_bytes());
+  if (room == 0) {
+    timer_armed_ = true;
+    pace_timer_.expires_at(pacer_.next_fit(std::min(remaining, pacer_.settings().chunk_bytes), now));
+    pace_timer_.async_wait([this](const boost::system::error_code& ec) {
+      timer_armed_ = false;
+      if (!ec) do_write();
+    });
+    return;
+  }
+  const std::size_t n = std::min(room, remaining);
+  writing_ = true;
+  write_started_ = now;
+  if (written_bytes_ == 0) first_write_ = now;
+  boost::asio::async_write(port_, boost::asio::buffer(piece_->bytes.data() + piece_pos_, n),
+                           [this](const boost::system::error_code& ec, std::size_t written) {
+                             writing_ = false;
+                             if (finished_) return;
+                             if (ec) {
+                               const bool gone = ec == boost::asio::error::eof || ec.value() == EIO ||
+                                                 ec.value() == ENXIO || ec.value() == EPIPE;
+                               finish(gone ? StreamStatus::LineLost : StreamStatus::WriteError,
+                                      std::string(gone ? "line lost" : "write error") + " (" + ec.message() + ")");
+                               return;
+                             }
+                             on_written(written);
+                             do_write();
+                           });
+}
+
+void StreamJob::on_written(std::size_t bytes) {
+  pacer_.on_written(bytes, Clock::now());
+  written_bytes_ += bytes;
+  piece_pos_ += bytes;
+  if (piece_pos_ == piece_->bytes.size()) on_piece_written();
+}
+
+void StreamJob::on_piece_written() {
+  if (piece_->kind != WirePiece::Kind::Program) return;
+  last_line_written_ = piece_->line;
+  ++blocks_written_;
+  pending_.push_back({written_bytes_, piece_->line});
+  if (piece_->resume_point) {
+    resume_point_ = piece_->line;
+    update_drained(Clock::now());
+    journal_progress(true);  // durable at every resume point
+  }
+}
+
+void StreamJob::update_drained(Clock::time_point now) {
+  const double queued = std::max(pacer_.modelled_in_flight(now), static_cast<double>(line_.output_queue_bytes()));
+  const auto queued_bytes = static_cast<std::uintmax_t>(std::ceil(queued));
+  drained_bytes_ = written_bytes_ > queued_bytes ? written_bytes_ - queued_bytes : 0;
+  while (!pending_.empty() && pending_.front().end_byte <= drained_bytes_) {
+    last_line_drained_ = pending_.front().line;
+    pending_.pop_front();
+  }
+}
+
+void StreamJob::journal_progress(bool durable) {
+  ProgressRecord p;
+  p.segment = segment_;
+  p.written_bytes = written_bytes_;
+  p.written_block = last_line_written_;
+  p.drained_bytes = drained_bytes_;
+  p.drained_block = last_line_drained_;
+  p.resume_point = resume_point_;
+  p.elapsed_s = written_bytes_ ? seconds_between(first_write_, Clock::now()) : 0;
+  journal_.append(encode(p), durable);
+  if (durable) last_journal_ = Clock::now();
+  journal_mark_ = drained_bytes_ + written_bytes_;
+}
+
+void StreamJob::arm_tick() {
+  tick_timer_.expires_after(kTick);
+  tick_timer_.async_wait([this](const boost::system::error_code& ec) {
+    if (!ec && !finished_) on_tick();
+  });
+}
+
+void StreamJob::on_tick() {
+  const auto now = Clock::now();
+  const double dt = seconds_between(last_tick_, now);
+  last_tick_ = now;
+  update_drained(now);
+  const auto& port = request_.port;
+  const double in_state = flow_.seconds_in_state(now);
+  if (flow_.state() == FlowState::Held) {
+    held_s_ += dt;
+    const double abort_s = port.xoff_abort_s > 0 ? port.xoff_abort_s : port.xoff_warn_s;
+    if (port.xoff_timeout_action == common::XoffTimeoutAction::Abort && in_state >= abort_s) {
+      finish(StreamStatus::XoffTimeout, "held by XOFF for " + std::to_string(long(in_state)) + " s: aborted");
+      return;
+    }
+    if (!warned_hold_ && in_state >= port.xoff_warn_s) {
+      warned_hold_ = true;
+      spdlog::warn("held by XOFF for {:.0f} s (feed hold or a control alarm?): still waiting", in_state);
+    }
+  } else if (flow_.state() == FlowState::WaitingForXon && in_state >= port.start_timeout_s) {
+    finish(StreamStatus::StartTimeout, "no XON from the control within " + std::to_string(long(in_state)) + " s");
+    return;
+  }
+  if (writing_ && seconds_between(write_started_, now) >= port.write_timeout_s) {
+    finish(StreamStatus::LineLost, "a write made no progress for " + std::to_string(long(port.write_timeout_s)) + " s");
+    return;
+  }
+  // At least once a second: a progress record, fsynced (only when something moved since the last one).
+  if (now - last_journal_ >= std::chrono::seconds(1) && drained_bytes_ + written_bytes_ != journal_mark_) {
+    journal_progress(true);
+  }
+  recent_rate_ = 0.8 * recent_rate_ + 0.2 * (dt > 0 ? double(written_bytes_ - rate_bytes_mark_) / dt : 0);
+  rate_bytes_mark_ = written_bytes_;
+  display_.update({written_bytes_, total_wire_bytes_, last_line_written_, recent_rate_, flow_.state(), in_state}, now);
+  if (all_written_ && drained_bytes_ == written_bytes_) {
+    finish(StreamStatus::Completed, "completed");
+    return;
+  }
+  arm_tick();
+}
+
+void StreamJob::on_signal(int signal_number) {
+  spdlog::warn("{}: stopping at the next block boundary", signal_number == SIGINT ? "SIGINT" : "SIGTERM");
+  if (stop_requested_ || !flow_.may_send() || all_written_) {
+    finish(StreamStatus::Interrupted, std::string("interrupted by ") + (signal_number == SIGINT ? "SIGINT" : "SIGTERM"));
+    return;
+  }
+  stop_requested_ = true;
+  signals_.async_wait([this](const boost::system::error_code& ec, int n) { if (!ec) on_signal(n); });
+  if (!writing_ && (!piece_ || piece_pos_ == piece_->bytes.size())) {
+    pace_timer_.cancel();
+    timer_armed_ = false;
+    do_write();
+  }
+}
+
+void StreamJob::finish(StreamStatus status, const std::string& reason) {
+  if (finished_) return;
+  finished_ = true;
+  const auto now = Clock::now();
+  update_drained(now);
+  if (status != StreamStatus::Completed) line_.discard_output();
+  outcome_.status = status;
+  outcome_.reason = reason;
+  outcome_.wire_bytes = written_bytes_;
+  outcome_.last_line_written = last_line_written_;
+  outcome_.blocks_written = blocks_written_;
+  outcome_.seconds = written_bytes_ ? seconds_between(first_write_, now) : 0;
+  outcome_.held_s = held_s_;
+  outcome_.xoff_count = flow_.xoff_count();
+  const double active_s = std::chrono::duration<double>(pacer_.drained_at() - first_write_).count() - held_s_;
+  outcome_.bytes_per_s = active_s > 0 ? double(written_bytes_) / active_s : 0;
+  outcome_.line_efficiency = outcome_.bytes_per_s / request_.port.line_bytes_per_s();
+  try {
+    journal_progress(false);
+    EndRecord end;
+    end.segment = segment_;
+    end.completed = status == StreamStatus::Completed;
+    end.reason = reason;
+    end.written_bytes = written_bytes_;
+    end.written_block = last_line_written_;
+    journal_.append(encode(end), true);
+  } catch (const std::exception& e) {
+    outcome_.reason += "; journal: " + std::string(e.what());
+  }
+  boost::system::error_code ignored;
+  port_.cancel(ignored);
+  pace_timer_.cancel();
+  tick_timer_.cancel();
+  signals_.cancel(ignored);
+}
+
+}  // namespace dnc
