@@ -11,8 +11,9 @@ std::string located(const engine::GcodeError& error) {
 
 }  // namespace
 
-GcodeBlockChecker::GcodeBlockChecker(const common::MachineProfile& machine, engine::ModalState state)
-    : limits_(engine::dialect_limits_for(machine)), safe_z_mm_(machine.safe_z_mm), state_(std::move(state)) {}
+GcodeBlockChecker::GcodeBlockChecker(const common::MachineProfile& machine, engine::ModalState state, bool z_known)
+    : limits_(engine::dialect_limits_for(machine)), safe_z_mm_(machine.safe_z_mm), state_(std::move(state)),
+      z_known_(z_known) {}
 
 BlockVerdict GcodeBlockChecker::check(std::string_view line, std::size_t line_number) {
   BlockVerdict verdict;
@@ -25,19 +26,22 @@ BlockVerdict GcodeBlockChecker::check(std::string_view line, std::size_t line_nu
   if (block.kind != engine::BlockKind::Normal) return verdict;
   if (engine::resume_index_of_comment(block.comment) >= 0) after_resume_comment_ = true;
   if (!block.has_words()) return verdict;
-  const bool starts_at_safe_z = state_.position_tip_mm.z >= safe_z_mm_ - 1e-9;
+  const bool starts_at_safe_z = z_known_ && state_.distance == engine::DistanceMode::Absolute &&
+                                state_.position_tip_mm.z >= safe_z_mm_ - 1e-9;
   const engine::ModalState::Effect effect = state_.apply(block, limits_);
   if (!effect.ok()) {
     verdict.error = located(*effect.error);
     return verdict;
   }
-  verdict.resume_point = after_resume_comment_ || starts_at_safe_z;
+  verdict.resume_point = !state_before_ended_ && (after_resume_comment_ || starts_at_safe_z);
+  if (block.z) z_known_ = true;
+  state_before_ended_ = state_.program_ended;
   after_resume_comment_ = false;
   return verdict;
 }
 
 std::unique_ptr<BlockChecker> make_gcode_checker(const common::MachineProfile& machine) {
-  return std::make_unique<GcodeBlockChecker>(machine, engine::ModalState{});
+  return std::make_unique<GcodeBlockChecker>(machine, engine::ModalState{}, false);
 }
 
 }  // namespace dnc

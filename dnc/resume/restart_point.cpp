@@ -1,0 +1,122 @@
+#include "dnc/resume/restart_point.h"
+
+#include <spdlog/spdlog.h>
+
+#include <fstream>
+
+#include "common/error.h"
+#include "engine/gcode/parser.h"
+#include "engine/gcode/resume_sidecar.h"
+#include "engine/gcode/scan.h"
+
+namespace dnc {
+namespace {
+
+// The line at `offset` of `program` and whether it programs a motion word.
+bool line_has_motion_word(const std::filesystem::path& program, std::uintmax_t offset, std::size_t line,
+                          const engine::DialectLimits& limits) {
+  std::ifstream in(program, std::ios::binary);
+  in.seekg(static_cast<std::streamoff>(offset));
+  std::string text;
+  std::getline(in, text);
+  if (!text.empty() && text.back() == '\r') text.pop_back();
+  const engine::ParseResult parsed = engine::parse_block(text, line, limits);
+  return parsed.ok() && parsed.block().g_word(engine::GGroup::Motion);
+}
+
+std::optional<engine::WrittenResumePoint> sidecar_point(const std::filesystem::path& program, std::size_t line,
+                                                        std::uintmax_t program_bytes) {
+  const auto path = engine::resume_sidecar_path(program);
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec)) return std::nullopt;
+  const engine::ResumeSidecar sidecar = engine::read_resume_sidecar(path);
+  if (sidecar.program_bytes != program_bytes) {
+    spdlog::warn("{}: sidecar is for a program of {} bytes, not {}: scanning instead", path.string(),
+                 sidecar.program_bytes, program_bytes);
+    return std::nullopt;
+  }
+  std::optional<engine::WrittenResumePoint> best;
+  for (const auto& rp : sidecar.resume_points) {
+    if (rp.line <= line && (!best || rp.line > best->line)) best = rp;
+  }
+  return best;
+}
+
+}  // namespace
+
+std::size_t first_unsure_line(const JournalState& journal, const std::filesystem::path& program,
+                              std::size_t buffer_size_bytes, std::size_t margin_bytes) {
+  const SegmentRecord& seg = journal.segment;
+  const std::uintmax_t drained = journal.progress ? journal.progress->drained_bytes : 0;
+  const std::uintmax_t behind = seg.preamble_bytes + buffer_size_bytes + margin_bytes;
+  if (drained <= behind) return seg.restart_block;
+  const std::uintmax_t executed_before = drained - behind;  // program wire bytes surely out of the buffer
+  const std::size_t end_bytes = journal.job.line_ending == "CRLF" ? 2 : 1;
+  std::ifstream in(program, std::ios::binary);
+  in.seekg(static_cast<std::streamoff>(seg.restart_offset));
+  std::uintmax_t wire = 0;
+  std::size_t line = seg.restart_block;
+  std::string text;
+  while (std::getline(in, text)) {
+    if (!text.empty() && text.back() == '\r') text.pop_back();
+    wire += text.size() + end_bytes;
+    if (wire > executed_before) break;  // `line` holds the first byte that may still be in the buffer
+    ++line;
+  }
+  return line > seg.restart_block ? line - 1 : seg.restart_block;
+}
+
+RestartChoice choose_restart(const JournalState& journal, const std::filesystem::path& program,
+                             const common::MachineProfile& machine, OperatorTarget target,
+                             std::size_t margin_bytes) {
+  engine::ScanOptions options;
+  options.limits = engine::dialect_limits_for(machine);
+  options.safe_z_mm = machine.safe_z_mm;
+  RestartChoice choice;
+  if (target.by != OperatorTarget::By::None) {
+    const auto block = target.by == OperatorTarget::By::Line ? engine::BlockTarget::line(target.value)
+                                                             : engine::BlockTarget::block_number(target.value);
+    const engine::ScanResult scan = engine::scan_file_to_block(program, block, options);
+    const std::string name = (target.by == OperatorTarget::By::Line ? "line " : "block N") + std::to_string(target.value);
+    if (!scan.found) throw common::InputError(program.string() + ": no " + name + " in the program");
+    choice.restart_line = choice.first_unsure_line = scan.line;
+    choice.restart_offset = scan.byte_offset;
+    choice.state_before = scan.state_before;
+    choice.from_start = scan.line <= 1;
+    choice.why = "operator's " + name + " (line " + std::to_string(scan.line) + ")";
+  } else {
+    const std::size_t buffer = std::max(machine.buffer_size_bytes, journal.job.buffer_size_bytes);
+    choice.first_unsure_line = first_unsure_line(journal, program, buffer, margin_bytes);
+    if (auto rp = sidecar_point(program, choice.first_unsure_line, journal.job.size_bytes)) {
+      choice.restart_line = rp->line;
+      choice.restart_offset = rp->byte_offset;
+      choice.state_before = rp->state_before;
+      choice.from_start = false;
+      choice.why = "sidecar resume point " + std::to_string(rp->resume_index) + " at line " + std::to_string(rp->line);
+    } else {
+      const engine::ScanResult scan =
+          engine::scan_file_to_block(program, engine::BlockTarget::line(long(choice.first_unsure_line)), options);
+      if (scan.resume_point) {
+        choice.restart_line = scan.resume_point->line;
+        choice.restart_offset = scan.resume_point->byte_offset;
+        choice.state_before = scan.resume_point->state_before;
+        choice.from_start = false;
+        choice.why = "resume point found by scanning at line " + std::to_string(choice.restart_line);
+      } else {
+        choice.why = "no resume point before line " + std::to_string(choice.first_unsure_line) +
+                     ": the whole program again";
+      }
+    }
+  }
+  if (choice.from_start) {
+    choice.restart_line = 1;
+    choice.restart_offset = 0;
+    choice.state_before = engine::ModalState{};
+  } else {
+    choice.restart_has_motion_word =
+        line_has_motion_word(program, choice.restart_offset, choice.restart_line, options.limits);
+  }
+  return choice;
+}
+
+}  // namespace dnc

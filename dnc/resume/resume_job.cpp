@@ -1,0 +1,111 @@
+#include "dnc/resume/resume_job.h"
+
+#include <spdlog/spdlog.h>
+
+#include <fstream>
+
+#include "common/error.h"
+#include "dnc/journal/program_hash.h"
+#include "dnc/resume/reentry_preamble.h"
+#include "dnc/stream/gcode_block_checker.h"
+#include "engine/gcode/parser.h"
+
+namespace dnc {
+namespace {
+
+common::Parity parity_of(const std::string& text) {
+  if (text == "even") return common::Parity::Even;
+  if (text == "odd") return common::Parity::Odd;
+  return common::Parity::None;
+}
+
+common::Handshake handshake_of(const std::string& text) {
+  if (text == "rtscts") return common::Handshake::RtsCts;
+  if (text == "none") return common::Handshake::None;
+  return common::Handshake::XonXoff;
+}
+
+// %_N_NAME_MPF and ;$PATH= lines before the first block with words.
+std::vector<std::string> header_lines(const std::filesystem::path& program, const engine::DialectLimits& limits) {
+  std::vector<std::string> lines;
+  std::ifstream in(program, std::ios::binary);
+  std::string text;
+  for (std::size_t n = 1; std::getline(in, text) && n < 64; ++n) {
+    if (!text.empty() && text.back() == '\r') text.pop_back();
+    const engine::ParseResult parsed = engine::parse_block(text, n, limits);
+    if (!parsed.ok() || parsed.block().has_words()) break;
+    if (parsed.block().kind != engine::BlockKind::Normal) lines.push_back(text);
+  }
+  return lines;
+}
+
+void check_preamble(const std::vector<std::string>& lines, const common::MachineProfile& machine) {
+  GcodeBlockChecker checker(machine, engine::ModalState{}, false);
+  for (std::size_t i = 0; i < lines.size(); ++i) {
+    if (auto error = checker.check(lines[i], i + 1).error) {
+      throw common::RuntimeError("re-entry preamble line '" + lines[i] + "' is refused by the G-code check: " + *error);
+    }
+  }
+}
+
+}  // namespace
+
+ResumePlan plan_resume(const ResumeRequest& request) {
+  ResumePlan plan;
+  plan.journal = read_journal(request.journal);
+  const JobRecord& job = plan.journal.job;
+  if (plan.journal.torn_tail_bytes) {
+    spdlog::warn("{}: torn last record ({} bytes) ignored", request.journal.string(), plan.journal.torn_tail_bytes);
+  }
+  if (plan.journal.completed()) {
+    throw common::InputError(request.journal.string() + ": the job completed (" + job.program + "): nothing to resume");
+  }
+  const FileDigest now = sha256_file(job.program);
+  if (now.sha256_hex != job.sha256_hex || now.size_bytes != job.size_bytes) {
+    throw common::InputError(job.program + ": the program changed since the job started (SHA-256 " +
+                             now.sha256_hex.substr(0, 12) + " is not the journal's " + job.sha256_hex.substr(0, 12) +
+                             "): refusing to resume");
+  }
+  plan.restart = choose_restart(plan.journal, job.program, request.machine, request.target);
+  spdlog::info("resume: first line that may not have executed: {}; restart at line {} ({})",
+               plan.restart.first_unsure_line, plan.restart.restart_line, plan.restart.why);
+
+  StreamRequest& s = plan.stream;
+  s.program = job.program;
+  s.device = request.device.value_or(job.device);
+  s.port = request.port;
+  s.port.baud = job.baud;
+  s.port.data_bits = job.data_bits;
+  s.port.parity = parity_of(job.parity);
+  s.port.stop_bits = job.stop_bits;
+  s.port.handshake = handshake_of(job.handshake);
+  s.port.line_ending = job.line_ending == "CRLF" ? common::LineEnding::CrLf : common::LineEnding::Lf;
+  s.machine = request.machine;
+  s.journal = request.journal;
+  s.check = request.check;
+  s.progress = request.progress;
+  s.progress_out = request.progress_out;
+  ResumeStart start;
+  start.restart_line = plan.restart.restart_line;
+  start.restart_offset = plan.restart.restart_offset;
+  if (!plan.restart.from_start) {
+    ReentryInput input;
+    input.header_lines = header_lines(job.program, engine::dialect_limits_for(request.machine));
+    input.state_before = plan.restart.state_before;
+    input.restart_has_motion_word = plan.restart.restart_has_motion_word;
+    start.preamble = reentry_preamble(input, request.machine);
+    check_preamble(start.preamble, request.machine);
+    const engine::ModalState seed = plan.restart.state_before;
+    const common::MachineProfile machine = request.machine;
+    s.make_checker = [seed, machine] { return std::make_unique<GcodeBlockChecker>(machine, seed, true); };
+  }
+  s.resume = start;
+  return plan;
+}
+
+StreamOutcome run_resume(const ResumeRequest& request) {
+  const ResumePlan plan = plan_resume(request);
+  return run_stream(plan.stream);
+}
+
+}  // namespace dnc
