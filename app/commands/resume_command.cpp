@@ -1,9 +1,65 @@
+// `spiraldnc resume --journal FILE [--port DEV] [--from-block N]`: resume an interrupted job (dnc::run_resume).
+#include <iostream>
+
 #include "app/commands/command_table.h"
+#include "common/error.h"
+#include "common/machine_profile.h"
+#include "common/port_profile.h"
+#include "common/profile_locator.h"
+#include "dnc/resume/resume_job.h"
 
 namespace app {
+namespace {
+
+struct ResumeOptions {
+  std::string journal;
+  std::optional<std::string> device;
+  std::optional<long> from_block;
+  std::optional<long> from_line;
+  std::string machine = "siemens-802d";
+  std::string port_profile = "802d-default";
+  std::string check = "strict";
+  std::string progress = "auto";
+};
+
+int run(const ResumeOptions& o) {
+  if (o.from_block && o.from_line) throw common::InputError("--from-block and --from-line exclude each other");
+  dnc::ResumeRequest request;
+  request.journal = o.journal;
+  request.device = o.device;
+  if (o.from_block) request.target = {dnc::OperatorTarget::By::BlockNumber, *o.from_block};
+  if (o.from_line) request.target = {dnc::OperatorTarget::By::Line, *o.from_line};
+  request.machine = common::load_machine_profile(common::locate_profile(common::ProfileKind::Machine, o.machine));
+  request.port = common::load_port_profile(common::locate_profile(common::ProfileKind::Port, o.port_profile));
+  request.check = dnc::parse_check_mode(o.check);
+  request.progress = o.progress == "bar" ? dnc::ProgressStyle::Bar
+                     : o.progress == "lines" ? dnc::ProgressStyle::Lines
+                     : o.progress == "none" ? dnc::ProgressStyle::None : dnc::ProgressStyle::Auto;
+  const dnc::StreamOutcome outcome = dnc::run_resume(request);
+  if (outcome.status != dnc::StreamStatus::Completed) {
+    std::cerr << "spiraldnc: " << outcome.reason << "\n";
+    if (!outcome.resume_hint.empty()) std::cerr << outcome.resume_hint << "\n";
+  }
+  return outcome.exit_code();
+}
+
+}  // namespace
 
 void add_resume_command(CLI::App& root, CommandTable& table) {
-  table.push_back(not_built_command(root, "resume", "Resume an interrupted job from its journal with safe re-entry"));
+  auto o = std::make_shared<ResumeOptions>();
+  CLI::App* sub = root.add_subcommand("resume", "Resume an interrupted job from its journal with safe re-entry");
+  sub->add_option("--journal", o->journal, "Journal of the interrupted job")->required();
+  sub->add_option("--port", o->device, "Serial device (default: the journal's)");
+  sub->add_option("--from-block", o->from_block, "Restart at block N (the N number on the control's screen)");
+  sub->add_option("--from-line", o->from_line, "Restart at line L of the program (programs without N numbers)");
+  sub->add_option("--profile", o->machine, "Machine profile NAME|PATH (buffer size, safe Z, plunge feed)");
+  sub->add_option("--port-profile", o->port_profile, "Port profile NAME|PATH (framing, timeouts; line settings "
+                                                     "come from the journal)");
+  sub->add_option("--check", o->check, "Check each block before sending: strict, warn, off")
+      ->check(CLI::IsMember({"strict", "warn", "off"}));
+  sub->add_option("--progress", o->progress, "Progress display: auto, bar, lines, none")
+      ->check(CLI::IsMember({"auto", "bar", "lines", "none"}));
+  table.push_back({sub, [o]() { return run(*o); }});
 }
 
 }  // namespace app
