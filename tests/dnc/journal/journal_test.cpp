@@ -1,0 +1,154 @@
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include "common/error.h"
+#include "dnc/journal/journal_reader.h"
+#include "dnc/journal/journal_writer.h"
+#include "dnc/journal/program_hash.h"
+#include "dnc/resume/resume_job.h"
+#include "support/temp_dir.h"
+#include "dnc/support/test_programs.h"
+
+namespace dnc {
+namespace {
+
+using test_support::TempDir;
+
+struct JournalFixture : ::testing::Test {
+  TempDir dir;
+  std::filesystem::path program = dir.write("PART.MPF", dnc_test::finishing_program(100));
+  std::filesystem::path journal = dir.path() / "PART.MPF.journal";
+
+  void write_job(int progress_records, bool completed) {
+    const FileDigest digest = sha256_file(program);
+    JobRecord job;
+    job.program = program.string();
+    job.size_bytes = digest.size_bytes;
+    job.sha256_hex = digest.sha256_hex;
+    job.device = "/dev/null";
+    job.baud = 115200;
+    job.parity = "none";
+    job.handshake = "xonxoff";
+    job.line_ending = "LF";
+    job.buffer_size_bytes = 4096;
+    job.created_utc = utc_now_iso();
+    JournalWriter w = JournalWriter::create(journal, job, SegmentRecord{});
+    for (int i = 1; i <= progress_records; ++i) {
+      ProgressRecord p;
+      p.written_bytes = 100u * i;
+      p.written_block = 5u * i;
+      p.drained_bytes = 100u * i - 20;
+      p.drained_block = 5u * i - 1;
+      w.append(encode(p), true);
+    }
+    if (completed) {
+      EndRecord e;
+      e.completed = true;
+      e.reason = "completed";
+      w.append(encode(e), true);
+    }
+  }
+  std::string text() const {
+    std::ifstream in(journal, std::ios::binary);
+    return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  }
+  void replace_text(const std::string& t) const { std::ofstream(journal, std::ios::binary | std::ios::trunc) << t; }
+  ResumeRequest resume_request() const {
+    ResumeRequest r;
+    r.journal = journal;
+    return r;
+  }
+};
+
+TEST_F(JournalFixture, RoundTripKeepsTheLastProgress) {
+  write_job(3, false);
+  const JournalState s = read_journal(journal);
+  EXPECT_EQ(s.job.program, program.string());
+  EXPECT_EQ(s.job.sha256_hex.size(), 64u);
+  ASSERT_TRUE(s.progress);
+  EXPECT_EQ(s.progress->written_bytes, 300u);
+  EXPECT_EQ(s.progress->drained_block, 14u);
+  EXPECT_FALSE(s.completed());
+  EXPECT_EQ(s.torn_tail_bytes, 0u);
+}
+
+TEST_F(JournalFixture, TornLastRecordIsIgnored) {
+  write_job(3, false);
+  std::string t = text();
+  t.resize(t.size() - 17);  // power lost in the middle of the third progress record
+  replace_text(t);
+  const JournalState s = read_journal(journal);
+  ASSERT_TRUE(s.progress);
+  EXPECT_EQ(s.progress->written_bytes, 200u);
+  EXPECT_GT(s.torn_tail_bytes, 0u);
+}
+
+TEST_F(JournalFixture, NulTailIsATornRecord) {
+  write_job(2, false);
+  replace_text(text() + std::string(4096, '\0'));
+  EXPECT_EQ(read_journal(journal).progress->written_bytes, 200u);
+}
+
+TEST_F(JournalFixture, CorruptionBeforeTheEndIsAnError) {
+  write_job(3, false);
+  std::string t = text();
+  const auto at = t.find("\"written_bytes\":200");
+  ASSERT_NE(at, std::string::npos);
+  t[at + 17] = '9';  // bit rot in a complete, non-final record: the CRC catches it
+  replace_text(t);
+  try {
+    read_journal(journal);
+    FAIL() << "corruption accepted";
+  } catch (const common::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find(":4: corrupt journal (CRC mismatch)"), std::string::npos) << e.what();
+  }
+}
+
+TEST_F(JournalFixture, MissingFileIsAClearError) {
+  try {
+    read_journal(dir.path() / "nope.journal");
+    FAIL();
+  } catch (const common::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("nope.journal: no such journal"), std::string::npos);
+  }
+}
+
+TEST_F(JournalFixture, CompletedJobIsNotResumed) {
+  write_job(2, true);
+  EXPECT_TRUE(read_journal(journal).completed());
+  try {
+    plan_resume(resume_request());
+    FAIL();
+  } catch (const common::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("the job completed"), std::string::npos) << e.what();
+  }
+}
+
+TEST_F(JournalFixture, ChangedProgramIsNotResumed) {
+  write_job(2, false);
+  std::ofstream(program, std::ios::app) << "; edited\n";
+  try {
+    plan_resume(resume_request());
+    FAIL();
+  } catch (const common::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("the program changed"), std::string::npos) << e.what();
+  }
+}
+
+TEST_F(JournalFixture, UnfinishedJobBlocksANewStreamOnTheSameJournal) {
+  write_job(1, false);
+  EXPECT_THROW(require_free_for_new_job(journal), common::InputError);
+  write_job(1, true);
+  EXPECT_NO_THROW(require_free_for_new_job(journal));
+}
+
+TEST(ProgramHash, KnownSha256AndCrc) {
+  TempDir dir;
+  const auto p = dir.write("abc", "abc");
+  EXPECT_EQ(sha256_file(p).sha256_hex, "ba7816bf8f01cfea414140de5dae2223b00361a396177a9cb410ff61f20015ad");
+  EXPECT_EQ(crc32("123456789"), 0xCBF43926u);
+}
+
+}  // namespace
+}  // namespace dnc
