@@ -4,7 +4,8 @@ set(SPIRALDNC_SANITIZER_FLAGS -fsanitize=address,undefined -fno-omit-frame-point
 function(spiraldnc_target name)
   target_compile_options(${name} PRIVATE -Wall -Wextra -Werror)
   if(SPIRALDNC_SANITIZE)
-    target_compile_options(${name} PRIVATE ${SPIRALDNC_SANITIZER_FLAGS})
+    # GCC 12's -Wmaybe-uninitialized misfires inside OpenMesh's property vectors under ASan instrumentation.
+    target_compile_options(${name} PRIVATE ${SPIRALDNC_SANITIZER_FLAGS} -Wno-maybe-uninitialized)
     target_link_options(${name} PUBLIC ${SPIRALDNC_SANITIZER_FLAGS})
   endif()
 endfunction()

@@ -11,6 +11,11 @@ std::filesystem::path config_dir() {
   return SPIRALDNC_CONFIG_DIR;
 }
 
+std::filesystem::path data_dir() {
+  if (const char* env = std::getenv("SPIRALDNC_DATA_DIR"); env && *env) return env;
+  return SPIRALDNC_DATA_DIR;
+}
+
 const char* profile_folder(ProfileKind kind) {
   switch (kind) {
     case ProfileKind::Machine: return "machines";

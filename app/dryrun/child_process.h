@@ -1,0 +1,44 @@
+#pragma once
+// ChildProcess: runs `spiraldnc <args...>` (this same executable) as a separate process with its stdout on a
+// pipe, so the dry run starts the controller simulator exactly as a user would start it by hand, reads its
+// first line (`port: /dev/pts/N`), and later collects its exit status. The destructor ends a child still
+// running (SIGTERM, then SIGKILL after a grace period) so no simulator outlives the job.
+#include <string>
+#include <sys/types.h>
+#include <vector>
+
+namespace app {
+
+class ChildProcess {
+ public:
+  /// Starts `binary` with `args` (argv[1..]); throws common::RuntimeError when it cannot start.
+  ChildProcess(const std::string& binary, const std::vector<std::string>& args);
+  ~ChildProcess();
+  ChildProcess(const ChildProcess&) = delete;
+  ChildProcess& operator=(const ChildProcess&) = delete;
+
+  /// Reads one line of the child's stdout, without the newline, waiting at most `timeout_s`.
+  /// Throws common::RuntimeError on timeout or when the child closes its stdout first.
+  std::string read_line(double timeout_s);
+
+  /// Waits at most `timeout_s` for the child to exit; returns its exit status (128 + signal when killed),
+  /// or -1 on timeout (the child keeps running).
+  int wait(double timeout_s);
+
+  /// Sends `signal` to the child if it is still running.
+  void signal(int signal_number);
+
+  pid_t pid() const { return pid_; }
+
+  /// The running executable's own path (/proc/self/exe resolved), to start another spiraldnc.
+  static std::string self_binary();
+
+ private:
+  pid_t pid_ = -1;
+  int stdout_fd_ = -1;
+  std::string pending_;  // bytes read past the last line returned
+  bool exited_ = false;
+  int status_ = -1;
+};
+
+}  // namespace app
