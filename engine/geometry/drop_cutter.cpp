@@ -47,7 +47,20 @@ DropResult finish(double best_centre_z, const CCPoint& contact, double radius_mm
 DropCutter::DropCutter(const TriMesh& design_mesh, double radius_mm)
     : radius_mm_((check_radius(radius_mm), radius_mm)),
       triangles_(prepare_triangles(design_mesh)),
-      bins_(triangles_, radius_mm) {}
+      bins_(triangles_, radius_mm) {
+  bounds_.reserve(triangles_.size());
+  const double r = radius_mm_;
+  for (const DropTriangle& t : triangles_) {
+    Bound b{t.x_min - r, t.x_max + r, t.y_min - r, t.y_max + r, t.z_max + r,
+            std::numeric_limits<double>::infinity(), 0, 0};
+    if (t.has_plane) {
+      b.plane_centre_z0 = t.plane_z0 + r * t.inv_normal_z;
+      b.plane_gx = t.plane_gx;
+      b.plane_gy = t.plane_gy;
+    }
+    bounds_.push_back(b);
+  }
+}
 
 DropResult DropCutter::drop(double x_mm, double y_mm) const {
   return drop_above(x_mm, y_mm, -std::numeric_limits<double>::infinity());
@@ -57,11 +70,13 @@ DropResult DropCutter::drop_above(double x_mm, double y_mm, double floor_tip_z_m
   double best_centre_z = floor_tip_z_mm + radius_mm_;
   CCPoint contact;
   for (const std::uint32_t index : bins_.candidates(x_mm, y_mm)) {
-    const DropTriangle& tri = triangles_[index];
+    const Bound& b = bounds_[index];
     // Candidates come highest first: once the best contact is above every remaining triangle's reach,
     // none of them can lift the ball further.
-    if (tri.z_max + radius_mm_ <= best_centre_z) break;
-    drop_on_triangle(tri, x_mm, y_mm, radius_mm_, best_centre_z, contact);
+    if (b.centre_z_max <= best_centre_z) break;
+    if (x_mm < b.x_lo || x_mm > b.x_hi || y_mm < b.y_lo || y_mm > b.y_hi) continue;
+    if (b.plane_centre_z0 + b.plane_gx * x_mm + b.plane_gy * y_mm <= best_centre_z) continue;
+    drop_on_triangle(triangles_[index], x_mm, y_mm, radius_mm_, best_centre_z, contact);
   }
   return finish(best_centre_z, contact, radius_mm_);
 }

@@ -44,8 +44,16 @@ class DropCutter {
   std::size_t triangle_count() const { return triangles_.size(); }
 
  private:
+  // The cheap rejections of one triangle for this radius in one 64-byte cache line, read before the
+  // triangle itself: reach box, highest possible centre, and the centre height on the lifted plane.
+  struct alignas(64) Bound {
+    double x_lo, x_hi, y_lo, y_hi;  // XY box grown by r
+    double centre_z_max;            // z_max + r
+    double plane_centre_z0, plane_gx, plane_gy;  // centre z on the plane <= z0 + gx x + gy y (+inf if vertical)
+  };
   double radius_mm_;
   std::vector<DropTriangle> triangles_;
+  std::vector<Bound> bounds_;
   TriangleBins bins_;
 };
 

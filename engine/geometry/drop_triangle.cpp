@@ -25,6 +25,7 @@ bool offer(double centre_z, CCPoint::Contact kind, Vec3 cc, std::int64_t face, d
 bool vertex_drop(const DropTriangle& tri, double x, double y, double r, double& best, CCPoint& contact) {
   bool improved = false;
   for (const Vec3& v : tri.v) {
+    if (!(v.z + r > best)) continue;  // cannot win even straight above the vertex
     const double dx = x - v.x, dy = y - v.y;
     const double d2 = dx * dx + dy * dy;
     if (d2 > r * r) continue;
@@ -33,26 +34,24 @@ bool vertex_drop(const DropTriangle& tri, double x, double y, double r, double& 
   return improved;
 }
 
-// Ball against segment p -> q, solved in the vertical plane of the segment (see header).
-bool edge_drop(Vec3 p, Vec3 q, std::int64_t face, double x, double y, double r, double& best,
-               CCPoint& contact) {
-  const double ex = q.x - p.x, ey = q.y - p.y, ez = q.z - p.z;
-  const double length_xy = std::sqrt(ex * ex + ey * ey);
-  if (length_xy <= 1e-12 * (1 + std::abs(ez))) return false;  // vertical: its top vertex is the contact
-  const double ux = ex / length_xy, uy = ey / length_xy;
+// Ball against edge k (p -> q), solved in the vertical plane of the edge (see header).
+bool edge_drop(const DropTriangle& tri, int k, double x, double y, double r, double& best, CCPoint& contact) {
+  const DropTriangle::Edge& e = tri.edge[k];
+  if (e.length_xy == 0) return false;  // vertical: its top vertex is the contact
+  const Vec3 p = tri.v[k], q = tri.v[(k + 1) % 3];
   const double wx = x - p.x, wy = y - p.y;
-  const double d = wx * uy - wy * ux;  // signed XY distance from the segment's line
+  const double d = wx * e.uy - wy * e.ux;  // signed XY distance from the edge's line
   if (d * d >= r * r) return false;
+  const double t_centre = wx * e.ux + wy * e.uy;  // along the edge from p, in XY mm
+  // The centre rises at most r above the line at t_centre: skip the square root when that cannot win.
+  if (!(p.z + e.slope * t_centre + r * e.secant > best)) return false;
   const double s = std::sqrt(r * r - d * d);  // radius of the ball's section in the edge's vertical plane
-  const double t_centre = wx * ux + wy * uy;  // along the edge from p, in XY mm
-  const double m = ez / length_xy;            // slope dz per XY mm
-  const double root = std::sqrt(1 + m * m);
-  const double t_contact = t_centre + s * m / root;
-  if (t_contact < -kInsideSlack * length_xy || t_contact > length_xy * (1 + kInsideSlack)) return false;
-  const double centre_z = p.z + m * t_centre + s * root;
-  const double f = t_contact / length_xy;
-  const Vec3 cc{p.x + ex * f, p.y + ey * f, p.z + ez * f};
-  return offer(centre_z, CCPoint::Contact::Edge, cc, face, best, contact);
+  const double t_contact = t_centre + s * e.slope / e.secant;
+  if (t_contact < -kInsideSlack * e.length_xy || t_contact > e.length_xy * (1 + kInsideSlack)) return false;
+  const double centre_z = p.z + e.slope * t_centre + s * e.secant;
+  const double f = t_contact / e.length_xy;
+  const Vec3 cc{p.x + (q.x - p.x) * f, p.y + (q.y - p.y) * f, p.z + (q.z - p.z) * f};
+  return offer(centre_z, CCPoint::Contact::Edge, cc, tri.face, best, contact);
 }
 
 bool facet_drop(const DropTriangle& tri, double x, double y, double r, double& best, CCPoint& contact) {
@@ -100,6 +99,21 @@ DropTriangle make_drop_triangle(Vec3 a, Vec3 b, Vec3 c, std::int64_t face) {
     tri.inv_normal_z = tri.plane_gx = tri.plane_gy = tri.plane_z0 = 0;
   }
   tri.face = face;
+  for (int k = 0; k < 3; ++k) {
+    const Vec3 p = tri.v[k], q = tri.v[(k + 1) % 3];
+    const double ex = q.x - p.x, ey = q.y - p.y, ez = q.z - p.z;
+    const double length_xy = std::sqrt(ex * ex + ey * ey);
+    DropTriangle::Edge& e = tri.edge[k];
+    if (length_xy <= 1e-12 * (1 + std::abs(ez))) {
+      e = {0, 0, 0, 0, 1};
+      continue;
+    }
+    e.ux = ex / length_xy;
+    e.uy = ey / length_xy;
+    e.length_xy = length_xy;
+    e.slope = ez / length_xy;
+    e.secant = std::sqrt(1 + e.slope * e.slope);
+  }
   return tri;
 }
 
@@ -123,9 +137,7 @@ bool drop_on_triangle(const DropTriangle& tri, double x_mm, double y_mm, double 
   // plane); otherwise the highest of the edge and vertex contacts is.
   if (facet_drop(tri, x_mm, y_mm, r, best_centre_z, contact)) return true;
   bool improved = vertex_drop(tri, x_mm, y_mm, r, best_centre_z, contact);
-  improved |= edge_drop(tri.v[0], tri.v[1], tri.face, x_mm, y_mm, r, best_centre_z, contact);
-  improved |= edge_drop(tri.v[1], tri.v[2], tri.face, x_mm, y_mm, r, best_centre_z, contact);
-  improved |= edge_drop(tri.v[2], tri.v[0], tri.face, x_mm, y_mm, r, best_centre_z, contact);
+  for (int k = 0; k < 3; ++k) improved |= edge_drop(tri, k, x_mm, y_mm, r, best_centre_z, contact);
   return improved;
 }
 

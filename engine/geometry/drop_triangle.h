@@ -25,6 +25,11 @@ struct DropTriangle {
   double plane_z0, plane_gx, plane_gy, inv_normal_z;
   bool has_plane;
   std::int64_t face;              // face index in the design mesh
+  // Edge k runs v[k] -> v[(k+1)%3]: XY unit direction, XY length, slope dz per XY mm, sqrt(1 + slope^2).
+  // length_xy = 0 marks a vertical edge (left to its top vertex).
+  struct Edge {
+    double ux, uy, length_xy, slope, secant;
+  } edge[3];
 };
 
 /// Prepares triangle (a, b, c) with face index `face`.
