@@ -14,6 +14,11 @@ class DropCutterProbe : public TipProbe {
     if (!d.hit) return std::nullopt;
     return d.tip_z_mm;
   }
+  std::optional<double> tip_z_above_mm(double x_mm, double y_mm, double floor_tip_z_mm) const override {
+    const DropResult d = drop_cutter_.drop_above(x_mm, y_mm, floor_tip_z_mm);
+    if (!d.hit || !(d.tip_z_mm > floor_tip_z_mm)) return std::nullopt;
+    return d.tip_z_mm;
+  }
   double radius_mm() const override { return drop_cutter_.radius_mm(); }
 
  private:

@@ -11,23 +11,31 @@ struct Deepest {
   Vec3 drop_tip;  // probe point at the deepest sample
 };
 
-Deepest deepest_sample(const TipProbe& probe, const Vec3& a, const Vec3& b, const GougeGuardOptions& o) {
+// Deepest sample deeper than `floor_depth_mm` (depth 0 when none is): each drop only asks whether the part
+// rises above the segment by more than the deepest depth found so far.
+Deepest deepest_sample(const TipProbe& probe, const Vec3& a, const Vec3& b, const GougeGuardOptions& o,
+                       double floor_depth_mm) {
   const double xy = std::hypot(b.x - a.x, b.y - a.y);
   Deepest d;
   if (xy < 1e-9) return d;  // vertical: below-ness at an end is the end's own business
-  const int n = std::max(o.samples_per_segment, static_cast<int>(std::ceil(xy / o.max_sample_spacing_mm)));
+  const double spacing = sample_spacing_mm(o, probe.radius_mm());
+  const int n = std::max(o.samples_per_segment, static_cast<int>(std::ceil(xy / spacing)) - 1);
+  double floor = floor_depth_mm;
   for (int k = 1; k <= n; ++k) {
     const double t = static_cast<double>(k) / (n + 1);
     const Vec3 p = a + (b - a) * t;
-    const auto z = probe.tip_z_mm(p.x, p.y);
-    if (z && *z - p.z > d.depth_mm) d = {*z - p.z, {p.x, p.y, *z}};
+    const auto z = probe.tip_z_above_mm(p.x, p.y, p.z + floor);
+    if (z && *z - p.z > floor) {
+      d = {*z - p.z, {p.x, p.y, *z}};
+      floor = d.depth_mm;
+    }
   }
   return d;
 }
 
 double refine(const TipProbe& probe, const Vec3& a, const Vec3& b, const GougeGuardOptions& o, int depth,
               std::vector<Vec3>& inserted) {
-  const Deepest d = deepest_sample(probe, a, b, o);
+  const Deepest d = deepest_sample(probe, a, b, o, 0);
   const double xy = std::hypot(b.x - a.x, b.y - a.y);
   if (d.depth_mm <= o.refine_fraction * o.tolerance_mm || depth >= o.max_depth || xy < o.min_segment_mm) return d.depth_mm;
   refine(probe, a, d.drop_tip, o, depth + 1, inserted);
@@ -38,9 +46,26 @@ double refine(const TipProbe& probe, const Vec3& a, const Vec3& b, const GougeGu
 
 }  // namespace
 
+double sample_spacing_mm(const GougeGuardOptions& o, double radius_mm) {
+  if (o.max_sample_spacing_mm > 0) return o.max_sample_spacing_mm;
+  return std::max(1e-3, std::sqrt(8 * radius_mm * (1 - o.refine_fraction) * o.tolerance_mm));
+}
+
 double segment_gouge_mm(const TipProbe& probe, const Vec3& a_tip, const Vec3& b_tip,
                         const GougeGuardOptions& options) {
-  return deepest_sample(probe, a_tip, b_tip, options).depth_mm;
+  return deepest_sample(probe, a_tip, b_tip, options, 0).depth_mm;
+}
+
+bool segment_dips_below(const TipProbe& probe, const Vec3& a, const Vec3& b, const GougeGuardOptions& o,
+                        double depth_mm) {
+  const double xy = std::hypot(b.x - a.x, b.y - a.y);
+  if (xy < 1e-9) return false;
+  const int n = std::max(o.samples_per_segment, static_cast<int>(std::ceil(xy / sample_spacing_mm(o, probe.radius_mm()))) - 1);
+  for (int k = 1; k <= n; ++k) {
+    const Vec3 p = a + (b - a) * (static_cast<double>(k) / (n + 1));
+    if (probe.tip_z_above_mm(p.x, p.y, p.z + depth_mm)) return true;
+  }
+  return false;
 }
 
 double refine_segment(const TipProbe& probe, const Vec3& a_tip, const Vec3& b_tip, const GougeGuardOptions& options,

@@ -28,7 +28,7 @@ PathWriter::PathWriter(const PathSettings& settings) : settings_(settings) {
 Vec3 PathWriter::tip_of(const Vec3& cl_mm) {
   Vec3 tip{cl_mm.x, cl_mm.y, cl_mm.z - settings_.radius_mm};
   if (settings_.exact) {
-    if (const auto z = settings_.probe->tip_z_mm(tip.x, tip.y); z && *z > tip.z) {
+    if (const auto z = settings_.probe->tip_z_above_mm(tip.x, tip.y, tip.z)) {
       if (*z - tip.z > settings_.gouge.tolerance_mm) ++stats_.lifted_points;
       tip.z = *z;
     }
@@ -60,10 +60,10 @@ void PathWriter::rapid_at_safe_height_to(const Vec3& tip) {
   if (settings_.probe) {
     GougeGuardOptions check = settings_.gouge;
     check.max_sample_spacing_mm = std::max(0.05, settings_.radius_mm / 4);
-    const double depth = segment_gouge_mm(*settings_.probe, at_tip_, to, check);
-    if (depth > 0)
-      throw common::InputError("--safe-z " + mm(settings_.safe_z_mm) + " mm is too low: the rapid to (" + mm(to.x) +
-                               ", " + mm(to.y) + ") would pass " + mm(depth) + " mm into the part");
+    if (segment_dips_below(*settings_.probe, at_tip_, to, check, 0))
+      throw common::InputError("--safe-z " + mm(settings_.safe_z_mm) + " mm is too low: the rapid from (" +
+                               mm(at_tip_.x) + ", " + mm(at_tip_.y) + ") to (" + mm(to.x) + ", " + mm(to.y) +
+                               ") would pass through the part");
   }
   push(rapid_to(to), true);  // a job re-entered here starts at the safe height above the next row
 }

@@ -61,7 +61,8 @@ PlanResult run_plan_pipeline(const TriMesh& design_mesh, const PlanRequest& requ
   s.area_in_mm2 = visible.area_in_mm2;
   s.area_left_out_mm2 = visible.area_left_out_mm2;
   if (visible.mesh.n_faces() == 0) throw common::InputError("no part of the mesh is visible from +Z");
-  const DropCutter drop_cutter(visible.mesh, request.radius_mm);
+  result.drop_cutter = std::make_shared<const DropCutter>(visible.mesh, request.radius_mm);
+  const DropCutter& drop_cutter = *result.drop_cutter;
   const DropCutterProbe probe(drop_cutter);
   clock.lap("visible_and_index");
 

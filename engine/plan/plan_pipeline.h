@@ -2,6 +2,7 @@
 // The one place the planning chain is spelled out:
 //   design mesh -> visible from +Z -> drop-cutter -> [spiral] offset + local subdivision -> spiral rows -> moves
 //                                                 -> [parallel] drive planes, drop-cutter samples -> moves
+#include <memory>
 #include <optional>
 
 #include "engine/offset/refine_offset.h"
@@ -9,6 +10,8 @@
 #include "engine/plan/plan_summary.h"
 
 namespace engine {
+
+class DropCutter;
 
 enum class PlanStrategy { spiral, parallel };
 
@@ -34,6 +37,7 @@ struct PlanResult {
   ToolPath path;                               // empty when stopped after subdivision
   PlanSummary summary;                         // triangles_in, seconds and memory filled by the caller too
   std::optional<RefinedOffset> refined;        // spiral strategy: the offset mesh the spiral walked
+  std::shared_ptr<const DropCutter> drop_cutter;  // over the visible design region, for the post's gouge guard
 };
 
 /// Runs the chain on `design_mesh` (faces oriented towards +Z). InputError for bad radius/scallop, a vertex

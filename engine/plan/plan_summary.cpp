@@ -32,6 +32,8 @@ std::string plan_summary_json(const PlanSummary& s) {
   j["area_left_out_mm2"] = s.area_left_out_mm2;
   j["area_left_out_fraction"] = s.area_in_mm2 > 0 ? s.area_left_out_mm2 / s.area_in_mm2 : 0.0;
   j["interval_flat_mm"] = s.interval_flat_mm;
+  j["program_bytes"] = s.program_bytes;
+  j["program_blocks"] = s.program_blocks;
   j["seconds"] = s.seconds;
   j["peak_memory_mb"] = s.peak_memory_mb;
   nlohmann::ordered_json stages = nlohmann::ordered_json::object();

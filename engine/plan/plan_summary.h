@@ -29,6 +29,7 @@ struct PlanSummary {
   double machining_time_s = 0;          // programmed feeds + rapids at the machine's rate
   double area_in_mm2 = 0, area_left_out_mm2 = 0;  // design area, and the part not visible from +Z
   double interval_flat_mm = 0;          // Eq. 3 at this radius and scallop (the parallel spacing default)
+  std::size_t program_bytes = 0, program_blocks = 0;  // as posted (after merging)
   double seconds = 0;                   // wall time, load to program
   double peak_memory_mb = 0;            // process peak resident set (VmHWM)
   std::vector<std::pair<std::string, double>> stage_seconds;  // load, visible, refine, plan, write ...

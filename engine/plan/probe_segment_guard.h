@@ -11,7 +11,7 @@ class ProbeSegmentGuard : public SegmentGuard {
   /// Keeps a reference to `probe`, which must outlive the guard.
   ProbeSegmentGuard(const TipProbe& probe, GougeGuardOptions options) : probe_(probe), options_(options) {}
   bool segment_clear(const Vec3& from_tip, const Vec3& to_tip) const override {
-    return segment_gouge_mm(probe_, from_tip, to_tip, options_) <= options_.tolerance_mm;
+    return !segment_dips_below(probe_, from_tip, to_tip, options_, options_.tolerance_mm);
   }
 
  private:

@@ -12,6 +12,13 @@ class TipProbe {
   /// Tip height (mm) of the ball dropped onto the design mesh at (x, y); nothing where the ball misses it.
   /// Must be const and thread-safe.
   virtual std::optional<double> tip_z_mm(double x_mm, double y_mm) const = 0;
+  /// The tip height only when it is above `floor_tip_z_mm` (nothing otherwise, or where the ball misses): the
+  /// question a gouge check asks, which an indexed drop-cutter answers faster than the full drop.
+  virtual std::optional<double> tip_z_above_mm(double x_mm, double y_mm, double floor_tip_z_mm) const {
+    const auto z = tip_z_mm(x_mm, y_mm);
+    if (z && *z > floor_tip_z_mm) return z;
+    return std::nullopt;
+  }
   /// Ball radius (mm) the heights are for.
   virtual double radius_mm() const = 0;
 };
