@@ -157,19 +157,22 @@ void GcodeWriter::begin(const Vec3& start_tip_mm) {
   write_block(join({"S", format_decimal(settings_.spindle_rpm, 0)}) + (settings_.spindle_cw ? " M3" : " M4"), "spindle");
   account(0, report_.bytes - start_bytes, false);
   // Approach: up to safe Z first (the control's position is unknown), then XY, then down at the plunge feed.
+  // A start above the safe height is approached at its own height (never a move down to safe Z and back up).
   const int dec = settings_.decimals;
   const Vec3 from = state_.position_tip_mm;
-  std::size_t b = write_block("G0 Z" + format_decimal(settings_.safe_z_mm, dec), "approach");
-  account(std::fabs(settings_.safe_z_mm - from.z) / settings_.rapid_mm_per_min * 60, b, false);
-  b = write_block(join({"X", format_decimal(start_tip_mm.x, dec)}) + join({" Y", format_decimal(start_tip_mm.y, dec)}), "approach");
+  const double approach_z = std::max(settings_.safe_z_mm, start_tip_mm.z);
+  std::size_t b = write_block(join({"G0 Z", format_decimal(approach_z, dec)}), "approach");
+  account(std::fabs(approach_z - from.z) / settings_.rapid_mm_per_min * 60, b, false);
+  b = write_block(join({"X", format_decimal(start_tip_mm.x, dec), " Y", format_decimal(start_tip_mm.y, dec)}),
+                  "approach");
   account(std::hypot(start_tip_mm.x - from.x, start_tip_mm.y - from.y) / settings_.rapid_mm_per_min * 60, b, false);
   report_.prologue_moves = 2;
   motion_known_ = true;
   xyz_known_[0] = xyz_known_[1] = xyz_known_[2] = true;
-  if (format_decimal(start_tip_mm.z, dec) != format_decimal(settings_.safe_z_mm, dec)) {
-    b = write_block("G1 Z" + format_decimal(start_tip_mm.z, dec) + " F" +
-                        format_decimal(settings_.plunge_feed_mm_per_min, dec), "approach");
-    account(std::fabs(settings_.safe_z_mm - start_tip_mm.z) / settings_.plunge_feed_mm_per_min * 60, b, true);
+  if (format_decimal(start_tip_mm.z, dec) != format_decimal(approach_z, dec)) {
+    b = write_block(join({"G1 Z", format_decimal(start_tip_mm.z, dec), " F",
+                          format_decimal(settings_.plunge_feed_mm_per_min, dec)}), "approach");
+    account((approach_z - start_tip_mm.z) / settings_.plunge_feed_mm_per_min * 60, b, true);
     report_.prologue_moves = 3;
   }
 }
@@ -250,11 +253,13 @@ void GcodeWriter::move(const Move& m) {
 void GcodeWriter::end() {
   if (!began_ || ended_) throw common::RuntimeError("internal: GcodeWriter::end() outside begin()");
   ended_ = true;
+  // Retract straight up to the safe height when the path ends below it (never down to it).
   const Vec3 at = state_.position_tip_mm;
-  if (format_decimal(at.z, settings_.decimals) != format_decimal(settings_.safe_z_mm, settings_.decimals)) {
+  const std::string safe = format_decimal(settings_.safe_z_mm, settings_.decimals);
+  if (at.z < settings_.safe_z_mm && format_decimal(at.z, settings_.decimals) != safe) {
     const std::string g0 = state_.motion == MotionMode::Rapid ? "" : "G0 ";
-    const std::size_t b = write_block(g0 + join({"Z", format_decimal(settings_.safe_z_mm, settings_.decimals)}), "retract");
-    account(std::fabs(settings_.safe_z_mm - at.z) / settings_.rapid_mm_per_min * 60, b, false);
+    const std::size_t b = write_block(join({g0, "Z", safe}), "retract");
+    account((settings_.safe_z_mm - at.z) / settings_.rapid_mm_per_min * 60, b, false);
     report_.epilogue_moves = 1;
   }
   std::size_t b = write_block("M5", "spindle stop");

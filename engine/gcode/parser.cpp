@@ -5,7 +5,7 @@
 #include <cmath>
 #include <string>
 
-#include "engine/gcode/program_name.h"
+#include "engine/gcode/header_lines.h"
 
 namespace engine {
 namespace {
@@ -238,52 +238,6 @@ class WordLexer {
   std::size_t pos_ = 0;
 };
 
-// "%_N_NAME_MPF" (or _SPF) in column 1.
-ParseResult parse_header(std::string_view text, Block block, const DialectLimits& limits) {
-  const std::size_t line = block.line_number;
-  std::string clean;
-  for (char c : text) {
-    if (!is_control(c)) clean.push_back(c);
-  }
-  while (!clean.empty() && (clean.back() == ' ' || clean.back() == '\t')) clean.pop_back();
-  if (clean.size() < 9 || clean.compare(0, 4, "%_N_") != 0) {
-    return {make_error(line, 1, GcodeErrorKind::BadHeader, "bad header '" + clean + "': expected %_N_NAME_MPF")};
-  }
-  const std::string suffix = clean.substr(clean.size() - 4);
-  if (suffix != "_MPF" && suffix != "_SPF") {
-    return {make_error(line, clean.size() - 3, GcodeErrorKind::BadHeader,
-                       "bad header '" + clean + "': the name must end in _MPF or _SPF")};
-  }
-  const std::string name = clean.substr(4, clean.size() - 8);
-  if (const std::string problem = program_name_problem(name, limits.program_name_max_chars); !problem.empty()) {
-    return {make_error(line, 5, GcodeErrorKind::BadHeader, "bad header: " + problem)};
-  }
-  block.kind = BlockKind::Header;
-  block.program_name = name;
-  block.program_suffix = suffix.substr(1);
-  return {std::move(block)};
-}
-
-ParseResult parse_path(std::string_view text, Block block) {
-  std::string value(text.substr(7));
-  while (!value.empty() && (value.back() == ' ' || value.back() == '\t')) value.pop_back();
-  for (std::size_t i = 0; i < value.size(); ++i) {
-    const char c = value[i];
-    if (std::isalnum(static_cast<unsigned char>(c)) == 0 && c != '_' && c != '/') {
-      return {make_error(block.line_number, 8 + i, GcodeErrorKind::BadHeader,
-                         "bad path line: '" + std::string(1, c) + "' in " + value)};
-    }
-  }
-  if (value.compare(0, 4, "/_N_") != 0) {
-    return {make_error(block.line_number, 8, GcodeErrorKind::BadHeader,
-                       "bad path line: '" + value + "' does not start with /_N_")};
-  }
-  block.kind = BlockKind::Path;
-  block.path = value;
-  block.comment = std::string(text.substr(1));
-  return {std::move(block)};
-}
-
 }  // namespace
 
 GcodeError block_too_long_error(std::size_t line_number, std::size_t length_chars, const DialectLimits& limits) {
@@ -309,8 +263,8 @@ ParseResult parse_block(std::string_view line, std::size_t line_number, const Di
   std::size_t first = 0;
   while (first < line.size() && is_control(line[first])) ++first;
   const std::string_view text = line.substr(first);
-  if (!text.empty() && text[0] == '%') return parse_header(text, std::move(block), limits);
-  if (text.compare(0, 7, ";$PATH=") == 0) return parse_path(text, std::move(block));
+  if (!text.empty() && text[0] == '%') return parse_header_line(text, std::move(block), limits);
+  if (text.compare(0, 7, ";$PATH=") == 0) return parse_path_line(text, std::move(block));
   WordLexer lexer(line, block, limits);
   if (!lexer.run()) return {lexer.error_};
   return {std::move(block)};

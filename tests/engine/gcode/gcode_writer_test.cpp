@@ -111,6 +111,23 @@ TEST(GcodeWriter, SmallProgramMatchesTheGoldenFileByteForByte) {
   for (char c : program) EXPECT_TRUE(c == '\n' || (c >= 0x20 && c < 0x7F));
 }
 
+TEST(GcodeWriter, ApproachAndRetractNeverMoveDownToTheSafeHeight) {
+  // A path that starts and ends above the safe height (Z10): approach at its own height, no retract.
+  ToolPath high(Vec3{5, 5, 30});
+  high.move(rapid_to({5, 5, 12}));
+  high.move(feed_to({5, 5, -1}, 200));
+  high.move(rapid_to({5, 5, 25}));
+  PostSettings settings;
+  settings.block_numbers = false;
+  const std::string program = post_plain(high, settings);
+  EXPECT_NE(program.find("\nG0 Z30\nX5 Y5\nZ12\nG1 Z-1 F200\nG0 Z25\nM5\nM30\n"), std::string::npos) << program;
+  // One that starts below: up to safe Z first, XY, then down at the plunge feed; ends with the retract.
+  ToolPath low(Vec3{1, 2, -1});
+  low.move(feed_to({3, 2, -1}, 900));
+  const std::string p2 = post_plain(low, settings);
+  EXPECT_NE(p2.find("\nG0 Z10\nX1 Y2\nG1 Z-1 F300\nX3 F900\nG0 Z10\nM5\n"), std::string::npos) << p2;
+}
+
 TEST(GcodeWriter, NumberFormatIsCompact) {
   EXPECT_EQ(GcodeWriter::format_number(10.0, 3), "10");
   EXPECT_EQ(GcodeWriter::format_number(-0.5, 3), "-.5");

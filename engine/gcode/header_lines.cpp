@@ -1,0 +1,65 @@
+#include "engine/gcode/header_lines.h"
+
+#include <cctype>
+#include <string>
+
+#include "engine/gcode/program_name.h"
+
+namespace engine {
+namespace {
+
+bool is_control(char c) { return static_cast<unsigned char>(c) < 0x20; }
+
+GcodeError make_error(std::size_t line, std::size_t column, GcodeErrorKind kind, std::string reason) {
+  return GcodeError{line, column, kind, std::move(reason)};
+}
+
+}  // namespace
+
+// "%_N_NAME_MPF" (or _SPF) in column 1.
+ParseResult parse_header_line(std::string_view text, Block block, const DialectLimits& limits) {
+  const std::size_t line = block.line_number;
+  std::string clean;
+  for (char c : text) {
+    if (!is_control(c)) clean.push_back(c);
+  }
+  while (!clean.empty() && (clean.back() == ' ' || clean.back() == '\t')) clean.pop_back();
+  if (clean.size() < 9 || clean.compare(0, 4, "%_N_") != 0) {
+    return {make_error(line, 1, GcodeErrorKind::BadHeader, "bad header '" + clean + "': expected %_N_NAME_MPF")};
+  }
+  const std::string suffix = clean.substr(clean.size() - 4);
+  if (suffix != "_MPF" && suffix != "_SPF") {
+    return {make_error(line, clean.size() - 3, GcodeErrorKind::BadHeader,
+                       "bad header '" + clean + "': the name must end in _MPF or _SPF")};
+  }
+  const std::string name = clean.substr(4, clean.size() - 8);
+  if (const std::string problem = program_name_problem(name, limits.program_name_max_chars); !problem.empty()) {
+    return {make_error(line, 5, GcodeErrorKind::BadHeader, "bad header: " + problem)};
+  }
+  block.kind = BlockKind::Header;
+  block.program_name = name;
+  block.program_suffix = suffix.substr(1);
+  return {std::move(block)};
+}
+
+ParseResult parse_path_line(std::string_view text, Block block) {
+  std::string value(text.substr(7));
+  while (!value.empty() && (value.back() == ' ' || value.back() == '\t')) value.pop_back();
+  for (std::size_t i = 0; i < value.size(); ++i) {
+    const char c = value[i];
+    if (std::isalnum(static_cast<unsigned char>(c)) == 0 && c != '_' && c != '/') {
+      return {make_error(block.line_number, 8 + i, GcodeErrorKind::BadHeader,
+                         "bad path line: '" + std::string(1, c) + "' in " + value)};
+    }
+  }
+  if (value.compare(0, 4, "/_N_") != 0) {
+    return {make_error(block.line_number, 8, GcodeErrorKind::BadHeader,
+                       "bad path line: '" + value + "' does not start with /_N_")};
+  }
+  block.kind = BlockKind::Path;
+  block.path = value;
+  block.comment = std::string(text.substr(1));
+  return {std::move(block)};
+}
+
+}  // namespace engine
