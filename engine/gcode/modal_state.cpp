@@ -147,9 +147,14 @@ ModalState::Effect ModalState::apply(const Block& b, const DialectLimits& limits
     const std::size_t col = b.i ? b.i.column : b.j ? b.j.column : b.k ? b.k.column : b.cr.column;
     return fail(line, col, GcodeErrorKind::StateError, "I/J/K/CR= without G2 or G3");
   }
-  if (b.has_axis_words()) {
+  if (b.cr && !b.has_axis_words()) {
+    return fail(line, b.cr.column, GcodeErrorKind::StateError, "CR= needs an end point (X, Y)");
+  }
+  // An arc with a centre but no end point is a full circle (end = start), as on the control.
+  const bool full_circle = arc_mode && !b.has_axis_words() && (b.i || b.j) && !b.cr;
+  if (b.has_axis_words() || full_circle) {
     const Vec3 to = target_of(b, next);
-    const std::size_t col = b.x ? b.x.column : b.y ? b.y.column : b.z.column;
+    const std::size_t col = b.x ? b.x.column : b.y ? b.y.column : b.z ? b.z.column : b.i ? b.i.column : b.j.column;
     for (double v : {to.x, to.y, to.z}) {
       if (std::fabs(v) > limits.coordinate_max_abs_mm) {
         return fail(line, col, GcodeErrorKind::OutOfRange, "value out of range: position " + format_decimal(v, 3));

@@ -67,6 +67,19 @@ TEST(ModalState, ArcsWithCentreAndWithRadius) {
   EXPECT_NEAR(e.move->arc_centre_mm.y, 10, 1e-9);
 }
 
+TEST(ModalState, ACentreWithoutAnEndPointIsAFullCircle) {
+  ModalState s;
+  ASSERT_TRUE(run(s, "G1 X10 Y0 Z-1 F500").ok());
+  const auto e = run(s, "G2 I-10");
+  ASSERT_TRUE(e.ok());
+  ASSERT_TRUE(e.move);
+  EXPECT_EQ(e.move->kind, MoveKind::ArcCw);
+  EXPECT_EQ(e.move->end_tip_mm, (Vec3{10, 0, -1}));
+  EXPECT_EQ(e.move->arc_centre_mm.x, 0);
+  EXPECT_FALSE(run(s, "G2").move);  // the mode alone moves nothing
+  EXPECT_EQ(run(s, "G2 CR=5").error->kind, GcodeErrorKind::StateError);  // CR= needs an end point
+}
+
 TEST(ModalState, RefusesArcsThatDoNotCloseAndStateErrors) {
   ModalState s;
   ASSERT_TRUE(run(s, "G1 X10 Y0 F500").ok());
