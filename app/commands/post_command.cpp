@@ -53,6 +53,27 @@ int run_check(const PostOptions& o, const common::MachineProfile& machine) {
   return common::kExitOk;
 }
 
+// The re-post keeps the motion only (one tool, one spindle speed): a program that changes the tool, spindle,
+// feed mode or stops between its moves is refused rather than silently flattened.
+engine::BlockObserver motion_only_guard(const std::string& program, const engine::ToolPath& moves) {
+  auto spindle_stopped = std::make_shared<bool>(false);  // an M5 after the first move
+  return [&program, &moves, spindle_stopped](const engine::Block& b, const engine::ModalState&, std::size_t) {
+    if (moves.moves().empty()) return;
+    const auto& spindle = b.m_word(engine::MGroup::Spindle);
+    const auto& stop = b.m_word(engine::MGroup::Stop);
+    const bool ends = stop && (*stop == 2 || *stop == 30 || *stop == 17);
+    const bool changes = b.t || b.d || b.s || b.m_word(engine::MGroup::ToolChange) || (stop && !ends) ||
+                         (spindle && *spindle != 5) || b.non_modal || b.g_word(engine::GGroup::FeedMode) ||
+                         b.g_word(engine::GGroup::Units) || b.g_word(engine::GGroup::WorkOffset);
+    if (changes || (*spindle_stopped && b.has_axis_words())) {
+      throw common::InputError(program + ":" + std::to_string(b.line_number) +
+                               ": post re-posts programs with one tool and spindle setting only; this block changes "
+                               "tool, spindle, units, offsets or stops between moves");
+    }
+    if (spindle && *spindle == 5) *spindle_stopped = true;
+  };
+}
+
 engine::PostSettings settings_for(const PostOptions& o, const common::MachineProfile& machine,
                                   const engine::ReadResult& read) {
   common::ToolProfile tool;
@@ -93,7 +114,8 @@ int run_repost(const PostOptions& o, const common::MachineProfile& machine) {
   // moves of the path, never a plunge from an assumed Z0).
   read.start_tip_mm = {0, 0, machine.safe_z_mm};
   engine::ToolPath moves;
-  const engine::ReadResult r = engine::read_program_file_or_throw(o.program, moves, read);
+  const engine::ReadResult r = engine::read_program_file(o.program, moves, read, motion_only_guard(o.program, moves));
+  if (!r.ok()) throw engine::GcodeInputError(o.program, r.errors.front());
   const engine::PostSettings settings = settings_for(o, machine, r);
   engine::MergeOptions merge;
   merge.chord_tolerance_mm = o.tolerance_mm;

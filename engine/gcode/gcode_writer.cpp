@@ -95,7 +95,9 @@ std::string GcodeWriter::format_number(double value, int decimals) { return form
 
 void GcodeWriter::write_line(const std::string& text) {
   if (text.size() > settings_.block_length_max_chars) {
-    throw common::RuntimeError("internal: a block of " + std::to_string(text.size()) + " characters exceeds the limit");
+    throw common::InputError("line '" + text.substr(0, 40) + "...' has " + std::to_string(text.size()) +
+                             " characters: the control accepts at most " +
+                             std::to_string(settings_.block_length_max_chars));
   }
   out_ << text << '\n';
   if (!out_) throw common::RuntimeError("cannot write the program");

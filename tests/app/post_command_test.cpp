@@ -95,6 +95,10 @@ TEST(PostCommand, BadUsageIsExitTwoOnOneLine) {
   r = run_command(spiraldnc_binary() + " post " + bad.string() + " -o " + (dir.path() / "y.mpf").string());
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find(bad.string() + ":1:7: unknown word 'Q2'"), std::string::npos) << r.err;
+  const auto two_tools = dir.write("two.mpf", "T1 D1 S1000 M3\nG0 Z5\nG1 X1 F100\nT2 D1\nG1 X2\nM30\n");
+  r = run_command(spiraldnc_binary() + " post " + two_tools.string() + " -o " + (dir.path() / "z.mpf").string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find(two_tools.string() + ":4: post re-posts programs with one tool"), std::string::npos) << r.err;
   r = run_command(spiraldnc_binary() + " post --check /nonexistent.mpf");
   EXPECT_EQ(r.exit_code, 2);
 }
