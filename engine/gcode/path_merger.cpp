@@ -126,20 +126,41 @@ bool PathMerger::fit_arc(std::size_t first, std::size_t last, ArcFit& fit) const
   return true;
 }
 
+// Galloping search: spans of 3, 6, 12 ... points until one fails, then bisection between the last fit and
+// the first failure: O(span log span) point checks instead of O(span^2). Fits are nearly monotonic in the
+// span; the arc returned is always one that fit_arc() accepted.
 std::size_t PathMerger::longest_arc_end(std::size_t first, ArcFit& fit) const {
-  std::size_t best = first;
   const std::size_t limit = std::min(run_.size() - 1, first + options_.max_span_points);
+  if (first + 3 > limit) return first;
   ArcFit candidate;
-  for (std::size_t last = first + 3; last <= limit; ++last) {
-    if (!fit_arc(first, last, candidate)) {
-      if (best != first) break;  // grew as far as it fits
-      if (last >= first + 6) break;
-      continue;
+  std::size_t good = first;
+  std::size_t span = 3;
+  std::size_t bad = limit + 1;
+  while (first + span <= limit) {
+    if (!fit_arc(first, first + span, candidate)) {
+      bad = first + span;
+      break;
     }
-    best = last;
+    good = first + span;
     fit = candidate;
+    span *= 2;
   }
-  return best;
+  if (good == first) return first;
+  if (bad == limit + 1 && good < limit && fit_arc(first, limit, candidate)) {
+    fit = candidate;
+    return limit;
+  }
+  std::size_t lo = good, hi = std::min(bad, limit + 1);  // lo fits, hi does not (or is past the limit)
+  while (hi - lo > 1) {
+    const std::size_t mid = lo + (hi - lo) / 2;
+    if (fit_arc(first, mid, candidate)) {
+      lo = mid;
+      fit = candidate;
+    } else {
+      hi = mid;
+    }
+  }
+  return lo;
 }
 
 void PathMerger::emit_from_run(std::size_t first, std::size_t last, const ArcFit* arc) {
