@@ -30,7 +30,7 @@ struct VerifyRequest {
 };
 
 struct VerifyResult {
-  ZMap machined;
+  ZMap machined{ZMapGrid{}, 0.0};   // empty until verify_moves fills it
   std::vector<double> design_top_mm;
   std::vector<double> error_mm;
   ErrorStats stats;

@@ -1,9 +1,218 @@
+// `spiraldnc bench table1`: the paper's Table 1, regenerated. For each shipped surface (data/concave.stl,
+// data/convex.stl, data/face.stl) with the paper's cutter radius / scallop / allowance:
+//   spiral exact | spiral paper mode | parallel at the spiral's path length | parallel at the same scallop
+// planned by the plan pipeline, cut into a Z-map (verify_moves) and compared with the design. Writes the
+// table to --out (docs/table1.md) and one error map per row beside it (docs/table1/<surface>-<method>.png);
+// prints one JSON line per row. `--write-data DIR` regenerates the shipped STL files (and the dry-run
+// sample, data/sample-part.stl) from engine/mesh/height_field_mesh.h and exits.
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
 #include "app/commands/bench/bench_table.h"
+#include "common/atomic_file.h"
+#include "common/error.h"
+#include "engine/mesh/height_field_mesh.h"
+#include "engine/mesh/mesh_loader.h"
+#include "engine/mesh/mesh_writer.h"
+#include "engine/plan/plan_pipeline.h"
+#include "engine/verify/design_raster.h"
+#include "engine/verify/error_map_png.h"
+#include "engine/verify/verify_run.h"
 
 namespace app {
+namespace {
+
+struct Table1Options {
+  std::string data_dir = "data", out = "docs/table1.md", write_data, only;
+  double grid_mm = 0.1;
+  int cells = 100;  // --write-data: height-field cells per side
+};
+
+struct Case {
+  const char* surface;   // data/<surface>.stl
+  const char* named;     // make_named_surface name it is generated from
+  const char* label;
+  double radius_mm, scallop_mm, allowance_mm;
+  const char* paper;     // the paper's Table 1 row, for comparison
+};
+
+constexpr Case kCases[] = {
+    {"concave", "bowl", "Concave surface", 4, 0.05, 0.08, "drive plane 2,112.19 mm: 0~0.208; proposed 2,098.12 mm: -"},
+    {"convex", "dome", "Convex surface", 4, 0.01, 0.019, "drive plane 2,010.45 mm: 0~0.601; proposed 2,007.69 mm: -"},
+    {"face", "face", "Face surface (cutter R1)", 1, 0.2, 0.2, "drive plane 6,609.86 mm: 0~0.449; proposed 6,591.49 mm: -"},
+};
+
+struct Row {
+  std::string method, png;
+  double spacing_mm = 0;  // parallel only
+  engine::PlanSummary plan;
+  double plan_seconds = 0;
+  engine::VerifyResult verify;
+};
+
+double seconds_since(std::chrono::steady_clock::time_point t) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+}
+
+std::string fixed(double v, int decimals) {
+  char b[64];
+  std::snprintf(b, sizeof b, "%.*f", decimals, v);
+  return b;
+}
+
+engine::TriMesh sample_part(int cells) {
+  // The face-like part scaled to 40 x 40 mm (heights too): small enough for a quick dry run.
+  engine::TriMesh mesh = engine::make_named_surface("face", cells);
+  for (const auto v : mesh.vertices()) mesh.set_point(v, mesh.point(v) * 0.4);
+  mesh.update_normals();
+  return mesh;
+}
+
+int write_data(const Table1Options& o) {
+  std::filesystem::create_directories(o.write_data);
+  for (const Case& c : kCases) {
+    const auto path = std::filesystem::path(o.write_data) / (std::string(c.surface) + ".stl");
+    engine::write_mesh(engine::make_named_surface(c.named, o.cells), path);
+    std::cout << "wrote " << path.string() << "\n";
+  }
+  const auto sample = std::filesystem::path(o.write_data) / "sample-part.stl";
+  engine::write_mesh(sample_part(40), sample);
+  std::cout << "wrote " << sample.string() << "\n";
+  return common::kExitOk;
+}
+
+Row plan_and_verify(const engine::TriMesh& design, const Case& c, const std::string& method,
+                    engine::PlanRequest request, const Table1Options& o) {
+  Row row;
+  row.method = method;
+  row.spacing_mm = request.parallel_spacing_mm;
+  const auto t = std::chrono::steady_clock::now();
+  engine::PlanResult planned = engine::run_plan_pipeline(design, request);
+  row.plan_seconds = seconds_since(t);
+  row.plan = planned.summary;
+  engine::VerifyRequest v;
+  v.radius_mm = c.radius_mm;
+  v.allowance_mm = c.allowance_mm;
+  v.grid_mm = o.grid_mm;
+  row.verify = engine::verify_moves(design, v, [&](engine::MoveSink& sink) { planned.path.replay(sink); });
+  return row;
+}
+
+engine::PlanRequest base_request(const engine::TriMesh& design, const Case& c) {
+  engine::PlanRequest r;
+  r.radius_mm = c.radius_mm;
+  r.scallop_mm = c.scallop_mm;
+  r.path.radius_mm = c.radius_mm;
+  r.path.safe_z_mm = engine::mesh_bounds(design).z_max_mm + 5;
+  return r;
+}
+
+std::vector<Row> run_case(const engine::TriMesh& design, const Case& c, const Table1Options& o) {
+  std::vector<Row> rows;
+  engine::PlanRequest spiral = base_request(design, c);
+  rows.push_back(plan_and_verify(design, c, "spiral exact", spiral, o));
+  spiral.mode = engine::RefineMode::paper;
+  rows.push_back(plan_and_verify(design, c, "spiral paper mode", spiral, o));
+  // Parallel at the spiral's length: path length is close to area / spacing, so scale the spacing by the
+  // length ratio until within 1 % (a few plans).
+  engine::PlanRequest parallel = base_request(design, c);
+  parallel.strategy = engine::PlanStrategy::parallel;
+  const double target = rows[0].plan.feed_length_mm;
+  double spacing = rows[0].plan.interval_flat_mm;
+  Row matched;
+  for (int k = 0; k < 5; ++k) {
+    parallel.parallel_spacing_mm = spacing;
+    matched = plan_and_verify(design, c, "parallel, same length", parallel, o);
+    const double ratio = matched.plan.feed_length_mm / target;
+    if (std::abs(ratio - 1) < 0.01) break;
+    spacing *= ratio;
+  }
+  rows.push_back(std::move(matched));
+  parallel.parallel_spacing_mm = rows[0].plan.interval_flat_mm;  // Eq. 3 at the same scallop
+  rows.push_back(plan_and_verify(design, c, "parallel, same scallop", parallel, o));
+  return rows;
+}
+
+std::string table_markdown(const std::vector<std::pair<const Case*, std::vector<Row>>>& all, const Table1Options& o) {
+  std::ostringstream md;
+  md << "# Table 1, regenerated\n\n"
+     << "The paper's Table 1 (Sec. 4) on the project's own surfaces (data/, 100 x 100 mm height fields from "
+        "engine/mesh/height_field_mesh.h), planned by the plan pipeline and verified on a Z-map of "
+     << o.grid_mm << " mm cells (engine/verify, exact swept-ball envelope).\n"
+     << "Regenerate: `spiraldnc bench table1` (from the repository root; writes this file and docs/table1/*.png).\n\n"
+     << "Under-cut = machined - design where positive (material left), over-cut = its negative part (gouge), "
+        "within = cells with -0.002 <= error <= allowance. Planning time is wall time on this machine.\n\n";
+  for (const auto& [c, rows] : all) {
+    md << "## " << c->label << ": cutter radius " << c->radius_mm << " mm, scallop " << c->scallop_mm
+       << " mm, allowance " << c->allowance_mm << " mm\n\n"
+       << "Paper: " << c->paper << "\n\n"
+       << "| method | spacing (mm) | path length (mm) | max under-cut (mm) | max over-cut (mm) | within allowance "
+          "(%) | coverage (%) | retractions | planning time (s) | error map |\n"
+       << "|---|---|---|---|---|---|---|---|---|---|\n";
+    for (const Row& r : rows) {
+      md << "| " << r.method << " | " << (r.spacing_mm > 0 ? fixed(r.spacing_mm, 3) : "-") << " | "
+         << fixed(r.plan.feed_length_mm, 1) << " | " << fixed(r.verify.stats.max_undercut_mm, 4) << " | "
+         << fixed(r.verify.stats.max_overcut_mm, 4) << " | " << fixed(r.verify.stats.within_allowance_pct, 2)
+         << " | " << fixed(r.verify.stats.coverage_pct, 2) << " | " << r.plan.retracts << " | "
+         << fixed(r.plan_seconds, 2) << " | [png](" << r.png << ") |\n";
+    }
+    md << "\n";
+  }
+  return md.str();
+}
+
+int run_table1(const Table1Options& o) {
+  if (!o.write_data.empty()) return write_data(o);
+  const std::filesystem::path out(o.out);
+  const std::filesystem::path png_dir = out.parent_path() / out.stem();
+  std::filesystem::create_directories(png_dir);
+  std::vector<std::pair<const Case*, std::vector<Row>>> all;
+  for (const Case& c : kCases) {
+    if (!o.only.empty() && o.only != c.surface) continue;
+    const engine::LoadedMesh design = engine::load_mesh(std::filesystem::path(o.data_dir) / (std::string(c.surface) + ".stl"));
+    std::vector<Row> rows = run_case(design.mesh, c, o);
+    for (Row& r : rows) {
+      std::string slug = std::string(c.surface) + "-" + r.method;
+      for (char& ch : slug) ch = std::isalnum(static_cast<unsigned char>(ch)) ? ch : '-';
+      while (slug.find("--") != std::string::npos) slug.erase(slug.find("--"), 1);
+      r.png = (out.stem() / (slug + ".png")).string();
+      const std::string title = std::string(c.surface) + ": " + r.method + " r" + fixed(c.radius_mm, 0) + " h" +
+                                fixed(c.scallop_mm, 3);
+      engine::write_error_map_png(png_dir / (slug + ".png"), r.verify.machined, r.verify.error_mm,
+                                  r.verify.stats, title);
+      const nlohmann::json line = {{"bench", "table1"}, {"surface", c.surface}, {"method", r.method},
+                                   {"path_length_mm", r.plan.feed_length_mm},
+                                   {"max_undercut_mm", r.verify.stats.max_undercut_mm},
+                                   {"max_overcut_mm", r.verify.stats.max_overcut_mm},
+                                   {"within_allowance_pct", r.verify.stats.within_allowance_pct},
+                                   {"retracts", r.plan.retracts}, {"planning_seconds", r.plan_seconds},
+                                   {"verify_seconds", r.verify.seconds}};
+      std::cout << line.dump() << std::endl;
+    }
+    all.emplace_back(&c, std::move(rows));
+  }
+  common::write_file_atomically(out, table_markdown(all, o));
+  return common::kExitOk;
+}
+
+}  // namespace
 
 void add_table1_bench(CLI::App& bench, CommandTable& table) {
-  table.push_back(not_built_command(bench, "table1", "Reproduce the paper's Table 1 into docs/table1.md"));
+  auto o = std::make_shared<Table1Options>();
+  CLI::App* sub = bench.add_subcommand("table1", "Reproduce the paper's Table 1 into docs/table1.md");
+  sub->add_option("--data", o->data_dir, "Folder of concave.stl, convex.stl, face.stl")->capture_default_str();
+  sub->add_option("--out", o->out, "Markdown table to write (PNGs go to <out folder>/<out stem>/)")
+      ->capture_default_str();
+  sub->add_option("--grid", o->grid_mm, "Z-map cell size in mm")->capture_default_str();
+  sub->add_option("--only", o->only, "Run one surface only (concave, convex or face)");
+  sub->add_option("--write-data", o->write_data, "Regenerate the data STL files into DIR and exit");
+  sub->add_option("--cells", o->cells, "Height-field cells per side for --write-data")->capture_default_str();
+  table.push_back({sub, [o]() { return run_table1(*o); }});
 }
 
 }  // namespace app
