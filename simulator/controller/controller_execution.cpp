@@ -42,6 +42,7 @@ void Controller::run_blocks(double now_s) {
     }
     const std::size_t block = executed_lines_ + 1;
     if (apply_block_faults(block, now_s)) continue;
+    if (state_ != ControlState::Receiving && state_ != ControlState::Running) return;  // reset, power off
     const std::string text = *buffer_.take_block();
     // The block could start when it was complete in the buffer, not when this tick saw it.
     const double arrived_s = block_arrivals_s_.empty() ? now_s : block_arrivals_s_.front();

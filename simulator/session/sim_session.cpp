@@ -5,6 +5,7 @@
 #include <utility>  // before Asio: Boost 1.74 awaitable.hpp uses std::exchange under C++20
 #include <boost/asio.hpp>
 #include <chrono>
+#include <csignal>
 #include <memory>
 
 #include "common/atomic_file.h"
@@ -33,7 +34,7 @@ class Session {
         signals_(io_, SIGINT, SIGTERM),
         timer_(io_),
         pacer_(static_cast<double>(o.baud) / o.port.bits_per_char(),
-               std::max(64.0, static_cast<double>(o.baud) / o.port.bits_per_char() * 0.02)) {
+               std::max(64.0, static_cast<double>(o.baud) / o.port.bits_per_char() * 0.05)) {
     if (o.link) link_ = std::make_unique<PtyLink>(*o.link, pty_.slave_path());
     if (o.trace) trace_ = std::make_unique<TraceWriter>(*o.trace);
     if (o.receive_to) program_ = std::make_unique<common::AtomicFileWriter>(*o.receive_to);
@@ -211,6 +212,8 @@ class Session {
 }  // namespace
 
 SessionResult run_sim_session(const SessionOptions& options, std::ostream& out) {
+  // A reader of our stdout may stop after the port line; a closed pipe must not kill the control.
+  std::signal(SIGPIPE, SIG_IGN);
   Session session(options, out);
   return session.run();
 }

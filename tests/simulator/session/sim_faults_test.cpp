@@ -1,0 +1,176 @@
+// Each --fault of the simulator process, and the receive mode, the HMI socket, --link and signals.
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/socket.h>
+#include <sys/un.h>
+#include <unistd.h>
+
+#include <thread>
+
+#include "simulator/session/sim_test_env.h"
+#include "support/pty_sim.h"
+#include "support/temp_dir.h"
+
+namespace {
+
+using test_support::make_test_program;
+using test_support::PtySender;
+using test_support::SimProcess;
+using test_support::TempDir;
+
+constexpr char kEot = 0x1A;
+
+std::string str(const std::filesystem::path& p) { return p.string(); }
+
+TEST(SimFaults, DropAtByteKillsTheLineThenTheControlTimesOut) {
+  TempDir dir;
+  const std::string machine = sim_test::machine_profile(dir, 4096, 120, 1024, 0.3);
+  const auto report = dir.path() / "report.json";
+  SimProcess sim({"--once", "--profile", machine, "--baud", "115200", "--speed", "1", "--report", str(report),
+                  "--fault", "drop-at-byte=300"});
+  PtySender sender(sim.port(), true);
+  // Far more than the pty holds: the sender must run into the dead line.
+  const auto sent = sender.write_all(make_test_program(6000, 0.5, 3000) + kEot, 5);
+  EXPECT_TRUE(sent.line_lost);
+  EXPECT_EQ(sim.wait(10), 1);
+  const auto r = sim_test::read_report(str(report));
+  EXPECT_EQ(r["bytes_received"], 300);
+  EXPECT_TRUE(r["line_dead"].get<bool>());
+  ASSERT_EQ(r["alarms"].size(), 1u);
+  EXPECT_EQ(r["alarms"][0]["kind"], "data_timeout");
+}
+
+TEST(SimFaults, ResetAtBlockClearsTheBufferAndKeepsThePosition) {
+  TempDir dir;
+  const auto report = dir.path() / "report.json", trace = dir.path() / "trace.csv";
+  SimProcess sim({"--once", "--baud", "115200", "--speed", "50", "--report", str(report), "--trace", str(trace),
+                  "--fault", "reset-at-block=20"});
+  PtySender sender(sim.port(), true);
+  sender.write_all(make_test_program(40, 1.0, 3000) + kEot, 3);
+  EXPECT_EQ(sim.wait(10), 0);
+  const auto r = sim_test::read_report(str(report));
+  EXPECT_EQ(r["state"], "idle");
+  EXPECT_EQ(r["resets"], 1);
+  EXPECT_EQ(r["buffer"]["level_bytes"], 0);
+  EXPECT_TRUE(r["alarms"].empty());
+  const auto rows = sim_test::read_trace(str(trace));
+  ASSERT_FALSE(rows.empty());
+  EXPECT_EQ(rows.back().block, 19u);
+  EXPECT_DOUBLE_EQ(r["position_mm"]["x"].get<double>(), rows.back().p.x);
+  EXPECT_DOUBLE_EQ(r["position_mm"]["y"].get<double>(), rows.back().p.y);
+}
+
+TEST(SimFaults, NoiseCorruptsReceivedBytesDeterministically) {
+  auto once = [](std::uint64_t seed) {
+    TempDir dir;
+    const auto report = dir.path() / "report.json", stored = dir.path() / "stored.mpf";
+    SimProcess sim({"--once", "--mode", "receive", "--baud", "115200", "--receive-to", str(stored), "--report",
+                    str(report), "--fault", "noise=0.01@seed=" + std::to_string(seed)});
+    PtySender sender(sim.port(), true);
+    const std::string program = make_test_program(150, 1.0, 3000);
+    sender.write_all(program + kEot, 3);
+    sim.wait(10);
+    auto r = sim_test::read_report(str(report));
+    r["stored_equal"] = test_support::slurp(str(stored)) == program;
+    return r;
+  };
+  const auto a = once(7), b = once(7);
+  EXPECT_GT(a["bytes_corrupted"].get<int>(), 0);
+  EXPECT_EQ(a["bytes_corrupted"], b["bytes_corrupted"]) << "the same seed corrupts the same bytes";
+  EXPECT_TRUE(!a["alarms"].empty() || !a["stored_equal"].get<bool>()) << "corruption must be visible";
+}
+
+TEST(SimFaults, HoldXoffHoldsTheSenderForTheGivenTime) {
+  TempDir dir;
+  const auto report = dir.path() / "report.json";
+  SimProcess sim({"--once", "--baud", "115200", "--speed", "20", "--report", str(report), "--fault",
+                  "hold-xoff-ms=400@block=20"});
+  PtySender sender(sim.port(), false);  // a userland sender that listens for XON/XOFF itself
+  const auto sent = sender.write_with_flow(make_test_program(200, 1.0, 3000) + kEot, 11000);
+  EXPECT_FALSE(sent.line_lost);
+  EXPECT_GE(sent.xoff_seen, 1u);
+  EXPECT_GE(sent.longest_hold_s, 0.35);
+  EXPECT_LT(sent.longest_hold_s, 2.0);
+  EXPECT_EQ(sim.wait(10), 0) << sim.stderr_text();
+  const auto r = sim_test::read_report(str(report));
+  EXPECT_EQ(r["state"], "done");
+  EXPECT_EQ(r["overflows"], 0);
+}
+
+TEST(SimFaults, PowerOffAtBlockKillsEverything) {
+  TempDir dir;
+  const auto report = dir.path() / "report.json", trace = dir.path() / "trace.csv";
+  SimProcess sim({"--baud", "115200", "--speed", "50", "--report", str(report), "--trace", str(trace), "--fault",
+                  "power-off-at-block=25"});
+  PtySender sender(sim.port(), true);
+  const auto sent = sender.write_all(make_test_program(6000, 0.5, 3000) + kEot, 5);
+  EXPECT_TRUE(sent.line_lost);
+  EXPECT_EQ(sim.wait(10), 1) << "power off ends the simulator even without --once";
+  const auto r = sim_test::read_report(str(report));
+  EXPECT_EQ(r["state"], "off");
+  EXPECT_TRUE(r["line_dead"].get<bool>());
+  EXPECT_EQ(sim_test::read_trace(str(trace)).back().block, 24u);
+}
+
+TEST(SimModes, ReceiveModeStoresAndChecksTheProgram) {
+  TempDir dir;
+  const auto report = dir.path() / "report.json", stored = dir.path() / "stored.mpf";
+  SimProcess sim({"--once", "--mode", "receive", "--baud", "115200", "--receive-to", str(stored), "--report",
+                  str(report)});
+  PtySender sender(sim.port(), true);
+  const std::string program = make_test_program(300, 1.0, 3000);
+  sender.write_all(program + kEot);
+  EXPECT_EQ(sim.wait(10), 0) << sim.stderr_text();
+  EXPECT_EQ(test_support::slurp(str(stored)), program);
+  const auto r = sim_test::read_report(str(report));
+  EXPECT_EQ(r["state"], "done");
+  EXPECT_EQ(r["mode"], "receive");
+  EXPECT_TRUE(r["program_end_seen"].get<bool>());
+  EXPECT_EQ(r["motion_blocks"], 0) << "receive mode moves nothing";
+}
+
+std::string ask(const std::string& socket_path, const std::string& request) {
+  const int fd = ::socket(AF_UNIX, SOCK_STREAM, 0);
+  sockaddr_un addr{};
+  addr.sun_family = AF_UNIX;
+  std::snprintf(addr.sun_path, sizeof addr.sun_path, "%s", socket_path.c_str());
+  if (::connect(fd, reinterpret_cast<sockaddr*>(&addr), sizeof addr) != 0) {
+    ::close(fd);
+    return "";
+  }
+  const std::string line = request + "\n";
+  (void)!::write(fd, line.data(), line.size());
+  std::string reply;
+  char c;
+  while (::read(fd, &c, 1) == 1 && c != '\n') reply.push_back(c);
+  ::close(fd);
+  return reply;
+}
+
+TEST(SimHmi, ControlSocketLinkStartXonAndSigtermWriteTheReport) {
+  TempDir dir;
+  const auto report = dir.path() / "report.json", sock = dir.path() / "hmi.sock", link = dir.path() / "cnc1";
+  const std::string port = sim_test::port_profile(dir, true);
+  SimProcess sim({"--port-profile", port, "--baud", "115200", "--report", str(report), "--control", str(sock),
+                  "--link", str(link)});
+  ASSERT_TRUE(std::filesystem::is_symlink(link));
+  EXPECT_EQ(std::filesystem::read_symlink(link).string(), sim.port());
+  PtySender sender(str(link), false);
+  EXPECT_NE(sender.read_for(0.7).find('\x11'), std::string::npos) << "start with XON";
+  std::string reply;
+  for (int i = 0; i < 50 && reply.empty(); ++i) {
+    reply = ask(str(sock), "state");
+    if (reply.empty()) std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  const auto state = nlohmann::json::parse(reply);
+  EXPECT_EQ(state["state"], "idle");
+  EXPECT_EQ(state["buffer"]["capacity_bytes"], 4096);
+  EXPECT_NE(ask(str(sock), "launch missiles").find("\"error\""), std::string::npos);
+  sim.send_signal(SIGTERM);
+  EXPECT_EQ(sim.wait(5), 0);
+  EXPECT_EQ(sim_test::read_report(str(report))["state"], "idle");
+  EXPECT_FALSE(std::filesystem::exists(std::filesystem::symlink_status(link)));
+  EXPECT_FALSE(std::filesystem::exists(sock));
+}
+
+}  // namespace
