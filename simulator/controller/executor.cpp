@@ -49,6 +49,7 @@ void Executor::record_starvation(std::size_t block, double from_s, double to_s) 
 
 void Executor::start(std::size_t block, const BlockOutcome& outcome, double now_s) {
   const double begin_s = std::max(free_at_s_, now_s);
+  complete_until(begin_s);  // the previous block has ended by then
   if (motion_started_ && begin_s > free_at_s_) record_starvation(block, free_at_s_, begin_s);
   current_block_ = block;
   ++blocks_executed_;

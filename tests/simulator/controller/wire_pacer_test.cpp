@@ -1,0 +1,35 @@
+#include "simulator/controller/wire_pacer.h"
+
+#include <gtest/gtest.h>
+
+namespace simulator {
+namespace {
+
+TEST(WirePacer, HandsOutTheLineRateOverTime) {
+  WirePacer p(1920.0, 1000.0);  // 19200 baud 8N1
+  p.advance_to(10.0);
+  EXPECT_EQ(p.available(), 0u) << "no credit before time passes";
+  std::size_t taken = 0;
+  for (int ms = 1; ms <= 1000; ++ms) {
+    p.advance_to(10.0 + ms / 1000.0);
+    const std::size_t n = p.available();
+    p.consume(n);
+    taken += n;
+  }
+  EXPECT_NEAR(static_cast<double>(taken), 1920.0, 2.0);
+}
+
+TEST(WirePacer, IdleCreditIsCappedAtTheBurst) {
+  WirePacer p(11520.0, 64.0);
+  p.advance_to(0);
+  p.advance_to(5.0);  // five idle seconds
+  EXPECT_EQ(p.available(), 64u);
+  p.consume(64);
+  EXPECT_EQ(p.available(), 0u);
+  EXPECT_NEAR(p.seconds_until(10), 10.0 / 11520.0, 1e-9);
+  p.reset_credit();
+  EXPECT_EQ(p.available(), 0u);
+}
+
+}  // namespace
+}  // namespace simulator
