@@ -18,30 +18,45 @@ namespace {
 
 }  // namespace
 
-JournalWriter::JournalWriter(std::filesystem::path path, int fd) : path_(std::move(path)), fd_(fd) {}
-
-JournalWriter::JournalWriter(JournalWriter&& other) noexcept
-    : path_(std::move(other.path_)), fd_(other.fd_), dirty_(other.dirty_), last_sync_(other.last_sync_) {
-  other.fd_ = -1;
-}
+JournalWriter::JournalWriter(std::filesystem::path path, int fd)
+    : path_(std::move(path)), fd_(fd), syncer_([this] { sync_loop(); }) {}
 
 JournalWriter::~JournalWriter() {
-  if (fd_ < 0) return;
-  if (dirty_) ::fdatasync(fd_);
+  {
+    std::lock_guard lock(mutex_);
+    stopping_ = true;
+  }
+  wake_.notify_one();
+  syncer_.join();
+  ::fdatasync(fd_);
   ::close(fd_);
 }
 
-JournalWriter JournalWriter::create(const std::filesystem::path& path, const JobRecord& job,
+void JournalWriter::sync_loop() {
+  std::unique_lock lock(mutex_);
+  while (true) {
+    wake_.wait(lock, [this] { return sync_requested_ || stopping_; });
+    if (stopping_) return;
+    sync_requested_ = false;
+    lock.unlock();
+    const int result = ::fdatasync(fd_);
+    const int err = errno;
+    lock.lock();
+    if (result != 0) sync_errno_ = err;
+  }
+}
+
+std::unique_ptr<JournalWriter> JournalWriter::create(const std::filesystem::path& path, const JobRecord& job,
                                    const SegmentRecord& first) {
   // Written whole to a temporary file and renamed in: a journal never lacks its job or first segment.
   common::write_file_atomically(path, encode(job) + encode(first));
   return append_to(path);
 }
 
-JournalWriter JournalWriter::append_to(const std::filesystem::path& path) {
+std::unique_ptr<JournalWriter> JournalWriter::append_to(const std::filesystem::path& path) {
   const int fd = ::open(path.c_str(), O_WRONLY | O_APPEND | O_CLOEXEC);
   if (fd < 0) fail(path, "open");
-  return JournalWriter(path, fd);
+  return std::make_unique<JournalWriter>(path, fd);
 }
 
 void JournalWriter::append(const std::string& encoded_record, bool durable) {
@@ -55,7 +70,18 @@ void JournalWriter::append(const std::string& encoded_record, bool durable) {
     done += static_cast<std::size_t>(n);
   }
   dirty_ = true;
-  if (durable) sync();
+  if (!durable) return;
+  {
+    std::lock_guard lock(mutex_);
+    if (sync_errno_ != 0) {
+      errno = sync_errno_;
+      fail(path_, "fsync");
+    }
+    sync_requested_ = true;
+  }
+  wake_.notify_one();
+  dirty_ = false;
+  last_sync_ = Clock::now();
 }
 
 bool JournalWriter::sync_due(Clock::time_point now) const {

@@ -74,10 +74,15 @@ SerialLine::SerialLine(const std::string& device, const common::PortProfile& pro
 }
 
 SerialLine::~SerialLine() {
+  if (!port_) return;
   try {
-    if (port_ && port_->IsOpen()) port_->Close();
+    if (port_->IsOpen()) port_->Close();
   } catch (const std::exception& e) {
+    // After a hang-up LibSerial's Close() fails restoring the settings (EIO) and leaves the port open; its
+    // destructor would throw again and terminate. Close the descriptor ourselves and let the object go.
     spdlog::debug("{}: close: {}", device_, e.what());
+    ::close(port_->GetFileDescriptor());
+    (void)port_.release();
   }
 }
 

@@ -1,9 +1,12 @@
 // run_stream: the set-up and close-out around StreamJob (stream_request.h).
+#include <pthread.h>
+#include <sched.h>
 #include <sys/resource.h>
 #include <unistd.h>
 
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <iostream>
 
@@ -15,6 +18,37 @@
 
 namespace dnc {
 namespace {
+
+// The streamer's reaction to XOFF and its pacing both hang on wake-up latency (at 115200 baud 24 bytes in
+// flight last 2 ms, and a byte 87 us): on a busy PC a normal thread oversleeps by milliseconds. So the
+// streaming thread asks for SCHED_FIFO priority 10 when it may (root, CAP_SYS_NICE or RLIMIT_RTPRIO; the
+// loop sleeps between writes and the kernel's RT throttling bounds it anyway), else nice -10, and gives it
+// back afterwards.
+class StreamingPriority {
+ public:
+  StreamingPriority() : nice_before_(getpriority(PRIO_PROCESS, 0)) {
+    pthread_getschedparam(pthread_self(), &policy_before_, &param_before_);
+    sched_param rt{};
+    rt.sched_priority = 10;
+    realtime_ = pthread_setschedparam(pthread_self(), SCHED_FIFO, &rt) == 0;
+    if (realtime_) return;
+    niced_ = setpriority(PRIO_PROCESS, 0, std::max(-20, nice_before_ - 10)) == 0;
+    spdlog::debug("streaming at {} (no permission for SCHED_FIFO)", niced_ ? "nice -10" : "normal priority");
+  }
+  ~StreamingPriority() {
+    if (realtime_) pthread_setschedparam(pthread_self(), policy_before_, &param_before_);
+    if (niced_) setpriority(PRIO_PROCESS, 0, nice_before_);
+  }
+  StreamingPriority(const StreamingPriority&) = delete;
+  StreamingPriority& operator=(const StreamingPriority&) = delete;
+
+ private:
+  int nice_before_;
+  int policy_before_ = SCHED_OTHER;
+  sched_param param_before_{};
+  bool realtime_ = false;
+  bool niced_ = false;
+};
 
 double cpu_seconds() {
   rusage usage{};
@@ -126,13 +160,14 @@ StreamOutcome run_stream(const StreamRequest& request) {
   segment.preamble_bytes = request.port.leader_bytes;
   for (const auto& l : settings.preamble) segment.preamble_bytes += l.size() + line_end_bytes(request.port).size();
   segment.started_utc = utc_now_iso();
-  std::optional<JournalWriter> journal;
+  std::unique_ptr<JournalWriter> journal;
   if (request.resume) {
     segment.index = read_journal(journal_path).segments;
-    journal.emplace(JournalWriter::append_to(journal_path));
-    journal->append(encode(segment), true);
+    journal = JournalWriter::append_to(journal_path);
+    journal->append(encode(segment), false);
+    journal->sync();
   } else {
-    journal.emplace(JournalWriter::create(journal_path, job_record(request, digest), segment));
+    journal = JournalWriter::create(journal_path, job_record(request, digest), segment);
   }
 
   auto checker = make_checker(request);
@@ -144,6 +179,7 @@ StreamOutcome run_stream(const StreamRequest& request) {
   const double cpu_before = cpu_seconds();
   StreamOutcome outcome;
   {
+    const StreamingPriority priority;
     StreamJob job(line, feed, *journal, segment.index, request, display, total);
     outcome = job.run();
   }

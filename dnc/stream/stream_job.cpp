@@ -127,7 +127,13 @@ void StreamJob::do_write() {
 }
 
 void StreamJob::on_written(std::size_t bytes) {
-  pacer_.on_written(bytes, Clock::now());
+  const auto now = Clock::now();
+  if (written_bytes_ > 0 && now > pacer_.drained_at()) {
+    const double gap = seconds_between(pacer_.drained_at(), now);
+    idle_s_ += gap;
+    if (gap > 0.001) ++late_writes_;
+  }
+  pacer_.on_written(bytes, now);
   written_bytes_ += bytes;
   piece_pos_ += bytes;
   if (piece_pos_ == piece_->bytes.size()) on_piece_written();
@@ -244,6 +250,7 @@ void StreamJob::finish(StreamStatus status, const std::string& reason) {
   outcome_.blocks_written = blocks_written_;
   outcome_.seconds = written_bytes_ ? seconds_between(first_write_, now) : 0;
   outcome_.held_s = held_s_;
+  spdlog::debug("wire idle {:.3f} s in {} late writes (> 1 ms)", idle_s_, late_writes_);
   outcome_.xoff_count = flow_.xoff_count();
   const double active_s = std::chrono::duration<double>(pacer_.drained_at() - first_write_).count() - held_s_;
   outcome_.bytes_per_s = active_s > 0 ? double(written_bytes_) / active_s : 0;
@@ -256,7 +263,8 @@ void StreamJob::finish(StreamStatus status, const std::string& reason) {
     end.reason = reason;
     end.written_bytes = written_bytes_;
     end.written_block = last_line_written_;
-    journal_.append(encode(end), true);
+    journal_.append(encode(end), false);
+    journal_.sync();  // the end record is on disk before the job reports its ending
   } catch (const std::exception& e) {
     outcome_.reason += "; journal: " + std::string(e.what());
   }

@@ -87,6 +87,8 @@ class StreamJob {
   std::size_t blocks_written_ = 0;
   std::size_t resume_point_ = 0;
   double held_s_ = 0;
+  double idle_s_ = 0;          // modelled wire idle while we had data (late wake-ups), for the log
+  std::size_t late_writes_ = 0;
   bool warned_hold_ = false;
   double recent_rate_ = 0;
   std::uintmax_t rate_bytes_mark_ = 0;

@@ -33,7 +33,8 @@ struct JournalFixture : ::testing::Test {
     job.line_ending = "LF";
     job.buffer_size_bytes = 4096;
     job.created_utc = utc_now_iso();
-    JournalWriter w = JournalWriter::create(journal, job, SegmentRecord{});
+    auto writer = JournalWriter::create(journal, job, SegmentRecord{});
+    JournalWriter& w = *writer;
     for (int i = 1; i <= progress_records; ++i) {
       ProgressRecord p;
       p.written_bytes = 100u * i;

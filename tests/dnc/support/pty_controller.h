@@ -9,6 +9,9 @@
 // Everything received is kept (tests use small programs) with the executed prefix length.
 #include <fcntl.h>
 #include <poll.h>
+#include <pthread.h>
+#include <sched.h>
+#include <sys/resource.h>
 #include <termios.h>
 #include <unistd.h>
 
@@ -31,7 +34,7 @@ struct ControllerSettings {
   double execute_bytes_per_s = 1e12;     // drain rate of the buffer
   bool start_with_xon = false;
   std::size_t drop_at_byte = 0;          // 0: never
-  double hold_xoff_s = 0;                // >0: send XOFF at start and hold it this long
+  double hold_xoff_s = 0;                // >0: XOFF once the first bytes arrived, held this long
   unsigned char eot = 0x1A;              // stop when it arrives (0: never)
 };
 
@@ -76,13 +79,17 @@ class PtyController {
 
   void loop() {
     using Clock = std::chrono::steady_clock;
+    // A controller's UART is never late: run this thread at real-time priority when allowed (else nice -10).
+    sched_param rt{};
+    rt.sched_priority = 10;
+    if (pthread_setschedparam(pthread_self(), SCHED_FIFO, &rt) != 0) ::setpriority(PRIO_PROCESS, 0, -10);
     const auto start = Clock::now();
     auto last = start;
     double wire_credit = 0, exec_credit = 0;
     std::size_t level = 0, after = 0;
     bool held = false;
-    if (s_.hold_xoff_s > 0) { send(0x13); held = true; ++xoff_sent_; }
-    else if (s_.start_with_xon) send(0x11);
+    if (s_.start_with_xon) send(0x11);
+    auto hold_started = start;
     char buf[512];
     while (!stop_ && !done_) {
       pollfd p{master_, POLLIN, 0};
@@ -97,7 +104,14 @@ class PtyController {
       if (level == 0) exec_credit = std::min(exec_credit, 1.0);
       level -= drain;
       { std::lock_guard lock(m_); executed_ += drain; }
-      if (s_.hold_xoff_s > 0 && held && std::chrono::duration<double>(now - start).count() >= s_.hold_xoff_s) {
+      if (s_.hold_xoff_s > 0 && !held && !received_.empty()) {  // operator feed hold after the first bytes
+        send(0x13);
+        held = true;
+        ++xoff_sent_;
+        after = 0;
+        hold_started = now;
+      }
+      if (s_.hold_xoff_s > 0 && held && std::chrono::duration<double>(now - hold_started).count() >= s_.hold_xoff_s) {
         s_.hold_xoff_s = 0;
       }
       const std::size_t free_bytes = s_.buffer_bytes - std::min(level, s_.buffer_bytes);
