@@ -76,6 +76,7 @@ TEST(GcodeWriter, RoundTripArcs) {
   path.move(feed_to({10, 0, -1}, 300));
   path.move(arc_to(false, {0, 10, -1}, {0, 0, 0}, 1000));
   path.move(arc_to(true, {-5.25, 4.75, -1.5}, {-2.625, 7.375, 0}, 1000));  // helical, half circle
+  path.move(arc_to(false, {-5.25, 4.75, -1.5}, {-5.25, 0, 0}, 1000));        // full circle: "G3 J-4.75"
   expect_round_trip(path, PostSettings{});
 }
 
@@ -109,6 +110,23 @@ TEST(GcodeWriter, SmallProgramMatchesTheGoldenFileByteForByte) {
   EXPECT_EQ(report.skipped_moves, 1u);
   EXPECT_EQ(report.resume_points, 2u);
   for (char c : program) EXPECT_TRUE(c == '\n' || (c >= 0x20 && c < 0x7F));
+}
+
+TEST(GcodeWriter, ApproachAndRetractNeverMoveDownToTheSafeHeight) {
+  // A path that starts and ends above the safe height (Z10): approach at its own height, no retract.
+  ToolPath high(Vec3{5, 5, 30});
+  high.move(rapid_to({5, 5, 12}));
+  high.move(feed_to({5, 5, -1}, 200));
+  high.move(rapid_to({5, 5, 25}));
+  PostSettings settings;
+  settings.block_numbers = false;
+  const std::string program = post_plain(high, settings);
+  EXPECT_NE(program.find("\nG0 Z30\nX5 Y5\nZ12\nG1 Z-1 F200\nG0 Z25\nM5\nM30\n"), std::string::npos) << program;
+  // One that starts below: up to safe Z first, XY, then down at the plunge feed; ends with the retract.
+  ToolPath low(Vec3{1, 2, -1});
+  low.move(feed_to({3, 2, -1}, 900));
+  const std::string p2 = post_plain(low, settings);
+  EXPECT_NE(p2.find("\nG0 Z10\nX1 Y2\nG1 Z-1 F300\nX3 F900\nG0 Z10\nM5\n"), std::string::npos) << p2;
 }
 
 TEST(GcodeWriter, NumberFormatIsCompact) {
