@@ -1,9 +1,17 @@
+// `spiraldnc dryrun [MESH] ...`: plan -> post -> simulator on a pty -> stream -> verify what it executed
+// (app/jobs/dryrun_job.h). With no MESH: the bundled sample, the README's first command.
+#include <memory>
+
 #include "app/commands/command_table.h"
+#include "app/jobs/dryrun_job.h"
 
 namespace app {
 
 void add_dryrun_command(CLI::App& root, CommandTable& table) {
-  table.push_back(not_built_command(root, "dryrun", "Plan, post, stream to the simulator and verify what it executed"));
+  auto args = std::make_shared<DryrunArgs>();
+  CLI::App* c = root.add_subcommand("dryrun", "Plan, post, stream to the simulator and verify what it executed");
+  add_dryrun_options(*c, *args);
+  table.push_back({c, [args]() { return run_dryrun(*args); }});
 }
 
 }  // namespace app

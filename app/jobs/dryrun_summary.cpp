@@ -1,0 +1,125 @@
+#include "app/jobs/dryrun_summary.h"
+
+#include <cstdio>
+#include <iostream>
+#include <sstream>
+
+#include "common/atomic_file.h"
+
+namespace app {
+namespace {
+
+using nlohmann::json;
+
+std::string fmt_number(double v, int decimals) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
+  return buf;
+}
+
+struct Check {
+  std::string name;
+  bool ok;
+  std::string detail;
+};
+
+std::vector<Check> verdict(const PlanJobResult& plan, const StreamTotals& t, const engine::VerifyResult& v) {
+  const auto& s = v.stats;
+  return {
+      {"no gouge", s.max_overcut_mm <= s.gouge_tolerance_mm,
+       "max over-cut " + fmt_number(s.max_overcut_mm, 4) + " mm (tolerance " + fmt_number(s.gouge_tolerance_mm, 4) + ")"},
+      {"no rapid through material", s.rapid_cut_cells == 0, std::to_string(s.rapid_cut_cells) + " cells"},
+      {"under-cut within allowance", s.max_undercut_mm <= s.allowance_mm + v.machined.grid().cell_mm * 0.01 + 1e-6,
+       "max under-cut " + fmt_number(s.max_undercut_mm, 4) + " mm (allowance " + fmt_number(s.allowance_mm, 4) + ")"},
+      {"coverage complete", s.coverage_pct >= 99.9, fmt_number(s.coverage_pct, 2) + " % of the part reached"},
+      {"no buffer overflow", t.overflows == 0, std::to_string(t.overflows) + " overflows"},
+      {"program complete", plan.summary.cl_points > 0, std::to_string(plan.summary.cl_points) + " CL points"},
+  };
+}
+
+}  // namespace
+
+StreamTotals stream_totals(const std::vector<SendRecord>& sends, const common::PortProfile& port) {
+  StreamTotals t;
+  double unheld_s = 0;
+  for (const auto& r : sends) {
+    ++t.sends;
+    t.seconds += r.outcome.seconds;
+    t.held_s += r.outcome.held_s;
+    unheld_s += std::max(0.0, r.outcome.seconds - r.outcome.held_s);
+    t.wire_bytes += r.outcome.wire_bytes;
+    t.xoff_holds += r.outcome.xoff_count;
+    const json& st = r.state;
+    t.bytes_after_xoff_max = std::max<std::size_t>(t.bytes_after_xoff_max, st.value("bytes_after_xoff_max", 0));
+    t.overflows += st.value("overflows", std::size_t{0});
+    if (st.contains("starvation")) {
+      t.starvations += st["starvation"].value("count", std::size_t{0});
+      t.starvation_dwell_s += st["starvation"].value("total_dwell_s", 0.0);
+    }
+    if (st.contains("alarms"))
+      for (const auto& alarm : st["alarms"]) t.alarms.push_back(alarm.dump());
+  }
+  if (unheld_s > 0) t.line_efficiency = static_cast<double>(t.wire_bytes) / (port.line_bytes_per_s() * unheld_s);
+  return t;
+}
+
+int print_dryrun_summary(const std::filesystem::path& out_dir, const std::string& mesh, const PlanJobResult& plan,
+                         const common::PortProfile& port, const StreamTotals& t, const engine::VerifyResult& v) {
+  const auto& p = plan.summary;
+  const auto& s = v.stats;
+  const auto checks = verdict(plan, t, v);
+  bool ok = true;
+  for (const auto& c : checks) ok = ok && c.ok;
+
+  std::ostringstream out;
+  out << "dry run: " << mesh << "\n"
+      << "  mesh            " << p.triangles_in << " triangles\n"
+      << "  plan            " << p.strategy << " " << p.mode << ", r " << plan.radius_mm << " mm, scallop "
+      << p.scallop_mm << " mm: " << p.cl_points << " CL points, " << p.rows << " rows\n"
+      << "  path            " << fmt_number(p.feed_length_mm, 1) << " mm cutting, " << fmt_number(p.rapid_length_mm, 1)
+      << " mm rapid, " << p.retracts << " retractions, " << fmt_number(p.machining_time_s, 1) << " s machining\n"
+      << "  program         " << p.program_blocks << " blocks, " << p.program_bytes << " bytes; planned in "
+      << fmt_number(p.seconds, 2) << " s\n"
+      << "  streaming       " << t.sends << (t.sends == 1 ? " send, " : " sends (resumed), ") << fmt_number(t.seconds, 1)
+      << " s at " << port.baud << " baud, line efficiency " << fmt_number(100 * t.line_efficiency, 1) << " %\n"
+      << "  flow control    " << t.xoff_holds << " XOFF holds (" << fmt_number(t.held_s, 1)
+      << " s), at most " << t.bytes_after_xoff_max << " bytes after XOFF, " << t.overflows << " overflows\n"
+      << "  starvation      " << t.starvations << " events, " << fmt_number(t.starvation_dwell_s, 2) << " s dwell"
+      << (t.starvations ? ": the axes waited for data (witness marks): raise the baud or the merge tolerance" : "")
+      << "\n"
+      << "  verification    max under-cut " << fmt_number(s.max_undercut_mm, 4) << " mm, max over-cut "
+      << fmt_number(s.max_overcut_mm, 4) << " mm, allowance " << fmt_number(s.allowance_mm, 4) << " mm, "
+      << fmt_number(s.within_allowance_pct, 2) << " % within, coverage " << fmt_number(s.coverage_pct, 2) << " %\n";
+  for (const auto& alarm : t.alarms) out << "  alarm           " << alarm << "\n";
+  for (const auto& c : checks) out << "  " << (c.ok ? "ok   " : "FAIL ") << c.name << ": " << c.detail << "\n";
+  out << "  files           " << (out_dir / "program.mpf").string() << ", " << (out_dir / "trace.csv").string() << ", "
+      << (out_dir / "verify.json").string() << ", " << (out_dir / "errormap.png").string() << ", "
+      << (out_dir / "dryrun.json").string() << "\n"
+      << (ok ? "dry run passed: the part verifies\n" : "dry run FAILED: see the checks above\n");
+  std::cout << out.str();
+
+  json checks_json = json::array();
+  for (const auto& c : checks) checks_json.push_back({{"check", c.name}, {"ok", c.ok}, {"detail", c.detail}});
+  const json verify = {{"max_undercut_mm", s.max_undercut_mm},   {"p99_undercut_mm", s.p99_undercut_mm},
+                       {"mean_undercut_mm", s.mean_undercut_mm}, {"max_overcut_mm", s.max_overcut_mm},
+                       {"within_allowance_pct", s.within_allowance_pct}, {"coverage_pct", s.coverage_pct},
+                       {"allowance_mm", s.allowance_mm},         {"gouge_tolerance_mm", s.gouge_tolerance_mm},
+                       {"rapid_cut_cells", s.rapid_cut_cells},   {"grid_mm", v.machined.grid().cell_mm},
+                       {"seconds", v.seconds}};
+  const json report = {
+      {"mesh", mesh},
+      {"passed", ok},
+      {"checks", checks_json},
+      {"plan", json::parse(engine::plan_summary_json(p))},
+      {"stream",
+       {{"sends", t.sends}, {"seconds", t.seconds}, {"baud", port.baud}, {"wire_bytes", t.wire_bytes},
+        {"line_efficiency", t.line_efficiency}, {"xoff_holds", t.xoff_holds}, {"held_s", t.held_s},
+        {"bytes_after_xoff_max", t.bytes_after_xoff_max}, {"overflows", t.overflows},
+        {"starvations", t.starvations}, {"starvation_dwell_s", t.starvation_dwell_s}, {"alarms", t.alarms}}},
+      {"verify", verify}};
+  common::write_file_atomically(out_dir / "verify.json", verify.dump(2) + "\n");
+  common::write_file_atomically(out_dir / "dryrun.json", report.dump(2) + "\n");
+  return ok ? 0 : 1;
+}
+
+}  // namespace app

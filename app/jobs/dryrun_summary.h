@@ -1,0 +1,40 @@
+#pragma once
+// The dry run's verdict and its summary: one screen for the machinist (stdout) and DIR/dryrun.json.
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "app/jobs/plan_job.h"
+#include "dnc/stream/stream_request.h"
+#include "engine/verify/verify_run.h"
+
+namespace app {
+
+/// One send to one simulator process: its files, how the send ended, what the simulator reported at exit.
+struct SendRecord {
+  std::filesystem::path trace, report;
+  dnc::StreamOutcome outcome;
+  nlohmann::json state;
+};
+
+/// The sends of one job added up (a resumed job has several).
+struct StreamTotals {
+  std::size_t sends = 0;
+  double seconds = 0, held_s = 0, line_efficiency = 0;  // efficiency: wire bytes / (line rate x unheld time)
+  std::uintmax_t wire_bytes = 0;
+  std::size_t xoff_holds = 0, bytes_after_xoff_max = 0, overflows = 0, starvations = 0;
+  double starvation_dwell_s = 0;
+  std::vector<std::string> alarms;  // "number text (block N)" of every simulator
+};
+
+/// Adds up the sends; alarms raised by faults the user asked for are listed too.
+StreamTotals stream_totals(const std::vector<SendRecord>& sends, const common::PortProfile& port);
+
+/// Prints the summary, writes <out_dir>/dryrun.json (atomically) and returns 0 when the part verifies: no gouge
+/// beyond the tolerance, no rapid through material, no overflow, max under-cut within the allowance, coverage
+/// complete; 1 otherwise (each failed check is named).
+int print_dryrun_summary(const std::filesystem::path& out_dir, const std::string& mesh, const PlanJobResult& plan,
+                         const common::PortProfile& port, const StreamTotals& totals, const engine::VerifyResult& v);
+
+}  // namespace app

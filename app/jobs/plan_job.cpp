@@ -1,0 +1,155 @@
+#include "app/jobs/plan_job.h"
+
+#include <chrono>
+#include <cmath>
+#include <sstream>
+
+#include "common/atomic_file.h"
+#include "common/error.h"
+#include "common/profile_locator.h"
+#include "engine/gcode/program_name.h"
+#include "engine/plan/plan_pipeline.h"
+#include "engine/plan/plan_post.h"
+#include "spdlog/spdlog.h"
+
+namespace app {
+namespace {
+
+std::string number(double v) {
+  std::ostringstream s;
+  s << v;
+  return s.str();
+}
+
+// The checks a machinist gets as one line each before any work starts (exit 2).
+void check_arguments(const PlanJobArgs& a, double radius_mm) {
+  if (!std::isfinite(radius_mm) || radius_mm <= 0)
+    throw common::InputError("--radius " + number(radius_mm) + ": the ball radius must be > 0 mm");
+  if (!std::isfinite(a.scallop_mm) || a.scallop_mm <= 0 || a.scallop_mm >= radius_mm)
+    throw common::InputError("--scallop " + number(a.scallop_mm) + ": the scallop height must be > 0 and < the radius " +
+                             number(radius_mm) + " mm");
+  if (a.feed_mm_per_min && !(*a.feed_mm_per_min > 0))
+    throw common::InputError("--feed " + number(*a.feed_mm_per_min) + ": must be > 0 mm/min");
+  if (a.spindle_rpm && !(*a.spindle_rpm > 0))
+    throw common::InputError("--spindle " + number(*a.spindle_rpm) + ": must be > 0 rpm");
+  if (!(a.resume_interval_s > 0)) throw common::InputError("--resume-every must be > 0 s");
+  if (!a.stop_after.empty() && a.stop_after != "subdivide")
+    throw common::InputError("--stop-after '" + a.stop_after + "': only 'subdivide' is supported");
+  if (a.stop_after.empty() && a.output.empty()) throw common::InputError("-o PROGRAM is required");
+  if (!a.stop_after.empty() && a.export_offset.empty())
+    throw common::InputError("--stop-after subdivide needs --export-offset FILE.ply");
+  if (!a.export_offset.empty() && a.strategy != "spiral")
+    throw common::InputError("--export-offset needs --strategy spiral (the parallel strategy has no offset mesh)");
+}
+
+}  // namespace
+
+PlanJobResult run_plan_job(const PlanJobArgs& a) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const common::MachineProfile machine =
+      common::load_machine_profile(common::locate_profile(common::ProfileKind::Machine, a.profile));
+  const common::ToolProfile tool = common::load_tool_profile(
+      common::locate_profile(common::ProfileKind::Tool, a.tool.empty() ? machine.tool : a.tool));
+  if (tool.shape != common::CutterShape::Ball)
+    throw common::InputError("tool '" + tool.name + "': the planner needs a ball-end cutter");
+  const double radius_mm = a.radius_mm.value_or(tool.radius_mm);
+  check_arguments(a, radius_mm);
+
+  engine::PlanRequest request;
+  request.radius_mm = radius_mm;
+  request.scallop_mm = a.scallop_mm;
+  request.strategy = engine::parse_plan_strategy(a.strategy);
+  request.mode = engine::parse_refine_mode(a.mode);
+  request.model = engine::parse_interval_model(a.interval_model);
+  request.vertex_limit = machine.vertex_limit;
+  request.coarsen = !a.no_coarsen;
+  request.path.safe_z_mm = a.safe_z_mm.value_or(machine.safe_z_mm);
+  request.path.feed_mm_per_min = a.feed_mm_per_min.value_or(machine.feed_mm_per_min);
+  request.path.plunge_feed_mm_per_min = std::min(machine.plunge_feed_mm_per_min, request.path.feed_mm_per_min);
+  request.path.resume_interval_s = a.resume_interval_s;
+  request.path.gouge.tolerance_mm = machine.gouge_tolerance_mm;
+  request.rapid_mm_per_min = machine.rapid_mm_per_min;
+  request.parallel_spacing_mm = a.spacing_mm;
+  request.parallel_sampling_mm = a.sampling_mm;
+  request.stop_after_subdivide = !a.stop_after.empty();
+  if (request.path.feed_mm_per_min > machine.max_feed_mm_per_min)
+    throw common::InputError("--feed " + number(request.path.feed_mm_per_min) + " is above the machine's " +
+                             number(machine.max_feed_mm_per_min) + " mm/min");
+
+  const auto t_load = std::chrono::steady_clock::now();
+  engine::LoadedMesh loaded = engine::load_mesh(a.mesh);
+  const double load_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_load).count();
+  engine::PlanResult result = engine::run_plan_pipeline(loaded.mesh, request);
+  engine::PlanSummary& s = result.summary;
+  s.triangles_in = static_cast<std::size_t>(loaded.report.triangles_in);
+  s.stage_seconds.insert(s.stage_seconds.begin(), {"load", load_s});
+
+  if (!a.export_offset.empty()) engine::export_offset_ply(*result.refined, a.export_offset);
+  const common::PortProfile port =
+      common::load_port_profile(common::locate_profile(common::ProfileKind::Port, a.port));
+  std::string warning;
+  if (!request.stop_after_subdivide) {
+    const auto t_write = std::chrono::steady_clock::now();
+    engine::PlanPostOptions post;
+    post.program_name =
+        engine::program_name_from_stem(std::filesystem::path(a.output).stem().string(), machine.program_name_max_chars);
+    post.spindle_rpm = a.spindle_rpm.value_or(machine.spindle_rpm);
+    post.safe_z_mm = request.path.safe_z_mm;
+    post.fit_arcs = a.arcs;
+    post.header_comments = {"spiraldnc plan " + s.strategy + " " + s.mode + " r=" + number(radius_mm) +
+                            " h=" + number(a.scallop_mm) + " tool " + tool.name};
+    const engine::PostResult posted =
+        engine::post_planned_program(result, machine, tool, port, post, a.output);
+    s.program_bytes = posted.report.bytes;
+    s.program_blocks = posted.report.blocks;
+    warning = posted.line_rate_warning;
+    if (!warning.empty()) spdlog::warn("{}", warning);
+    s.stage_seconds.emplace_back(
+        "post", std::chrono::duration<double>(std::chrono::steady_clock::now() - t_write).count());
+  }
+  s.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  s.peak_memory_mb = engine::peak_memory_mb();
+  const std::string json = engine::plan_summary_json(s);
+  if (!a.report.empty()) common::write_file_atomically(a.report, json);
+  PlanJobResult out{std::move(result.summary), std::move(loaded), machine, tool, port, radius_mm, warning};
+  return out;
+}
+
+void add_plan_options(CLI::App& c, PlanJobArgs& a, bool plan_command) {
+  auto* args = &a;
+  if (plan_command) {
+    c.add_option("mesh", args->mesh, "Design mesh (.stl .obj .ply .off), mm, faces towards +Z")->required();
+    c.add_option("-o,--output", args->output, "802D program to write (atomically)");
+    c.add_option("--report", args->report, "JSON report to write");
+    c.add_option("--stop-after", args->stop_after, "Stop after a stage: subdivide");
+    c.add_option("--export-offset", args->export_offset, "Write the refined offset mesh (CL points) as PLY");
+  }
+  c.add_option("--radius", args->radius_mm, "Ball radius r in mm (default: the tool profile's)");
+  auto* scallop = c.add_option("--scallop", args->scallop_mm, "Scallop height h in mm (0 < h < r)");
+  if (plan_command) scallop->required();
+  c.add_option("--strategy", args->strategy, "spiral (paper Sec. 3) or parallel (drive planes, zig-zag)");
+  c.add_option("--mode", args->mode, "exact (no gouge, drop-cutter checked) or paper (the seed's positions)");
+  c.add_option("--interval", args->interval_model, "Path interval model: eq2 (exact), eq3 (flat), eq4");
+  c.add_option("--feed", args->feed_mm_per_min, "Cutting feed in mm/min (default: profile [job])");
+  c.add_option("--spindle", args->spindle_rpm, "Spindle speed in rpm (default: profile [job])");
+  c.add_option("--safe-z", args->safe_z_mm, "Tip Z of retracts and rapids (default: profile safe_z_mm)");
+  c.add_option("--profile", args->profile, "Machine profile NAME or PATH");
+  c.add_option("--tool", args->tool, "Tool profile NAME or PATH (default: the machine profile's)");
+  c.add_option("--spacing", args->spacing_mm, "Parallel: drive plane spacing in mm (default: Eq. 3)");
+  c.add_option("--sampling", args->sampling_mm, "Parallel: drop-cutter step along a plane (default: spacing/4)");
+  c.add_option("--resume-every", args->resume_interval_s, "Resume marks at least every this many s of cutting");
+  c.add_option("--port-profile", args->port, "Port profile NAME or PATH (line-rate warning; streaming)");
+  c.add_flag("--arcs", args->arcs, "Fit G2/G3 arcs within the chord tolerance when posting");
+  c.add_flag("--no-coarsen", args->no_coarsen, "Keep dense meshes as they are (no edge collapse towards L)");
+}
+
+std::string plan_summary_line(const engine::PlanSummary& s) {
+  std::ostringstream out;
+  out << s.strategy << " " << s.mode << ": " << s.cl_points << " CL points, " << s.rows << " rows, " << s.retracts
+      << " retracts, " << s.corner_escapes << " corner escapes, feed " << s.feed_length_mm << " mm, "
+      << s.machining_time_s << " s machining, area left out " << s.area_left_out_mm2 << " mm2, " << s.seconds
+      << " s";
+  return out.str();
+}
+
+}  // namespace app

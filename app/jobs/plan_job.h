@@ -1,0 +1,46 @@
+#pragma once
+// The planning job shared by `plan`, `run` and `dryrun`: profiles -> argument checks -> load mesh -> plan
+// pipeline -> 802D program and sidecar (atomically) -> summary. One code path, so what a dry run plans is what
+// `plan` and `run` would plan with the same options.
+#include <CLI/CLI.hpp>
+#include <optional>
+#include <string>
+
+#include "common/machine_profile.h"
+#include "common/port_profile.h"
+#include "common/tool_profile.h"
+#include "engine/mesh/mesh_loader.h"
+#include "engine/plan/plan_summary.h"
+
+namespace app {
+
+struct PlanJobArgs {
+  std::string mesh, output, report, profile = "siemens-802d", tool, port = "802d-default";
+  std::optional<double> radius_mm, feed_mm_per_min, spindle_rpm, safe_z_mm;
+  double scallop_mm = 0;
+  std::string strategy = "spiral", mode = "exact", interval_model = "eq2", stop_after, export_offset;
+  double spacing_mm = 0, sampling_mm = 0, resume_interval_s = 5;
+  bool no_coarsen = false, arcs = false;
+};
+
+struct PlanJobResult {
+  engine::PlanSummary summary;
+  engine::LoadedMesh design;          // the mesh as planned (verification compares against it)
+  common::MachineProfile machine;
+  common::ToolProfile tool;
+  common::PortProfile port;
+  double radius_mm = 0;
+  std::string line_rate_warning;      // non-empty: the line cannot keep up with the programmed feed
+};
+
+/// Declares the planning options on `command`. With `plan_command` also the MESH positional, -o, --report,
+/// --stop-after and --export-offset, and --scallop is required; `run` and `dryrun` choose those themselves.
+void add_plan_options(CLI::App& command, PlanJobArgs& args, bool plan_command);
+
+/// Runs the job; writes a.output (+ sidecar) and a.report when set. InputError for bad arguments or input.
+PlanJobResult run_plan_job(const PlanJobArgs& args);
+
+/// One line for the terminal: strategy, CL points, rows, retracts, feed length, time.
+std::string plan_summary_line(const engine::PlanSummary& s);
+
+}  // namespace app
