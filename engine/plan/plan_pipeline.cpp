@@ -96,6 +96,7 @@ PlanResult run_plan_pipeline(const TriMesh& design_mesh, const PlanRequest& requ
   refine.coarsen = request.coarsen;
   result.refined = refine_offset_mesh(visible.mesh, refine, &drop_cutter);
   s.offset_vertices = result.refined->offset_mesh.n_vertices();
+  s.refine_json = refine_stats_json(result.refined->stats);
   clock.lap("refine");
   if (request.stop_after_subdivide) return result;
 

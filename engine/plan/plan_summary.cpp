@@ -39,6 +39,7 @@ std::string plan_summary_json(const PlanSummary& s) {
   nlohmann::ordered_json stages = nlohmann::ordered_json::object();
   for (const auto& [name, seconds] : s.stage_seconds) stages[name] = seconds;
   j["stage_seconds"] = stages;
+  if (!s.refine_json.empty()) j["refine"] = nlohmann::ordered_json::parse(s.refine_json);
   return j.dump(2) + "\n";
 }
 

@@ -32,7 +32,8 @@ struct PlanSummary {
   std::size_t program_bytes = 0, program_blocks = 0;  // as posted (after merging)
   double seconds = 0;                   // wall time, load to program
   double peak_memory_mb = 0;            // process peak resident set (VmHWM)
-  std::vector<std::pair<std::string, double>> stage_seconds;  // load, visible, refine, plan, write ...
+  std::vector<std::pair<std::string, double>> stage_seconds;
+  std::string refine_json;              // spiral: refine_stats_json() of the offset stage, embedded as "refine"  // load, visible, refine, plan, write ...
 };
 
 /// The summary as a JSON object (keys as the fields above), pretty-printed.

@@ -100,6 +100,7 @@ int run_plan_bench(const PlanBenchArgs& a) {
   j["post_s"] = write_s;
   j["seconds"] = total_s;
   j["peak_memory_mb"] = engine::peak_memory_mb();
+  if (!s.refine_json.empty()) j["refine"] = nlohmann::ordered_json::parse(s.refine_json);
   std::cout << j.dump() << "\n";
   if (a.keep_dir.empty()) std::filesystem::remove_all(dir);
   return common::kExitOk;

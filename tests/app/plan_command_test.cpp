@@ -1,0 +1,111 @@
+// `spiraldnc plan`: a program and a report from a mesh file; every bad argument a one-line exit 2.
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "engine/mesh/height_field_mesh.h"
+#include "engine/mesh/mesh_writer.h"
+#include "support/temp_dir.h"
+
+namespace {
+
+using test_support::run_command;
+using test_support::spiraldnc_binary;
+
+std::string slurp(const std::filesystem::path& p) {
+  std::ifstream in(p);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+class PlanCommand : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    stl_ = dir_.path() / "dome.stl";
+    engine::write_mesh(engine::make_named_surface("dome", 16), stl_);
+  }
+  std::string plan(const std::string& args) const {
+    return spiraldnc_binary() + " -q plan " + stl_.string() + " " + args;
+  }
+  test_support::TempDir dir_;
+  std::filesystem::path stl_;
+};
+
+TEST_F(PlanCommand, WritesAnMpfProgramAndAJsonReport) {
+  const auto program = dir_.path() / "dome_part.mpf", report = dir_.path() / "plan.json";
+  const auto r = run_command(plan("-o " + program.string() + " --radius 4 --scallop 0.3 --report " +
+                                  report.string() + " --feed 1200 --spindle 9000 --safe-z 15"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string text = slurp(program);
+  EXPECT_EQ(text.rfind("%_N_DOME_PART_MPF\n;$PATH=/_N_MPF_DIR\n", 0), 0u) << text.substr(0, 80);
+  EXPECT_NE(text.find("S9000 M3"), std::string::npos);
+  EXPECT_NE(text.find("F1200"), std::string::npos);
+  EXPECT_NE(text.find(";RESUME 0"), std::string::npos);
+  EXPECT_NE(text.find("M30"), std::string::npos);
+  const auto j = nlohmann::json::parse(slurp(report));
+  for (const char* key : {"triangles_in", "cl_points", "feed_length_mm", "rapid_length_mm", "retracts",
+                          "corner_escapes", "max_step_over_interval", "machining_time_s", "seconds",
+                          "peak_memory_mb", "rows", "area_left_out_mm2"})
+    EXPECT_TRUE(j.contains(key)) << key;
+  EXPECT_EQ(j["triangles_in"], 512);
+  EXPECT_GT(j["cl_points"].get<int>(), 100);
+  EXPECT_LE(j["max_step_over_interval"].get<double>(), 1.0 + 1e-9);
+  EXPECT_EQ(j["strategy"], "spiral");
+  EXPECT_EQ(j["mode"], "exact");
+}
+
+TEST_F(PlanCommand, ParallelStrategy) {
+  const auto program = dir_.path() / "p.mpf", report = dir_.path() / "p.json";
+  const auto r = run_command(plan("-o " + program.string() + " --radius 4 --scallop 0.3 --strategy parallel --report " +
+                                  report.string()));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(slurp(report));
+  EXPECT_EQ(j["strategy"], "parallel");
+  EXPECT_GT(j["rows"].get<int>(), 10);
+}
+
+TEST_F(PlanCommand, StopAfterSubdivideExportsTheOffsetMesh) {
+  const auto ply = dir_.path() / "offset.ply";
+  const auto r = run_command(plan("--radius 4 --scallop 0.3 --stop-after subdivide --export-offset " + ply.string()));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(std::filesystem::exists(ply));
+  EXPECT_GT(std::filesystem::file_size(ply), 100u);
+}
+
+void expect_one_line_exit_2(const test_support::CommandResult& r, const std::string& mention) {
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  EXPECT_NE(r.err.find(mention), std::string::npos) << r.err;
+}
+
+TEST_F(PlanCommand, BadArgumentsExitTwoWithOneLine) {
+  const std::string out = " -o " + (dir_.path() / "x.mpf").string();
+  expect_one_line_exit_2(run_command(plan(out + " --radius 0 --scallop 0.1")), "--radius");
+  expect_one_line_exit_2(run_command(plan(out + " --radius -3 --scallop 0.1")), "--radius");
+  expect_one_line_exit_2(run_command(plan(out + " --radius 4 --scallop 0")), "--scallop");
+  expect_one_line_exit_2(run_command(plan(out + " --radius 4 --scallop 4")), "--scallop");
+  expect_one_line_exit_2(run_command(plan(out + " --radius 4 --scallop 0.1 --strategy zigzag")), "--strategy");
+  expect_one_line_exit_2(run_command(plan(out + " --radius 4 --scallop 0.1 --mode fast")), "fast");
+  expect_one_line_exit_2(run_command(plan(out + " --radius 4 --scallop 0.1 --safe-z -30")), "--safe-z");
+  expect_one_line_exit_2(run_command(plan(out + " --radius 4 --scallop 0.1 --feed 99999")), "--feed");
+  expect_one_line_exit_2(run_command(plan("--radius 4 --scallop 0.1")), "-o");
+  expect_one_line_exit_2(run_command(spiraldnc_binary() + " plan /nonexistent/mesh.stl" + out + " --radius 4 --scallop 0.1"),
+                         "mesh.stl");
+  EXPECT_FALSE(std::filesystem::exists(dir_.path() / "x.mpf"));
+}
+
+TEST_F(PlanCommand, VertexLimitOfTheProfileIsAnInputError) {
+  std::string profile = slurp(std::filesystem::path(SPIRALDNC_SOURCE_DIR) / "config/machines/siemens-802d.toml");
+  const auto at = profile.find("vertex_limit = ");
+  ASSERT_NE(at, std::string::npos);
+  profile.replace(at, profile.find('\n', at) - at, "vertex_limit = 100");
+  const auto path = dir_.write("tiny.toml", profile);
+  const auto r = run_command(plan("-o " + (dir_.path() / "x.mpf").string() + " --radius 4 --scallop 0.05 --profile " +
+                                  path.string()));
+  expect_one_line_exit_2(r, "100");
+}
+
+}  // namespace
