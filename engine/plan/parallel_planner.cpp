@@ -68,8 +68,8 @@ ParallelToolPath plan_parallel(const TipProbe& probe, const ParallelOptions& o, 
       first_of_pass = false;
     }
   }
+  out.path = writer.finish();  // runs the exact-mode guard, which fills the stats
   out.stats = writer.stats();
-  out.path = writer.finish();
   return out;
 }
 

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "common/error.h"
+#include "engine/plan/guard_feed_moves.h"
 
 namespace engine {
 namespace {
@@ -93,13 +94,6 @@ void PathWriter::retract_and_reenter(const Vec3& cl_mm, std::int64_t cl_index) {
 
 void PathWriter::feed_to_cl(const Vec3& cl_mm, std::int64_t cl_index, bool row_start) {
   const Vec3 tip = tip_of(cl_mm);
-  if (settings_.exact) {
-    inserted_.clear();
-    stats_.max_gouge_found_mm =
-        std::max(stats_.max_gouge_found_mm, refine_segment(*settings_.probe, at_tip_, tip, settings_.gouge, inserted_));
-    stats_.inserted_points += inserted_.size();
-    for (const Vec3& p : inserted_) push(feed_to(p, settings_.feed_mm_per_min), false);
-  }
   Move m = feed_to(tip, settings_.feed_mm_per_min);
   m.cl_index = cl_index;
   push(m, row_start);
@@ -107,6 +101,11 @@ void PathWriter::feed_to_cl(const Vec3& cl_mm, std::int64_t cl_index, bool row_s
 
 ToolPath PathWriter::finish() {
   if (started_ && at_tip_.z < settings_.safe_z_mm) push(rapid_to({at_tip_.x, at_tip_.y, settings_.safe_z_mm}), false);
+  if (settings_.exact) {
+    const GuardedMovesStats guarded = guard_feed_moves(path_, *settings_.probe, settings_.gouge, settings_.threads);
+    stats_.inserted_points = guarded.inserted_points;
+    stats_.max_gouge_found_mm = guarded.max_gouge_found_mm;
+  }
   return std::move(path_);
 }
 

@@ -4,8 +4,8 @@
 //   - entering from the safe height: G0 above the point, G1 down at the plunge feed;
 //   - retract / re-entry (the paper's two extra CL positions): G0 up to the safe height above the last point,
 //     G0 across above the new start (checked against the part), G1 down at the plunge feed;
-//   - exact mode: every feed segment passes the gouge guard (drop points inserted) and every CL tip below the
-//     probe is lifted onto it;
+//   - exact mode: every CL tip below the probe is lifted onto it, and when the path is finished every feed
+//     segment passes the gouge guard (drop points inserted, guard_feed_moves.h, on `threads` workers);
 //   - resume marks at every row start and after at most `resume_interval_s` of machining.
 #include <cstdint>
 
@@ -24,6 +24,7 @@ struct PathSettings {
   bool exact = true;                    // gouge guard on feed moves (needs `probe`)
   GougeGuardOptions gouge;
   const TipProbe* probe = nullptr;      // exact mode; also checks the rapids at the safe height when given
+  unsigned threads = 2;                 // workers of the exact-mode gouge guard
 };
 
 struct PathStats {
@@ -60,7 +61,6 @@ class PathWriter {
   Vec3 at_tip_;
   bool started_ = false;
   double feed_s_since_resume_ = 0;
-  std::vector<Vec3> inserted_;
 };
 
 }  // namespace engine

@@ -19,8 +19,8 @@ SpiralToolPath spiral_tool_path(const CLGraph& graph, const SpiralPlan& plan, co
     }
   }
   SpiralToolPath out;
+  out.path = writer.finish();  // runs the exact-mode guard, which fills the stats
   out.stats = writer.stats();
-  out.path = writer.finish();
   return out;
 }
 
