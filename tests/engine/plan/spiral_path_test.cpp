@@ -148,3 +148,25 @@ TEST(SpiralPath, ExactModeWithoutProbeIsRejected) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(PathWriter, RapidAtSafeHeightThroughThePartIsRejected) {
+  // Both ends clear the safe height, the apex between them does not: the rapid across is checked too.
+  const plan_test::SphereProbe probe(80, 4);
+  engine::PathSettings s;
+  s.radius_mm = 4;
+  s.safe_z_mm = -0.5;  // tips at x = +-15 are at about -1.4, the apex tip at 0
+  s.probe = &probe;
+  engine::PathWriter w(s);
+  const auto cl = [&](double x) { return engine::Vec3{x, 0, *probe.tip_z_mm(x, 0) + 4}; };
+  w.enter_from_safe_height(cl(-15), 0);
+  EXPECT_THROW(w.retract_and_reenter(cl(15), 1), common::InputError);
+  s.safe_z_mm = 1;
+  engine::PathWriter ok(s);
+  ok.enter_from_safe_height(cl(-15), 0);
+  ok.retract_and_reenter(cl(15), 1);
+  EXPECT_EQ(ok.stats().retracts, 1u);
+}
+
+}  // namespace
