@@ -15,7 +15,7 @@ engine::PlanRequest request(double scallop = 0.2) {
   engine::PlanRequest r;
   r.radius_mm = 4;
   r.scallop_mm = scallop;  // L (Eq. 3) = 2.5 mm: small offset meshes, quick tests
-  r.path.safe_z_mm = 20;
+  r.path.safe_z_mm = 40;  // the bowl's rim stands about 18 mm high
   return r;
 }
 
@@ -67,8 +67,8 @@ TEST(PlanPipeline, PaperModeIsReportedAndDipsMoreThanExact) {
   EXPECT_EQ(r.summary.inserted_points, 0u);
 }
 
-TEST(PlanPipeline, TwoAreasAndHoledSurfaces) {
-  for (const char* name : {"two-areas", "holed"}) {
+TEST(PlanPipeline, ConcaveSaddleTwoAreasAndHoledSurfaces) {
+  for (const char* name : {"bowl", "saddle", "two-areas", "holed"}) {
     const auto design = engine::make_named_surface(name, 24);
     const auto r = engine::run_plan_pipeline(design, request());
     expect_every_offset_vertex_once(r);
