@@ -69,7 +69,17 @@ DropResult DropCutter::drop(double x_mm, double y_mm) const {
 DropResult DropCutter::drop_above(double x_mm, double y_mm, double floor_tip_z_mm) const {
   double best_centre_z = floor_tip_z_mm + radius_mm_;
   CCPoint contact;
-  for (const std::uint32_t index : bins_.candidates(x_mm, y_mm)) {
+  const std::span<const std::uint32_t> candidates = bins_.candidates(x_mm, y_mm);
+  // Seed: the triangles straight below (x, y) usually hold or nearly hold the answer, and a high best
+  // early lets the bounds below reject most other candidates without solving them.
+  const double r = radius_mm_;
+  for (const std::uint32_t index : candidates) {
+    const Bound& b = bounds_[index];
+    if (b.centre_z_max <= best_centre_z) break;
+    if (x_mm < b.x_lo + r || x_mm > b.x_hi - r || y_mm < b.y_lo + r || y_mm > b.y_hi - r) continue;
+    drop_on_triangle(triangles_[index], x_mm, y_mm, r, best_centre_z, contact);
+  }
+  for (const std::uint32_t index : candidates) {
     const Bound& b = bounds_[index];
     // Candidates come highest first: once the best contact is above every remaining triangle's reach,
     // none of them can lift the ball further.

@@ -29,6 +29,9 @@ bool vertex_drop(const DropTriangle& tri, double x, double y, double r, double& 
     const double dx = x - v.x, dy = y - v.y;
     const double d2 = dx * dx + dy * dy;
     if (d2 > r * r) continue;
+    // v.z + sqrt(r^2 - d2) > best, decided without the root when best is above the vertex.
+    const double rise = best - v.z;
+    if (rise >= 0 && !(rise * rise < r * r - d2)) continue;
     improved |= offer(v.z + std::sqrt(r * r - d2), CCPoint::Contact::Vertex, v, tri.face, best, contact);
   }
   return improved;
@@ -43,12 +46,14 @@ bool edge_drop(const DropTriangle& tri, int k, double x, double y, double r, dou
   const double d = wx * e.uy - wy * e.ux;  // signed XY distance from the edge's line
   if (d * d >= r * r) return false;
   const double t_centre = wx * e.ux + wy * e.uy;  // along the edge from p, in XY mm
-  // The centre rises at most r above the line at t_centre: skip the square root when that cannot win.
-  if (!(p.z + e.slope * t_centre + r * e.secant > best)) return false;
+  // The centre rises s * secant above the line at t_centre; decide "cannot win" without the root.
+  const double base_z = p.z + e.slope * t_centre;
+  const double rise = best - base_z;
+  if (rise >= 0 && !(rise * rise < (r * r - d * d) * (e.secant * e.secant))) return false;
   const double s = std::sqrt(r * r - d * d);  // radius of the ball's section in the edge's vertical plane
   const double t_contact = t_centre + s * e.slope / e.secant;
   if (t_contact < -kInsideSlack * e.length_xy || t_contact > e.length_xy * (1 + kInsideSlack)) return false;
-  const double centre_z = p.z + e.slope * t_centre + s * e.secant;
+  const double centre_z = base_z + s * e.secant;
   const double f = t_contact / e.length_xy;
   const Vec3 cc{p.x + (q.x - p.x) * f, p.y + (q.y - p.y) * f, p.z + (q.z - p.z) * f};
   return offer(centre_z, CCPoint::Contact::Edge, cc, tri.face, best, contact);
