@@ -30,8 +30,11 @@ std::vector<std::int64_t> weld_map(const std::vector<Vec3>& points, double toler
     for (std::size_t i = 0; i < points.size(); ++i) representative[i] = static_cast<std::int64_t>(i);
     return representative;
   }
-  std::unordered_map<CellKey, std::vector<std::int64_t>, CellHash> cells;
+  // Each occupied cell keeps its first representative; further ones are chained through next_in_cell
+  // (no vector per cell: one allocation per point was most of the time on large meshes).
+  std::unordered_map<CellKey, std::int64_t, CellHash> cells;
   cells.reserve(points.size());
+  std::vector<std::int64_t> next_in_cell(points.size(), -1);
   const double tol2 = tolerance_mm * tolerance_mm;
   for (std::size_t i = 0; i < points.size(); ++i) {
     const Vec3 p = points[i];
@@ -44,7 +47,7 @@ std::vector<std::int64_t> weld_map(const std::vector<Vec3>& points, double toler
         for (int dz = -1; dz <= 1 && found < 0; ++dz) {
           const auto cell = cells.find({key.x + dx, key.y + dy, key.z + dz});
           if (cell == cells.end()) continue;
-          for (const std::int64_t j : cell->second) {
+          for (std::int64_t j = cell->second; j >= 0; j = next_in_cell[static_cast<std::size_t>(j)]) {
             const Vec3 d = points[static_cast<std::size_t>(j)] - p;
             if (d.dot(d) <= tol2) {
               found = j;
@@ -54,9 +57,13 @@ std::vector<std::int64_t> weld_map(const std::vector<Vec3>& points, double toler
         }
     if (found >= 0) {
       representative[i] = found;
-    } else {
-      representative[i] = static_cast<std::int64_t>(i);
-      cells[key].push_back(static_cast<std::int64_t>(i));
+      continue;
+    }
+    representative[i] = static_cast<std::int64_t>(i);
+    const auto [cell, inserted] = cells.try_emplace(key, static_cast<std::int64_t>(i));
+    if (!inserted) {
+      next_in_cell[i] = cell->second;
+      cell->second = static_cast<std::int64_t>(i);
     }
   }
   return representative;

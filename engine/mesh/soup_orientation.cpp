@@ -1,39 +1,41 @@
 #include "engine/mesh/soup_orientation.h"
 
 #include <algorithm>
-#include <unordered_map>
+#include <array>
 #include <utility>
 #include <vector>
 
 namespace engine {
 namespace {
 
+// One triangle's use of an edge; sorting these by (low, high) groups each edge's uses together without
+// a hash map of small vectors (one allocation per edge was most of the time on million-face meshes).
 struct EdgeUse {
+  std::int64_t low, high;
   std::int64_t triangle;
   bool forward;  // the triangle runs the edge from its lower to its higher vertex index
 };
 
-using EdgeKey = std::pair<std::int64_t, std::int64_t>;
-
-struct EdgeHash {
-  std::size_t operator()(const EdgeKey& e) const {
-    return static_cast<std::size_t>(static_cast<std::uint64_t>(e.first) * 0x9E3779B97F4A7C15ull ^
-                                    static_cast<std::uint64_t>(e.second));
-  }
-};
-
-using EdgeMap = std::unordered_map<EdgeKey, std::vector<EdgeUse>, EdgeHash>;
-
-EdgeMap build_edge_map(const TriangleSoup& soup) {
-  EdgeMap edges;
-  edges.reserve(soup.triangles.size() * 2);
+std::vector<EdgeUse> sorted_edge_uses(const TriangleSoup& soup) {
+  std::vector<EdgeUse> uses;
+  uses.reserve(soup.triangles.size() * 3);
   for (std::size_t t = 0; t < soup.triangles.size(); ++t)
     for (int k = 0; k < 3; ++k) {
       const std::int64_t a = soup.triangles[t][k], b = soup.triangles[t][(k + 1) % 3];
-      edges[{std::min(a, b), std::max(a, b)}].push_back({static_cast<std::int64_t>(t), a < b});
+      uses.push_back({std::min(a, b), std::max(a, b), static_cast<std::int64_t>(t), a < b});
     }
-  return edges;
+  std::sort(uses.begin(), uses.end(), [](const EdgeUse& x, const EdgeUse& y) {
+    return x.low != y.low ? x.low < y.low : x.high != y.high ? x.high < y.high : x.triangle < y.triangle;
+  });
+  return uses;
 }
+
+// Up to three neighbours across manifold edges, and whether both run the shared edge the same way.
+struct Neighbours {
+  std::array<std::int64_t, 3> other{-1, -1, -1};
+  std::array<bool, 3> same{};
+  int count = 0;
+};
 
 void flip(std::array<std::int64_t, 3>& triangle) { std::swap(triangle[1], triangle[2]); }
 
@@ -41,20 +43,26 @@ void flip(std::array<std::int64_t, 3>& triangle) { std::swap(triangle[1], triang
 
 OrientationResult orient_soup(TriangleSoup& soup) {
   OrientationResult result;
-  const EdgeMap edges = build_edge_map(soup);
-  for (const auto& [key, uses] : edges)
-    if (uses.size() > 2 && result.non_manifold_edges++ == 0)
-      result.first_non_manifold_mm = soup.points_mm[static_cast<std::size_t>(key.first)];
-
-  // Adjacency over manifold edges: neighbour and whether both faces run the shared edge the same way
-  // (then one of them must be flipped relative to the other).
+  const std::vector<EdgeUse> uses = sorted_edge_uses(soup);
   const std::size_t n = soup.triangles.size();
-  std::vector<std::vector<std::pair<std::int64_t, bool>>> neighbours(n);
-  for (const auto& [key, uses] : edges) {
-    if (uses.size() != 2) continue;
-    const bool same = uses[0].forward == uses[1].forward;
-    neighbours[static_cast<std::size_t>(uses[0].triangle)].push_back({uses[1].triangle, same});
-    neighbours[static_cast<std::size_t>(uses[1].triangle)].push_back({uses[0].triangle, same});
+  std::vector<Neighbours> neighbours(n);
+  for (std::size_t i = 0; i < uses.size();) {
+    std::size_t j = i + 1;
+    while (j < uses.size() && uses[j].low == uses[i].low && uses[j].high == uses[i].high) ++j;
+    if (j - i > 2 && result.non_manifold_edges++ == 0)
+      result.first_non_manifold_mm = soup.points_mm[static_cast<std::size_t>(uses[i].low)];
+    if (j - i == 2) {
+      const bool same = uses[i].forward == uses[i + 1].forward;
+      for (int side = 0; side < 2; ++side) {
+        Neighbours& entry = neighbours[static_cast<std::size_t>(uses[i + side].triangle)];
+        if (entry.count < 3) {
+          entry.other[entry.count] = uses[i + 1 - side].triangle;
+          entry.same[entry.count] = same;
+          ++entry.count;
+        }
+      }
+    }
+    i = j;
   }
 
   std::vector<int> state(n, -1);  // -1 unvisited, 0 keep, 1 flip
@@ -68,8 +76,10 @@ OrientationResult orient_soup(TriangleSoup& soup) {
     for (std::size_t head = 0; head < queue.size(); ++head) {
       const auto t = static_cast<std::size_t>(queue[head]);
       patch.push_back(queue[head]);
-      if (neighbours[t].size() < 3) closed = false;
-      for (const auto& [other, same] : neighbours[t]) {
+      if (neighbours[t].count < 3) closed = false;
+      for (int k = 0; k < neighbours[t].count; ++k) {
+        const std::int64_t other = neighbours[t].other[k];
+        const bool same = neighbours[t].same[k];
         const int wanted = state[t] ^ (same ? 1 : 0);
         int& s = state[static_cast<std::size_t>(other)];
         if (s < 0) {
