@@ -1,4 +1,4 @@
-// Every way load_mesh refuses a file: one InputError line naming the file and what is wrong.
+// Every way load_mesh (through read_mesh_file) refuses a file: one InputError line naming the file and what is wrong.
 #include <gtest/gtest.h>
 
 #include <cmath>
