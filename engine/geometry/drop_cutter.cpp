@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <limits>
+#include <thread>
 
 #include "common/error.h"
 
@@ -89,6 +90,22 @@ DropResult DropCutter::drop_above(double x_mm, double y_mm, double floor_tip_z_m
     drop_on_triangle(triangles_[index], x_mm, y_mm, radius_mm_, best_centre_z, contact);
   }
   return finish(best_centre_z, contact, radius_mm_);
+}
+
+std::vector<DropResult> drop_grid(const DropCutter& cutter, const std::vector<double>& xs_mm,
+                                  const std::vector<double>& ys_mm, int threads) {
+  if (threads < 1) throw common::InputError("drop_grid needs at least one thread");
+  std::vector<DropResult> results(xs_mm.size() * ys_mm.size());
+  // Each row is written by one thread only; rows are interleaved so steep and flat areas share out.
+  auto work = [&](std::size_t first_row) {
+    for (std::size_t j = first_row; j < ys_mm.size(); j += static_cast<std::size_t>(threads))
+      for (std::size_t i = 0; i < xs_mm.size(); ++i) results[j * xs_mm.size() + i] = cutter.drop(xs_mm[i], ys_mm[j]);
+  };
+  std::vector<std::thread> pool;
+  for (int t = 1; t < threads; ++t) pool.emplace_back(work, static_cast<std::size_t>(t));
+  work(0);
+  for (auto& thread : pool) thread.join();
+  return results;
 }
 
 DropResult drop_brute_force(const TriMesh& design_mesh, double radius_mm, double x_mm, double y_mm) {

@@ -7,7 +7,6 @@
 #include <iostream>
 #include <memory>
 #include <string>
-#include <thread>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -65,35 +64,22 @@ int run_dropcutter(const DropcutterOptions& options) {
   const std::vector<double> xs = axis(lo.x, hi.x, options.grid_mm), ys = axis(lo.y, hi.y, options.grid_mm);
   const std::size_t points = xs.size() * ys.size();
 
-  // Rows interleaved over the threads; each result slot is written by one thread only.
-  std::vector<double> tip_z(points, 0);
-  std::vector<char> hit(points, 0);
   const auto start = std::chrono::steady_clock::now();
   const double cpu_start = process_cpu_seconds();
-  auto work = [&](int first_row) {
-    for (std::size_t j = static_cast<std::size_t>(first_row); j < ys.size(); j += options.threads)
-      for (std::size_t i = 0; i < xs.size(); ++i) {
-        const engine::DropResult r = cutter.drop(xs[i], ys[j]);
-        hit[j * xs.size() + i] = r.hit;
-        tip_z[j * xs.size() + i] = r.tip_z_mm;
-      }
-  };
-  std::vector<std::thread> pool;
-  for (int t = 1; t < options.threads; ++t) pool.emplace_back(work, t);
-  work(0);
-  for (auto& thread : pool) thread.join();
+  const std::vector<engine::DropResult> results = engine::drop_grid(cutter, xs, ys, options.threads);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   const double cpu_seconds = process_cpu_seconds() - cpu_start;
 
   std::size_t hits = 0;
-  for (const char h : hit) hits += h ? 1 : 0;
+  for (const engine::DropResult& r : results) hits += r.hit ? 1 : 0;
   if (!options.dump_path.empty()) {
     common::AtomicFileWriter dump(options.dump_path);
     char line[96];
     for (std::size_t j = 0; j < ys.size(); ++j)
       for (std::size_t i = 0; i < xs.size(); ++i) {
-        if (!hit[j * xs.size() + i]) continue;
-        const int n = std::snprintf(line, sizeof line, "%.6f %.6f %.6f\n", xs[i], ys[j], tip_z[j * xs.size() + i]);
+        const engine::DropResult& r = results[j * xs.size() + i];
+        if (!r.hit) continue;
+        const int n = std::snprintf(line, sizeof line, "%.6f %.6f %.6f\n", xs[i], ys[j], r.tip_z_mm);
         dump.write(std::string_view(line, static_cast<std::size_t>(n)));
       }
     dump.commit();

@@ -198,6 +198,29 @@ TEST(DropCutter, ConcurrentDropsAgreeWithSerialOnes) {
   EXPECT_EQ(serial, parallel);
 }
 
+TEST(DropCutter, GridOnThreeThreadsEqualsSingleDrops) {
+  const TriMesh mesh = make_named_surface("two-areas", 20);
+  const DropCutter cutter(mesh, 2.5);
+  std::vector<double> xs, ys;
+  for (double x = -52; x <= 52; x += 3.7) xs.push_back(x);
+  for (double y = -51; y <= 51; y += 4.1) ys.push_back(y);
+  const std::vector<DropResult> grid = drop_grid(cutter, xs, ys, 3);
+  ASSERT_EQ(grid.size(), xs.size() * ys.size());
+  int misses = 0;
+  for (std::size_t j = 0; j < ys.size(); ++j)
+    for (std::size_t i = 0; i < xs.size(); ++i) {
+      const DropResult one = cutter.drop(xs[i], ys[j]);
+      const DropResult& got = grid[j * xs.size() + i];
+      ASSERT_EQ(got.hit, one.hit);
+      misses += got.hit ? 0 : 1;
+      if (got.hit) {
+        EXPECT_EQ(got.tip_z_mm, one.tip_z_mm);
+      }
+    }
+  EXPECT_GT(misses, 0);  // the gap between the two areas and the margins
+  EXPECT_THROW(drop_grid(cutter, xs, ys, 0), common::InputError);
+}
+
 TEST(DropCutter, RejectsNonPositiveRadiusAndMissesOutside) {
   const TriMesh mesh = single_triangle({0, 0, 0}, {1, 0, 0}, {0, 1, 0});
   EXPECT_THROW(DropCutter(mesh, 0), common::InputError);
