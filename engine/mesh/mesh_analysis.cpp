@@ -12,44 +12,6 @@ namespace {
 
 Vec3 to_vec3(const TriMesh::Point& p) { return {p[0], p[1], p[2]}; }
 
-std::int64_t count_components(const TriMesh& mesh) {
-  std::vector<char> seen(mesh.n_faces(), 0);
-  std::vector<TriMesh::FaceHandle> stack;
-  std::int64_t components = 0;
-  for (const auto seed : mesh.faces()) {
-    if (seen[static_cast<std::size_t>(seed.idx())]) continue;
-    ++components;
-    seen[static_cast<std::size_t>(seed.idx())] = 1;
-    stack.assign(1, seed);
-    while (!stack.empty()) {
-      const auto face = stack.back();
-      stack.pop_back();
-      for (const auto other : mesh.ff_range(face)) {
-        if (seen[static_cast<std::size_t>(other.idx())]) continue;
-        seen[static_cast<std::size_t>(other.idx())] = 1;
-        stack.push_back(other);
-      }
-    }
-  }
-  return components;
-}
-
-std::int64_t count_boundary_loops(const TriMesh& mesh) {
-  std::vector<char> seen(mesh.n_halfedges(), 0);
-  std::int64_t loops = 0;
-  for (const auto start : mesh.halfedges()) {
-    if (!mesh.is_boundary(start) || seen[static_cast<std::size_t>(start.idx())]) continue;
-    ++loops;
-    auto h = start;
-    // Bounded walk: a consistent kernel closes every loop within n_halfedges steps.
-    for (std::size_t steps = 0; steps <= mesh.n_halfedges() && !seen[static_cast<std::size_t>(h.idx())]; ++steps) {
-      seen[static_cast<std::size_t>(h.idx())] = 1;
-      h = mesh.next_halfedge_handle(h);
-    }
-  }
-  return loops;
-}
-
 // Is the point `p` strictly below some other face (a vertical ray up from p hits it)?
 bool covered_from_above(const std::vector<DropTriangle>& triangles, const TriangleBins& bins, Vec3 p,
                         std::size_t self, double tolerance_mm) {
@@ -73,10 +35,55 @@ bool covered_from_above(const std::vector<DropTriangle>& triangles, const Triang
 
 }  // namespace
 
+std::vector<int> face_components(const TriMesh& mesh, int& count) {
+  std::vector<int> component(mesh.n_faces(), -1);
+  std::vector<TriMesh::FaceHandle> stack;
+  count = 0;
+  for (const auto seed : mesh.faces()) {  // skips deleted faces
+    if (component[static_cast<std::size_t>(seed.idx())] >= 0) continue;
+    component[static_cast<std::size_t>(seed.idx())] = count;
+    stack.assign(1, seed);
+    while (!stack.empty()) {
+      const auto face = stack.back();
+      stack.pop_back();
+      for (const auto other : mesh.ff_range(face)) {
+        int& slot = component[static_cast<std::size_t>(other.idx())];
+        if (slot >= 0) continue;
+        slot = count;
+        stack.push_back(other);
+      }
+    }
+    ++count;
+  }
+  return component;
+}
+
+std::vector<std::vector<TriMesh::VertexHandle>> boundary_loops(const TriMesh& mesh) {
+  std::vector<std::vector<TriMesh::VertexHandle>> loops;
+  std::vector<char> seen(mesh.n_halfedges(), 0);
+  for (const auto start : mesh.halfedges()) {
+    if (!mesh.is_boundary(start) || seen[static_cast<std::size_t>(start.idx())]) continue;
+    // The boundary half-edge runs against the face beside it; walk it backwards so the face is on the left.
+    std::vector<TriMesh::VertexHandle> loop;
+    auto h = start;
+    // Bounded walk: a consistent kernel closes every loop within n_halfedges steps.
+    for (std::size_t steps = 0; steps <= mesh.n_halfedges() && !seen[static_cast<std::size_t>(h.idx())]; ++steps) {
+      seen[static_cast<std::size_t>(h.idx())] = 1;
+      loop.push_back(mesh.from_vertex_handle(h));
+      h = mesh.next_halfedge_handle(h);
+    }
+    std::reverse(loop.begin(), loop.end());
+    loops.push_back(std::move(loop));
+  }
+  return loops;
+}
+
 MeshAnalysis analyse_mesh(const TriMesh& mesh) {
   MeshAnalysis analysis;
-  analysis.components = count_components(mesh);
-  analysis.boundary_loops = count_boundary_loops(mesh);
+  int components = 0;
+  face_components(mesh, components);
+  analysis.components = components;
+  analysis.boundary_loops = static_cast<std::int64_t>(boundary_loops(mesh).size());
   for (const auto vertex : mesh.vertices()) {
     if (mesh.is_isolated(vertex) || mesh.is_manifold(vertex)) continue;
     if (analysis.non_manifold_vertices++ == 0) analysis.first_non_manifold_vertex_mm = to_vec3(mesh.point(vertex));

@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <string>
 
 #include "engine/mesh/height_field_mesh.h"
@@ -106,6 +107,42 @@ TEST(MeshAnalysis, BowtieVertexIsReported) {
   EXPECT_EQ(loaded.report.non_manifold_vertices, 1);
   EXPECT_EQ(loaded.report.components, 2);
   EXPECT_TRUE(has_warning(loaded.report, "1 non-manifold vertices"));
+}
+
+double signed_xy_area(const TriMesh& mesh, const std::vector<TriMesh::VertexHandle>& loop) {
+  double twice = 0;
+  for (std::size_t k = 0; k < loop.size(); ++k) {
+    const auto a = mesh.point(loop[k]), b = mesh.point(loop[(k + 1) % loop.size()]);
+    twice += a[0] * b[1] - b[0] * a[1];
+  }
+  return twice / 2;
+}
+
+TEST(MeshAnalysis, BoundaryLoopsRunRimsCounterClockwiseAndHolesClockwise) {
+  const TriMesh dome = make_named_surface("dome", 4);
+  const auto rim = boundary_loops(dome);
+  ASSERT_EQ(rim.size(), 1u);
+  EXPECT_EQ(rim[0].size(), 16u);
+  EXPECT_NEAR(signed_xy_area(dome, rim[0]), 100.0 * 100.0, 1e-6);
+
+  const TriMesh holed = make_named_surface("holed", 24);
+  const auto loops = boundary_loops(holed);
+  ASSERT_EQ(loops.size(), 2u);
+  const double a0 = signed_xy_area(holed, loops[0]), a1 = signed_xy_area(holed, loops[1]);
+  EXPECT_NEAR(std::max(a0, a1), 100.0 * 100.0, 1e-6);
+  EXPECT_LT(std::min(a0, a1), -3.14 * 15 * 15 * 0.8);  // the hole, clockwise, about pi 15^2
+  EXPECT_GT(std::min(a0, a1), -3.15 * 15 * 15 * 1.6);
+}
+
+TEST(MeshAnalysis, FaceComponentsNumberTheSeparateAreas) {
+  const TriMesh two = make_named_surface("two-areas", 20);
+  int count = 0;
+  const std::vector<int> component = face_components(two, count);
+  ASSERT_EQ(count, 2);
+  for (const auto f : two.faces()) {
+    const double x = two.calc_face_centroid(f)[0];
+    EXPECT_EQ(component[static_cast<std::size_t>(f.idx())], x < 0 ? component[0] : 1 - component[0]);
+  }
 }
 
 TEST(MeshAnalysis, DirectAnalysisOfAHoledPlate) {
