@@ -36,11 +36,16 @@ std::vector<std::int64_t> weld_map(const std::vector<Vec3>& points, double toler
   cells.reserve(points.size());
   std::vector<std::int64_t> next_in_cell(points.size(), -1);
   const double tol2 = tolerance_mm * tolerance_mm;
+  // Cells counted from the lower corner of the points, so the cell numbers stay small (the tolerance is a
+  // fraction of the box) whatever the coordinates' offset from the origin.
+  Vec3 lo = points.empty() ? Vec3{} : points.front();
+  for (const Vec3& p : points) lo = {std::min(lo.x, p.x), std::min(lo.y, p.y), std::min(lo.z, p.z)};
+  auto cell_of = [&](double v, double origin) {
+    return static_cast<std::int64_t>(std::min(std::floor((v - origin) / tolerance_mm), 4.0e18));
+  };
   for (std::size_t i = 0; i < points.size(); ++i) {
     const Vec3 p = points[i];
-    const CellKey key{static_cast<std::int64_t>(std::floor(p.x / tolerance_mm)),
-                      static_cast<std::int64_t>(std::floor(p.y / tolerance_mm)),
-                      static_cast<std::int64_t>(std::floor(p.z / tolerance_mm))};
+    const CellKey key{cell_of(p.x, lo.x), cell_of(p.y, lo.y), cell_of(p.z, lo.z)};
     std::int64_t found = -1;
     for (int dx = -1; dx <= 1 && found < 0; ++dx)
       for (int dy = -1; dy <= 1 && found < 0; ++dy)
