@@ -16,12 +16,11 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
+constexpr std::size_t kMaxExactGenerations = 48;
+
 double seconds_since(Clock::time_point start) {
   return std::chrono::duration<double>(Clock::now() - start).count();
 }
-
-// Exact mode splits and re-drops in rounds: a re-dropped vertex can lengthen an edge again.
-constexpr int kMaxExactRounds = 12;
 
 void check_options(const RefineOptions& options, const CutterLocator* locator) {
   validate_interval_inputs(options.radius_mm, options.scallop_mm);
@@ -76,19 +75,37 @@ RefinedOffset refine_offset_mesh(const TriMesh& design_mesh, const RefineOptions
 
   LocalLoopOptions loop_options;
   loop_options.vertex_limit = options.vertex_limit;
+  // Exact mode keeps every existing vertex where the drop-cutter put it (Eq. 6 would only shift its (x, y))
+  // and puts new vertices at edge midpoints before dropping them: positions come from the drop-cutter, and
+  // midpoints halve every split edge, so refinement across a crease converges.
+  loop_options.update_even_vertices = !exact;
+  loop_options.midpoint_odd_vertices = exact;
   std::vector<std::uint8_t> moved(list.vertex_count(), 0);
-  for (int round = 0; round < (exact ? kMaxExactRounds : 1); ++round) {
+  if (!exact) {
     stage = Clock::now();
     const LocalLoopResult loop = local_loop_subdivide(list, loop_options, &moved);
     stats.subdivide_s += seconds_since(stage);
-    stats.generations += loop.generations;
-    stats.vertices_added += loop.vertices_added;
-    if (!exact || loop.vertices_added == 0) break;
-    stage = Clock::now();
-    const SnapStats snap = snap_to_exact(list, *locator, &moved);
-    stats.paper_vs_exact_max_mm = std::max(stats.paper_vs_exact_max_mm, snap.max_move_mm);
-    stats.unreachable_vertices += snap.unreachable;
-    stats.exact_s += seconds_since(stage);
+    stats.generations = loop.generations;
+    stats.vertices_added = loop.vertices_added;
+  } else {
+    // Each generation's new vertices are dropped before the next generation judges the edges, so every
+    // split is decided on exact contacts (a contact can jump across a crease the Loop position hides).
+    const LongEdgeTest is_long = [&list](std::uint32_t a, std::uint32_t b) { return edge_is_long(list, a, b); };
+    while (true) {
+      stage = Clock::now();
+      const std::size_t added = local_loop_generation(list, is_long, loop_options, &moved);
+      stats.subdivide_s += seconds_since(stage);
+      if (added == 0) break;
+      stats.vertices_added += added;
+      stage = Clock::now();
+      const SnapStats snap = snap_to_exact(list, *locator, &moved);
+      stats.paper_vs_exact_max_mm = std::max(stats.paper_vs_exact_max_mm, snap.max_move_mm);
+      stats.unreachable_vertices += snap.unreachable;
+      stats.exact_s += seconds_since(stage);
+      // A few edges at creases the ball bridges can keep splitting (their contacts jump while the CL points
+      // close in only slowly where the CL surface is steep): stop, and report them as long_edges_left.
+      if (++stats.generations >= kMaxExactGenerations) break;
+    }
   }
 
   RefinedOffset refined;

@@ -23,7 +23,8 @@ namespace engine {
 class DropCutter;
 
 /// paper: positions as the seed computes them (vertex + r n, Loop positions for new vertices).
-/// exact: every vertex then moved to the exact drop-cutter CL point at its (x, y) (no CL point gouges).
+/// exact: every vertex then moved to the exact drop-cutter CL point at its (x, y) (no CL point gouges); the
+/// subdivision adds odd vertices at edge midpoints and drops them, leaving existing exact vertices alone.
 enum class RefineMode { paper, exact };
 
 /// Parses "paper" | "exact"; InputError naming the value otherwise.

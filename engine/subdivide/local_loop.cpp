@@ -51,7 +51,7 @@ std::vector<std::uint32_t> add_odd_vertices(TriangleList& list, const VertexTria
       const std::uint32_t nb = neighbour_across(list, rows, t, a, b, &nb_edge);
       OpenMesh::Vec3d cl = 0.5 * (list.cl_points[a] + list.cl_points[b]);
       OpenMesh::Vec3d cc = 0.5 * (list.contacts[a] + list.contacts[b]);
-      if (nb != kNone) {
+      if (nb != kNone && !options.midpoint_odd_vertices) {
         const std::uint32_t d = list.triangles[nb][(nb_edge + 2) % 3];
         cl = 0.375 * (list.cl_points[a] + list.cl_points[b]) + 0.125 * (list.cl_points[c] + list.cl_points[d]);
         cc = 0.375 * (list.contacts[a] + list.contacts[b]) + 0.125 * (list.contacts[c] + list.contacts[d]);

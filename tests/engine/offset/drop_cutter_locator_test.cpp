@@ -1,0 +1,51 @@
+#include "engine/offset/drop_cutter_locator.h"
+
+#include <gtest/gtest.h>
+
+#include "common/error.h"
+#include "engine/mesh/height_field_mesh.h"
+#include "engine/offset/refine_offset.h"
+
+namespace {
+
+TEST(DropCutterLocator, ExactModeWithTheRealDropCutterLeavesNoGougingClPoint) {
+  for (const char* name : {"dome", "bowl", "face", "two-areas"}) {
+    SCOPED_TRACE(name);
+    const engine::TriMesh design = engine::make_named_surface(name, 12);
+    const engine::DropCutter drop_cutter(design, 4);
+    engine::RefineOptions options;
+    options.radius_mm = 4;
+    options.scallop_mm = 0.05;
+    options.coarsen = false;
+    const auto refined = engine::refine_offset_mesh(design, options, &drop_cutter);
+    EXPECT_LE(refined.stats.p99_edge_over_interval, 1.0);
+    if (std::string(name) == "face") {
+      // The coarse face has creases the ball bridges: a handful of edges there may stay long (reported).
+      EXPECT_LT(refined.stats.long_edges_left * 1000, refined.stats.offset_edges);
+    } else {
+      EXPECT_LE(refined.stats.max_edge_over_interval, 1.0);
+      EXPECT_EQ(refined.stats.long_edges_left, 0u);
+    }
+    EXPECT_GT(refined.stats.offset_vs_exact_max_mm, 0);
+    for (const auto v : refined.offset_mesh.vertices()) {
+      const auto p = refined.offset_mesh.point(v);
+      const engine::DropResult drop = drop_cutter.drop(p[0], p[1]);
+      if (!drop.hit) continue;  // counted in unreachable_vertices
+      ASSERT_NEAR(p[2] - 4, drop.tip_z_mm, 1e-9) << p;
+      // The contact is on the ball's surface: r from the CL point.
+      EXPECT_NEAR(engine::distance(engine::Vec3{p[0], p[1], p[2]}, refined.vertex_data[v.idx()].contact), 4, 1e-6);
+    }
+  }
+}
+
+TEST(DropCutterLocator, RadiusMustMatchTheDropCutters) {
+  const engine::TriMesh design = engine::make_named_surface("dome", 6);
+  const engine::DropCutter drop_cutter(design, 3);
+  engine::RefineOptions options;
+  options.radius_mm = 4;
+  EXPECT_THROW(engine::refine_offset_mesh(design, options, &drop_cutter), common::InputError);
+  EXPECT_THROW(engine::refine_offset_mesh(design, options, static_cast<const engine::DropCutter*>(nullptr)),
+               common::InputError);
+}
+
+}  // namespace
