@@ -37,7 +37,7 @@ struct PostSettings {
   bool block_numbers = true;
   long block_number_start = 10;
   long block_number_step = 10;
-  int decimals = 3;                          // X Y Z I J K (mm); F and S get max(decimals, 0) too, trimmed
+  int decimals = 3;                          // X Y Z I J K F (0..6, trailing zeros trimmed); S is whole rpm
   std::string safe_start_block = "G90 G17 G71 G94";
   std::string cancel_offsets_block;          // e.g. "G500"; empty: none
   long tool_number = 1;

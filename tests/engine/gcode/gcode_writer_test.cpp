@@ -168,6 +168,15 @@ TEST(GcodeWriter, ReportsBytesPerSecondAndWarnsAboveTheLineRate) {
   slow.baud = 19200;
   const std::string warning = line_rate_warning(report, slow);
   EXPECT_NE(warning.find("1920 B/s"), std::string::npos) << warning;
+  // CR LF framing adds a byte per line: a port just fast enough for LF is too slow for CR LF.
+  common::PortProfile exact;
+  exact.name = "exact";
+  exact.data_bits = 8;
+  exact.stop_bits = 1;
+  exact.baud = static_cast<int>(std::ceil(std::max(report.peak_bytes_per_s, report.mean_bytes_per_s) * 10));
+  EXPECT_EQ(line_rate_warning(report, exact), "");
+  exact.line_ending = common::LineEnding::CrLf;
+  EXPECT_NE(line_rate_warning(report, exact), "");
   common::PortProfile fast;
   fast.baud = 4000000;
   EXPECT_EQ(line_rate_warning(report, fast), "");
