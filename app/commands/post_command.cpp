@@ -49,7 +49,8 @@ int run_check(const PostOptions& o, const common::MachineProfile& machine) {
     return common::kExitInput;
   }
   std::cout << o.program << ": ok: " << r.lines << " lines, " << r.blocks << " blocks, " << r.moves << " moves, "
-            << r.bytes << " bytes" << (r.program_end_seen ? "" : " (no M2/M30 at the end)") << "\n";
+            << r.bytes << " bytes" << (r.program_name.empty() ? " (no %_N_NAME_MPF header)" : "")
+            << (r.program_end_seen ? "" : " (no M2/M30 at the end)") << "\n";
   return common::kExitOk;
 }
 
