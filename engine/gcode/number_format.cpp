@@ -15,7 +15,7 @@ std::string format_decimal(double value, int decimals) {
   decimals = std::clamp(decimals, 0, 6);
   const double rounded = round_to_decimals(value, decimals);
   if (rounded == 0 || !std::isfinite(rounded)) return "0";
-  char buffer[64];
+  char buffer[400];  // %.6f of the largest double fits
   const int n = std::snprintf(buffer, sizeof buffer, "%.*f", decimals, rounded);
   if (n <= 0 || n >= static_cast<int>(sizeof buffer)) return "0";
   std::string_view text(buffer, static_cast<std::size_t>(n));
