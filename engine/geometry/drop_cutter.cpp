@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <limits>
+#include <thread>
 
 #include "common/error.h"
 
@@ -47,7 +48,20 @@ DropResult finish(double best_centre_z, const CCPoint& contact, double radius_mm
 DropCutter::DropCutter(const TriMesh& design_mesh, double radius_mm)
     : radius_mm_((check_radius(radius_mm), radius_mm)),
       triangles_(prepare_triangles(design_mesh)),
-      bins_(triangles_, radius_mm) {}
+      bins_(triangles_, radius_mm) {
+  bounds_.reserve(triangles_.size());
+  const double r = radius_mm_;
+  for (const DropTriangle& t : triangles_) {
+    Bound b{t.x_min - r, t.x_max + r, t.y_min - r, t.y_max + r, t.z_max + r,
+            std::numeric_limits<double>::infinity(), 0, 0};
+    if (t.has_plane) {
+      b.plane_centre_z0 = t.plane_z0 + r * t.inv_normal_z;
+      b.plane_gx = t.plane_gx;
+      b.plane_gy = t.plane_gy;
+    }
+    bounds_.push_back(b);
+  }
+}
 
 DropResult DropCutter::drop(double x_mm, double y_mm) const {
   return drop_above(x_mm, y_mm, -std::numeric_limits<double>::infinity());
@@ -56,14 +70,42 @@ DropResult DropCutter::drop(double x_mm, double y_mm) const {
 DropResult DropCutter::drop_above(double x_mm, double y_mm, double floor_tip_z_mm) const {
   double best_centre_z = floor_tip_z_mm + radius_mm_;
   CCPoint contact;
-  for (const std::uint32_t index : bins_.candidates(x_mm, y_mm)) {
-    const DropTriangle& tri = triangles_[index];
+  const std::span<const std::uint32_t> candidates = bins_.candidates(x_mm, y_mm);
+  // Seed: the triangles straight below (x, y) usually hold or nearly hold the answer, and a high best
+  // early lets the bounds below reject most other candidates without solving them.
+  const double r = radius_mm_;
+  for (const std::uint32_t index : candidates) {
+    const Bound& b = bounds_[index];
+    if (b.centre_z_max <= best_centre_z) break;
+    if (x_mm < b.x_lo + r || x_mm > b.x_hi - r || y_mm < b.y_lo + r || y_mm > b.y_hi - r) continue;
+    drop_on_triangle(triangles_[index], x_mm, y_mm, r, best_centre_z, contact);
+  }
+  for (const std::uint32_t index : candidates) {
+    const Bound& b = bounds_[index];
     // Candidates come highest first: once the best contact is above every remaining triangle's reach,
     // none of them can lift the ball further.
-    if (tri.z_max + radius_mm_ <= best_centre_z) break;
-    drop_on_triangle(tri, x_mm, y_mm, radius_mm_, best_centre_z, contact);
+    if (b.centre_z_max <= best_centre_z) break;
+    if (x_mm < b.x_lo || x_mm > b.x_hi || y_mm < b.y_lo || y_mm > b.y_hi) continue;
+    if (b.plane_centre_z0 + b.plane_gx * x_mm + b.plane_gy * y_mm <= best_centre_z) continue;
+    drop_on_triangle(triangles_[index], x_mm, y_mm, radius_mm_, best_centre_z, contact);
   }
   return finish(best_centre_z, contact, radius_mm_);
+}
+
+std::vector<DropResult> drop_grid(const DropCutter& cutter, const std::vector<double>& xs_mm,
+                                  const std::vector<double>& ys_mm, int threads) {
+  if (threads < 1) throw common::InputError("drop_grid needs at least one thread");
+  std::vector<DropResult> results(xs_mm.size() * ys_mm.size());
+  // Each row is written by one thread only; rows are interleaved so steep and flat areas share out.
+  auto work = [&](std::size_t first_row) {
+    for (std::size_t j = first_row; j < ys_mm.size(); j += static_cast<std::size_t>(threads))
+      for (std::size_t i = 0; i < xs_mm.size(); ++i) results[j * xs_mm.size() + i] = cutter.drop(xs_mm[i], ys_mm[j]);
+  };
+  std::vector<std::thread> pool;
+  for (int t = 1; t < threads; ++t) pool.emplace_back(work, static_cast<std::size_t>(t));
+  work(0);
+  for (auto& thread : pool) thread.join();
+  return results;
 }
 
 DropResult drop_brute_force(const TriMesh& design_mesh, double radius_mm, double x_mm, double y_mm) {

@@ -30,21 +30,29 @@ std::vector<std::int64_t> weld_map(const std::vector<Vec3>& points, double toler
     for (std::size_t i = 0; i < points.size(); ++i) representative[i] = static_cast<std::int64_t>(i);
     return representative;
   }
-  std::unordered_map<CellKey, std::vector<std::int64_t>, CellHash> cells;
+  // Each occupied cell keeps its first representative; further ones are chained through next_in_cell
+  // (no vector per cell: one allocation per point was most of the time on large meshes).
+  std::unordered_map<CellKey, std::int64_t, CellHash> cells;
   cells.reserve(points.size());
+  std::vector<std::int64_t> next_in_cell(points.size(), -1);
   const double tol2 = tolerance_mm * tolerance_mm;
+  // Cells counted from the lower corner of the points, so the cell numbers stay small (the tolerance is a
+  // fraction of the box) whatever the coordinates' offset from the origin.
+  Vec3 lo = points.empty() ? Vec3{} : points.front();
+  for (const Vec3& p : points) lo = {std::min(lo.x, p.x), std::min(lo.y, p.y), std::min(lo.z, p.z)};
+  auto cell_of = [&](double v, double origin) {
+    return static_cast<std::int64_t>(std::min(std::floor((v - origin) / tolerance_mm), 4.0e18));
+  };
   for (std::size_t i = 0; i < points.size(); ++i) {
     const Vec3 p = points[i];
-    const CellKey key{static_cast<std::int64_t>(std::floor(p.x / tolerance_mm)),
-                      static_cast<std::int64_t>(std::floor(p.y / tolerance_mm)),
-                      static_cast<std::int64_t>(std::floor(p.z / tolerance_mm))};
+    const CellKey key{cell_of(p.x, lo.x), cell_of(p.y, lo.y), cell_of(p.z, lo.z)};
     std::int64_t found = -1;
     for (int dx = -1; dx <= 1 && found < 0; ++dx)
       for (int dy = -1; dy <= 1 && found < 0; ++dy)
         for (int dz = -1; dz <= 1 && found < 0; ++dz) {
           const auto cell = cells.find({key.x + dx, key.y + dy, key.z + dz});
           if (cell == cells.end()) continue;
-          for (const std::int64_t j : cell->second) {
+          for (std::int64_t j = cell->second; j >= 0; j = next_in_cell[static_cast<std::size_t>(j)]) {
             const Vec3 d = points[static_cast<std::size_t>(j)] - p;
             if (d.dot(d) <= tol2) {
               found = j;
@@ -54,9 +62,13 @@ std::vector<std::int64_t> weld_map(const std::vector<Vec3>& points, double toler
         }
     if (found >= 0) {
       representative[i] = found;
-    } else {
-      representative[i] = static_cast<std::int64_t>(i);
-      cells[key].push_back(static_cast<std::int64_t>(i));
+      continue;
+    }
+    representative[i] = static_cast<std::int64_t>(i);
+    const auto [cell, inserted] = cells.try_emplace(key, static_cast<std::int64_t>(i));
+    if (!inserted) {
+      next_in_cell[i] = cell->second;
+      cell->second = static_cast<std::int64_t>(i);
     }
   }
   return representative;

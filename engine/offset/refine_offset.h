@@ -23,7 +23,8 @@ namespace engine {
 class DropCutter;
 
 /// paper: positions as the seed computes them (vertex + r n, Loop positions for new vertices).
-/// exact: every vertex then moved to the exact drop-cutter CL point at its (x, y) (no CL point gouges).
+/// exact: every vertex then moved to the exact drop-cutter CL point at its (x, y) (no CL point gouges); the
+/// subdivision adds odd vertices at edge midpoints and drops them, leaving existing exact vertices alone.
 enum class RefineMode { paper, exact };
 
 /// Parses "paper" | "exact"; InputError naming the value otherwise.
@@ -60,6 +61,7 @@ struct RefineStats {
   double coarsen_s = 0;
   double subdivide_s = 0;
   double exact_s = 0;
+  double mesh_and_stats_s = 0;        // building the OpenMesh result and these statistics
   double total_s = 0;
   double peak_memory_mb = 0;          // process peak RSS (VmHWM) after the stage
   double paper_vs_exact_max_mm = 0;   // exact mode: max distance a paper-mode CL point (offset or Loop) moved
