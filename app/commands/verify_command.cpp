@@ -66,6 +66,7 @@ int run_verify(VerifyOptions o) {
   } else {
     throw common::InputError("verify: give --allowance (or --scallop, which it then defaults to)");
   }
+  engine::check_verify_request(o.request);  // before loading anything: one line for a bad option
   const engine::LoadedMesh design = engine::load_mesh(o.mesh);
   const bool trace = engine::is_trace_csv(o.program);
   if (!trace && !std::filesystem::is_regular_file(o.program)) {

@@ -8,9 +8,7 @@
 #include "engine/verify/design_raster.h"
 
 namespace engine {
-namespace {
-
-void check_request(const VerifyRequest& r) {
+void check_verify_request(const VerifyRequest& r) {
   const auto bad = [](const char* what, double value) {
     std::ostringstream s;
     s << what << " must be a non-negative number of mm, got " << value;
@@ -20,9 +18,9 @@ void check_request(const VerifyRequest& r) {
   if (!(r.gouge_tolerance_mm >= 0) || !std::isfinite(r.gouge_tolerance_mm)) bad("--gouge-tolerance", r.gouge_tolerance_mm);
   if (!(r.grid_mm >= 0) || !std::isfinite(r.grid_mm)) bad("--grid", r.grid_mm);
   if (!(r.stock_mm >= 0) || !std::isfinite(r.stock_mm)) bad("--stock", r.stock_mm);
+  if (r.threads < 1) throw common::InputError("--threads must be at least 1");
+  make_cutter(r.cutter, r.radius_mm, r.corner_radius_mm);  // throws for a bad cutter
 }
-
-}  // namespace
 
 Vec3 verify_start_tip_mm(const TriMesh& design_mesh, const VerifyRequest& request, double clearance_mm) {
   const MeshBounds b = mesh_bounds(design_mesh);
@@ -32,7 +30,7 @@ Vec3 verify_start_tip_mm(const TriMesh& design_mesh, const VerifyRequest& reques
 
 VerifyResult verify_moves(const TriMesh& design_mesh, const VerifyRequest& request, const MoveSource& source) {
   const auto started = std::chrono::steady_clock::now();
-  check_request(request);
+  check_verify_request(request);
   const std::unique_ptr<CutterProfile> cutter =
       make_cutter(request.cutter, request.radius_mm, request.corner_radius_mm);
   const MeshBounds b = mesh_bounds(design_mesh);

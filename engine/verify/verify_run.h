@@ -41,6 +41,9 @@ struct VerifyResult {
 /// Feeds a program's moves into the sink it is given (begin(), moves, end()); throws on bad input.
 using MoveSource = std::function<void(MoveSink&)>;
 
+/// Throws common::InputError naming the option for a bad request (cutter, radius, allowance, grid, stock).
+void check_verify_request(const VerifyRequest& request);
+
 /// Verifies the moves of `source` against `design_mesh`. Throws common::InputError for a bad request (radius,
 /// allowance, grid) or a design with no faces; errors of `source` pass through.
 VerifyResult verify_moves(const TriMesh& design_mesh, const VerifyRequest& request, const MoveSource& source);

@@ -112,6 +112,40 @@ engine::PlanRequest base_request(const engine::TriMesh& design, const Case& c) {
   return r;
 }
 
+bool meets_allowance(const Row& r) { return r.verify.stats.within_allowance_pct >= 100.0; }
+
+// The goal's yardstick: the widest parallel spacing whose path meets the allowance everywhere (bisection
+// between a spacing that meets it and one that does not, 5 halvings: within 3 % of the bracket).
+Row widest_parallel_meeting_allowance(const engine::TriMesh& design, const Case& c, const Table1Options& o,
+                                      engine::PlanRequest parallel, double start_spacing_mm, const Row& eq3) {
+  const std::string method = "parallel, widest meeting the allowance";
+  if (meets_allowance(eq3)) {
+    Row r = eq3;
+    r.method = method;
+    return r;
+  }
+  double fails = eq3.spacing_mm, meets = std::min(start_spacing_mm, fails);
+  Row best;
+  for (int k = 0; k < 4; ++k) {  // make sure the lower end meets it
+    parallel.parallel_spacing_mm = meets;
+    best = plan_and_verify(design, c, method, parallel, o);
+    if (meets_allowance(best)) break;
+    fails = meets;
+    meets *= 0.7;
+  }
+  for (int k = 0; k < 5 && meets_allowance(best); ++k) {
+    parallel.parallel_spacing_mm = 0.5 * (meets + fails);
+    Row trial = plan_and_verify(design, c, method, parallel, o);
+    if (meets_allowance(trial)) {
+      meets = parallel.parallel_spacing_mm;
+      best = std::move(trial);
+    } else {
+      fails = parallel.parallel_spacing_mm;
+    }
+  }
+  return best;
+}
+
 std::vector<Row> run_case(const engine::TriMesh& design, const Case& c, const Table1Options& o) {
   std::vector<Row> rows;
   engine::PlanRequest spiral = base_request(design, c);
@@ -133,8 +167,10 @@ std::vector<Row> run_case(const engine::TriMesh& design, const Case& c, const Ta
     spacing *= ratio;
   }
   rows.push_back(std::move(matched));
+  const double same_length_spacing = parallel.parallel_spacing_mm;
   parallel.parallel_spacing_mm = rows[0].plan.interval_flat_mm;  // Eq. 3 at the same scallop
   rows.push_back(plan_and_verify(design, c, "parallel, same scallop", parallel, o));
+  rows.push_back(widest_parallel_meeting_allowance(design, c, o, parallel, same_length_spacing, rows.back()));
   return rows;
 }
 
