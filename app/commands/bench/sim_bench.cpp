@@ -1,9 +1,172 @@
+// `spiraldnc bench sim`: streams a generated program far larger than the reload buffer through a real
+// simulator process (this executable's `sim --once`) and reports throughput and the simulator's peak memory,
+// which must stay bounded whatever the program's size. One JSON line on stdout (docs/benchmarks/sim.md).
+#include <fcntl.h>
+#include <poll.h>
+#include <signal.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <termios.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
 #include "app/commands/bench/bench_table.h"
+#include "common/atomic_file.h"
+#include "common/error.h"
+#include "common/profile_locator.h"
 
 namespace app {
+namespace {
+
+struct SimBenchArgs {
+  double megabytes = 200;
+  int baud = 100000000;      // the wire model's rate: high, so the run measures the simulator, not the line
+  double speed = 1000;      // 0.2 mm blocks at F3000 run at about 7.5 MB/s: the buffer stays full
+};
+
+// The bundled machine profile with the data timeout lifted: at --speed 1000 a 60 ms scheduling hiccup of
+// the shared machine would be a minute of simulated starvation, and the benchmark measures memory.
+std::filesystem::path bench_machine_profile(const std::filesystem::path& dir) {
+  std::string toml = common::read_file(common::locate_profile(common::ProfileKind::Machine, "siemens-802d"));
+  const auto at = toml.find("\ndata_timeout_s = ");
+  if (at == std::string::npos) throw common::RuntimeError("bench sim: no data_timeout_s in the machine profile");
+  toml.replace(at + 1, toml.find('\n', at + 1) - at - 1, "data_timeout_s = 86400.0");
+  const auto path = dir / "machine.toml";
+  common::write_file_atomically(path, toml);
+  return path;
+}
+
+// A dense finishing-like path: a spiral of 0.2 mm segments on a dome, one G1 block per point.
+class ProgramGenerator {
+ public:
+  explicit ProgramGenerator(std::size_t target_bytes) : target_(target_bytes) {}
+  // Appends the next lines to `out` (about `chunk` bytes); false when the program is complete.
+  bool next(std::string& out, std::size_t chunk) {
+    out.clear();
+    if (produced_ == 0) out = "%_N_BENCH_MPF\n;$PATH=/_N_MPF_DIR\nG90 G17 G71 G94\nT1 D1\nS12000 M3\nG0 X0 Y0 Z10\nG1 Z0 F3000\n";
+    char line[80];
+    while (out.size() < chunk && produced_ + out.size() < target_) {
+      const double r = 5 + std::fmod(i_ * 0.002, 90.0);
+      const double a = i_ * 0.2 / r;
+      const double x = r * std::cos(a), y = r * std::sin(a), z = -std::sqrt(std::max(0.0, 100.0 * 100.0 - r * r)) + 100.0;
+      out.append(line, static_cast<std::size_t>(std::snprintf(line, sizeof line, "X%.3f Y%.3f Z%.3f\n", x, y, -z)));
+      ++i_;
+    }
+    if (produced_ + out.size() >= target_ && !ended_) {
+      out += "G0 Z10\nM5\nM30\n\x1a";
+      ended_ = true;
+    }
+    produced_ += out.size();
+    blocks_ = i_;
+    return !out.empty();
+  }
+  std::size_t blocks() const { return blocks_; }
+
+ private:
+  std::size_t target_;
+  std::size_t produced_ = 0;
+  std::size_t i_ = 0;
+  std::size_t blocks_ = 0;
+  bool ended_ = false;
+};
+
+int run_sim_bench(const SimBenchArgs& a) {
+  if (!(a.megabytes > 0)) throw common::InputError("--megabytes must be positive");
+  const auto dir = std::filesystem::temp_directory_path() / ("spiraldnc-bench-sim-" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  const auto report = dir / "report.json";
+  int out_pipe[2];
+  if (::pipe(out_pipe) != 0) throw common::RuntimeError("bench sim: pipe failed");
+  const auto machine = bench_machine_profile(dir);
+  std::vector<std::string> argv_s = {"/proc/self/exe", "-q", "sim", "--once", "--profile", machine.string(),
+                                     "--baud", std::to_string(a.baud),
+                                     "--speed", std::to_string(a.speed), "--report", report.string()};
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    ::dup2(out_pipe[1], 1);
+    ::close(out_pipe[0]);
+    std::vector<char*> argv;
+    for (auto& s : argv_s) argv.push_back(s.data());
+    argv.push_back(nullptr);
+    ::execv(argv[0], argv.data());
+    std::_Exit(127);
+  }
+  ::close(out_pipe[1]);
+  std::string line;
+  char c;
+  while (::read(out_pipe[0], &c, 1) == 1 && c != '\n') line.push_back(c);
+  ::close(out_pipe[0]);
+  if (line.rfind("port: ", 0) != 0) throw common::RuntimeError("bench sim: no port line from the simulator");
+  const int fd = ::open(line.substr(6).c_str(), O_RDWR | O_NOCTTY);
+  if (fd < 0) throw common::RuntimeError("bench sim: cannot open " + line.substr(6));
+  termios tio{};
+  ::tcgetattr(fd, &tio);
+  ::cfmakeraw(&tio);
+  tio.c_iflag |= IXON;  // the kernel obeys the control's XOFF
+  ::tcsetattr(fd, TCSANOW, &tio);
+
+  const auto start = std::chrono::steady_clock::now();
+  ProgramGenerator gen(static_cast<std::size_t>(a.megabytes * 1e6));
+  std::string chunk;
+  std::size_t sent = 0;
+  bool lost = false;
+  while (!lost && gen.next(chunk, 64 * 1024)) {
+    std::size_t off = 0;
+    while (off < chunk.size()) {
+      const ssize_t n = ::write(fd, chunk.data() + off, chunk.size() - off);
+      if (n <= 0) {
+        lost = true;
+        break;
+      }
+      off += static_cast<std::size_t>(n);
+    }
+    sent += off;
+  }
+  ::close(fd);
+  int status = 0;
+  rusage usage{};
+  ::wait4(pid, &status, 0, &usage);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const auto r = nlohmann::json::parse(common::read_file(report));
+  std::filesystem::remove_all(dir);
+  nlohmann::json j = {{"bench", "sim"},
+                      {"program_bytes", sent},
+                      {"blocks", gen.blocks()},
+                      {"seconds", seconds},
+                      {"bytes_per_s", sent / seconds},
+                      {"sim_peak_rss_kb", usage.ru_maxrss},
+                      {"sim_cpu_s", usage.ru_utime.tv_sec + usage.ru_utime.tv_usec / 1e6 + usage.ru_stime.tv_sec +
+                                        usage.ru_stime.tv_usec / 1e6},
+                      {"sim_exit", WIFEXITED(status) ? WEXITSTATUS(status) : -1},
+                      {"state", r["state"]},
+                      {"bytes_received", r["bytes_received"]},
+                      {"motion_blocks", r["motion_blocks"]},
+                      {"overflows", r["overflows"]},
+                      {"alarms", r["alarms"]},
+                      {"buffer_max_level_bytes", r["buffer"]["max_level_bytes"]},
+                      {"line_lost", lost}};
+  std::cout << j.dump() << std::endl;
+  return r["state"] == "done" && !lost ? common::kExitOk : common::kExitRuntime;
+}
+
+}  // namespace
 
 void add_sim_bench(CLI::App& bench, CommandTable& table) {
-  table.push_back(not_built_command(bench, "sim", "Simulator memory and rate on a large program"));
+  CLI::App* sub = bench.add_subcommand("sim", "Simulator memory and rate on a large program");
+  auto args = std::make_shared<SimBenchArgs>();
+  sub->add_option("--megabytes", args->megabytes, "Size of the generated program (MB; default 200)");
+  sub->add_option("--baud", args->baud, "Wire rate given to the simulator (default 100000000)");
+  sub->add_option("--speed", args->speed, "Simulator --speed (default 1000)");
+  table.push_back({sub, [args]() { return run_sim_bench(*args); }});
 }
 
 }  // namespace app
