@@ -43,7 +43,7 @@ class Session {
         cc, o.alarms ? AlarmTable::load(*o.alarms) : AlarmTable::load_default(), trace_.get(), program_.get());
     if (o.control)
       control_ = std::make_unique<ControlServer>(
-          io_, *o.control, [this](bool events) { return to_json_line(controller_->snapshot(sim_now()), events); });
+          io_, *o.control, [this](bool events) { return to_json_line(snapshot(), events); });
     out << "port: " << pty_.slave_path() << std::endl;
     if (link_) out << "link: " << link_->path().string() << std::endl;
   }
@@ -67,6 +67,13 @@ class Session {
   }
 
  private:
+  // The controller's state plus what only the session knows (whether the sender's kernel is holding it).
+  HmiState snapshot() const {
+    HmiState s = controller_->snapshot(sim_now());
+    s.sender_held = controller_->xoff_in_force() && sender_stopped_;
+    return s;
+  }
+
   double real_now() const { return std::chrono::duration<double>(Clock::now() - start_).count(); }
   double sim_now() const { return real_now() * options_.speed; }
 
@@ -177,7 +184,7 @@ class Session {
 
   SessionResult finish() {
     SessionResult result;
-    result.final_state = controller_->snapshot(sim_now());
+    result.final_state = snapshot();
     if (trace_) trace_->flush();
     if (program_) program_->commit();
     if (options_.report) common::write_file_atomically(*options_.report, to_json_line(result.final_state, true) + "\n");
