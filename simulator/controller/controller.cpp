@@ -65,7 +65,7 @@ void Controller::take_byte(char c, double now_s) {
   }
   if (!accepting_) {
     // The program is gone (alarm, reset, end): only a new program's header line brings the control back.
-    if (c == '%' && at_line_start_ && state_ != ControlState::Off) {
+    if (c == '%' && at_line_start_ && state_ != ControlState::Off && !reading_stopped_) {
       start_program();
     } else {
       ++bytes_discarded_;
@@ -137,8 +137,7 @@ void Controller::sender_gone(double now_s) {
 void Controller::raise(AlarmKind kind, std::size_t block, const std::string& reason, double now_s) {
   const AlarmDefinition& def = alarms_.at(kind);
   alarms_raised_.push_back({kind, def.number, def.text, block, reason, now_s});
-  if (def.stops == AlarmStops::Reading && config_.mode == SimMode::Execute && buffer_.has_block() &&
-      kind != AlarmKind::BufferOverflow) {
+  if (def.stops == AlarmStops::Reading && config_.mode == SimMode::Execute && buffer_.has_block()) {
     accepting_ = false;  // reloading stops; what is buffered still runs (run_blocks ends it)
     reading_stopped_ = true;
     return;

@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include "support/temp_dir.h"
+
 namespace simulator {
 namespace {
 
@@ -123,6 +125,36 @@ TEST(Controller, DropAtByteKillsTheLineAtThatByte) {
   EXPECT_TRUE(c.line_dead());
   EXPECT_EQ(c.snapshot(0).bytes_received, 20u);
   EXPECT_EQ(c.bytes_until_flow_change(), 0u);
+}
+
+}  // namespace
+}  // namespace simulator
+
+namespace simulator {
+namespace {
+
+TEST(Controller, AlarmThatStopsReadingLetsTheBufferedBlocksRunOut) {
+  test_support::TempDir dir;
+  std::string table;
+  for (const char* k : {"syntax_error", "buffer_overflow", "data_timeout", "end_of_file", "axis_limit"})
+    table += std::string("[") + k + "]\nnumber = 1\ntext = \"t\"\nstops = \"reading\"\n";
+  Controller c(config(), AlarmTable::load(dir.write("alarms.toml", table)), nullptr, nullptr);
+  std::string program = kHead + "X50\n";  // 5 s of motion; meanwhile the buffer fills up
+  for (int i = 1; i <= 80; ++i) {
+    program.push_back('X');
+    program.append(std::to_string(i));
+    program.push_back('\n');
+  }
+  feed(c, program, 0);
+  ASSERT_EQ(c.snapshot(0).overflows, 1u);
+  EXPECT_EQ(c.state(), ControlState::Running) << "reading stopped, the buffered blocks still run";
+  feed(c, "%_N_NEW_MPF\n", 0.1);
+  EXPECT_EQ(c.snapshot(0.1).overflows, 1u) << "no new program while the old one runs out";
+  c.tick(1000);
+  EXPECT_EQ(c.state(), ControlState::Alarm);
+  const HmiState s = c.snapshot(1000);
+  EXPECT_GT(s.position_mm.x, 1.0) << "the blocks after X50 that were in the buffer ran";
+  EXPECT_EQ(s.alarms.size(), 1u);
 }
 
 }  // namespace
