@@ -35,7 +35,7 @@ struct ControllerConfig {
   common::MachineProfile machine;
   common::PortProfile port;
   FaultPlan faults;
-  double speed = 1;  // simulated seconds per real second (converts hold-xoff-ms, given in real time)
+  double speed = 1;  // simulated seconds per real second: hold-xoff-ms and data_timeout_s are real time
 };
 
 class Controller {

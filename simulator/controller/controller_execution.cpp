@@ -12,7 +12,7 @@ void Controller::tick(double now_s) {
   if (config_.mode == SimMode::Execute) {
     run_blocks(now_s_);
   } else if (state_ == ControlState::Receiving && accepting_ && !transmission_ended_ &&
-             now_s_ - last_data_s_ > config_.machine.data_timeout_s) {
+             (now_s_ - last_data_s_) / config_.speed > config_.machine.data_timeout_s) {
     raise(AlarmKind::DataTimeout, received_lines_, "no data for " + std::to_string(now_s_ - last_data_s_) + " s",
           now_s_);
   }
@@ -34,7 +34,8 @@ void Controller::run_blocks(double now_s) {
         state_ = ControlState::Alarm;
       } else if (transmission_ended_ && !program_end_seen_) {
         raise(AlarmKind::EndOfFile, executed_lines_, "end of data before M30/M02", now_s);
-      } else if (executor_.starved_for_s(now_s) > config_.machine.data_timeout_s) {
+      } else if (executor_.starved_for_s(now_s) / config_.speed > config_.machine.data_timeout_s) {
+        // The timeout watches the line, so it runs in real time like the wire (simulated / speed).
         raise(AlarmKind::DataTimeout, executed_lines_ + 1,
               "buffer empty for " + std::to_string(executor_.starved_for_s(now_s)) + " s", now_s);
       }

@@ -22,7 +22,6 @@
 #include "app/commands/bench/bench_table.h"
 #include "common/atomic_file.h"
 #include "common/error.h"
-#include "common/profile_locator.h"
 
 namespace app {
 namespace {
@@ -32,18 +31,6 @@ struct SimBenchArgs {
   int baud = 100000000;      // the wire model's rate: high, so the run measures the simulator, not the line
   double speed = 1000;      // 0.2 mm blocks at F3000 run at about 7.5 MB/s: the buffer stays full
 };
-
-// The bundled machine profile with the data timeout lifted: at --speed 1000 a 60 ms scheduling hiccup of
-// the shared machine would be a minute of simulated starvation, and the benchmark measures memory.
-std::filesystem::path bench_machine_profile(const std::filesystem::path& dir) {
-  std::string toml = common::read_file(common::locate_profile(common::ProfileKind::Machine, "siemens-802d"));
-  const auto at = toml.find("\ndata_timeout_s = ");
-  if (at == std::string::npos) throw common::RuntimeError("bench sim: no data_timeout_s in the machine profile");
-  toml.replace(at + 1, toml.find('\n', at + 1) - at - 1, "data_timeout_s = 86400.0");
-  const auto path = dir / "machine.toml";
-  common::write_file_atomically(path, toml);
-  return path;
-}
 
 // A dense finishing-like path: a spiral of 0.2 mm segments on a dome, one G1 block per point.
 class ProgramGenerator {
@@ -86,9 +73,7 @@ int run_sim_bench(const SimBenchArgs& a) {
   const auto report = dir / "report.json";
   int out_pipe[2];
   if (::pipe(out_pipe) != 0) throw common::RuntimeError("bench sim: pipe failed");
-  const auto machine = bench_machine_profile(dir);
-  std::vector<std::string> argv_s = {"/proc/self/exe", "-q", "sim", "--once", "--profile", machine.string(),
-                                     "--baud", std::to_string(a.baud),
+  std::vector<std::string> argv_s = {"/proc/self/exe", "-q", "sim", "--once", "--baud", std::to_string(a.baud),
                                      "--speed", std::to_string(a.speed), "--report", report.string()};
   const pid_t pid = ::fork();
   if (pid == 0) {
