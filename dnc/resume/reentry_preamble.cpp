@@ -38,16 +38,20 @@ std::vector<std::string> reentry_preamble(const ReentryInput& input, const commo
   if (!machine.safe_start_block.empty()) lines.push_back(machine.safe_start_block);
   lines.push_back(modal_line_without_motion(s));
   lines.push_back("G90 G71 G94 G0 Z" + engine::format_decimal(machine.safe_z_mm, d));
-  lines.push_back("G0 X" + engine::format_decimal(p.x, d) + " Y" + engine::format_decimal(p.y, d));
-  lines.push_back("G1 Z" + engine::format_decimal(p.z, d) + " F" +
-                  engine::format_decimal(machine.plunge_feed_mm_per_min, 1));
+  if (input.position_known) {
+    lines.push_back("G0 X" + engine::format_decimal(p.x, d) + " Y" + engine::format_decimal(p.y, d));
+    lines.push_back("G1 Z" + engine::format_decimal(p.z, d) + " F" +
+                    engine::format_decimal(machine.plunge_feed_mm_per_min, 1));
+  }
   std::string restore;
   if (s.distance == engine::DistanceMode::Incremental) restore += " G91";
   if (s.units == engine::UnitsMode::Inch) restore += " G70";
   if (s.units == engine::UnitsMode::InchAll) restore += " G700";
   if (s.units == engine::UnitsMode::MetricAll) restore += " G710";
   if (s.feed_mode == engine::FeedMode::PerRevolution) restore += " G95";
-  if (s.motion == engine::MotionMode::Rapid) restore += " G0";
+  // The plunge leaves G1 in force, a retract alone G0: put the program's motion back where it differs.
+  if (s.motion == engine::MotionMode::Rapid && input.position_known) restore += " G0";
+  if (s.motion == engine::MotionMode::Linear && !input.position_known) restore += " G1";
   if (s.feed > 0) restore += " F" + engine::format_decimal(s.feed, 3);
   if (!restore.empty()) lines.push_back(restore.substr(1));
   return lines;

@@ -8,6 +8,8 @@
 //   5. G0 X<x> Y<y>                             above the re-entry point (the restart line's start point)
 //   6. G1 Z<z> F<plunge>                        plunge at the plunge feed
 //   7. restore what 4-6 changed: G91, units other than G71, G95, G0 motion, F of the program (when any differ)
+// Without a known position (restart before the program's first Z) steps 5 and 6 are left out: the program's
+// own moves position the tool from the safe height.
 // Known limit: a restart line that continues a modal G2/G3 without its own motion word is refused (an
 // arc word alone is not a valid block); choose another with --from-block.
 #include <string>
@@ -22,6 +24,7 @@ struct ReentryInput {
   std::vector<std::string> header_lines;   // from the program (may be empty)
   engine::ModalState state_before;         // in force before the restart line; position = re-entry point
   bool restart_has_motion_word = false;    // the restart line programs G0/G1/G2/G3 itself
+  bool position_known = true;              // false (no Z programmed yet): retract only, no XY and plunge
 };
 
 /// The preamble lines (no line ends). Throws InputError when re-entry at this line is not possible.

@@ -42,6 +42,39 @@ std::optional<engine::WrittenResumePoint> sidecar_point(const std::filesystem::p
   return best;
 }
 
+// The first line with words (after %_N_ header, ;$PATH and comments) and its offset.
+void first_line_with_words(const std::filesystem::path& program, const engine::DialectLimits& limits,
+                           RestartChoice& choice) {
+  std::ifstream in(program, std::ios::binary);
+  std::string text;
+  std::uintmax_t offset = 0;
+  for (std::size_t n = 1; std::getline(in, text); ++n) {
+    const std::uintmax_t length = text.size() + 1;
+    if (!text.empty() && text.back() == '\r') text.pop_back();
+    const engine::ParseResult parsed = engine::parse_block(text, n, limits);
+    if (parsed.ok() && parsed.block().has_words()) {
+      choice.restart_line = n;
+      choice.restart_offset = offset;
+      return;
+    }
+    offset += length;
+  }
+  choice.restart_line = 1;
+  choice.restart_offset = 0;
+}
+
+// True when a line before `line` programs Z: only then is the state's position a real re-entry point.
+bool z_programmed_before(const std::filesystem::path& program, std::size_t line, const engine::DialectLimits& limits) {
+  std::ifstream in(program, std::ios::binary);
+  std::string text;
+  for (std::size_t n = 1; n < line && std::getline(in, text); ++n) {
+    if (!text.empty() && text.back() == '\r') text.pop_back();
+    const engine::ParseResult parsed = engine::parse_block(text, n, limits);
+    if (parsed.ok() && parsed.block().z) return true;
+  }
+  return false;
+}
+
 }  // namespace
 
 std::size_t first_unsure_line(const JournalState& journal, const std::filesystem::path& program,
@@ -82,7 +115,7 @@ RestartChoice choose_restart(const JournalState& journal, const std::filesystem:
     choice.restart_line = choice.first_unsure_line = scan.line;
     choice.restart_offset = scan.byte_offset;
     choice.state_before = scan.state_before;
-    choice.from_start = scan.line <= 1;
+    choice.from_start = false;
     choice.why = "operator's " + name + " (line " + std::to_string(scan.line) + ")";
   } else {
     const std::size_t buffer = std::max(machine.buffer_size_bytes, journal.job.buffer_size_bytes);
@@ -109,13 +142,12 @@ RestartChoice choose_restart(const JournalState& journal, const std::filesystem:
     }
   }
   if (choice.from_start) {
-    choice.restart_line = 1;
-    choice.restart_offset = 0;
+    first_line_with_words(program, options.limits, choice);
     choice.state_before = engine::ModalState{};
-  } else {
-    choice.restart_has_motion_word =
-        line_has_motion_word(program, choice.restart_offset, choice.restart_line, options.limits);
   }
+  choice.restart_has_motion_word =
+      line_has_motion_word(program, choice.restart_offset, choice.restart_line, options.limits);
+  choice.position_known = z_programmed_before(program, choice.restart_line, options.limits);
   return choice;
 }
 

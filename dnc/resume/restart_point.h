@@ -6,7 +6,8 @@
 //   first unsure line  = the line holding byte (drained - preamble - buffer_size - margin), one line earlier
 //                        still (the block in execution has left the buffer but may not have finished)
 //   restart line       = the last resume point at or before it (sidecar when it matches the program, else
-//                        engine::scan_to_block), or line 1 when there is none (the whole program again).
+//                        engine::scan_to_block), or, when there is none, the program's first line with words
+//                        (the whole program again, after the header and a retract: from_start).
 // `drained` counts bytes that left the sender (modelled wire and TIOCOUTQ), so a dead line never makes the
 // restart later than the control can have reached: material is never skipped, at most a buffer's worth
 // plus one block is cut again.
@@ -26,8 +27,9 @@ struct RestartChoice {
   std::size_t restart_line = 1;        // where the program is resent from
   std::uintmax_t restart_offset = 0;   // byte offset of that line
   engine::ModalState state_before;     // state in force there (position = re-entry point)
-  bool from_start = true;              // restart_line 1 with no preamble: the program as first sent
+  bool from_start = true;              // the whole program again from its first line with words
   bool restart_has_motion_word = false;
+  bool position_known = false;         // a Z was programmed before the restart line (else no XY/plunge)
   std::string why;                     // one line for the log ("resume point ;RESUME 12 at line 340")
 };
 

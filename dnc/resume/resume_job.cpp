@@ -88,17 +88,19 @@ ResumePlan plan_resume(const ResumeRequest& request) {
   ResumeStart start;
   start.restart_line = plan.restart.restart_line;
   start.restart_offset = plan.restart.restart_offset;
-  if (!plan.restart.from_start) {
-    ReentryInput input;
-    input.header_lines = header_lines(job.program, engine::dialect_limits_for(request.machine));
-    input.state_before = plan.restart.state_before;
-    input.restart_has_motion_word = plan.restart.restart_has_motion_word;
-    start.preamble = reentry_preamble(input, request.machine);
-    check_preamble(start.preamble, request.machine);
-    const engine::ModalState seed = plan.restart.state_before;
-    const common::MachineProfile machine = request.machine;
-    s.make_checker = [seed, machine] { return std::make_unique<GcodeBlockChecker>(machine, seed, true); };
-  }
+  ReentryInput input;
+  input.header_lines = header_lines(job.program, engine::dialect_limits_for(request.machine));
+  input.state_before = plan.restart.state_before;
+  input.restart_has_motion_word = plan.restart.restart_has_motion_word;
+  input.position_known = plan.restart.position_known;
+  start.preamble = reentry_preamble(input, request.machine);
+  check_preamble(start.preamble, request.machine);
+  // The checker continues from the state the preamble re-established (position: the re-entry point, or
+  // the safe height when it is not known).
+  engine::ModalState seed = plan.restart.state_before;
+  if (!input.position_known) seed.position_tip_mm.z = request.machine.safe_z_mm;
+  const common::MachineProfile machine = request.machine;
+  s.make_checker = [seed, machine] { return std::make_unique<GcodeBlockChecker>(machine, seed, true); };
   s.resume = start;
   return plan;
 }

@@ -47,6 +47,19 @@ void StreamJob::do_read() {
   port_.async_read_some(boost::asio::buffer(rx_), [this](const boost::system::error_code& ec, std::size_t n) {
     if (finished_ || ec == boost::asio::error::operation_aborted) return;
     if (ec) {
+      // A control that ends the program (M30 / end of transmission) may close the line at once: if every
+      // byte was written and has drained, the job is complete, not lost.
+      // The pacer's model may still count the last few bytes in flight when a fast control has them
+      // already; a close within that window after everything was written is the control's doing.
+      if (all_written_) {
+        update_drained(Clock::now());
+        if (written_bytes_ - drained_bytes_ <= pacer_.settings().max_in_flight) {
+          drained_bytes_ = written_bytes_;
+          update_drained_blocks();
+          finish(StreamStatus::Completed, "completed (the control closed the line after the end of the program)");
+          return;
+        }
+      }
       finish(StreamStatus::LineLost, "line lost while reading (" + ec.message() + ")");
       return;
     }
@@ -81,7 +94,15 @@ void StreamJob::do_write() {
     }
     piece_pos_ = 0;
     if (!piece_) {
-      all_written_ = true;  // the tick completes the job once everything has drained
+      all_written_ = true;  // complete once everything has drained (checked then, and by the tick)
+      timer_armed_ = true;
+      pace_timer_.expires_at(pacer_.drained_at() + std::chrono::milliseconds(1));
+      pace_timer_.async_wait([this](const boost::system::error_code& ec) {
+        timer_armed_ = false;
+        if (ec || finished_) return;
+        update_drained(Clock::now());
+        if (drained_bytes_ == written_bytes_) finish(StreamStatus::Completed, "completed");
+      });
       return;
     }
     if (piece_->check_error) {
@@ -155,6 +176,10 @@ void StreamJob::update_drained(Clock::time_point now) {
   const double queued = std::max(pacer_.modelled_in_flight(now), static_cast<double>(line_.output_queue_bytes()));
   const auto queued_bytes = static_cast<std::uintmax_t>(std::ceil(queued));
   drained_bytes_ = written_bytes_ > queued_bytes ? written_bytes_ - queued_bytes : 0;
+  update_drained_blocks();
+}
+
+void StreamJob::update_drained_blocks() {
   while (!pending_.empty() && pending_.front().end_byte <= drained_bytes_) {
     last_line_drained_ = pending_.front().line;
     pending_.pop_front();

@@ -45,6 +45,7 @@ class StreamJob {
   void on_tick();
   void on_signal(int signal_number);
   void update_drained(Clock::time_point now);
+  void update_drained_blocks();
   void journal_progress(bool durable);
   void finish(StreamStatus status, const std::string& reason);
 

@@ -1,0 +1,171 @@
+// Resume through real ptys against the controller simulator (a separate process): the line is dropped at
+// 20 seeded positions; after each, `spiraldnc resume` must make the control execute exactly the original
+// program from the restart line, after a preamble whose first move is the retract, and the restart line
+// must not lie past the first block the control had not executed.
+#include <gtest/gtest.h>
+
+#include <csignal>
+#include <optional>
+#include <random>
+#include <sstream>
+
+#include "dnc/journal/journal_reader.h"
+#include "dnc/support/test_programs.h"
+#include "support/pty_sim.h"
+#include "support/temp_dir.h"
+
+namespace dnc {
+namespace {
+
+using test_support::run_command;
+using test_support::SimProcess;
+
+struct Row {
+  std::size_t block;
+  double x, y, z, feed;
+};
+
+std::vector<Row> read_trace(const std::string& path) {
+  std::istringstream in(test_support::slurp(path));
+  std::vector<Row> rows;
+  std::string line;
+  std::getline(in, line);  // header
+  while (std::getline(in, line)) {
+    Row r{};
+    if (std::sscanf(line.c_str(), "%zu,%lf,%lf,%lf,%lf", &r.block, &r.x, &r.y, &r.z, &r.feed) == 5) rows.push_back(r);
+  }
+  return rows;
+}
+
+std::vector<std::string> sim_args(const std::string& trace, const std::string& fault = "") {
+  std::vector<std::string> args{"--once", "--baud", "115200", "--speed", "400", "--trace", trace};
+  if (!fault.empty()) args.insert(args.end(), {"--fault", fault});
+  return args;
+}
+
+const std::string& bin() {
+  static const std::string b = test_support::spiraldnc_binary();
+  return b;
+}
+
+// Runs the first send with the line dropped after `drop_at` bytes; returns the last executed line.
+std::size_t stream_and_drop(const std::string& program, const std::string& journal, std::size_t drop_at,
+                            const std::string& trace) {
+  SimProcess sim(sim_args(trace, "drop-at-byte=" + std::to_string(drop_at)));
+  const auto r = run_command(bin() + " stream " + program + " --journal " + journal + " --port " + sim.port() +
+                             " --baud 115200 --progress none");
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  EXPECT_NE(r.err.find("resume with: spiraldnc resume --journal"), std::string::npos) << r.err;
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));  // let the control run its buffer dry
+  sim.send_signal(SIGTERM);
+  sim.wait(10);
+  std::size_t last = 0;
+  for (const Row& row : read_trace(trace)) last = std::max(last, row.block);
+  return last;
+}
+
+void expect_resumed_run_matches(const std::vector<Row>& reference, const std::vector<Row>& resumed,
+                                std::size_t restart_line, double safe_z, double plunge_feed) {
+  ASSERT_GE(resumed.size(), 1u);
+  // The preamble's first move is the retract to the safe height, at rapid, before any XY motion.
+  EXPECT_DOUBLE_EQ(resumed[0].z, safe_z);
+  EXPECT_EQ(resumed[0].feed, 0.0);
+  std::optional<Row> before;
+  for (const Row& row : reference) if (row.block < restart_line) before = row;
+  std::size_t preamble_moves = 1;  // restart before the program's first move: the retract only
+  if (before) {
+    preamble_moves = 3;
+    ASSERT_GE(resumed.size(), 3u);
+    EXPECT_NEAR(resumed[1].x, before->x, 1e-3);  // then XY above the re-entry point
+    EXPECT_NEAR(resumed[1].y, before->y, 1e-3);
+    EXPECT_DOUBLE_EQ(resumed[1].z, safe_z);
+    EXPECT_NEAR(resumed[2].z, before->z, 1e-3);   // then the plunge at the plunge feed
+    EXPECT_NEAR(resumed[2].x, before->x, 1e-3);
+    EXPECT_EQ(resumed[2].feed, plunge_feed);
+  }
+  std::vector<Row> expected;
+  for (const Row& row : reference) if (row.block >= restart_line) expected.push_back(row);
+  ASSERT_EQ(resumed.size() - preamble_moves, expected.size()) << "restart line " << restart_line;
+  for (std::size_t i = 0; i < expected.size(); ++i) {
+    const Row& got = resumed[i + preamble_moves];
+    EXPECT_NEAR(got.x, expected[i].x, 1e-3) << i;
+    EXPECT_NEAR(got.y, expected[i].y, 1e-3) << i;
+    EXPECT_NEAR(got.z, expected[i].z, 1e-3) << i;
+    EXPECT_EQ(got.feed, expected[i].feed) << i;
+    EXPECT_EQ(got.block - resumed[preamble_moves].block, expected[i].block - expected[0].block) << i;
+  }
+}
+
+TEST(ResumeAgainstSim, LineDroppedAt20SeededPositionsAndResumedEachTime) {
+  test_support::TempDir dir;
+  const std::string text = dnc_test::finishing_program(520, 20);  // ~12 KB: 3x the control's 4 KB buffer
+  const std::string program = dir.write("PART.MPF", text).string();
+  const std::string reference_trace = (dir.path() / "reference.csv").string();
+  {
+    SimProcess sim(sim_args(reference_trace));
+    const auto r = run_command(bin() + " stream " + program + " --journal " + (dir.path() / "ref.journal").string() +
+                               " --port " + sim.port() + " --baud 115200 --progress none");
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    ASSERT_EQ(sim.wait(20), 0) << sim.stderr_text();
+  }
+  const std::vector<Row> reference = read_trace(reference_trace);
+  ASSERT_GT(reference.size(), 510u);
+  int mid_program = 0;  // restarts at a resume point inside the program (not the whole program again)
+
+  std::mt19937 rng(20261214);
+  std::uniform_int_distribution<std::size_t> position(200, text.size() - 50);
+  for (int seed = 0; seed < 20; ++seed) {
+    SCOPED_TRACE("seed " + std::to_string(seed));
+    const std::size_t drop_at = position(rng);
+    const std::string journal = (dir.path() / ("job" + std::to_string(seed) + ".journal")).string();
+    const std::string trace1 = (dir.path() / ("t1-" + std::to_string(seed) + ".csv")).string();
+    const std::string trace2 = (dir.path() / ("t2-" + std::to_string(seed) + ".csv")).string();
+    const std::size_t last_executed = stream_and_drop(program, journal, drop_at, trace1);
+    {
+      SimProcess sim(sim_args(trace2));
+      const auto r = run_command(bin() + " resume --journal " + journal + " --port " + sim.port() + " --progress none");
+      ASSERT_EQ(r.exit_code, 0) << "drop at byte " << drop_at << ": " << r.err;
+      ASSERT_EQ(sim.wait(20), 0) << sim.stderr_text();
+    }
+    const JournalState state = read_journal(journal);
+    EXPECT_TRUE(state.completed());
+    EXPECT_EQ(state.segments, 2);
+    const std::size_t restart = state.segment.restart_block;
+    // No block lost: the restart line is at or before the first line the control had not executed.
+    EXPECT_LE(restart, last_executed + 1) << "drop at byte " << drop_at;
+    expect_resumed_run_matches(reference, read_trace(trace2), restart, 10.0, 300.0);
+    if (restart > 10) ++mid_program;
+  }
+  EXPECT_GE(mid_program, 10);
+}
+
+TEST(ResumeAgainstSim, AResumedJobCanBeResumedAgain) {
+  test_support::TempDir dir;
+  const std::string text = dnc_test::finishing_program(260, 20);
+  const std::string program = dir.write("PART.MPF", text).string();
+  const std::string journal = (dir.path() / "job.journal").string();
+  stream_and_drop(program, journal, text.size() / 3, (dir.path() / "t1.csv").string());
+  {
+    SimProcess sim(sim_args((dir.path() / "t2.csv").string(), "drop-at-byte=1500"));
+    const auto r = run_command(bin() + " resume --journal " + journal + " --port " + sim.port() + " --progress none");
+    EXPECT_EQ(r.exit_code, 1) << r.err;
+    sim.send_signal(SIGTERM);
+    sim.wait(10);
+  }
+  EXPECT_FALSE(read_journal(journal).completed());
+  {
+    SimProcess sim(sim_args((dir.path() / "t3.csv").string()));
+    const auto r = run_command(bin() + " resume --journal " + journal + " --port " + sim.port() + " --progress none");
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    ASSERT_EQ(sim.wait(20), 0) << sim.stderr_text();
+  }
+  const JournalState state = read_journal(journal);
+  EXPECT_TRUE(state.completed());
+  EXPECT_EQ(state.segments, 3);
+  const auto again = run_command(bin() + " resume --journal " + journal + " --port /dev/null");
+  EXPECT_EQ(again.exit_code, 2);
+  EXPECT_NE(again.err.find("the job completed"), std::string::npos) << again.err;
+}
+
+}  // namespace
+}  // namespace dnc
