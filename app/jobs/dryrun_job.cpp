@@ -168,7 +168,7 @@ int run_dryrun(const DryrunArgs& args) {
   const common::PortProfile port = dryrun_port(a);
   std::vector<SimulatorRun> runs = resume_steps(a, plan, port, {stream_step(a, plan, port)});
   const engine::VerifyResult verified = verify_step(a, plan, runs);
-  return print_dryrun_summary(a.out_dir, a.plan.mesh, plan, port, stream_totals(runs, port), verified);
+  return print_dryrun_summary(a.out_dir, a.plan.mesh, plan, port, stream_totals(runs, port), verified, a.speed);
 }
 
 }  // namespace app

@@ -1,5 +1,6 @@
 #include "app/jobs/dryrun_summary.h"
 
+#include <cmath>
 #include <cstdio>
 #include <iostream>
 #include <sstream>
@@ -25,9 +26,14 @@ struct Check {
 
 std::vector<Check> verdict(const PlanJobResult& plan, const StreamTotals& t, const engine::VerifyResult& v) {
   const auto& s = v.stats;
+  // The planner keeps every segment within the gouge tolerance; the program's words then round each coordinate
+  // by up to half a unit of its last decimal.
+  const double rounding_mm = 0.5 * std::pow(10.0, -plan.machine.decimals);
+  const double gouge_limit_mm = s.gouge_tolerance_mm + rounding_mm;
   return {
-      {"no gouge", s.max_overcut_mm <= s.gouge_tolerance_mm,
-       "max over-cut " + fmt_number(s.max_overcut_mm, 4) + " mm (tolerance " + fmt_number(s.gouge_tolerance_mm, 4) + ")"},
+      {"no gouge", s.max_overcut_mm <= gouge_limit_mm,
+       "max over-cut " + fmt_number(s.max_overcut_mm, 4) + " mm (tolerance " + fmt_number(s.gouge_tolerance_mm, 4) +
+           " + rounding " + fmt_number(rounding_mm, 4) + ")"},
       {"no rapid through material", s.rapid_cut_cells == 0, std::to_string(s.rapid_cut_cells) + " cells"},
       {"under-cut within allowance", s.max_undercut_mm <= s.allowance_mm + v.machined.grid().cell_mm * 0.01 + 1e-6,
        "max under-cut " + fmt_number(s.max_undercut_mm, 4) + " mm (allowance " + fmt_number(s.allowance_mm, 4) + ")"},
@@ -64,7 +70,8 @@ StreamTotals stream_totals(const std::vector<SendRecord>& sends, const common::P
 }
 
 int print_dryrun_summary(const std::filesystem::path& out_dir, const std::string& mesh, const PlanJobResult& plan,
-                         const common::PortProfile& port, const StreamTotals& t, const engine::VerifyResult& v) {
+                         const common::PortProfile& port, const StreamTotals& t, const engine::VerifyResult& v,
+                         double speed) {
   const auto& p = plan.summary;
   const auto& s = v.stats;
   const auto checks = verdict(plan, t, v);
@@ -86,7 +93,11 @@ int print_dryrun_summary(const std::filesystem::path& out_dir, const std::string
       << " s), at most " << t.bytes_after_xoff_max << " bytes after XOFF, " << t.overflows << " overflows\n"
       << "  starvation      " << t.starvations << " events, " << fmt_number(t.starvation_dwell_s, 2) << " s dwell"
       << (t.starvations ? ": the axes waited for data (witness marks): raise the baud or the merge tolerance" : "")
+      << (t.starvations && speed > 1 ? " (simulated " + fmt_number(speed, 0) + "x faster than real time, so the line is " +
+                                           fmt_number(speed, 0) + "x slower for the axes than on the machine)"
+                                     : "")
       << "\n"
+      << (plan.line_rate_warning.empty() ? "" : "  line rate       " + plan.line_rate_warning + "\n")
       << "  verification    max under-cut " << fmt_number(s.max_undercut_mm, 4) << " mm, max over-cut "
       << fmt_number(s.max_overcut_mm, 4) << " mm, allowance " << fmt_number(s.allowance_mm, 4) << " mm, "
       << fmt_number(s.within_allowance_pct, 2) << " % within, coverage " << fmt_number(s.coverage_pct, 2) << " %\n";

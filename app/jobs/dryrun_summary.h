@@ -31,10 +31,12 @@ struct StreamTotals {
 /// Adds up the sends; alarms raised by faults the user asked for are listed too.
 StreamTotals stream_totals(const std::vector<SendRecord>& sends, const common::PortProfile& port);
 
+/// `speed` is the simulator's time factor (starvation is judged in simulated time).
 /// Prints the summary, writes <out_dir>/dryrun.json (atomically) and returns 0 when the part verifies: no gouge
 /// beyond the tolerance, no rapid through material, no overflow, max under-cut within the allowance, coverage
 /// complete; 1 otherwise (each failed check is named).
 int print_dryrun_summary(const std::filesystem::path& out_dir, const std::string& mesh, const PlanJobResult& plan,
-                         const common::PortProfile& port, const StreamTotals& totals, const engine::VerifyResult& v);
+                         const common::PortProfile& port, const StreamTotals& totals, const engine::VerifyResult& v,
+                         double speed);
 
 }  // namespace app
