@@ -2,7 +2,15 @@
 set(SPIRALDNC_SANITIZER_FLAGS -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
 
 function(spiraldnc_target name)
-  target_compile_options(${name} PRIVATE -Wall -Wextra -Werror)
+  target_compile_options(${name} PRIVATE -Wall -Wextra)
+  if(NOT SPIRALDNC_FUZZ)  # the fuzz build uses clang, whose extra warnings are not the gate
+    target_compile_options(${name} PRIVATE -Werror)
+  endif()
+  if(SPIRALDNC_FUZZ)
+    # Instrument the libraries for coverage-guided fuzzing; the fuzz targets add the fuzzer runtime.
+    target_compile_options(${name} PRIVATE -fsanitize=fuzzer-no-link,address,undefined)
+    target_link_options(${name} PUBLIC -fsanitize=address,undefined)
+  endif()
   if(SPIRALDNC_SANITIZE)
     # GCC 12's -Wmaybe-uninitialized misfires inside OpenMesh's property vectors under ASan instrumentation.
     target_compile_options(${name} PRIVATE ${SPIRALDNC_SANITIZER_FLAGS} -Wno-maybe-uninitialized)
