@@ -33,7 +33,8 @@ int run_sim(const SimArgs& a) {
   o.machine = common::load_machine_profile(common::locate_profile(common::ProfileKind::Machine, a.profile));
   o.port = common::load_port_profile(common::locate_profile(common::ProfileKind::Port, a.port_profile));
   o.baud = a.baud > 0 ? a.baud : o.port.baud;
-  if (!(a.speed > 0) || a.speed > 1e9) throw common::InputError("--speed " + std::to_string(a.speed) + ": must be in (0, 1e9]");
+  if (!(a.speed > 0) || a.speed > 1e9)
+    throw common::InputError("--speed " + std::to_string(a.speed) + ": must be in (0, 1e9]");
   o.speed = a.speed;
   o.mode = a.mode == "receive" ? simulator::SimMode::Receive : simulator::SimMode::Execute;
   o.faults = simulator::parse_faults(a.faults);

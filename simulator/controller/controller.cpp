@@ -95,7 +95,7 @@ void Controller::store(char c, double now_s) {
   }
   if (c == '\n') {
     ++received_lines_;
-    block_arrivals_s_.push_back(now_s);
+    if (config_.mode == SimMode::Execute) block_arrivals_s_.push_back(now_s);  // popped as blocks are taken
   }
   if (config_.mode == SimMode::Receive) {
     while (accepting_ && buffer_.has_block()) check_received_block(*buffer_.take_block(), now_s);

@@ -70,6 +70,8 @@ class Controller {
   bool any_alarm() const { return !alarms_raised_.empty(); }
   ControlState state() const { return state_; }
   HmiState snapshot(double now_s) const;
+  /// Arrival times held for buffered blocks (bounded by the blocks in the buffer; tests check it).
+  std::size_t pending_block_times() const { return block_arrivals_s_.size(); }
 
  private:
   void take_byte(char c, double now_s);

@@ -90,7 +90,7 @@ class Session {
     const double sim = real * options_.speed;
     pacer_.advance_to(real);
     controller_->tick(sim);
-    const bool got = pump_wire(real, sim);
+    const bool got = pump_wire(sim);
     controller_->tick(sim);
     flush_output();
     if (controller_->line_dead() && pty_.is_open()) {
@@ -128,8 +128,7 @@ class Session {
   }
 
   // Takes what the line may carry now. Returns true when data bytes were taken.
-  bool pump_wire(double real, double sim) {
-    (void)real;
+  bool pump_wire(double sim) {
     bool got = false;
     char buf[kChunkBytes];
     while (pty_.is_open()) {

@@ -29,6 +29,7 @@ namespace {
 struct SimBenchArgs {
   double megabytes = 200;
   int baud = 100000000;      // the wire model's rate: high, so the run measures the simulator, not the line
+  std::string mode = "execute";  // receive: blocks checked, not timed (no flow control needed)
   double speed = 1000;      // 0.2 mm blocks at F3000 run at about 7.5 MB/s: the buffer stays full
 };
 
@@ -39,13 +40,16 @@ class ProgramGenerator {
   // Appends the next lines to `out` (about `chunk` bytes); false when the program is complete.
   bool next(std::string& out, std::size_t chunk) {
     out.clear();
-    if (produced_ == 0) out = "%_N_BENCH_MPF\n;$PATH=/_N_MPF_DIR\nG90 G17 G71 G94\nT1 D1\nS12000 M3\nG0 X0 Y0 Z10\nG1 Z0 F3000\n";
+    if (produced_ == 0)
+      out = "%_N_BENCH_MPF\n;$PATH=/_N_MPF_DIR\nG90 G17 G71 G94\nT1 D1\nS12000 M3\nG0 X0 Y0 Z10\nG1 Z0 F3000\n";
     char line[80];
     while (out.size() < chunk && produced_ + out.size() < target_) {
       const double r = 5 + std::fmod(i_ * 0.002, 90.0);
       const double a = i_ * 0.2 / r;
-      const double x = r * std::cos(a), y = r * std::sin(a), z = -std::sqrt(std::max(0.0, 100.0 * 100.0 - r * r)) + 100.0;
-      out.append(line, static_cast<std::size_t>(std::snprintf(line, sizeof line, "X%.3f Y%.3f Z%.3f\n", x, y, -z)));
+      const double x = r * std::cos(a), y = r * std::sin(a);
+      const double depth = 100.0 - std::sqrt(std::max(0.0, 100.0 * 100.0 - r * r));  // a dome of radius 100
+      const int n = std::snprintf(line, sizeof line, "X%.3f Y%.3f Z%.3f\n", x, y, -depth);
+      out.append(line, static_cast<std::size_t>(n));
       ++i_;
     }
     if (produced_ + out.size() >= target_ && !ended_) {
@@ -73,8 +77,9 @@ int run_sim_bench(const SimBenchArgs& a) {
   const auto report = dir / "report.json";
   int out_pipe[2];
   if (::pipe(out_pipe) != 0) throw common::RuntimeError("bench sim: pipe failed");
-  std::vector<std::string> argv_s = {"/proc/self/exe", "-q", "sim", "--once", "--baud", std::to_string(a.baud),
-                                     "--speed", std::to_string(a.speed), "--report", report.string()};
+  std::vector<std::string> argv_s = {"/proc/self/exe", "-q",     "sim",     "--once",
+                                     "--mode",         a.mode,   "--baud",  std::to_string(a.baud),
+                                     "--speed",        std::to_string(a.speed), "--report", report.string()};
   const pid_t pid = ::fork();
   if (pid == 0) {
     ::dup2(out_pipe[1], 1);
@@ -124,6 +129,7 @@ int run_sim_bench(const SimBenchArgs& a) {
   const auto r = nlohmann::json::parse(common::read_file(report));
   std::filesystem::remove_all(dir);
   nlohmann::json j = {{"bench", "sim"},
+                      {"mode", a.mode},
                       {"program_bytes", sent},
                       {"blocks", gen.blocks()},
                       {"seconds", seconds},
@@ -151,6 +157,8 @@ void add_sim_bench(CLI::App& bench, CommandTable& table) {
   sub->add_option("--megabytes", args->megabytes, "Size of the generated program (MB; default 200)");
   sub->add_option("--baud", args->baud, "Wire rate given to the simulator (default 100000000)");
   sub->add_option("--speed", args->speed, "Simulator --speed (default 1000)");
+  sub->add_option("--mode", args->mode, "Simulator --mode: execute (default) or receive")
+      ->check(CLI::IsMember({"execute", "receive"}));
   table.push_back({sub, [args]() { return run_sim_bench(*args); }});
 }
 

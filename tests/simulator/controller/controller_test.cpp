@@ -159,3 +159,25 @@ TEST(Controller, AlarmThatStopsReadingLetsTheBufferedBlocksRunOut) {
 
 }  // namespace
 }  // namespace simulator
+
+namespace simulator {
+namespace {
+
+// Memory must not grow with the program: nothing per block may be kept once the block has left the buffer.
+TEST(Controller, LongProgramsKeepNothingPerBlock) {
+  for (SimMode mode : {SimMode::Execute, SimMode::Receive}) {
+    Controller c(config(mode), AlarmTable::load_default(), nullptr, nullptr);
+    feed(c, kHead, 0);
+    double t = 0;
+    for (int i = 0; i < 20000; ++i) {
+      feed(c, i % 2 ? "X1\n" : "X0\n", t);
+      t += 0.2;
+      c.tick(t);
+    }
+    EXPECT_EQ(c.pending_block_times(), 0u) << to_string(mode);
+    EXPECT_LE(c.snapshot(t).starvations.size(), Executor::kMaxStarvationEvents);
+  }
+}
+
+}  // namespace
+}  // namespace simulator

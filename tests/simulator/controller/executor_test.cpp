@@ -92,7 +92,8 @@ TEST(Executor, TraceHasOneRowPerExecutedMotionBlock) {
     e.complete_until(10);
     trace.flush();
   }
-  EXPECT_EQ(test_support::run_command("cat " + path.string()).out, "block,x,y,z,feed_mm_min\n7,1.0000,2.0000,3.0000,600.0\n");
+  EXPECT_EQ(test_support::run_command("cat " + path.string()).out,
+            "block,x,y,z,feed_mm_min\n7,1.0000,2.0000,3.0000,600.0\n");
 }
 
 }  // namespace

@@ -80,9 +80,10 @@ inline std::vector<TraceRow> program_moves(const std::string& program) {
   } sink;
   std::size_t named = 0;
   std::istringstream in(program);
-  const auto result = engine::read_program(in, sink, {}, [&](const engine::Block& b, const engine::ModalState&, std::size_t) {
+  const auto name = [&](const engine::Block& b, const engine::ModalState&, std::size_t) {
     while (named < sink.rows.size()) sink.rows[named++].block = b.line_number;
-  });
+  };
+  const auto result = engine::read_program(in, sink, {}, name);
   EXPECT_TRUE(result.ok());
   return sink.rows;
 }
