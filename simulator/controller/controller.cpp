@@ -44,9 +44,10 @@ std::size_t Controller::bytes_until_flow_change() const {
 }
 
 void Controller::receive(const char* data, std::size_t count, double now_s) {
+  const double arrived_s = now_s;  // may lie before now_s_ (the session read late): blocks may start then
   now_s_ = std::max(now_s_, now_s);
   for (std::size_t i = 0; i < count && !line_dead_; ++i) {
-    take_byte(noise_.apply(data[i]), now_s_);
+    take_byte(noise_.apply(data[i]), arrived_s);
     if (config_.faults.drop_at_byte && bytes_received_ >= *config_.faults.drop_at_byte) line_dead_ = true;
     if (config_.mode == SimMode::Execute) run_blocks(now_s_);
   }

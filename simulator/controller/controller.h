@@ -49,7 +49,7 @@ class Controller {
   /// Bytes that may be taken before the next XOFF must go out (so the sender's kernel can obey it at the
   /// right byte); unlimited while XOFF is in force or input is discarded; 0 once the line is dead.
   std::size_t bytes_until_flow_change() const;
-  /// Bytes taken off the wire at simulated time `now_s`.
+  /// Bytes taken off the wire; the last one arrived at simulated time `now_s` (may be before the last tick).
   void receive(const char* data, std::size_t count, double now_s);
   /// The sender closed the port after sending data: the end of the data.
   void sender_gone(double now_s);

@@ -23,6 +23,10 @@ void WirePacer::advance_to(double now_s) {
 
 std::size_t WirePacer::available() const { return static_cast<std::size_t>(credit_bytes_); }
 
+double WirePacer::lateness_s(std::size_t k) const {
+  return std::max(0.0, (credit_bytes_ - static_cast<double>(k)) / bytes_per_s_);
+}
+
 void WirePacer::consume(std::size_t bytes) {
   credit_bytes_ = std::max(0.0, credit_bytes_ - static_cast<double>(bytes));
 }

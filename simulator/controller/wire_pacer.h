@@ -16,6 +16,9 @@ class WirePacer {
   void advance_to(double now_s);
   /// Whole bytes that may be taken now.
   std::size_t available() const;
+  /// Seconds before the last advance_to() at which byte `k` (1-based) of the next take would have
+  /// finished arriving: credit accrued during a stall of ours belongs to bytes that were already on the line.
+  double lateness_s(std::size_t k) const;
   /// Uses credit for `bytes` taken (at most available()).
   void consume(std::size_t bytes);
   /// Drops all credit (the line was stopped: bytes held by the sender's flow control do not accrue).

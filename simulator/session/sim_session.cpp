@@ -152,9 +152,11 @@ class Session {
         continue;
       }
       got = true;
+      // The chunk's last byte arrived when the line delivered it, not when we got round to reading it.
+      const double arrived_sim = std::max(0.0, sim - pacer_.lateness_s(r.bytes) * options_.speed);
       pacer_.consume(r.bytes);
       const bool xoff_before = controller_->xoff_in_force();
-      controller_->receive(buf, r.bytes, sim);
+      controller_->receive(buf, r.bytes, arrived_sim);
       flush_output();
       if (!xoff_before && controller_->xoff_in_force() && pty_.sender_obeys_xoff(options_.port.xoff_char))
         sender_stopped_ = true;  // its kernel stops at our XOFF; TIOCPKT_STOP confirms it

@@ -33,3 +33,17 @@ TEST(WirePacer, IdleCreditIsCappedAtTheBurst) {
 
 }  // namespace
 }  // namespace simulator
+
+namespace simulator {
+namespace {
+
+TEST(WirePacer, CreditFromAStallDatesTheBytesBack) {
+  WirePacer p(1000.0, 100.0);
+  p.advance_to(0);
+  p.advance_to(0.05);  // we were away 50 ms: 50 bytes were on the line meanwhile
+  EXPECT_NEAR(p.lateness_s(10), 0.040, 1e-9) << "byte 10 of 50 arrived 40 ms ago";
+  EXPECT_NEAR(p.lateness_s(50), 0.0, 1e-9);
+}
+
+}  // namespace
+}  // namespace simulator
