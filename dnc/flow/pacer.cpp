@@ -5,6 +5,17 @@
 
 namespace dnc {
 
+PacerSettings pacer_settings_for(double line_bytes_per_s, std::size_t after_xoff_budget) {
+  constexpr double kReactionS = 0.0015;
+  const double reaction_bytes = std::ceil(line_bytes_per_s * kReactionS);
+  const double room = static_cast<double>(after_xoff_budget) - reaction_bytes;
+  PacerSettings s;
+  s.line_bytes_per_s = line_bytes_per_s;
+  s.max_in_flight = static_cast<std::size_t>(std::clamp(room, 4.0, 24.0));
+  s.chunk_bytes = std::max<std::size_t>(2, s.max_in_flight / 3);
+  return s;
+}
+
 Pacer::Pacer(PacerSettings settings) : settings_(settings) {
   settings_.chunk_bytes = std::max<std::size_t>(1, std::min(settings_.chunk_bytes, settings_.max_in_flight));
 }

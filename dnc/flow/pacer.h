@@ -23,6 +23,13 @@ struct PacerSettings {
   std::size_t chunk_bytes = 8;      // largest single write
 };
 
+/// Settings for a line rate that keep bytes-after-XOFF within `after_xoff_budget` (32): the controller sees
+/// what is in flight when it sends XOFF plus what the streamer writes until it has read the XOFF, so
+///   max_in_flight = min(24, budget - rate x reaction_s)     (reaction_s = 1.5 ms: wake-up + one chunk)
+///   chunk_bytes   = max(2, max_in_flight / 3)               (room for two late wake-ups before the wire idles)
+/// e.g. 115200 8N1: 14 in flight, chunks of 4; 38400 and below: 24 and 8.
+PacerSettings pacer_settings_for(double line_bytes_per_s, std::size_t after_xoff_budget = 32);
+
 class Pacer {
  public:
   using Clock = std::chrono::steady_clock;

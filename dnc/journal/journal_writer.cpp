@@ -10,44 +10,9 @@
 #include "common/error.h"
 
 namespace dnc {
-namespace {
-
-[[noreturn]] void fail(const std::filesystem::path& path, const char* what) {
-  throw common::RuntimeError(path.string() + ": journal " + what + " failed (" + std::strerror(errno) + ")");
-}
-
-}  // namespace
-
-JournalWriter::JournalWriter(std::filesystem::path path, int fd)
-    : path_(std::move(path)), fd_(fd), syncer_([this] { sync_loop(); }) {}
-
-JournalWriter::~JournalWriter() {
-  {
-    std::lock_guard lock(mutex_);
-    stopping_ = true;
-  }
-  wake_.notify_one();
-  syncer_.join();
-  ::fdatasync(fd_);
-  ::close(fd_);
-}
-
-void JournalWriter::sync_loop() {
-  std::unique_lock lock(mutex_);
-  while (true) {
-    wake_.wait(lock, [this] { return sync_requested_ || stopping_; });
-    if (stopping_) return;
-    sync_requested_ = false;
-    lock.unlock();
-    const int result = ::fdatasync(fd_);
-    const int err = errno;
-    lock.lock();
-    if (result != 0) sync_errno_ = err;
-  }
-}
 
 std::unique_ptr<JournalWriter> JournalWriter::create(const std::filesystem::path& path, const JobRecord& job,
-                                   const SegmentRecord& first) {
+                                                     const SegmentRecord& first) {
   // Written whole to a temporary file and renamed in: a journal never lacks its job or first segment.
   common::write_file_atomically(path, encode(job) + encode(first));
   return append_to(path);
@@ -55,43 +20,91 @@ std::unique_ptr<JournalWriter> JournalWriter::create(const std::filesystem::path
 
 std::unique_ptr<JournalWriter> JournalWriter::append_to(const std::filesystem::path& path) {
   const int fd = ::open(path.c_str(), O_WRONLY | O_APPEND | O_CLOEXEC);
-  if (fd < 0) fail(path, "open");
+  if (fd < 0) {
+    throw common::RuntimeError(path.string() + ": journal open failed (" + std::strerror(errno) + ")");
+  }
   return std::make_unique<JournalWriter>(path, fd);
 }
 
-void JournalWriter::append(const std::string& encoded_record, bool durable) {
-  std::size_t done = 0;
-  while (done < encoded_record.size()) {
-    const ssize_t n = ::write(fd_, encoded_record.data() + done, encoded_record.size() - done);
-    if (n < 0) {
-      if (errno == EINTR) continue;
-      fail(path_, "write");
-    }
-    done += static_cast<std::size_t>(n);
+JournalWriter::JournalWriter(std::filesystem::path path, int fd)
+    : path_(std::move(path)), fd_(fd), writer_([this] { writer_loop(); }) {}
+
+JournalWriter::~JournalWriter() {
+  try {
+    sync();
+  } catch (const std::exception&) {
+    // Reported by the last sync() a caller made; a destructor cannot throw.
   }
-  dirty_ = true;
-  if (!durable) return;
   {
     std::lock_guard lock(mutex_);
-    if (sync_errno_ != 0) {
-      errno = sync_errno_;
-      fail(path_, "fsync");
-    }
-    sync_requested_ = true;
+    stopping_ = true;
   }
   wake_.notify_one();
-  dirty_ = false;
-  last_sync_ = Clock::now();
+  writer_.join();
+  ::close(fd_);
 }
 
-bool JournalWriter::sync_due(Clock::time_point now) const {
-  return dirty_ && now - last_sync_ >= std::chrono::seconds(1);
+void JournalWriter::fail_with(int err, const char* what) const {
+  throw common::RuntimeError(path_.string() + ": journal " + what + " failed (" + std::strerror(err) + ")");
+}
+
+void JournalWriter::append(std::string encoded_record, bool durable) {
+  {
+    std::lock_guard lock(mutex_);
+    if (errno_ != 0) fail_with(errno_, failed_op_);
+    queue_.push_back(std::move(encoded_record));
+    sync_wanted_ = sync_wanted_ || durable;
+  }
+  wake_.notify_one();
 }
 
 void JournalWriter::sync() {
-  if (::fdatasync(fd_) != 0) fail(path_, "fsync");
-  dirty_ = false;
-  last_sync_ = Clock::now();
+  std::unique_lock lock(mutex_);
+  sync_wanted_ = true;
+  wake_.notify_one();
+  idle_.wait(lock, [this] { return (queue_.empty() && !sync_wanted_ && !busy_) || errno_ != 0; });
+  if (errno_ != 0) fail_with(errno_, failed_op_);
+}
+
+int JournalWriter::write_all(const std::string& bytes) {
+  std::size_t done = 0;
+  while (done < bytes.size()) {
+    const ssize_t n = ::write(fd_, bytes.data() + done, bytes.size() - done);
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0) return errno;
+    done += static_cast<std::size_t>(n);
+  }
+  return 0;
+}
+
+void JournalWriter::writer_loop() {
+  std::unique_lock lock(mutex_);
+  while (true) {
+    wake_.wait(lock, [this] { return !queue_.empty() || sync_wanted_ || stopping_; });
+    if (queue_.empty() && !sync_wanted_ && stopping_) return;
+    std::string batch;
+    while (!queue_.empty()) {
+      batch += queue_.front();
+      queue_.pop_front();
+    }
+    const bool sync_now = sync_wanted_;
+    sync_wanted_ = false;
+    busy_ = true;
+    lock.unlock();
+    const char* op = "write";
+    int err = write_all(batch);
+    if (err == 0 && sync_now && ::fdatasync(fd_) != 0) {
+      err = errno;
+      op = "fsync";
+    }
+    lock.lock();
+    busy_ = false;
+    if (err != 0 && errno_ == 0) {
+      errno_ = err;
+      failed_op_ = op;
+    }
+    idle_.notify_all();
+  }
 }
 
 }  // namespace dnc

@@ -11,6 +11,13 @@ namespace {
 
 constexpr auto kTick = std::chrono::milliseconds(100);
 
+PacerSettings pacing(const StreamRequest& request) {
+  PacerSettings s = pacer_settings_for(request.port.line_bytes_per_s());
+  if (request.max_in_flight_bytes) s.max_in_flight = request.max_in_flight_bytes;
+  if (request.chunk_bytes) s.chunk_bytes = request.chunk_bytes;
+  return s;
+}
+
 double seconds_between(std::chrono::steady_clock::time_point a, std::chrono::steady_clock::time_point b) {
   return std::chrono::duration<double>(b - a).count();
 }
@@ -24,7 +31,7 @@ StreamJob::StreamJob(SerialLine& line, ProgramFeed& feed, JournalWriter& journal
       signals_(io_, SIGINT, SIGTERM),
       flow_(request.port.xon_char, request.port.xoff_char,
             request.port.start_with_xon && request.port.handshake == common::Handshake::XonXoff, Clock::now()),
-      pacer_(PacerSettings{request.port.line_bytes_per_s(), request.max_in_flight_bytes, request.chunk_bytes}) {}
+      pacer_(pacing(request)) {}
 
 StreamJob::~StreamJob() {
   // LibSerial owns the descriptor: hand it back instead of closing it.
@@ -83,7 +90,7 @@ void StreamJob::do_write() {
   if (finished_ || writing_ || timer_armed_ || all_written_ || !flow_.may_send()) return;
   if (!piece_ || piece_pos_ == piece_->bytes.size()) {
     if (stop_requested_) {
-      finish(StreamStatus::Interrupted, "interrupted by signal at a block boundary");
+      drain_then_finish(StreamStatus::Interrupted, "interrupted by signal at a block boundary");
       return;
     }
     try {
@@ -262,12 +269,30 @@ void StreamJob::on_signal(int signal_number) {
   }
 }
 
+void StreamJob::drain_then_finish(StreamStatus status, const std::string& reason) {
+  const auto now = Clock::now();
+  update_drained(now);
+  const bool timed_out = seconds_between(write_started_, now) >= request_.port.write_timeout_s;
+  if (drained_bytes_ == written_bytes_ || timed_out || !flow_.may_send()) {
+    finish(status, reason);
+    return;
+  }
+  timer_armed_ = true;
+  pace_timer_.expires_at(std::max(pacer_.drained_at(), now + std::chrono::milliseconds(1)));
+  pace_timer_.async_wait([this, status, reason](const boost::system::error_code& ec) {
+    timer_armed_ = false;
+    if (!ec && !finished_) drain_then_finish(status, reason);
+  });
+}
+
 void StreamJob::finish(StreamStatus status, const std::string& reason) {
   if (finished_) return;
   finished_ = true;
   const auto now = Clock::now();
   update_drained(now);
-  if (status != StreamStatus::Completed) line_.discard_output();
+  // A dead line or a control that refuses data: drop what is still queued. An interrupt at a block
+  // boundary has drained first (drain_then_finish), so the control holds whole blocks only.
+  if (status != StreamStatus::Completed && status != StreamStatus::Interrupted) line_.discard_output();
   outcome_.status = status;
   outcome_.reason = reason;
   outcome_.wire_bytes = written_bytes_;
@@ -288,7 +313,7 @@ void StreamJob::finish(StreamStatus status, const std::string& reason) {
     end.reason = reason;
     end.written_bytes = written_bytes_;
     end.written_block = last_line_written_;
-    journal_.append(encode(end), false);
+    journal_.append(encode(end), true);
     journal_.sync();  // the end record is on disk before the job reports its ending
   } catch (const std::exception& e) {
     outcome_.reason += "; journal: " + std::string(e.what());

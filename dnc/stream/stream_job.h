@@ -47,6 +47,7 @@ class StreamJob {
   void update_drained(Clock::time_point now);
   void update_drained_blocks();
   void journal_progress(bool durable);
+  void drain_then_finish(StreamStatus status, const std::string& reason);  // once the wire has it all
   void finish(StreamStatus status, const std::string& reason);
 
   SerialLine& line_;

@@ -41,8 +41,8 @@ struct StreamRequest {
   std::optional<ResumeStart> resume;     // set: append a segment to an existing journal
   ProgressStyle progress = ProgressStyle::Auto;
   std::ostream* progress_out = nullptr;  // nullptr: stderr
-  std::size_t max_in_flight_bytes = 20;  // pacing (see flow/pacer.h)
-  std::size_t chunk_bytes = 6;
+  std::size_t max_in_flight_bytes = 0;   // pacing; 0: pacer_settings_for(line rate) (see flow/pacer.h)
+  std::size_t chunk_bytes = 0;
 };
 
 enum class StreamStatus { Completed, Rejected, LineLost, XoffTimeout, StartTimeout, Interrupted, WriteError };

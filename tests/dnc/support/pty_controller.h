@@ -88,8 +88,8 @@ class PtyController {
     double wire_credit = 0, exec_credit = 0;
     std::size_t level = 0, after = 0;
     bool held = false;
-    if (s_.start_with_xon) send(0x11);
     auto hold_started = start;
+    auto last_start_xon = start - std::chrono::seconds(1);
     char buf[512];
     while (!stop_ && !done_) {
       pollfd p{master_, POLLIN, 0};
@@ -114,9 +114,13 @@ class PtyController {
       if (s_.hold_xoff_s > 0 && held && std::chrono::duration<double>(now - hold_started).count() >= s_.hold_xoff_s) {
         s_.hold_xoff_s = 0;
       }
+      // "Start with XON": repeated until the sender's first byte (an XON sent before it opened is lost).
+      if (s_.start_with_xon && received_.empty() && now - last_start_xon > std::chrono::milliseconds(100)) {
+        send(0x11);
+        last_start_xon = now;
+      }
       const std::size_t free_bytes = s_.buffer_bytes - std::min(level, s_.buffer_bytes);
-      if (!held && free_bytes < s_.xoff_free_below) { send(0x13); held = true; ++xoff_sent_; after = 0; }
-      else if (held && s_.hold_xoff_s == 0 && free_bytes > s_.xon_free_above) { send(0x11); held = false; }
+      if (held && s_.hold_xoff_s == 0 && free_bytes > s_.xon_free_above) { send(0x11); held = false; }
       const auto may = static_cast<std::size_t>(wire_credit);
       if (may == 0 || !(p.revents & POLLIN)) {
         std::this_thread::sleep_for(std::chrono::microseconds(200));
@@ -135,6 +139,13 @@ class PtyController {
         received_.push_back(buf[i]);
         if (held) max_after_xoff_ = std::max(max_after_xoff_.load(), ++after);
         if (++level > s_.buffer_bytes) overflow_ = true;
+        // A UART control decides per received byte: XOFF as soon as free space falls below the threshold.
+        if (!held && s_.buffer_bytes - std::min(level, s_.buffer_bytes) < s_.xoff_free_below) {
+          send(0x13);
+          held = true;
+          ++xoff_sent_;
+          after = 0;
+        }
         if (s_.eot && static_cast<unsigned char>(buf[i]) == s_.eot) done_ = true;
         if (s_.drop_at_byte && received_.size() >= s_.drop_at_byte) {
           ::close(master_);
