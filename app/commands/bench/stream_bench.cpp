@@ -1,9 +1,99 @@
+// `spiraldnc bench stream`: line efficiency and CPU of the streamer per baud rate, against the controller
+// simulator (`spiraldnc sim --once`, a separate process on a real pty). One JSON line per baud on stdout:
+//   {"baud":115200,"bytes":...,"seconds":...,"line_efficiency":0.99,"cpu_percent":1.2,"xoff":0}
+// The simulator executes at --speed 1000 so its buffer never fills: the figure is the line, not the control.
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+
 #include "app/commands/bench/bench_table.h"
+#include "common/error.h"
+#include "dnc/stream/stream_request.h"
 
 namespace app {
+namespace {
+
+struct BenchOptions {
+  std::vector<int> bauds{9600, 19200, 38400, 115200};
+  double seconds = 3;  // of line time per baud
+};
+
+std::string program_of(std::size_t bytes) {
+  std::string p = "%_N_BENCH_MPF\n;$PATH=/_N_MPF_DIR\nG90 G17 G71 G94\nT1 D1\nS12000 M3\nG0 Z10\nG0 X0 Y0\nG1 Z0 F300\n";
+  char line[64];
+  for (int i = 0; p.size() < bytes; ++i) {
+    std::snprintf(line, sizeof line, "X%.3f Y%.3f Z%.3f\n", (i % 50) * 0.2, (i / 50) * 0.2, -0.1 * (i % 3));
+    p += line;
+  }
+  return p + "G0 Z10\nM5\nM30\n";
+}
+
+// Starts the simulator; returns its pid and the pty it printed on its first line.
+std::pair<pid_t, std::string> start_sim(int baud) {
+  int out[2];
+  if (::pipe(out) != 0) throw common::RuntimeError("bench stream: pipe failed");
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    ::dup2(out[1], STDOUT_FILENO);
+    ::close(out[0]);
+    const std::string b = std::to_string(baud);
+    ::execl("/proc/self/exe", "spiraldnc", "-q", "sim", "--once", "--baud", b.c_str(), "--speed", "1000",
+            static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  ::close(out[1]);
+  std::string first;
+  char c;
+  while (::read(out[0], &c, 1) == 1 && c != '\n') first.push_back(c);
+  ::close(out[0]);
+  if (first.rfind("port: ", 0) != 0) throw common::RuntimeError("bench stream: the simulator printed '" + first + "'");
+  return {pid, first.substr(6)};
+}
+
+int run(const BenchOptions& o) {
+  const auto dir = std::filesystem::temp_directory_path() / ("spiraldnc-bench-stream-" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  for (const int baud : o.bauds) {
+    dnc::StreamRequest request;
+    request.port = common::default_port_profile();
+    request.port.baud = baud;
+    request.machine = common::default_machine_profile();
+    request.program = dir / ("BENCH" + std::to_string(baud) + ".MPF");
+    std::ofstream(request.program) << program_of(static_cast<std::size_t>(request.port.line_bytes_per_s() * o.seconds));
+    request.journal = request.program.string() + ".journal";
+    std::filesystem::remove(request.journal);
+    request.progress = dnc::ProgressStyle::None;
+    const auto [pid, port] = start_sim(baud);
+    request.device = port;
+    const dnc::StreamOutcome out = dnc::run_stream(request);
+    int status = 0;
+    ::waitpid(pid, &status, 0);
+    nlohmann::json j = {{"baud", baud}, {"status", dnc::to_string(out.status)}, {"bytes", out.wire_bytes},
+                        {"seconds", out.seconds}, {"line_bytes_per_s", request.port.line_bytes_per_s()},
+                        {"bytes_per_s", out.bytes_per_s}, {"line_efficiency", out.line_efficiency},
+                        {"cpu_s", out.cpu_s}, {"cpu_percent", out.seconds > 0 ? 100.0 * out.cpu_s / out.seconds : 0},
+                        {"xoff", out.xoff_count}};
+    std::cout << j.dump() << std::endl;
+  }
+  std::filesystem::remove_all(dir);
+  return common::kExitOk;
+}
+
+}  // namespace
 
 void add_stream_bench(CLI::App& bench, CommandTable& table) {
-  table.push_back(not_built_command(bench, "stream", "Streaming efficiency and CPU per baud rate"));
+  auto o = std::make_shared<BenchOptions>();
+  CLI::App* sub = bench.add_subcommand("stream", "Streaming efficiency and CPU per baud rate (against the simulator)");
+  sub->add_option("--baud", o->bauds, "Baud rates to measure (repeatable)");
+  sub->add_option("--seconds", o->seconds, "Line time per baud rate (program size = line rate x seconds)");
+  table.push_back({sub, [o]() { return run(*o); }});
 }
 
 }  // namespace app

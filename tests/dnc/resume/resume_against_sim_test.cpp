@@ -174,16 +174,15 @@ namespace dnc {
 namespace {
 
 // The simulator's own count (its report): at most 32 bytes after its XOFF, no overflow, program whole.
-TEST(StreamAgainstSim, XoffHoldsWithAtMost32BytesAfterItAt9600And115200) {
-  for (const int baud : {9600, 115200}) {
+TEST(StreamAgainstSim, XoffHoldsWithAtMost32BytesAfterItAt38400And115200) {
+  for (const int baud : {38400, 115200}) {
     test_support::TempDir dir;
-    const std::string text = dnc_test::finishing_program(baud == 9600 ? 200 : 500, 20);
+    const std::string text = dnc_test::finishing_program(500, 20);  // ~11 KB against a 4 KB buffer
     const std::string program = dir.write("PART.MPF", text).string();
     const std::string report = (dir.path() / "report.json").string();
-    const std::string received = (dir.path() / "received.MPF").string();
     {
-      // Execution at 10x real time drains about 4 KB/s: the 4 KB buffer fills and XOFF/XON cycle.
-      SimProcess sim({"--once", "--baud", std::to_string(baud), "--speed", baud == 9600 ? "1" : "10", "--report", report});
+      // Execution at K x real time drains about 440 K B/s, 40% of the line: the buffer fills, XOFF/XON cycle.
+      SimProcess sim({"--once", "--baud", std::to_string(baud), "--speed", baud == 38400 ? "3.5" : "10", "--report", report});
       const auto r = run_command(bin() + " stream " + program + " --port " + sim.port() + " --baud " +
                                  std::to_string(baud) + " --progress none");
       ASSERT_EQ(r.exit_code, 0) << r.err;
@@ -196,7 +195,7 @@ TEST(StreamAgainstSim, XoffHoldsWithAtMost32BytesAfterItAt9600And115200) {
     };
     std::printf("sim at %d baud: %ld XOFF, at most %ld bytes after one\n", baud, number("xoff_sent"),
                 number("bytes_after_xoff_max"));
-    EXPECT_GE(number("xoff_sent"), baud == 9600 ? 1 : 2) << json;
+    EXPECT_GE(number("xoff_sent"), 2) << json;
     EXPECT_LE(number("bytes_after_xoff_max"), 32) << json;
     EXPECT_EQ(number("overflows"), 0) << json;
     EXPECT_EQ(number("bytes_received"), static_cast<long>(text.size() + 1)) << json;
