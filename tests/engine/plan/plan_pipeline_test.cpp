@@ -15,7 +15,7 @@ engine::PlanRequest request(double scallop = 0.2) {
   engine::PlanRequest r;
   r.radius_mm = 4;
   r.scallop_mm = scallop;  // L (Eq. 3) = 2.5 mm: small offset meshes, quick tests
-  r.path.safe_z_mm = 40;  // the bowl's rim stands about 18 mm high
+  r.path.safe_z_mm = 60;  // the bowl's corners stand about 43 mm high
   return r;
 }
 
