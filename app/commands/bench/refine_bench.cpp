@@ -1,7 +1,7 @@
 // `spiraldnc bench refine`: curvature + offset + coarsening + local subdivision on a surface of about
 // --triangles triangles that the benchmark generates itself (a dome of radius 0.8 * span, as the test
-// surfaces), printing the stage statistics as one JSON line. Paper mode: exact mode adds the drop-cutter,
-// which `bench dropcutter` measures on its own.
+// surfaces), printing the stage statistics as one JSON line. Default paper mode; --mode exact builds the
+// drop-cutter first (its build time is reported apart as dropcutter_build_s) and drops every CL point.
 #include <sys/resource.h>
 
 #include <cmath>
@@ -10,6 +10,7 @@
 
 #include "app/commands/bench/bench_table.h"
 #include "common/error.h"
+#include "engine/geometry/drop_cutter.h"
 #include "engine/mesh/height_field_mesh.h"
 #include "engine/offset/refine_offset.h"
 
@@ -32,6 +33,7 @@ struct RefineBenchOptions {
   double radius_mm = 4;
   double scallop_mm = 0.01;
   std::string model = "eq2";
+  std::string mode = "paper";
   bool no_coarsen = false;
   std::size_t vertex_limit = 20000000;
 };
@@ -55,16 +57,21 @@ int run_refine_bench(const RefineBenchOptions& options) {
   refine.radius_mm = options.radius_mm;
   refine.scallop_mm = options.scallop_mm;
   refine.model = engine::parse_interval_model(options.model);
-  refine.mode = engine::RefineMode::paper;
+  refine.mode = engine::parse_refine_mode(options.mode);
   refine.coarsen = !options.no_coarsen;
   refine.vertex_limit = options.vertex_limit;
+  std::unique_ptr<engine::DropCutter> drop_cutter;
+  const double build_before_s = process_cpu_s();
+  if (refine.mode == engine::RefineMode::exact) drop_cutter = std::make_unique<engine::DropCutter>(design, refine.radius_mm);
+  const double dropcutter_build_cpu_s = process_cpu_s() - build_before_s;
   const double cpu_before_s = process_cpu_s();
-  const engine::RefinedOffset refined =
-      engine::refine_offset_mesh(design, refine, static_cast<const engine::CutterLocator*>(nullptr));
+  const engine::RefinedOffset refined = engine::refine_offset_mesh(design, refine, drop_cutter.get());
   const double stage_cpu_s = process_cpu_s() - cpu_before_s;
   std::string json = engine::refine_stats_json(refined.stats);
   json.pop_back();  // add the bench's own parameters to the stage's object
-  std::cout << json << ",\"stage_cpu_s\":" << stage_cpu_s << ",\"bench\":\"refine\",\"span_mm\":" << options.span_mm << ",\"radius_mm\":" << options.radius_mm
+  std::cout << json << ",\"stage_cpu_s\":" << stage_cpu_s << ",\"dropcutter_build_cpu_s\":" << dropcutter_build_cpu_s
+            << ",\"mode\":\"" << options.mode << "\",\"bench\":\"refine\",\"span_mm\":" << options.span_mm
+            << ",\"radius_mm\":" << options.radius_mm
             << ",\"scallop_mm\":" << options.scallop_mm << ",\"model\":\"" << options.model
             << "\",\"coarsen\":" << (refine.coarsen ? "true" : "false") << "}" << std::endl;
   return common::kExitOk;
@@ -80,6 +87,7 @@ void add_refine_bench(CLI::App& bench, CommandTable& table) {
   sub->add_option("--radius", options->radius_mm, "Ball radius r, mm (default 4)");
   sub->add_option("--scallop", options->scallop_mm, "Scallop height h, mm (default 0.01)");
   sub->add_option("--model", options->model, "Interval model eq2 | eq3 | eq4 (default eq2)");
+  sub->add_option("--mode", options->mode, "paper | exact (default paper)");
   sub->add_flag("--no-coarsen", options->no_coarsen, "Skip the coarsening of edges far below the interval");
   sub->add_option("--vertex-limit", options->vertex_limit, "Offset vertex limit (default 20000000)");
   table.push_back({sub, [options]() { return run_refine_bench(*options); }});

@@ -1,0 +1,66 @@
+#include "engine/subdivide/coarsen.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+#include "engine/mesh/height_field_mesh.h"
+
+namespace {
+
+engine::TriangleList dense_plate(int cells, double interval_mm) {
+  engine::GridSpec grid;
+  grid.cells_x = grid.cells_y = cells;
+  const engine::TriMesh mesh = engine::make_height_field_mesh([](double x, double) { return 0.2 * x; }, grid);
+  engine::TriangleList list;
+  for (const auto v : mesh.vertices()) list.add_vertex(mesh.point(v), mesh.point(v), interval_mm, 1e9, false);
+  for (const auto f : mesh.faces()) {
+    std::array<std::uint32_t, 3> t{};
+    int k = 0;
+    for (const auto v : mesh.fv_range(f)) t[k++] = static_cast<std::uint32_t>(v.idx());
+    list.triangles.push_back(t);
+  }
+  return list;
+}
+
+TEST(Coarsen, CollapsesShortEdgesBelowTheTargetAndKeepsTheOutline) {
+  engine::TriangleList list = dense_plate(50, 10.0);  // 2 mm cells, L = 10 mm
+  const std::size_t before = list.vertex_count();
+  const auto result = engine::coarsen_offset(list, engine::CoarsenOptions{});
+  EXPECT_EQ(result.vertices_removed + list.vertex_count(), before);
+  EXPECT_LT(list.vertex_count() * 5, before);
+  double max_ratio = 0;
+  std::vector<double> ratios;
+  for (const auto& t : list.triangles) {
+    for (int k = 0; k < 3; ++k) ratios.push_back(engine::edge_over_interval(list, t[k], t[(k + 1) % 3]));
+  }
+  max_ratio = *std::max_element(ratios.begin(), ratios.end());
+  std::nth_element(ratios.begin(), ratios.begin() + ratios.size() / 2, ratios.end());
+  EXPECT_LE(max_ratio, 0.9 + 1e-12);
+  EXPECT_GT(ratios[ratios.size() / 2], 0.4);
+  // The four corners survive, and every vertex still lies on the plate's rim or inside it.
+  int corners = 0;
+  for (const auto& p : list.cl_points) {
+    if (std::abs(std::abs(p[0]) - 50) < 1e-9 && std::abs(std::abs(p[1]) - 50) < 1e-9) ++corners;
+    EXPECT_LE(std::max(std::abs(p[0]), std::abs(p[1])), 50 + 1e-9);
+  }
+  EXPECT_EQ(corners, 4);
+}
+
+TEST(Coarsen, LeavesEdgesNearTheIntervalAlone) {
+  engine::TriangleList list = dense_plate(10, 10.0);  // 10 mm cells: every edge is at or above 0.5 L
+  const auto result = engine::coarsen_offset(list, engine::CoarsenOptions{});
+  EXPECT_EQ(result.vertices_removed, 0u);
+  EXPECT_EQ(list.triangles.size(), 200u);
+}
+
+TEST(Coarsen, ASmallerIntervalIsInheritedNeverLost) {
+  engine::TriangleList list = dense_plate(50, 10.0);
+  for (std::size_t v = 0; v < list.vertex_count(); ++v) {
+    if (std::abs(list.cl_points[v][0]) < 1e-9 && std::abs(list.cl_points[v][1]) < 1e-9) list.interval_mm[v] = 3;
+  }
+  engine::coarsen_offset(list, engine::CoarsenOptions{});
+  EXPECT_EQ(*std::min_element(list.interval_mm.begin(), list.interval_mm.end()), 3);
+}
+
+}  // namespace
