@@ -19,6 +19,12 @@ class CutterLocator {
   /// The lowest non-gouging ball position at (x, y), or nothing when the ball touches no part of the mesh.
   /// Must be safe to call from several threads at once.
   virtual std::optional<CutterLocation> locate(double x_mm, double y_mm) const = 0;
+  /// The same when the caller knows the answer's CL height is at least floor_cl_z_mm (a ball that touches a
+  /// design point on its lower half cannot go lower): a locator may search less. Default: locate().
+  virtual std::optional<CutterLocation> locate_above(double x_mm, double y_mm, double floor_cl_z_mm) const {
+    (void)floor_cl_z_mm;
+    return locate(x_mm, y_mm);
+  }
 };
 
 }  // namespace engine

@@ -14,11 +14,15 @@ struct Partial {
 };
 
 void snap_range(TriangleList& list, const CutterLocator& locator, const std::vector<std::uint8_t>* only,
-                std::size_t begin, std::size_t end, Partial* out) {
+                bool floor, std::size_t begin, std::size_t end, Partial* out) {
   for (std::size_t v = begin; v < end; ++v) {
     if (only != nullptr && (*only)[v] == 0) continue;
     const OpenMesh::Vec3d old_cl = list.cl_points[v];
-    const auto location = locator.locate(old_cl[0], old_cl[1]);
+    // The ball at vertex + r n touches the vertex; with n pointing up that point is on its lower half, so the
+    // ball cannot sit lower there without penetrating it.
+    const bool use_floor = floor && old_cl[2] > list.contacts[v][2];
+    const auto location = use_floor ? locator.locate_above(old_cl[0], old_cl[1], old_cl[2] - 1e-6)
+                                    : locator.locate(old_cl[0], old_cl[1]);
     if (!location) {
       ++out->stats.unreachable;
       continue;
@@ -32,7 +36,8 @@ void snap_range(TriangleList& list, const CutterLocator& locator, const std::vec
 
 }  // namespace
 
-SnapStats snap_to_exact(TriangleList& list, const CutterLocator& locator, std::vector<std::uint8_t>* only) {
+SnapStats snap_to_exact(TriangleList& list, const CutterLocator& locator, std::vector<std::uint8_t>* only,
+                        bool paper_offset_floor) {
   const std::size_t n = list.vertex_count();
   const unsigned threads = std::clamp(std::thread::hardware_concurrency(), 1u, 2u);
   std::vector<Partial> partial(threads);
@@ -40,7 +45,8 @@ SnapStats snap_to_exact(TriangleList& list, const CutterLocator& locator, std::v
   const std::size_t chunk = (n + threads - 1) / threads;
   for (unsigned t = 0; t < threads; ++t) {
     const std::size_t begin = std::min(n, t * chunk), end = std::min(n, begin + chunk);
-    workers.emplace_back(snap_range, std::ref(list), std::cref(locator), only, begin, end, &partial[t]);
+    workers.emplace_back(snap_range, std::ref(list), std::cref(locator), only, paper_offset_floor, begin, end,
+                         &partial[t]);
   }
   for (auto& worker : workers) worker.join();
   SnapStats total;

@@ -17,7 +17,10 @@ struct SnapStats {
 };
 
 /// Snaps every vertex v with (*only)[v] != 0 (every vertex when only is null); clears those flags.
-/// Runs on up to two threads (the locator must be thread-safe).
-SnapStats snap_to_exact(TriangleList& list, const CutterLocator& locator, std::vector<std::uint8_t>* only);
+/// Runs on up to two threads (the locator must be thread-safe). `paper_offset_floor`: the vertices are still at
+/// vertex + r n with the normal pointing up, so the exact CL point is no lower (searched with locate_above,
+/// less a 1e-6 mm margin).
+SnapStats snap_to_exact(TriangleList& list, const CutterLocator& locator, std::vector<std::uint8_t>* only,
+                        bool paper_offset_floor = false);
 
 }  // namespace engine

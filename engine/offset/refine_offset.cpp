@@ -57,20 +57,23 @@ RefinedOffset refine_offset_mesh(const TriMesh& design_mesh, const RefineOptions
   stats.offset_s = seconds_since(stage);
 
   const bool exact = options.mode == RefineMode::exact;
-  if (exact) {
-    stage = Clock::now();
-    const SnapStats snap = snap_to_exact(list, *locator, nullptr);
-    stats.paper_vs_exact_max_mm = snap.max_move_mm;
-    stats.offset_vs_exact_max_mm = snap.max_move_mm;
-    stats.unreachable_vertices = snap.unreachable;
-    stats.exact_s += seconds_since(stage);
-  }
-
+  // Coarsening first (on the paper positions, whose contacts are the design vertices): it only removes
+  // vertices and keeps the survivors where they are, so exact mode then drops far fewer points, each with the
+  // paper position as a floor. Edges the drop lengthens past their interval are split below.
   if (options.coarsen) {
     stage = Clock::now();
     const CoarsenResult coarsened = coarsen_offset(list, CoarsenOptions{}, &design_mesh);
     stats.vertices_removed = coarsened.vertices_removed;
     stats.coarsen_s = seconds_since(stage);
+  }
+
+  if (exact) {
+    stage = Clock::now();
+    const SnapStats snap = snap_to_exact(list, *locator, nullptr, true);
+    stats.paper_vs_exact_max_mm = snap.max_move_mm;
+    stats.offset_vs_exact_max_mm = snap.max_move_mm;
+    stats.unreachable_vertices = snap.unreachable;
+    stats.exact_s += seconds_since(stage);
   }
 
   LocalLoopOptions loop_options;
