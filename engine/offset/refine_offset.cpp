@@ -90,6 +90,14 @@ RefinedOffset refine_offset_mesh(const TriMesh& design_mesh, const RefineOptions
     stats.subdivide_s += seconds_since(stage);
     stats.generations = loop.generations;
     stats.vertices_added = loop.vertices_added;
+    if (locator != nullptr) {  // report how far the paper's final positions are from exact ones; keep them
+      stage = Clock::now();
+      TriangleList probe = list;
+      const SnapStats snap = snap_to_exact(probe, *locator, nullptr);
+      stats.paper_vs_exact_max_mm = snap.max_move_mm;
+      stats.unreachable_vertices = snap.unreachable;
+      stats.exact_s += seconds_since(stage);
+    }
   } else {
     // Each generation's new vertices are dropped before the next generation judges the edges, so every
     // split is decided on exact contacts (a contact can jump across a crease the Loop position hides).
@@ -101,8 +109,7 @@ RefinedOffset refine_offset_mesh(const TriMesh& design_mesh, const RefineOptions
       if (added == 0) break;
       stats.vertices_added += added;
       stage = Clock::now();
-      const SnapStats snap = snap_to_exact(list, *locator, &moved);
-      stats.paper_vs_exact_max_mm = std::max(stats.paper_vs_exact_max_mm, snap.max_move_mm);
+      const SnapStats snap = snap_to_exact(list, *locator, &moved);  // midpoints: not paper positions
       stats.unreachable_vertices += snap.unreachable;
       stats.exact_s += seconds_since(stage);
       // A few edges at creases the ball bridges can keep splitting (their contacts jump while the CL points

@@ -64,8 +64,10 @@ struct RefineStats {
   double mesh_and_stats_s = 0;        // building the OpenMesh result and these statistics
   double total_s = 0;
   double peak_memory_mb = 0;          // process peak RSS (VmHWM) after the stage
-  double paper_vs_exact_max_mm = 0;   // exact mode: max distance a paper-mode CL point (offset or Loop) moved
-  double offset_vs_exact_max_mm = 0;  // exact mode: the same over the offset vertices only (vertex + r n)
+  double paper_vs_exact_max_mm = 0;   // max distance from a paper CL point to the exact one at its (x, y):
+                                      // exact mode: over the offset vertices (vertex + r n); paper mode with a
+                                      // locator given: over every final vertex (offset and Loop positions)
+  double offset_vs_exact_max_mm = 0;  // exact mode: over the offset vertices (vertex + r n) only
   std::size_t concave_flags = 0;      // design vertices with R < 0 and |R| <= r
   std::size_t vertices_added = 0;     // by subdivision
   std::size_t vertices_removed = 0;   // by coarsening
@@ -82,7 +84,7 @@ struct RefinedOffset {
 };
 
 /// Runs the whole stage on `design_mesh` (faces towards +Z). `locator` is required in exact mode (InputError
-/// otherwise) and unused in paper mode. Throws InputError for bad radius/scallop and for a refinement that would
+/// otherwise); in paper mode it is optional and only measures paper_vs_exact_max_mm (positions unchanged). Throws InputError for bad radius/scallop and for a refinement that would
 /// exceed options.vertex_limit. Known limits: see coarsen.h and local_loop.h.
 RefinedOffset refine_offset_mesh(const TriMesh& design_mesh, const RefineOptions& options,
                                  const CutterLocator* locator);

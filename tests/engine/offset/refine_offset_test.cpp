@@ -94,10 +94,9 @@ TEST(RefineOffset, ExactModePutsEveryVertexOnTheLocatorAndReportsPaperDistance) 
   RefineOptions options = paper_options(4, 0.05);
   options.mode = RefineMode::exact;
   const auto refined = engine::refine_offset_mesh(design, options, &locator);
-  EXPECT_GT(refined.stats.paper_vs_exact_max_mm, 1e-4);  // the polyhedral normals and Loop positions are not exact
-  EXPECT_GE(refined.stats.paper_vs_exact_max_mm, refined.stats.offset_vs_exact_max_mm);
+  EXPECT_GT(refined.stats.paper_vs_exact_max_mm, 1e-4);  // the polyhedral normals are not the sphere's
+  EXPECT_EQ(refined.stats.paper_vs_exact_max_mm, refined.stats.offset_vs_exact_max_mm);
   EXPECT_LT(refined.stats.offset_vs_exact_max_mm, 0.1);  // vertex + r n: off by the one-sided rim normals
-  EXPECT_LT(refined.stats.paper_vs_exact_max_mm, 3.0);    // Loop's smoothing moves the steep rim most
   EXPECT_LE(refined.stats.max_edge_over_interval, 1.0);
   EXPECT_EQ(refined.stats.long_edges_left, 0u);
   for (const auto v : refined.offset_mesh.vertices()) {
@@ -106,6 +105,20 @@ TEST(RefineOffset, ExactModePutsEveryVertexOnTheLocatorAndReportsPaperDistance) 
     ASSERT_TRUE(exact);
     EXPECT_NEAR(p[2], exact->cl_point.z, 1e-9);
     EXPECT_NEAR(engine::distance(refined.vertex_data[v.idx()].contact, exact->contact), 0, 1e-9);
+  }
+}
+
+TEST(RefineOffset, PaperModeWithALocatorReportsItsDistanceFromExactButKeepsItsPositions) {
+  const engine::TriMesh design = engine::make_named_surface("dome", 12);
+  const engine_test::SphereLocator locator(-80, 80, 4, true);
+  const auto without = engine::refine_offset_mesh(design, paper_options(4, 0.05), kNoLocator);
+  const auto with = engine::refine_offset_mesh(design, paper_options(4, 0.05), &locator);
+  EXPECT_EQ(without.stats.paper_vs_exact_max_mm, 0);
+  EXPECT_GT(with.stats.paper_vs_exact_max_mm, 0.01);  // Loop's smoothing of the coarse steep rim
+  EXPECT_LT(with.stats.paper_vs_exact_max_mm, 3.0);
+  ASSERT_EQ(with.offset_mesh.n_vertices(), without.offset_mesh.n_vertices());
+  for (const auto v : with.offset_mesh.vertices()) {
+    EXPECT_EQ(with.offset_mesh.point(v), without.offset_mesh.point(v));
   }
 }
 
