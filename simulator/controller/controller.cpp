@@ -44,9 +44,10 @@ std::size_t Controller::bytes_until_flow_change() const {
 }
 
 void Controller::receive(const char* data, std::size_t count, double now_s) {
+  const double arrived_s = now_s;  // may lie before now_s_ (the session read late): blocks may start then
   now_s_ = std::max(now_s_, now_s);
   for (std::size_t i = 0; i < count && !line_dead_; ++i) {
-    take_byte(noise_.apply(data[i]), now_s_);
+    take_byte(noise_.apply(data[i]), arrived_s);
     if (config_.faults.drop_at_byte && bytes_received_ >= *config_.faults.drop_at_byte) line_dead_ = true;
     if (config_.mode == SimMode::Execute) run_blocks(now_s_);
   }
@@ -95,7 +96,7 @@ void Controller::store(char c, double now_s) {
   }
   if (c == '\n') {
     ++received_lines_;
-    block_arrivals_s_.push_back(now_s);
+    if (config_.mode == SimMode::Execute) block_arrivals_s_.push_back(now_s);  // popped as blocks are taken
   }
   if (config_.mode == SimMode::Receive) {
     while (accepting_ && buffer_.has_block()) check_received_block(*buffer_.take_block(), now_s);

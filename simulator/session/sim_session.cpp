@@ -90,7 +90,7 @@ class Session {
     const double sim = real * options_.speed;
     pacer_.advance_to(real);
     controller_->tick(sim);
-    const bool got = pump_wire(real, sim);
+    const bool got = pump_wire(sim);
     controller_->tick(sim);
     flush_output();
     if (controller_->line_dead() && pty_.is_open()) {
@@ -128,8 +128,7 @@ class Session {
   }
 
   // Takes what the line may carry now. Returns true when data bytes were taken.
-  bool pump_wire(double real, double sim) {
-    (void)real;
+  bool pump_wire(double sim) {
     bool got = false;
     char buf[kChunkBytes];
     while (pty_.is_open()) {
@@ -153,9 +152,11 @@ class Session {
         continue;
       }
       got = true;
+      // The chunk's last byte arrived when the line delivered it, not when we got round to reading it.
+      const double arrived_sim = std::max(0.0, sim - pacer_.lateness_s(r.bytes) * options_.speed);
       pacer_.consume(r.bytes);
       const bool xoff_before = controller_->xoff_in_force();
-      controller_->receive(buf, r.bytes, sim);
+      controller_->receive(buf, r.bytes, arrived_sim);
       flush_output();
       if (!xoff_before && controller_->xoff_in_force() && pty_.sender_obeys_xoff(options_.port.xoff_char))
         sender_stopped_ = true;  // its kernel stops at our XOFF; TIOCPKT_STOP confirms it
