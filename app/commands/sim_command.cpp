@@ -1,4 +1,6 @@
 // `spiraldnc sim`: an 802D-class controller simulator on a pseudo-tty (docs/simulator.md).
+#include <cmath>
+#include <cstdio>
 #include <iostream>
 #include <memory>
 #include <optional>
@@ -21,7 +23,18 @@ struct SimArgs {
   double speed = 1;
   bool once = false;
   std::vector<std::string> faults;
+  std::string start;  // "X,Y,Z"
 };
+
+// "--start X,Y,Z": where the tool tip stands at power on (the dry run resumes where the last send stopped).
+engine::Vec3 parse_start(const std::string& text) {
+  double v[3];
+  char tail = 0;
+  if (std::sscanf(text.c_str(), "%lf,%lf,%lf%c", &v[0], &v[1], &v[2], &tail) != 3 || !std::isfinite(v[0]) ||
+      !std::isfinite(v[1]) || !std::isfinite(v[2]))
+    throw common::InputError("--start '" + text + "': expected X,Y,Z in mm");
+  return {v[0], v[1], v[2]};
+}
 
 std::optional<std::filesystem::path> path_or_none(const std::string& s) {
   if (s.empty()) return std::nullopt;
@@ -36,6 +49,7 @@ int run_sim(const SimArgs& a) {
   if (!(a.speed > 0) || a.speed > 1e9)
     throw common::InputError("--speed " + std::to_string(a.speed) + ": must be in (0, 1e9]");
   o.speed = a.speed;
+  if (!a.start.empty()) o.start_tip_mm = parse_start(a.start);
   o.mode = a.mode == "receive" ? simulator::SimMode::Receive : simulator::SimMode::Execute;
   o.faults = simulator::parse_faults(a.faults);
   o.link = path_or_none(a.link);
@@ -65,6 +79,7 @@ void add_sim_command(CLI::App& root, CommandTable& table) {
   sub->add_option("--trace", args->trace, "CSV of executed motion blocks: block,x,y,z,feed_mm_min");
   sub->add_option("--receive-to", args->receive_to, "Receive mode: store the program here");
   sub->add_option("--report", args->report, "JSON report of the HMI state at exit");
+  sub->add_option("--start", args->start, "Tool tip X,Y,Z (mm) at power on (default 0,0,0)");
   sub->add_flag("--once", args->once, "Exit after the program ends, an alarm, a reset or power off");
   sub->add_option("--control", args->control, "Unix socket answering one JSON line per request (state, report)");
   sub->add_option("--fault", args->faults,

@@ -33,6 +33,8 @@ class BlockInterpreter {
 
   /// Control reset / new program: modal state back to power-on, the tool tip where it is.
   void reset_keep_position();
+  /// Where the tool tip stands (power on at a given position).
+  void set_position(const engine::Vec3& tip_mm) { state_.position_tip_mm = tip_mm; }
   const engine::ModalState& state() const { return state_; }
   const engine::DialectLimits& limits() const { return limits_; }
 

@@ -23,7 +23,10 @@ Controller::Controller(const ControllerConfig& config, AlarmTable alarms, TraceW
       interpreter_(config.machine),
       executor_(config.machine, trace),
       noise_(config.faults.noise_probability, config.faults.noise_seed),
-      holds_done_(config.faults.holds.size(), false) {}
+      holds_done_(config.faults.holds.size(), false) {
+  interpreter_.set_position(config.start_tip_mm);
+  executor_.set_position(config.start_tip_mm);
+}
 
 void Controller::power_on(double now_s) {
   now_s_ = now_s;

@@ -36,6 +36,7 @@ struct ControllerConfig {
   common::PortProfile port;
   FaultPlan faults;
   double speed = 1;  // simulated seconds per real second: hold-xoff-ms and data_timeout_s are real time
+  engine::Vec3 start_tip_mm;  // where the tool tip stands at power on (a resumed job: where it stopped)
 };
 
 class Controller {

@@ -54,6 +54,8 @@ class Executor {
   double starved_for_s(double now_s) const;
   /// Position of the tool tip now (the end of the last completed block, or where an abort left it).
   const engine::Vec3& position_mm() const { return position_mm_; }
+  /// Where the axes stand before the first block (power on at a given position).
+  void set_position(const engine::Vec3& tip_mm) { position_mm_ = tip_mm; }
   double feed_mm_per_min() const { return feed_mm_per_min_; }
   std::size_t current_block() const { return current_block_; }
   std::size_t blocks_executed() const { return blocks_executed_; }

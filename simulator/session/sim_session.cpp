@@ -38,7 +38,7 @@ class Session {
     if (o.link) link_ = std::make_unique<PtyLink>(*o.link, pty_.slave_path());
     if (o.trace) trace_ = std::make_unique<TraceWriter>(*o.trace);
     if (o.receive_to) program_ = std::make_unique<common::AtomicFileWriter>(*o.receive_to);
-    ControllerConfig cc{o.mode, o.machine, o.port, o.faults, o.speed};
+    ControllerConfig cc{o.mode, o.machine, o.port, o.faults, o.speed, o.start_tip_mm};
     controller_ = std::make_unique<Controller>(
         cc, o.alarms ? AlarmTable::load(*o.alarms) : AlarmTable::load_default(), trace_.get(), program_.get());
     if (o.control)

@@ -34,6 +34,7 @@ struct SessionOptions {
   std::optional<std::filesystem::path> control;     // Unix socket of the HMI
   std::optional<std::filesystem::path> alarms;      // alarm table (default config/alarms.toml)
   bool once = false;                       // exit after program end, alarm, reset or power off
+  engine::Vec3 start_tip_mm;               // tool tip at power on (--start X,Y,Z)
 };
 
 struct SessionResult {

@@ -124,3 +124,32 @@ TEST(SimSession, StarvationIsDetectedWhenTheSenderPauses) {
 }
 
 }  // namespace
+
+namespace {
+
+// A resumed job starts on a control whose axes stand where the interrupted send left them: the first
+// retract of the re-entry must go straight up from there, not from the origin.
+TEST(SimSession, StartOptionPlacesTheToolTipAtPowerOn) {
+  TempDir dir;
+  const auto trace = dir.path() / "trace.csv", report = dir.path() / "report.json";
+  const std::string program = "%_N_START_MPF\n;$PATH=/_N_MPF_DIR\nG90 G17 G71 G94\nG0 Z10\nG91 G1 X1 F500\nM30\n";
+  SimProcess sim({"--once", "--baud", "115200", "--speed", "50", "--start", "5,6,-1", "--trace", str(trace),
+                  "--report", str(report)});
+  PtySender sender(sim.port(), true);
+  EXPECT_FALSE(sender.write_all(program + kEot).line_lost);
+  ASSERT_EQ(sim.wait(20), 0) << sim.stderr_text();
+  const auto rows = sim_test::read_trace(str(trace));
+  ASSERT_EQ(rows.size(), 2u);
+  EXPECT_NEAR(rows[0].p.x, 5.0, 1e-9);
+  EXPECT_NEAR(rows[0].p.y, 6.0, 1e-9);
+  EXPECT_NEAR(rows[0].p.z, 10.0, 1e-9);
+  EXPECT_NEAR(rows[1].p.x, 6.0, 1e-9);  // incremental X from the start position
+}
+
+TEST(SimSession, BadStartOptionIsRejected) {
+  const auto r = test_support::run_command(test_support::spiraldnc_binary() + " sim --start 1,2");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--start '1,2'"), std::string::npos) << r.err;
+}
+
+}  // namespace
