@@ -73,14 +73,17 @@ void draw_map(RgbImage& img, const ErrorMapLayout& l, const ZMap& m, const std::
       const int i0 = px * l.cells_per_px / l.px_per_cell;
       const int jt = (l.map_h_px - 1 - py) * l.cells_per_px / l.px_per_cell;
       CellVerdict worst = CellVerdict::Outside;
+      bool rapid = false;
       int wi = i0, wj = jt;
       for (int j = jt; j < std::min(g.cells_y, jt + l.cells_per_px); ++j) {
         for (int i = i0; i < std::min(g.cells_x, i0 + l.cells_per_px); ++i) {
           const CellVerdict v = classify_error(error_mm[g.index(i, j)], s.allowance_mm, s.gouge_tolerance_mm);
           if (severity(v) > severity(worst)) { worst = v; wi = i; wj = j; }
+          rapid = rapid || (v != CellVerdict::Outside && m.rapid_cut()[g.index(i, j)] != 0);
         }
       }
-      const Rgb c = worst == CellVerdict::Outside ? kOutsideColour : scaled(colour_of(worst), shade(m, wi, wj));
+      Rgb c = worst == CellVerdict::Outside ? kOutsideColour : scaled(colour_of(worst), shade(m, wi, wj));
+      if (rapid) c = kRapidCutColour;  // a crash shows whatever the depth
       img.set(l.map_x_px + px, l.map_y_px + py, c);
     }
   }
@@ -111,6 +114,7 @@ void draw_legend(RgbImage& img, const ErrorMapLayout& l, const ErrorStats& s, do
   swatch(kWithinColour, "WITHIN ALLOWANCE", "-" + t + " TO " + a + " MM");
   swatch(kUndercutColour, "UNDER-CUT > " + a + " MM", "");
   swatch(kGougeColour, "GOUGE < -" + t + " MM", "");
+  swatch(kRapidCutColour, "RAPID (G0) THROUGH", "MATERIAL: CRASH");
   swatch(kOutsideColour, "OFF THE PART", "");
   y += 10;
   for (const std::string& line :
@@ -137,7 +141,7 @@ ErrorMapLayout error_map_layout(const ZMapGrid& grid) {
   l.map_x_px = kMargin;
   l.map_y_px = kTitleH;
   l.width_px = kMargin + l.map_w_px + 20 + kPanelW + kMargin;
-  l.height_px = kTitleH + std::max(l.map_h_px, 12 * kLineH) + kBottomH;
+  l.height_px = kTitleH + std::max(l.map_h_px, 16 * kLineH) + kBottomH;  // the legend's height
   return l;
 }
 

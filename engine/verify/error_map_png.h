@@ -7,7 +7,8 @@
 //   | |  part seen from above   |           -0.002 TO 0.080 MM  |
 //   | |  (+Y up, +X right),     |  [yellow] UNDER-CUT > 0.080 MM|
 //   | |  one colour per cell,   |  [red]    GOUGE < -0.002 MM   |
-//   | |  hill-shaded            |  [grey]   OFF THE PART        |
+//   | |  hill-shaded            |  [magenta] RAPID THROUGH ...  |
+//   | |                         |  [grey]   OFF THE PART        |
 //   | +-------------------------+  MAX UNDER-CUT / OVER-CUT,    |
 //   | |----| 10 MM  (scale bar)    WITHIN %, COVERAGE %, GRID   |
 //   +-----------------------------------------------------------+
@@ -27,6 +28,7 @@ inline constexpr Rgb kWithinColour{40, 170, 60};
 inline constexpr Rgb kUndercutColour{240, 200, 20};
 inline constexpr Rgb kGougeColour{220, 30, 30};
 inline constexpr Rgb kOutsideColour{205, 205, 205};
+inline constexpr Rgb kRapidCutColour{230, 0, 230};  // a G0 removed material here (ZMap::rapid_cut)
 
 struct ErrorMapLayout {
   int width_px = 0, height_px = 0;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numbers>
 #include <optional>
 
 namespace engine {
@@ -111,11 +112,17 @@ void raster_generic(ZMap& map, const CutterProfile& profile, const SweepPrimitiv
   const double r = profile.radius_mm();
   double x_lo = std::min(p.from_tip_mm.x, p.to_tip_mm.x), x_hi = std::max(p.from_tip_mm.x, p.to_tip_mm.x);
   double y_lo = std::min(p.from_tip_mm.y, p.to_tip_mm.y), y_hi = std::max(p.from_tip_mm.y, p.to_tip_mm.y);
-  if (p.shape == SweepPrimitive::Shape::Arc) {  // the whole circle bounds the arc (cheap, conservative)
-    x_lo = std::min(x_lo, p.arc.cx_mm - p.arc.radius_mm);
-    x_hi = std::max(x_hi, p.arc.cx_mm + p.arc.radius_mm);
-    y_lo = std::min(y_lo, p.arc.cy_mm - p.arc.radius_mm);
-    y_hi = std::max(y_hi, p.arc.cy_mm + p.arc.radius_mm);
+  if (p.shape == SweepPrimitive::Shape::Arc) {  // the arc's ends plus the axis crossings it sweeps through
+    for (int quadrant = -8; quadrant <= 8; ++quadrant) {
+      const double angle = quadrant * std::numbers::pi / 2;
+      const double along = (angle - p.arc.start_angle_rad) / p.arc.sweep_rad;  // fraction of the arc
+      if (along < 0 || along > 1) continue;
+      const Vec3 q = p.arc.point_mm(along);
+      x_lo = std::min(x_lo, q.x);
+      x_hi = std::max(x_hi, q.x);
+      y_lo = std::min(y_lo, q.y);
+      y_hi = std::max(y_hi, q.y);
+    }
   }
   int i0 = 0, i1 = 0, j0 = 0, j1 = 0;
   if (!g.columns_within(x_lo - r, x_hi + r, i0, i1) || !g.rows_within(y_lo - r, y_hi + r, j0, j1)) return;

@@ -102,9 +102,19 @@ TEST(VerifyCommand, APngOfTheLayoutSizeIsWrittenAndDecodes) {
 
 TEST(VerifyCommand, ARapidThroughThePartIsReportedAsGouge) {
   const PlaneJob job(1.2, 0, true);
-  const auto r = run_command(job.command("--radius 4 --allowance 0.05 --grid 0.1"));
+  const auto png = job.dir.path() / "crash.png";
+  const auto r = run_command(job.command("--radius 4 --allowance 0.05 --grid 0.1 --png " + png.string()));
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const nlohmann::json j = nlohmann::json::parse(r.out);
+  const engine::RgbImage image = engine::read_png(png);
+  int magenta = 0, red = 0;
+  for (int y = 0; y < image.height(); ++y) {
+    for (int x = 0; x < image.width(); ++x) {
+      magenta += image.at(x, y) == engine::kRapidCutColour ? 1 : 0;
+      red += image.at(x, y).r > 100 && image.at(x, y).g < 40 && image.at(x, y).b < 40 ? 1 : 0;
+    }
+  }
+  EXPECT_GT(magenta, 500);  // the crash is drawn (the legend swatch alone is 18 x 18 = 324)
   EXPECT_NEAR(j["max_overcut_mm"].get<double>(), 0.5, 0.001);
   EXPECT_GT(j["rapid_cut_cells"].get<int>(), 100);
   EXPECT_GT(j["gouge_pct"].get<double>(), 0);

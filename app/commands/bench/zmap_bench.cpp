@@ -4,6 +4,7 @@
 // Target (issue 6): 1000 x 1000 cells, 1,000,000 moves, under 10 s on 2 cores.
 #include <chrono>
 #include <cmath>
+#include <ctime>
 #include <iostream>
 #include <nlohmann/json.hpp>
 
@@ -34,6 +35,7 @@ int run_zmap_bench(const ZMapBenchOptions& o) {
   const long per_row = o.moves / o.rows;
   const double step = 2 * half / per_row, spacing = 2 * half / (o.rows - 1);
   const auto started = std::chrono::steady_clock::now();
+  const std::clock_t cpu_started = std::clock();
   engine::ZMapCutter cutter(map, ball, o.threads);
   cutter.begin({-half, -half, 20});
   cutter.move(engine::rapid_to({-half, -half, dome_mm(-half, -half) + 1}));
@@ -46,6 +48,8 @@ int run_zmap_bench(const ZMapBenchOptions& o) {
   }
   cutter.end();
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  // CPU time of all threads: the figure that does not depend on what else shares the cores.
+  const double cpu_seconds = static_cast<double>(std::clock() - cpu_started) / CLOCKS_PER_SEC;
   std::size_t reached = 0;
   for (int j = 0; j < map.grid().cells_y; ++j) {
     for (int i = 0; i < map.grid().cells_x; ++i) reached += map.reached(i, j) ? 1 : 0;
@@ -59,6 +63,7 @@ int run_zmap_bench(const ZMapBenchOptions& o) {
                         {"feed_length_mm", cutter.totals().feed_length_mm},
                         {"reached_pct", 100.0 * reached / map.grid().cell_count()},
                         {"seconds", seconds},
+                        {"cpu_seconds", cpu_seconds},
                         {"moves_per_s", cutter.totals().moves / seconds}};
   std::cout << out.dump() << "\n";
   return common::kExitOk;

@@ -23,7 +23,8 @@ struct Field {
     for (int j = 0; j < grid.cells_y; ++j) {
       for (int i = 0; i < grid.cells_x; ++i) map.lower(grid.index(i, j), i < 100 ? 0.01 : 0.3, false);
     }
-    map.lower(grid.index(150, 50), -0.2, true);
+    map.lower(grid.index(150, 50), -0.2, false);
+    map.lower(grid.index(30, 60), -0.1, true);  // a rapid through the part
     error = error_field(map, design);
     stats = error_stats(map, error, 0.05, 0.002);
   }
@@ -58,6 +59,8 @@ TEST(ErrorMapPngTest, DecodesWithTheLayoutSizeAndTheVerdictColours) {
   EXPECT_TRUE(hue_is(png.at(ux, uy), kUndercutColour));
   const auto [rx, ry] = f.pixel_of(l, 150, 50);
   EXPECT_TRUE(hue_is(png.at(rx, ry), kGougeColour));
+  const auto [mx, my] = f.pixel_of(l, 30, 60);
+  EXPECT_EQ(png.at(mx, my), kRapidCutColour);
   const auto [ox, oy] = f.pixel_of(l, 10, f.grid.cells_y - 1);
   EXPECT_EQ(png.at(ox, oy), kOutsideColour);
   // The legend and the statistics are drawn: dark ink right of the map.
