@@ -16,6 +16,7 @@
 #include "app/commands/bench/bench_table.h"
 #include "common/atomic_file.h"
 #include "common/error.h"
+#include "common/log.h"
 #include "engine/mesh/height_field_mesh.h"
 #include "engine/mesh/mesh_loader.h"
 #include "engine/mesh/mesh_writer.h"
@@ -43,8 +44,8 @@ struct Case {
 
 constexpr Case kCases[] = {
     {"concave", "bowl", "Concave surface", 4, 0.05, 0.08, "drive plane 2,112.19 mm: 0~0.208; proposed 2,098.12 mm: -"},
-    {"convex", "dome", "Convex surface", 4, 0.01, 0.019, "drive plane 2,010.45 mm: 0~0.601; proposed 2,007.69 mm: -"},
     {"face", "face", "Face surface (cutter R1)", 1, 0.2, 0.2, "drive plane 6,609.86 mm: 0~0.449; proposed 6,591.49 mm: -"},
+    {"convex", "dome", "Convex surface", 4, 0.01, 0.019, "drive plane 2,010.45 mm: 0~0.601; proposed 2,007.69 mm: -"},
 };
 
 struct Row {
@@ -100,6 +101,8 @@ Row plan_and_verify(const engine::TriMesh& design, const Case& c, const std::str
   v.allowance_mm = c.allowance_mm;
   v.grid_mm = o.grid_mm;
   row.verify = engine::verify_moves(design, v, [&](engine::MoveSink& sink) { planned.path.replay(sink); });
+  spdlog::info("table1 {}: {} spacing {:.3f}: {:.0f} mm, plan {:.1f} s, verify {:.1f} s", c.surface, method,
+               row.spacing_mm, row.plan.feed_length_mm, row.plan_seconds, row.verify.seconds);
   return row;
 }
 
@@ -231,8 +234,9 @@ int run_table1(const Table1Options& o) {
       std::cout << line.dump() << std::endl;
     }
     all.emplace_back(&c, std::move(rows));
+    // Rewritten after every surface, so a long run leaves the finished surfaces on disk.
+    common::write_file_atomically(out, table_markdown(all, o));
   }
-  common::write_file_atomically(out, table_markdown(all, o));
   return common::kExitOk;
 }
 
