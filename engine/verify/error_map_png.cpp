@@ -119,8 +119,8 @@ void draw_legend(RgbImage& img, const ErrorMapLayout& l, const ErrorStats& s, do
   y += 10;
   for (const std::string& line :
        {"MAX UNDER-CUT " + fixed(s.max_undercut_mm, 3) + " MM", "MAX OVER-CUT  " + fixed(s.max_overcut_mm, 3) + " MM",
-        "P99 UNDER-CUT " + fixed(s.p99_undercut_mm, 3) + " MM", "WITHIN   " + fixed(s.within_allowance_pct, 1) + " %",
-        "COVERAGE " + fixed(s.coverage_pct, 1) + " %", "GRID " + fixed(grid_mm, 3) + " MM, +Y UP"}) {
+        "P99 UNDER-CUT " + fixed(s.p99_undercut_mm, 3) + " MM", "WITHIN   " + fixed(s.within_allowance_pct, 2) + " %",
+        "COVERAGE " + fixed(s.coverage_pct, 2) + " %", "GRID " + fixed(grid_mm, 3) + " MM, +Y UP"}) {
     draw_text(img, x, y, line, kInk, kText);
     y += kLineH;
   }

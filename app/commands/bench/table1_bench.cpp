@@ -129,14 +129,18 @@ Row widest_parallel_meeting_allowance(const engine::TriMesh& design, const Case&
   }
   double fails = eq3.spacing_mm, meets = std::min(start_spacing_mm, fails);
   Row best;
-  for (int k = 0; k < 4; ++k) {  // make sure the lower end meets it
+  for (int k = 0; k < 2; ++k) {  // make sure the lower end meets it (two tries: plans get slow)
     parallel.parallel_spacing_mm = meets;
     best = plan_and_verify(design, c, method, parallel, o);
     if (meets_allowance(best)) break;
     fails = meets;
     meets *= 0.7;
   }
-  for (int k = 0; k < 5 && meets_allowance(best); ++k) {
+  if (!meets_allowance(best)) {
+    best.method = "parallel, narrowest tried (none met the allowance)";
+    return best;
+  }
+  for (int k = 0; k < 5; ++k) {
     parallel.parallel_spacing_mm = 0.5 * (meets + fails);
     Row trial = plan_and_verify(design, c, method, parallel, o);
     if (meets_allowance(trial)) {
@@ -200,7 +204,18 @@ std::string table_markdown(const std::vector<std::pair<const Case*, std::vector<
          << " | " << fixed(r.verify.stats.coverage_pct, 2) << " | " << r.plan.retracts << " | "
          << fixed(r.plan_seconds, 2) << " | [png](" << r.png << ") |\n";
     }
-    md << "\n";
+    // The goal (issue 6), judged from the rows above: spiral exact meets the allowance with zero gouge and is
+    // no longer than the widest parallel path that meets it.
+    const Row& spiral = rows.front();
+    const Row& widest = rows.back();
+    const bool meets = spiral.verify.stats.max_undercut_mm <= c->allowance_mm;
+    const bool no_gouge = spiral.verify.stats.max_overcut_mm <= spiral.verify.stats.gouge_tolerance_mm;
+    md << "\nGoal check: spiral exact " << (meets ? "meets" : "does NOT meet") << " the allowance everywhere "
+       << "(max under-cut " << fixed(spiral.verify.stats.max_undercut_mm, 4) << " mm), "
+       << (no_gouge ? "no gouge beyond " : "gouges beyond ") << fixed(spiral.verify.stats.gouge_tolerance_mm, 3)
+       << " mm; its length is " << fixed(spiral.plan.feed_length_mm / widest.plan.feed_length_mm, 2)
+       << " x the widest parallel path that meets the allowance ("
+       << (spiral.plan.feed_length_mm <= widest.plan.feed_length_mm ? "goal met" : "goal NOT met") << ").\n\n";
   }
   return md.str();
 }
@@ -212,7 +227,7 @@ int run_table1(const Table1Options& o) {
   std::filesystem::create_directories(png_dir);
   std::vector<std::pair<const Case*, std::vector<Row>>> all;
   for (const Case& c : kCases) {
-    if (!o.only.empty() && o.only != c.surface) continue;
+    if (!o.only.empty() && ("," + o.only + ",").find("," + std::string(c.surface) + ",") == std::string::npos) continue;
     const engine::LoadedMesh design = engine::load_mesh(std::filesystem::path(o.data_dir) / (std::string(c.surface) + ".stl"));
     std::vector<Row> rows = run_case(design.mesh, c, o);
     for (Row& r : rows) {
@@ -249,7 +264,7 @@ void add_table1_bench(CLI::App& bench, CommandTable& table) {
   sub->add_option("--out", o->out, "Markdown table to write (PNGs go to <out folder>/<out stem>/)")
       ->capture_default_str();
   sub->add_option("--grid", o->grid_mm, "Z-map cell size in mm")->capture_default_str();
-  sub->add_option("--only", o->only, "Run one surface only (concave, convex or face)");
+  sub->add_option("--only", o->only, "Run these surfaces only (comma list of concave, face, convex)");
   sub->add_option("--write-data", o->write_data, "Regenerate the data STL files into DIR and exit");
   sub->add_option("--cells", o->cells, "Height-field cells per side for --write-data")->capture_default_str();
   table.push_back({sub, [o]() { return run_table1(*o); }});
