@@ -16,11 +16,16 @@ function(spiraldnc_test_suite name dir)
     SPIRALDNC_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden")
   spiraldnc_target(${name})
   add_dependencies(${name} spiraldnc)
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300 ${SUITE_PROPERTIES})
 endfunction()
+
+# Suites that stream over ptys in real time run alone: another test's load would delay the reaction to
+# XOFF, which is exactly what they measure.
+set(SUITE_PROPERTIES "")
 
 spiraldnc_test_suite(common_tests common common)
 spiraldnc_test_suite(engine_tests engine engine)
+set(SUITE_PROPERTIES RUN_SERIAL TRUE)
 spiraldnc_test_suite(simulator_tests simulator simulator engine)
 spiraldnc_test_suite(dnc_tests dnc dnc simulator engine)
 spiraldnc_test_suite(app_tests app app)

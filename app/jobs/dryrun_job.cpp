@@ -26,7 +26,7 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-constexpr int kDefaultDryrunBaud = 115200;
+constexpr int kDefaultDryrunBaud = 57600;
 constexpr double kSimulatorStartTimeoutS = 20;
 constexpr double kSimulatorExitTimeoutS = 60;
 
@@ -154,7 +154,7 @@ engine::VerifyResult verify_step(const DryrunArgs& a, const PlanJobResult& plan,
 void add_dryrun_options(CLI::App& c, DryrunArgs& a) {
   c.add_option("mesh", a.plan.mesh, "Design mesh (default: the bundled sample data/sample-part.stl)");
   add_plan_options(c, a.plan, false);
-  c.add_option("--baud", a.baud, "Line rate of the simulated link (default 115200)");
+  c.add_option("--baud", a.baud, "Line rate of the simulated link (default 57600)");
   c.add_option("--speed", a.speed, "Simulated execution K times faster than real time")->capture_default_str();
   c.add_option("--fault", a.faults, "Simulator fault for the first send (drop-at-byte=N, reset-at-block=N, ...)");
   c.add_option("--out", a.out_dir, "Folder for program, journal, traces, reports, error map")->capture_default_str();

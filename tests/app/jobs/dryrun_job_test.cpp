@@ -47,7 +47,7 @@ TEST(DryrunJob, UninterruptedJobVerifies) {
   test_support::TempDir dir;
   const auto mesh = write_dome(dir);
   const auto out = dir.path() / "out";
-  const auto r = run_command(spiraldnc_binary() + " -q dryrun " + mesh.string() + " --radius 3 --scallop 0.05 --out " +
+  const auto r = run_command(spiraldnc_binary() + " -q dryrun " + mesh.string() + " --radius 3 --scallop 0.05 --baud 38400 --out " +
                              out.string());
   ASSERT_TRUE(std::filesystem::exists(out / "dryrun.json")) << r.err;
   const json report = read_json(out / "dryrun.json");
@@ -63,7 +63,7 @@ TEST(DryrunJob, LineDropIsResumedAndThePartStillVerifies) {
   const auto mesh = write_dome(dir);
   const auto out = dir.path() / "out";
   const auto r = run_command(spiraldnc_binary() + " -q dryrun " + mesh.string() +
-                             " --radius 3 --scallop 0.05 --fault drop-at-byte=9000 --out " + out.string());
+                             " --radius 3 --scallop 0.05 --baud 38400 --fault drop-at-byte=9000 --out " + out.string());
   ASSERT_TRUE(std::filesystem::exists(out / "dryrun.json")) << r.err;
   const json report = read_json(out / "dryrun.json");
   EXPECT_EQ(report.at("stream").at("sends").get<int>(), 2) << "the drop must interrupt the first send";
