@@ -17,7 +17,10 @@ AssembledMesh assemble_mesh(const TriangleSoup& soup) {
     for (int k = 0; k < 3; ++k) corner[k] = TriMesh::VertexHandle(static_cast<int>(triangle[k]));
     // OpenMesh reports a refused face on its own log stream and returns an invalid handle.
     if (mesh.add_face(corner[0], corner[1], corner[2]).is_valid()) continue;
-    for (auto& vertex : corner) vertex = mesh.add_vertex(mesh.point(vertex));
+    for (auto& vertex : corner) {
+      const TriMesh::Point copy = mesh.point(vertex);  // add_vertex may reallocate the point array
+      vertex = mesh.add_vertex(copy);
+    }
     mesh.add_face(corner[0], corner[1], corner[2]);
     ++result.faces_split_off;
   }
