@@ -48,9 +48,13 @@ int run_check(const PostOptions& o, const common::MachineProfile& machine) {
               << (r.errors.size() >= read.max_errors ? " (more not shown)" : "") << "\n";
     return common::kExitInput;
   }
+  if (!r.program_end_seen) {
+    // The control raises "illegal end of file" when the data ends without M30/M02 (simulator alarm 14000).
+    std::cerr << "spiraldnc: " << o.program << ":" << r.lines << ": program ends without M30 or M02\n";
+    return common::kExitInput;
+  }
   std::cout << o.program << ": ok: " << r.lines << " lines, " << r.blocks << " blocks, " << r.moves << " moves, "
-            << r.bytes << " bytes" << (r.program_name.empty() ? " (no %_N_NAME_MPF header)" : "")
-            << (r.program_end_seen ? "" : " (no M2/M30 at the end)") << "\n";
+            << r.bytes << " bytes" << (r.program_name.empty() ? " (no %_N_NAME_MPF header)" : "") << "\n";
   return common::kExitOk;
 }
 

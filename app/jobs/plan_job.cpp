@@ -22,9 +22,14 @@ std::string number(double v) {
 }
 
 // The checks a machinist gets as one line each before any work starts (exit 2).
+constexpr double kLargestBallRadiusMm = 100;  // as the tool profiles allow
+
 void check_arguments(const PlanJobArgs& a, double radius_mm) {
   if (!std::isfinite(radius_mm) || radius_mm <= 0)
     throw common::InputError("--radius " + number(radius_mm) + ": the ball radius must be > 0 mm");
+  if (radius_mm > kLargestBallRadiusMm)
+    throw common::InputError("--radius " + number(radius_mm) + ": no ball-end cutter is larger than " +
+                             number(kLargestBallRadiusMm) + " mm");
   if (!std::isfinite(a.scallop_mm) || a.scallop_mm <= 0 || a.scallop_mm >= radius_mm)
     throw common::InputError("--scallop " + number(a.scallop_mm) + ": the scallop height must be > 0 and < the radius " +
                              number(radius_mm) + " mm");
@@ -40,6 +45,22 @@ void check_arguments(const PlanJobArgs& a, double radius_mm) {
     throw common::InputError("--stop-after subdivide needs --export-offset FILE.ply");
   if (!a.export_offset.empty() && a.strategy != "spiral")
     throw common::InputError("--export-offset needs --strategy spiral (the parallel strategy has no offset mesh)");
+}
+
+// A part larger than the machine's travel (huge or mis-scaled coordinates: inches read as mm, a scan in um)
+// is refused before any planning: no program for it could run.
+void check_part_fits_machine(const std::string& mesh, const engine::MeshReport& report,
+                             const common::MachineProfile& machine) {
+  const double span[3] = {report.bbox_max_mm.x - report.bbox_min_mm.x, report.bbox_max_mm.y - report.bbox_min_mm.y,
+                          report.bbox_max_mm.z - report.bbox_min_mm.z};
+  const common::AxisLimits* travel[3] = {&machine.x, &machine.y, &machine.z};
+  const char* axis = "XYZ";
+  for (int i = 0; i < 3; ++i) {
+    const double travel_mm = travel[i]->max_mm - travel[i]->min_mm;
+    if (!(span[i] <= travel_mm))
+      throw common::InputError(mesh + ": the part spans " + number(span[i]) + " mm in " + axis[i] +
+                               ", more than the machine's " + number(travel_mm) + " mm of travel (check the units)");
+  }
 }
 
 }  // namespace
@@ -79,6 +100,7 @@ PlanJobResult run_plan_job(const PlanJobArgs& a) {
   const auto t_load = std::chrono::steady_clock::now();
   engine::LoadedMesh loaded = engine::load_mesh(a.mesh);
   const double load_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_load).count();
+  check_part_fits_machine(a.mesh, loaded.report, machine);
   engine::PlanResult result = engine::run_plan_pipeline(loaded.mesh, request);
   engine::PlanSummary& s = result.summary;
   s.triangles_in = static_cast<std::size_t>(loaded.report.triangles_in);
