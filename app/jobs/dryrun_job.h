@@ -30,7 +30,8 @@ struct DryrunArgs {
 /// Declares the dry-run options on `command`.
 void add_dryrun_options(CLI::App& command, DryrunArgs& args);
 
-/// Runs STEP 1-5; returns 0 when the part verifies (no gouge, no overflow, within allowance), 1 otherwise.
+/// Runs STEP 1-5; returns 1 when the part would be scrapped or the job stopped (gouge, rapid through material,
+/// overflow), 0 otherwise (under-cut and coverage shortfalls are warnings in the summary).
 int run_dryrun(const DryrunArgs& args);
 
 }  // namespace app

@@ -18,17 +18,20 @@ std::string fmt_number(double v, int decimals) {
   return buf;
 }
 
+// A failed critical check would scrap the part or stop the machine (exit 1); the others leave material that a
+// re-cut removes, and are warnings.
 struct Check {
   std::string name;
   bool ok;
   std::string detail;
+  bool critical = true;
 };
 
 std::vector<Check> verdict(const PlanJobResult& plan, const StreamTotals& t, const engine::VerifyResult& v) {
   const auto& s = v.stats;
-  // The planner keeps every segment within the gouge tolerance; the program's words then round each coordinate
-  // by up to half a unit of its last decimal.
-  const double rounding_mm = 0.5 * std::pow(10.0, -plan.machine.decimals);
+  // The planner keeps every segment within the gouge tolerance; the program's words then round X, Y and Z by
+  // half a unit of the last decimal each, which on slopes up to 45 degrees adds up to about one unit in Z.
+  const double rounding_mm = std::pow(10.0, -plan.machine.decimals);
   const double gouge_limit_mm = s.gouge_tolerance_mm + rounding_mm;
   return {
       {"no gouge", s.max_overcut_mm <= gouge_limit_mm,
@@ -36,8 +39,10 @@ std::vector<Check> verdict(const PlanJobResult& plan, const StreamTotals& t, con
            " + rounding " + fmt_number(rounding_mm, 4) + ")"},
       {"no rapid through material", s.rapid_cut_cells == 0, std::to_string(s.rapid_cut_cells) + " cells"},
       {"under-cut within allowance", s.max_undercut_mm <= s.allowance_mm + v.machined.grid().cell_mm * 0.01 + 1e-6,
-       "max under-cut " + fmt_number(s.max_undercut_mm, 4) + " mm (allowance " + fmt_number(s.allowance_mm, 4) + ")"},
-      {"coverage complete", s.coverage_pct >= 99.9, fmt_number(s.coverage_pct, 2) + " % of the part reached"},
+       "max under-cut " + fmt_number(s.max_undercut_mm, 4) + " mm (allowance " + fmt_number(s.allowance_mm, 4) + "), " +
+           fmt_number(100 - s.within_allowance_pct, 2) + " % of the part beyond it",
+       false},
+      {"coverage complete", s.coverage_pct >= 99.9, fmt_number(s.coverage_pct, 2) + " % of the part reached", false},
       {"no buffer overflow", t.overflows == 0, std::to_string(t.overflows) + " overflows"},
       {"program complete", plan.summary.cl_points > 0, std::to_string(plan.summary.cl_points) + " CL points"},
   };
@@ -75,8 +80,11 @@ int print_dryrun_summary(const std::filesystem::path& out_dir, const std::string
   const auto& p = plan.summary;
   const auto& s = v.stats;
   const auto checks = verdict(plan, t, v);
-  bool ok = true;
-  for (const auto& c : checks) ok = ok && c.ok;
+  bool ok = true, warnings = false;
+  for (const auto& c : checks) {
+    if (c.critical) ok = ok && c.ok;
+    warnings = warnings || !c.ok;
+  }
 
   std::ostringstream out;
   out << "dry run: " << mesh << "\n"
@@ -102,15 +110,19 @@ int print_dryrun_summary(const std::filesystem::path& out_dir, const std::string
       << fmt_number(s.max_overcut_mm, 4) << " mm, allowance " << fmt_number(s.allowance_mm, 4) << " mm, "
       << fmt_number(s.within_allowance_pct, 2) << " % within, coverage " << fmt_number(s.coverage_pct, 2) << " %\n";
   for (const auto& alarm : t.alarms) out << "  alarm           " << alarm << "\n";
-  for (const auto& c : checks) out << "  " << (c.ok ? "ok   " : "FAIL ") << c.name << ": " << c.detail << "\n";
+  for (const auto& c : checks)
+    out << "  " << (c.ok ? "ok   " : c.critical ? "FAIL " : "WARN ") << c.name << ": " << c.detail << "\n";
   out << "  files           " << (out_dir / "program.mpf").string() << ", " << (out_dir / "trace.csv").string() << ", "
       << (out_dir / "verify.json").string() << ", " << (out_dir / "errormap.png").string() << ", "
       << (out_dir / "dryrun.json").string() << "\n"
-      << (ok ? "dry run passed: the part verifies\n" : "dry run FAILED: see the checks above\n");
+      << (!ok         ? "dry run FAILED: the part would be scrapped or the job stopped (see FAIL above)\n"
+          : warnings ? "dry run passed with warnings: no gouge, but material is left where WARN says\n"
+                     : "dry run passed: the part verifies\n");
   std::cout << out.str();
 
   json checks_json = json::array();
-  for (const auto& c : checks) checks_json.push_back({{"check", c.name}, {"ok", c.ok}, {"detail", c.detail}});
+  for (const auto& c : checks)
+    checks_json.push_back({{"check", c.name}, {"ok", c.ok}, {"critical", c.critical}, {"detail", c.detail}});
   const json verify = {{"max_undercut_mm", s.max_undercut_mm},   {"p99_undercut_mm", s.p99_undercut_mm},
                        {"mean_undercut_mm", s.mean_undercut_mm}, {"max_overcut_mm", s.max_overcut_mm},
                        {"within_allowance_pct", s.within_allowance_pct}, {"coverage_pct", s.coverage_pct},

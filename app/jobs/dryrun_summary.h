@@ -32,9 +32,9 @@ struct StreamTotals {
 StreamTotals stream_totals(const std::vector<SendRecord>& sends, const common::PortProfile& port);
 
 /// `speed` is the simulator's time factor (starvation is judged in simulated time).
-/// Prints the summary, writes <out_dir>/dryrun.json (atomically) and returns 0 when the part verifies: no gouge
-/// beyond the tolerance, no rapid through material, no overflow, max under-cut within the allowance, coverage
-/// complete; 1 otherwise (each failed check is named).
+/// Prints the summary, writes <out_dir>/dryrun.json (atomically) and returns 1 when a critical check fails (a
+/// gouge beyond the tolerance plus the words' rounding, a rapid through material, a buffer overflow), else 0;
+/// under-cut beyond the allowance and incomplete coverage are warnings (WARN lines, "passed" stays true).
 int print_dryrun_summary(const std::filesystem::path& out_dir, const std::string& mesh, const PlanJobResult& plan,
                          const common::PortProfile& port, const StreamTotals& totals, const engine::VerifyResult& v,
                          double speed);
