@@ -2,6 +2,7 @@
 #include <iostream>
 
 #include "app/commands/command_table.h"
+#include "app/jobs/stream_outcome.h"
 #include "common/error.h"
 #include "common/machine_profile.h"
 #include "common/port_profile.h"
@@ -32,15 +33,9 @@ int run(const ResumeOptions& o) {
   request.machine = common::load_machine_profile(common::locate_profile(common::ProfileKind::Machine, o.machine));
   request.port = common::load_port_profile(common::locate_profile(common::ProfileKind::Port, o.port_profile));
   request.check = dnc::parse_check_mode(o.check);
-  request.progress = o.progress == "bar" ? dnc::ProgressStyle::Bar
-                     : o.progress == "lines" ? dnc::ProgressStyle::Lines
-                     : o.progress == "none" ? dnc::ProgressStyle::None : dnc::ProgressStyle::Auto;
+  request.progress = parse_progress_style(o.progress);
   const dnc::StreamOutcome outcome = dnc::run_resume(request);
-  if (outcome.status != dnc::StreamStatus::Completed) {
-    std::cerr << "spiraldnc: " << outcome.reason << "\n";
-    if (!outcome.resume_hint.empty()) std::cerr << outcome.resume_hint << "\n";
-  }
-  return outcome.exit_code();
+  return report_stream_outcome(outcome);
 }
 
 }  // namespace

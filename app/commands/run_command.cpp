@@ -7,6 +7,7 @@
 #include <optional>
 
 #include "app/commands/command_table.h"
+#include "app/jobs/stream_outcome.h"
 #include "app/jobs/plan_job.h"
 #include "common/error.h"
 #include "dnc/stream/stream_request.h"
@@ -42,11 +43,7 @@ int run_job(RunArgs a) {
   request.journal = a.journal;
   request.check = dnc::parse_check_mode(a.check);
   const dnc::StreamOutcome outcome = dnc::run_stream(request);
-  if (outcome.status != dnc::StreamStatus::Completed) {
-    std::cerr << "spiraldnc: " << outcome.reason << "\n";
-    if (!outcome.resume_hint.empty()) std::cerr << outcome.resume_hint << "\n";
-  }
-  return outcome.exit_code();
+  return report_stream_outcome(outcome);
 }
 
 }  // namespace

@@ -2,6 +2,7 @@
 #include <iostream>
 
 #include "app/commands/command_table.h"
+#include "app/jobs/stream_outcome.h"
 #include "common/error.h"
 #include "common/machine_profile.h"
 #include "common/port_profile.h"
@@ -42,13 +43,6 @@ common::PortProfile port_profile(const StreamOptions& o) {
   return port;
 }
 
-dnc::ProgressStyle progress_style(const std::string& text) {
-  if (text == "bar") return dnc::ProgressStyle::Bar;
-  if (text == "lines") return dnc::ProgressStyle::Lines;
-  if (text == "none") return dnc::ProgressStyle::None;
-  return dnc::ProgressStyle::Auto;
-}
-
 int run(const StreamOptions& o) {
   dnc::StreamRequest request;
   request.program = o.program;
@@ -57,13 +51,9 @@ int run(const StreamOptions& o) {
   request.machine = common::load_machine_profile(common::locate_profile(common::ProfileKind::Machine, o.machine));
   request.journal = o.journal;
   request.check = dnc::parse_check_mode(o.check);
-  request.progress = progress_style(o.progress);
+  request.progress = parse_progress_style(o.progress);
   const dnc::StreamOutcome outcome = dnc::run_stream(request);
-  if (outcome.status != dnc::StreamStatus::Completed) {
-    std::cerr << "spiraldnc: " << outcome.reason << "\n";
-    if (!outcome.resume_hint.empty()) std::cerr << outcome.resume_hint << "\n";
-  }
-  return outcome.exit_code();
+  return report_stream_outcome(outcome);
 }
 
 }  // namespace

@@ -20,7 +20,7 @@ json read_json(const std::filesystem::path& p) {
   return json::parse(in);
 }
 
-// A 40 mm gentle dome: quick to plan and stream at 115200 baud.
+// A 40 mm gentle dome: quick to plan and stream.
 std::filesystem::path write_dome(const test_support::TempDir& dir) {
   engine::GridSpec grid;
   grid.x_min_mm = grid.y_min_mm = -20;
@@ -29,6 +29,19 @@ std::filesystem::path write_dome(const test_support::TempDir& dir) {
   const auto mesh = engine::make_height_field_mesh(
       [](double x, double y) { return std::sqrt(std::max(0.0, 6400.0 - x * x - y * y)) - 80.0; }, grid);
   const auto path = dir.path() / "dome.stl";
+  engine::write_mesh(mesh, path);
+  return path;
+}
+
+// A 40 mm saddle with a round hole: concave and convex at once, and an inner boundary.
+std::filesystem::path write_holed_saddle(const test_support::TempDir& dir) {
+  engine::GridSpec grid;
+  grid.x_min_mm = grid.y_min_mm = -20;
+  grid.x_max_mm = grid.y_max_mm = 20;
+  grid.cells_x = grid.cells_y = 30;
+  const auto mesh = engine::make_height_field_mesh([](double x, double y) { return (x * x - y * y) / 160.0; }, grid,
+                                                   [](double x, double y) { return x * x + y * y > 36.0; });
+  const auto path = dir.path() / "holed-saddle.stl";
   engine::write_mesh(mesh, path);
   return path;
 }
@@ -60,7 +73,7 @@ TEST(DryrunJob, UninterruptedJobVerifies) {
 
 TEST(DryrunJob, LineDropIsResumedAndThePartStillVerifies) {
   test_support::TempDir dir;
-  const auto mesh = write_dome(dir);
+  const auto mesh = write_holed_saddle(dir);
   const auto out = dir.path() / "out";
   const auto r = run_command(spiraldnc_binary() + " -q dryrun " + mesh.string() +
                              " --radius 3 --scallop 0.05 --baud 38400 --fault drop-at-byte=9000 --out " + out.string());
