@@ -28,7 +28,8 @@ using nlohmann::json;
 
 constexpr int kDefaultDryrunBaud = 57600;
 constexpr double kSimulatorStartTimeoutS = 20;
-constexpr double kSimulatorExitTimeoutS = 60;
+constexpr double kSimulatorExitTimeoutS = 120;
+constexpr double kInterruptedExitWaitS = 3;
 
 using SimulatorRun = SendRecord;
 
@@ -54,7 +55,10 @@ SimulatorRun run_against_simulator(const DryrunArgs& a, const common::PortProfil
   const std::string first = sim.read_line(kSimulatorStartTimeoutS);
   if (!first.starts_with("port: ")) throw common::RuntimeError("simulator: unexpected first line '" + first + "'");
   run.outcome = send(first.substr(6));
-  if (sim.wait(kSimulatorExitTimeoutS) < 0) {
+  // A completed send still has the control's buffer to execute; an interrupted one left a control that has
+  // nothing more to do, so it is told to write its report and stop (the report is written on SIGTERM too).
+  const bool completed = run.outcome.status == dnc::StreamStatus::Completed;
+  if (sim.wait(completed ? kSimulatorExitTimeoutS : kInterruptedExitWaitS) < 0) {
     sim.signal(SIGTERM);  // the program ended or the line died; the report is written on SIGTERM too
     sim.wait(10);
   }
