@@ -52,8 +52,7 @@ DropCutter::DropCutter(const TriMesh& design_mesh, double radius_mm)
   bounds_.reserve(triangles_.size());
   const double r = radius_mm_;
   for (const DropTriangle& t : triangles_) {
-    Bound b{t.x_min - r, t.x_max + r, t.y_min - r, t.y_max + r, t.z_max + r,
-            std::numeric_limits<double>::infinity(), 0, 0};
+    Bound b{t.x_min, t.x_max, t.y_min, t.y_max, t.z_max, std::numeric_limits<double>::infinity(), 0, 0};
     if (t.has_plane) {
       b.plane_centre_z0 = t.plane_z0 + r * t.inv_normal_z;
       b.plane_gx = t.plane_gx;
@@ -68,28 +67,46 @@ DropResult DropCutter::drop(double x_mm, double y_mm) const {
 }
 
 DropResult DropCutter::drop_above(double x_mm, double y_mm, double floor_tip_z_mm) const {
-  double best_centre_z = floor_tip_z_mm + radius_mm_;
+  const double r = radius_mm_;
+  double best_centre_z = floor_tip_z_mm + r;
   CCPoint contact;
-  const std::span<const std::uint32_t> candidates = bins_.candidates(x_mm, y_mm);
   // Seed: the triangles straight below (x, y) usually hold or nearly hold the answer, and a high best
   // early lets the bounds below reject most other candidates without solving them.
-  const double r = radius_mm_;
-  for (const std::uint32_t index : candidates) {
+  for (const std::uint32_t index : bins_.candidates(x_mm, y_mm)) {
     const Bound& b = bounds_[index];
-    if (b.centre_z_max <= best_centre_z) break;
-    if (x_mm < b.x_lo + r || x_mm > b.x_hi - r || y_mm < b.y_lo + r || y_mm > b.y_hi - r) continue;
+    if (b.z_max + r <= best_centre_z) break;
+    if (x_mm < b.x_min || x_mm > b.x_max || y_mm < b.y_min || y_mm > b.y_max) continue;
     drop_on_triangle(triangles_[index], x_mm, y_mm, r, best_centre_z, contact);
   }
-  for (const std::uint32_t index : candidates) {
+  bins_.for_each_bin_near(x_mm, y_mm, r, [&](std::span<const std::uint32_t> items, double d2, double top_z) {
+    solve_bin(items, d2, top_z, x_mm, y_mm, best_centre_z, contact);
+  });
+  return finish(best_centre_z, contact, r);
+}
+
+// A point at XY distance d from (x, y) and height z can lift the ball's centre to at most z + sqrt(r^2 - d^2):
+// the bound for a bin (its top, its distance) and for a triangle (its top, its box's distance). Compared
+// squared, so the common rejection needs no square root.
+void DropCutter::solve_bin(std::span<const std::uint32_t> items, double distance2, double top_z_mm, double x_mm,
+                           double y_mm, double& best_centre_z, CCPoint& contact) const {
+  const double r2 = radius_mm_ * radius_mm_;
+  const double bin_reach2 = r2 - distance2;
+  if (bin_reach2 < 0) return;
+  auto below = [&](double z, double reach2) {  // z + sqrt(reach2) <= best
+    const double gap = best_centre_z - z;
+    return gap >= 0 && gap * gap >= reach2;
+  };
+  if (below(top_z_mm, bin_reach2)) return;
+  for (const std::uint32_t index : items) {
     const Bound& b = bounds_[index];
-    // Candidates come highest first: once the best contact is above every remaining triangle's reach,
-    // none of them can lift the ball further.
-    if (b.centre_z_max <= best_centre_z) break;
-    if (x_mm < b.x_lo || x_mm > b.x_hi || y_mm < b.y_lo || y_mm > b.y_hi) continue;
+    if (below(b.z_max, bin_reach2)) break;  // sorted by falling top: no later triangle of this bin can either
+    const double dx = x_mm < b.x_min ? b.x_min - x_mm : (x_mm > b.x_max ? x_mm - b.x_max : 0.0);
+    const double dy = y_mm < b.y_min ? b.y_min - y_mm : (y_mm > b.y_max ? y_mm - b.y_max : 0.0);
+    const double reach2 = r2 - (dx * dx + dy * dy);
+    if (reach2 < 0 || below(b.z_max, reach2)) continue;
     if (b.plane_centre_z0 + b.plane_gx * x_mm + b.plane_gy * y_mm <= best_centre_z) continue;
     drop_on_triangle(triangles_[index], x_mm, y_mm, radius_mm_, best_centre_z, contact);
   }
-  return finish(best_centre_z, contact, radius_mm_);
 }
 
 std::vector<DropResult> drop_grid(const DropCutter& cutter, const std::vector<double>& xs_mm,

@@ -7,9 +7,12 @@
 //       `-'   <- tip            ball touches that triangle's facet, one of its edges or a vertex, minus r.
 //    ___/\_____ mesh            Contacts are solved in closed form (no sampling): exact to rounding, << 1e-4 mm.
 //
-// Triangles are binned over XY (TriangleBins); in each bin they are sorted by top height so the search
-// stops as soon as no remaining triangle can lift the ball higher than the best contact found.
+// Triangles are binned over XY (TriangleBins). A drop first solves the triangles straight below (x, y), which
+// usually hold the answer, then visits the bins within r: a bin, or the rest of a bin (sorted by falling top
+// height), is skipped once its top lifted by the ball's reach at that distance, sqrt(r^2 - d^2), cannot rise
+// above the best contact. Of a 1M-triangle mesh under a 4 mm ball only a few dozen triangles are solved.
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include "engine/geometry/cc_point.h"
@@ -44,13 +47,15 @@ class DropCutter {
   std::size_t triangle_count() const { return triangles_.size(); }
 
  private:
-  // The cheap rejections of one triangle for this radius in one 64-byte cache line, read before the
-  // triangle itself: reach box, highest possible centre, and the centre height on the lifted plane.
+  // The cheap rejections of one triangle in one 64-byte cache line, read before the triangle itself: XY box,
+  // top height, and the centre height of the ball resting on the triangle's plane.
   struct alignas(64) Bound {
-    double x_lo, x_hi, y_lo, y_hi;  // XY box grown by r
-    double centre_z_max;            // z_max + r
+    double x_min, x_max, y_min, y_max;  // XY box of the corners
+    double z_max;                       // top corner
     double plane_centre_z0, plane_gx, plane_gy;  // centre z on the plane <= z0 + gx x + gy y (+inf if vertical)
   };
+  void solve_bin(std::span<const std::uint32_t> items, double distance2, double top_z_mm, double x_mm, double y_mm,
+                 double& best_centre_z, CCPoint& contact) const;
   double radius_mm_;
   std::vector<DropTriangle> triangles_;
   std::vector<Bound> bounds_;

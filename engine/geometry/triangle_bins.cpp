@@ -1,8 +1,7 @@
 #include "engine/geometry/triangle_bins.h"
 
-#include <algorithm>
-#include <cmath>
 #include <limits>
+#include <numeric>
 
 #include "common/error.h"
 
@@ -18,7 +17,7 @@ struct BinRange {
 
 }  // namespace
 
-TriangleBins::TriangleBins(const std::vector<DropTriangle>& triangles, double reach_mm) {
+TriangleBins::TriangleBins(const std::vector<DropTriangle>& triangles, double query_radius_mm) {
   if (triangles.size() >= std::numeric_limits<std::uint32_t>::max())
     throw common::InputError("mesh has too many triangles for the drop-cutter index");
   constexpr double inf = std::numeric_limits<double>::infinity();
@@ -36,26 +35,19 @@ TriangleBins::TriangleBins(const std::vector<DropTriangle>& triangles, double re
   }
   if (triangles.empty()) return;
 
-  // Bin size: about half the reach (a query's candidates are then mostly real neighbours), never below
-  // the typical triangle extent (else each triangle is listed in too many bins), and few enough bins.
-  const double reach = std::max(reach_mm, 0.0);
-  origin_x_ = bounds_min_mm_.x - reach;
-  origin_y_ = bounds_min_mm_.y - reach;
-  const double width = bounds_max_mm_.x - bounds_min_mm_.x + 2 * reach;
-  const double height = bounds_max_mm_.y - bounds_min_mm_.y + 2 * reach;
+  // Bin size: a third of the query radius (a drop then visits at most 7 x 7 bins, most of them pruned by
+  // their top), never below 1.5 typical triangle extents (else a triangle is listed in many bins).
+  const double width = bounds_max_mm_.x - bounds_min_mm_.x;
+  const double height = bounds_max_mm_.y - bounds_min_mm_.y;
   const double mean_extent = extent_sum / static_cast<double>(triangles.size());
-  double size = std::max({reach / 2, mean_extent, 1e-9 * (width + height)});
+  double size = std::max({std::max(query_radius_mm, 0.0) / 3, 1.5 * mean_extent, 1e-9 * (width + height), 1e-12});
   size = std::max(size, std::sqrt(width * height / kMaxBins));
   bin_size_mm_ = size;
   bins_x_ = std::max(1, static_cast<int>(std::ceil(width / size)));
   bins_y_ = std::max(1, static_cast<int>(std::ceil(height / size)));
 
   auto range_of = [&](const DropTriangle& t) {
-    auto cell = [&](double v, double origin, int count) {
-      return std::clamp(static_cast<int>(std::floor((v - origin) / size)), 0, count - 1);
-    };
-    return BinRange{cell(t.x_min - reach, origin_x_, bins_x_), cell(t.x_max + reach, origin_x_, bins_x_),
-                    cell(t.y_min - reach, origin_y_, bins_y_), cell(t.y_max + reach, origin_y_, bins_y_)};
+    return BinRange{cell_x(t.x_min), cell_x(t.x_max), cell_y(t.y_min), cell_y(t.y_max)};
   };
 
   // Counting pass, then fill (CSR), then sort each bin by falling top height.
@@ -66,9 +58,9 @@ TriangleBins::TriangleBins(const std::vector<DropTriangle>& triangles, double re
     for (int j = b.y0; j <= b.y1; ++j)
       for (int i = b.x0; i <= b.x1; ++i) ++counts[static_cast<std::size_t>(j) * bins_x_ + i + 1];
   }
-  for (std::size_t k = 1; k <= bin_count; ++k) counts[k] += counts[k - 1];
+  std::partial_sum(counts.begin(), counts.end(), counts.begin());
   if (counts[bin_count] >= std::numeric_limits<std::uint32_t>::max())
-    throw common::InputError("drop-cutter index too large: the radius is huge against the mesh's triangles");
+    throw common::InputError("drop-cutter index too large: the mesh's triangles overlap too many bins");
   starts_.assign(counts.begin(), counts.end());
   items_.resize(counts[bin_count]);
   std::vector<std::uint32_t> fill(starts_.begin(), starts_.end() - 1);
@@ -77,18 +69,33 @@ TriangleBins::TriangleBins(const std::vector<DropTriangle>& triangles, double re
     for (int j = b.y0; j <= b.y1; ++j)
       for (int i = b.x0; i <= b.x1; ++i) items_[fill[static_cast<std::size_t>(j) * bins_x_ + i]++] = index;
   }
+  top_z_mm_.assign(bin_count, -inf);
   for (std::size_t k = 0; k < bin_count; ++k) {
-    std::sort(items_.begin() + starts_[k], items_.begin() + starts_[k + 1],
-              [&](std::uint32_t a, std::uint32_t b) { return triangles[a].z_max > triangles[b].z_max; });
+    const auto first = items_.begin() + starts_[k], last = items_.begin() + starts_[k + 1];
+    std::sort(first, last, [&](std::uint32_t a, std::uint32_t b) { return triangles[a].z_max > triangles[b].z_max; });
+    if (first != last) top_z_mm_[k] = triangles[*first].z_max;
   }
+}
+
+int TriangleBins::cell_x(double x_mm) const {
+  const double f = std::floor((x_mm - bounds_min_mm_.x) / bin_size_mm_);
+  return static_cast<int>(std::clamp(f, 0.0, static_cast<double>(bins_x_ - 1)));
+}
+
+int TriangleBins::cell_y(double y_mm) const {
+  const double f = std::floor((y_mm - bounds_min_mm_.y) / bin_size_mm_);
+  return static_cast<int>(std::clamp(f, 0.0, static_cast<double>(bins_y_ - 1)));
 }
 
 std::span<const std::uint32_t> TriangleBins::candidates(double x_mm, double y_mm) const {
   if (bins_x_ == 0) return {};
-  const double fx = std::floor((x_mm - origin_x_) / bin_size_mm_);
-  const double fy = std::floor((y_mm - origin_y_) / bin_size_mm_);
-  if (!(fx >= 0 && fy >= 0 && fx < bins_x_ && fy < bins_y_)) return {};  // also rejects NaN
-  const std::size_t k = static_cast<std::size_t>(fy) * bins_x_ + static_cast<std::size_t>(fx);
+  const double fx = std::floor((x_mm - bounds_min_mm_.x) / bin_size_mm_);
+  const double fy = std::floor((y_mm - bounds_min_mm_.y) / bin_size_mm_);
+  // The far edges belong to the last bin (a point on the mesh's max x is inside its box).
+  const bool inside_x = fx >= 0 && (fx < bins_x_ || x_mm <= bounds_max_mm_.x);
+  const bool inside_y = fy >= 0 && (fy < bins_y_ || y_mm <= bounds_max_mm_.y);
+  if (!(inside_x && inside_y)) return {};  // also rejects NaN
+  const std::size_t k = static_cast<std::size_t>(cell_y(y_mm)) * bins_x_ + static_cast<std::size_t>(cell_x(x_mm));
   return {items_.data() + starts_[k], items_.data() + starts_[k + 1]};
 }
 

@@ -1,11 +1,18 @@
 #pragma once
-// TriangleBins: a uniform XY grid over a set of triangles. Each bin lists the triangles whose XY box,
-// grown by a reach (the ball radius), overlaps the bin, sorted by falling top height, so a query at (x, y)
-// reads one bin and can stop at the first triangle too low to matter. Built once, then read-only.
+// TriangleBins: a uniform XY grid over a set of triangles. Each bin lists the triangles whose XY box overlaps
+// it, sorted by falling top height, and remembers the highest of them. A drop of a ball of radius r visits the
+// bins within r of (x, y) and can skip a whole bin whose top, lifted by the ball's reach at the bin's distance,
+// stays below the best contact found so far (the pruning an AABB tree gets from its boxes' top heights).
 //
-//   +----+----+----+      bin size ~ max(reach / 2, typical triangle size), capped so the total number of
-//   |    | ## |    |      references stays a small multiple of the triangle count.
-//   +----+----+----+      ## = bins a triangle (grown by reach) is listed in
+//   +----+----+----+----+      bin size ~ r / 3, never below the typical triangle extent (a triangle is then
+//   |    | .--+-.  |    |      listed in a few bins only), capped so there are at most a few million bins.
+//   +----+/---+--\-+----+      Visited: every bin that meets the disc of radius r about (x, y), centre first.
+//   |    |  + |   |+    |      bin bound = top + sqrt(r^2 - d^2), d = XY distance from (x, y) to the bin.
+//   +----+\---+--/-+----+
+//   |    | `--+-'  |    |
+//   +----+----+----+----+
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <span>
 #include <vector>
@@ -17,25 +24,71 @@ namespace engine {
 class TriangleBins {
  public:
   TriangleBins() = default;
-  /// Bins `triangles` (by index) with their XY boxes grown by `reach_mm` (>= 0).
-  TriangleBins(const std::vector<DropTriangle>& triangles, double reach_mm);
+  /// Bins `triangles` (by index) for queries of radius `query_radius_mm` (>= 0; it only sets the bin size).
+  TriangleBins(const std::vector<DropTriangle>& triangles, double query_radius_mm);
 
-  /// Indices of the triangles that may lie within reach of (x, y), highest z_max first; empty outside.
+  /// The triangles of the bin holding (x, y), highest z_max first; every triangle whose XY box contains (x, y)
+  /// is among them. Empty outside the grid (and for NaN).
   std::span<const std::uint32_t> candidates(double x_mm, double y_mm) const;
+
+  /// Calls visit(items, distance2_mm2, top_z_mm) for every non-empty bin that meets the disc of `radius_mm`
+  /// about (x, y), the bin holding (x, y) first. items: highest z_max first; distance2: squared XY distance from
+  /// (x, y) to the bin's square; top_z: the highest z_max in the bin. Every triangle whose XY box comes within
+  /// radius_mm of (x, y) is in the visited bin that holds the box's point nearest (x, y).
+  template <class Visit>
+  void for_each_bin_near(double x_mm, double y_mm, double radius_mm, Visit&& visit) const;
 
   Vec3 bounds_min_mm() const { return bounds_min_mm_; }  // of the triangles' corners
   Vec3 bounds_max_mm() const { return bounds_max_mm_; }
   int bins_x() const { return bins_x_; }
   int bins_y() const { return bins_y_; }
+  double bin_size_mm() const { return bin_size_mm_; }
   std::size_t references() const { return items_.size(); }  // total triangle entries over all bins
 
  private:
+  int cell_x(double x_mm) const;  // clamped to the grid
+  int cell_y(double y_mm) const;
+  void visit_bin(std::size_t k, double distance2, auto& visit) const {
+    if (starts_[k] == starts_[k + 1]) return;
+    visit(std::span<const std::uint32_t>(items_.data() + starts_[k], items_.data() + starts_[k + 1]), distance2,
+          top_z_mm_[k]);
+  }
+
   Vec3 bounds_min_mm_, bounds_max_mm_;
-  double origin_x_ = 0, origin_y_ = 0;  // lower-left corner of bin (0, 0): bounds grown by reach
   double bin_size_mm_ = 1;
   int bins_x_ = 0, bins_y_ = 0;
   std::vector<std::uint32_t> starts_;  // bins_x_ * bins_y_ + 1 offsets into items_ (CSR layout)
   std::vector<std::uint32_t> items_;
+  std::vector<double> top_z_mm_;       // per bin: highest z_max (-inf when empty)
 };
+
+template <class Visit>
+void TriangleBins::for_each_bin_near(double x_mm, double y_mm, double radius_mm, Visit&& visit) const {
+  if (bins_x_ == 0 || !(std::isfinite(x_mm) && std::isfinite(y_mm))) return;
+  const double size = bin_size_mm_, ox = bounds_min_mm_.x, oy = bounds_min_mm_.y;
+  const double fx0 = std::floor((x_mm - radius_mm - ox) / size), fx1 = std::floor((x_mm + radius_mm - ox) / size);
+  const double fy0 = std::floor((y_mm - radius_mm - oy) / size), fy1 = std::floor((y_mm + radius_mm - oy) / size);
+  if (fx1 < 0 || fy1 < 0 || fx0 >= bins_x_ || fy0 >= bins_y_) return;
+  const int i0 = std::max(0, static_cast<int>(fx0)), i1 = std::min(bins_x_ - 1, static_cast<int>(fx1));
+  const int j0 = std::max(0, static_cast<int>(fy0)), j1 = std::min(bins_y_ - 1, static_cast<int>(fy1));
+  const int ic = cell_x(x_mm), jc = cell_y(y_mm);
+  const double r2 = radius_mm * radius_mm;
+  auto axis_gap = [](double v, double lo, double hi) { return v < lo ? lo - v : (v > hi ? v - hi : 0.0); };
+  auto distance2 = [&](int i, int j) {
+    const double dx = axis_gap(x_mm, ox + i * size, ox + (i + 1) * size);
+    const double dy = axis_gap(y_mm, oy + j * size, oy + (j + 1) * size);
+    return dx * dx + dy * dy;
+  };
+  const bool centre_inside = ic >= i0 && ic <= i1 && jc >= j0 && jc <= j1;
+  if (centre_inside) visit_bin(static_cast<std::size_t>(jc) * bins_x_ + ic, distance2(ic, jc), visit);
+  for (int j = j0; j <= j1; ++j) {
+    for (int i = i0; i <= i1; ++i) {
+      if (centre_inside && i == ic && j == jc) continue;
+      const double d2 = distance2(i, j);
+      if (d2 > r2) continue;
+      visit_bin(static_cast<std::size_t>(j) * bins_x_ + i, d2, visit);
+    }
+  }
+}
 
 }  // namespace engine

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <random>
 #include <set>
 
@@ -25,10 +26,14 @@ std::vector<DropTriangle> random_triangles(int count, std::uint32_t seed) {
   return triangles;
 }
 
-TEST(TriangleBins, ListsEveryTriangleWithinReachHighestFirst) {
+double box_distance2(const DropTriangle& t, double x, double y) {
+  const double dx = std::max({t.x_min - x, x - t.x_max, 0.0}), dy = std::max({t.y_min - y, y - t.y_max, 0.0});
+  return dx * dx + dy * dy;
+}
+
+TEST(TriangleBins, CandidatesHoldEveryTriangleAboveThePointHighestFirst) {
   const std::vector<DropTriangle> triangles = random_triangles(400, 3);
-  const double reach = 2.5;
-  const TriangleBins bins(triangles, reach);
+  const TriangleBins bins(triangles, 2.5);
   EXPECT_GT(bins.bins_x() * bins.bins_y(), 1);
   std::mt19937 rng(9);
   std::uniform_real_distribution<double> xy(-30, 30);
@@ -36,17 +41,49 @@ TEST(TriangleBins, ListsEveryTriangleWithinReachHighestFirst) {
     const double x = xy(rng), y = xy(rng);
     const auto listed = bins.candidates(x, y);
     const std::set<std::uint32_t> set(listed.begin(), listed.end());
-    EXPECT_EQ(set.size(), listed.size()) << "a triangle listed twice";
+    EXPECT_EQ(set.size(), listed.size()) << "a triangle listed twice in one bin";
     for (std::uint32_t i = 0; i < triangles.size(); ++i) {
-      const DropTriangle& t = triangles[i];
-      const bool within = x >= t.x_min - reach && x <= t.x_max + reach && y >= t.y_min - reach && y <= t.y_max + reach;
-      if (within) {
-        EXPECT_TRUE(set.count(i)) << "triangle " << i << " missing at " << x << ", " << y;
+      if (box_distance2(triangles[i], x, y) == 0) {
+        EXPECT_TRUE(set.count(i)) << "triangle " << i << " at " << x << ", " << y;
       }
     }
     EXPECT_TRUE(std::is_sorted(listed.begin(), listed.end(), [&](std::uint32_t a, std::uint32_t b) {
       return triangles[a].z_max > triangles[b].z_max;
     }));
+  }
+}
+
+// The drop-cutter's pruning is sound only if every triangle within reach sits in a visited bin no farther from
+// the query than the triangle's own box, and the bin's reported top is at least the triangle's top.
+TEST(TriangleBins, BinsNearAQueryHoldEveryTriangleWithinReachAtNoGreaterDistance) {
+  const std::vector<DropTriangle> triangles = random_triangles(400, 5);
+  const double reach = 2.5;
+  const TriangleBins bins(triangles, reach);
+  EXPECT_GT(bins.bins_x() * bins.bins_y(), 9);
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> xy(-30, 30);
+  for (int q = 0; q < 500; ++q) {
+    const double x = xy(rng), y = xy(rng);
+    std::vector<double> nearest_bin(triangles.size(), std::numeric_limits<double>::infinity());
+    int visits = 0;
+    bins.for_each_bin_near(x, y, reach, [&](std::span<const std::uint32_t> items, double d2, double top) {
+      ++visits;
+      EXPECT_LE(d2, reach * reach);
+      EXPECT_TRUE(std::is_sorted(items.begin(), items.end(), [&](std::uint32_t a, std::uint32_t b) {
+        return triangles[a].z_max > triangles[b].z_max;
+      }));
+      for (const std::uint32_t i : items) {
+        EXPECT_LE(triangles[i].z_max, top);
+        nearest_bin[i] = std::min(nearest_bin[i], d2);
+      }
+    });
+    EXPECT_LE(visits, 49);
+    for (std::uint32_t i = 0; i < triangles.size(); ++i) {
+      const double d2 = box_distance2(triangles[i], x, y);
+      if (d2 > reach * reach) continue;
+      EXPECT_LE(nearest_bin[i], d2 + 1e-12) << "triangle " << i << " not in a bin as near as its box, query " << x
+                                            << ", " << y;
+    }
   }
 }
 
