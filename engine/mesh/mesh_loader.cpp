@@ -1,5 +1,6 @@
 #include "engine/mesh/mesh_loader.h"
 
+#include <chrono>
 #include <cstdio>
 #include <string>
 
@@ -37,10 +38,26 @@ class Warnings {
   bool log_;
 };
 
+// Phase times at debug level (-v): where a large mesh's load time goes.
+class PhaseClock {
+ public:
+  explicit PhaseClock(const std::string& source) : source_(source) {}
+  void lap(const char* phase) {
+    const auto now = std::chrono::steady_clock::now();
+    spdlog::debug("{}: {} {:.3f} s", source_, phase, std::chrono::duration<double>(now - last_).count());
+    last_ = now;
+  }
+
+ private:
+  const std::string& source_;
+  std::chrono::steady_clock::time_point last_ = std::chrono::steady_clock::now();
+};
+
 // Weld -> drop degenerate -> orient -> assemble -> analyse, filling the report (see mesh_loader.h).
 LoadedMesh prepare_soup(TriangleSoup soup, std::int64_t triangles_in, std::int64_t dropped_by_reader,
                         std::int64_t merged_by_reader, const std::string& source, const MeshLoadOptions& options) {
   LoadedMesh loaded;
+  PhaseClock clock(source);
   MeshReport& report = loaded.report;
   report.triangles_in = triangles_in;
   if (soup.triangles.empty()) throw common::InputError(source + ": empty mesh (no triangles)");
@@ -48,6 +65,7 @@ LoadedMesh prepare_soup(TriangleSoup soup, std::int64_t triangles_in, std::int64
   report.weld_tolerance_mm = options.weld_tolerance_relative * distance(report.bbox_min_mm, report.bbox_max_mm);
 
   const CleaningResult cleaning = clean_soup(soup, report.weld_tolerance_mm);
+  clock.lap("weld and clean");
   report.welded_vertices = cleaning.welded_vertices + merged_by_reader;
   report.degenerate_dropped = cleaning.degenerate_dropped + cleaning.duplicates_dropped + dropped_by_reader;
   if (soup.triangles.empty())
@@ -63,6 +81,7 @@ LoadedMesh prepare_soup(TriangleSoup soup, std::int64_t triangles_in, std::int64
                               " degenerate triangles dropped while reading");
 
   const OrientationResult orientation = orient_soup(soup);
+  clock.lap("orient");
   report.faces_flipped = orientation.faces_flipped;
   report.non_manifold_edges = orientation.non_manifold_edges;
   warnings.add(orientation.non_manifold_edges, "non-manifold edges (more than two faces) split apart",
@@ -71,7 +90,9 @@ LoadedMesh prepare_soup(TriangleSoup soup, std::int64_t triangles_in, std::int64
                orientation.first_non_orientable_mm);
 
   AssembledMesh assembled = assemble_mesh(soup);
+  clock.lap("assemble");
   const MeshAnalysis analysis = analyse_mesh(assembled.mesh);
+  clock.lap("analyse");
   report.non_manifold_vertices = analysis.non_manifold_vertices;
   report.components = analysis.components;
   report.boundary_loops = analysis.boundary_loops;
@@ -98,7 +119,10 @@ LoadedMesh prepare_soup(TriangleSoup soup, std::int64_t triangles_in, std::int64
 }  // namespace
 
 LoadedMesh load_mesh(const std::filesystem::path& path, const MeshLoadOptions& options) {
+  const std::string source = path.string();
+  PhaseClock clock(source);
   SoupFile file = read_mesh_file(path);
+  clock.lap("read");
   return prepare_soup(std::move(file.soup), file.triangles_in, file.dropped_by_reader, file.merged_by_reader,
                       path.string(), options);
 }
