@@ -2,6 +2,7 @@
 // CutterLocator: where a ball of radius r rests on the design mesh at a given (x, y). The exact mode of the
 // refinement needs only this, so it can be fed by the exact drop-cutter (engine::DropCutter, branch mesh,
 // through drop_cutter_locator) or, in tests, by an analytic surface.
+#include <cstdint>
 #include <optional>
 
 #include "engine/geometry/vec3.h"
@@ -9,8 +10,9 @@
 namespace engine {
 
 struct CutterLocation {
-  Vec3 cl_point;   // ball centre (tip + r z)
-  Vec3 contact;    // CC point: where the ball touches the mesh
+  Vec3 cl_point;          // ball centre (tip + r z)
+  Vec3 contact;           // CC point: where the ball touches the mesh
+  std::int64_t face = -1; // design face touched (-1: not known, e.g. an analytic surface)
 };
 
 class CutterLocator {

@@ -11,14 +11,15 @@ namespace engine {
 std::optional<CutterLocation> DropCutterLocator::locate(double x_mm, double y_mm) const {
   const DropResult result = drop_cutter_.drop(x_mm, y_mm);
   if (!result.hit) return std::nullopt;
-  return CutterLocation{Vec3{x_mm, y_mm, result.tip_z_mm + drop_cutter_.radius_mm()}, result.contact.position_mm};
+  return CutterLocation{Vec3{x_mm, y_mm, result.tip_z_mm + drop_cutter_.radius_mm()}, result.contact.position_mm,
+                        result.contact.face};
 }
 
 std::optional<CutterLocation> DropCutterLocator::locate_above(double x_mm, double y_mm, double floor_cl_z_mm) const {
   const double r = drop_cutter_.radius_mm();
   const DropResult result = drop_cutter_.drop_above(x_mm, y_mm, floor_cl_z_mm - r);
   if (!result.hit) return locate(x_mm, y_mm);
-  return CutterLocation{Vec3{x_mm, y_mm, result.tip_z_mm + r}, result.contact.position_mm};
+  return CutterLocation{Vec3{x_mm, y_mm, result.tip_z_mm + r}, result.contact.position_mm, result.contact.face};
 }
 
 RefinedOffset refine_offset_mesh(const TriMesh& design_mesh, const RefineOptions& options,

@@ -1,6 +1,8 @@
 #include "engine/offset/refine_offset.h"
 
 #include <chrono>
+#include <limits>
+#include <optional>
 #include <sstream>
 
 #include "common/error.h"
@@ -9,6 +11,7 @@
 #include "engine/offset/refine_stats.h"
 #include "engine/subdivide/coarsen.h"
 #include "engine/subdivide/local_loop.h"
+#include "engine/subdivide/remesh.h"
 
 namespace engine {
 
@@ -28,6 +31,29 @@ void check_options(const RefineOptions& options, const CutterLocator* locator) {
   if (options.mode == RefineMode::exact && locator == nullptr) {
     throw common::InputError("refine mode 'exact' needs the drop-cutter of the design mesh (none given)");
   }
+}
+
+// The exact CL surface for remeshing: the drop-cutter's position and contact, with the interval of the
+// contact's design face (the smallest of its three vertices', so a required interval is never overstated).
+SurfaceSampler exact_sampler(const CutterLocator& locator, const TriMesh& design_mesh, const VertexIntervals& intervals) {
+  return [&locator, &design_mesh, &intervals](double x_mm, double y_mm) -> std::optional<SurfaceSample> {
+    const auto location = locator.locate(x_mm, y_mm);
+    if (!location || location->face < 0 || location->face >= static_cast<std::int64_t>(design_mesh.n_faces()))
+      return std::nullopt;
+    SurfaceSample sample;
+    sample.cl_point = {location->cl_point.x, location->cl_point.y, location->cl_point.z};
+    sample.contact = {location->contact.x, location->contact.y, location->contact.z};
+    sample.interval_mm = std::numeric_limits<double>::infinity();
+    for (const auto vertex : design_mesh.fv_range(TriMesh::FaceHandle(static_cast<int>(location->face)))) {
+      const auto v = static_cast<std::size_t>(vertex.idx());
+      if (intervals.interval_mm[v] < sample.interval_mm) {
+        sample.interval_mm = intervals.interval_mm[v];
+        sample.curvature_radius_mm = intervals.curvature_radius_mm[v];
+      }
+      sample.concave_unreachable = sample.concave_unreachable || intervals.concave_unreachable[v] != 0;
+    }
+    return sample;
+  };
 }
 
 }  // namespace
@@ -74,6 +100,16 @@ RefinedOffset refine_offset_mesh(const TriMesh& design_mesh, const RefineOptions
     stats.offset_vs_exact_max_mm = snap.max_move_mm;
     stats.unreachable_vertices = snap.unreachable;
     stats.exact_s += seconds_since(stage);
+    if (options.coarsen) {
+      stage = Clock::now();
+      RemeshOptions remesh_options;
+      remesh_options.vertex_limit = options.vertex_limit;
+      const RemeshResult remeshed =
+          remesh_towards_interval(list, exact_sampler(*locator, design_mesh, intervals), remesh_options);
+      stats.remesh_vertices_in = remeshed.vertices_before;
+      stats.remesh_vertices_out = remeshed.vertices_after;
+      stats.remesh_s = seconds_since(stage);
+    }
   }
 
   LocalLoopOptions loop_options;

@@ -2,8 +2,8 @@
 // The offset + local subdivision stage (seed paper Sec. 2.2-2.3), as one call for the planner:
 //
 //   design mesh --normals, curvature--> interval L per vertex --offset by r--> CL mesh (ball centres)
-//     --[exact: drop-cutter at each (x, y)]--> --[coarsen towards L]--> --local Loop subdivision-->
-//     --[exact: every vertex re-dropped, long edges split again]--> RefinedOffset
+//     --[coarsen towards L]--> --[exact: drop-cutter at each (x, y), then remesh towards L on the exact surface]-->
+//     --local Loop subdivision (exact: new vertices dropped, long edges split again)--> RefinedOffset
 //
 // Edge constraint: an offset edge is long when the distance between the CONTACT points of its two ends exceeds
 // the smaller interval of the two (not its own CL length: in concave regions CL edges span contact points
@@ -36,7 +36,8 @@ struct RefineOptions {
   IntervalModel model = IntervalModel::exact_eq2;
   RefineMode mode = RefineMode::exact;
   std::size_t vertex_limit = 5000000;          // MachineProfile::vertex_limit; InputError beyond it
-  bool coarsen = true;                         // collapse edges far shorter than L (dense scans, fine CAD)
+  bool coarsen = true;                         // collapse edges far shorter than L (dense scans, fine CAD);
+                                               // exact mode then also remeshes towards L (remesh.h)
 };
 
 /// Per offset vertex, parallel to the offset mesh's vertex indices.
@@ -59,6 +60,7 @@ struct RefineStats {
   double normals_curvature_s = 0;     // seconds per stage
   double offset_s = 0;
   double coarsen_s = 0;
+  double remesh_s = 0;                // exact mode: remeshing towards the interval (remesh.h)
   double subdivide_s = 0;
   double exact_s = 0;
   double mesh_and_stats_s = 0;        // building the OpenMesh result and these statistics
@@ -71,6 +73,8 @@ struct RefineStats {
   std::size_t concave_flags = 0;      // design vertices with R < 0 and |R| <= r
   std::size_t vertices_added = 0;     // by subdivision
   std::size_t vertices_removed = 0;   // by coarsening
+  std::size_t remesh_vertices_in = 0;   // exact mode: vertices before and after remeshing
+  std::size_t remesh_vertices_out = 0;
   std::size_t generations = 0;        // subdivision passes over the triangle list
   std::size_t unreachable_vertices = 0;  // exact mode: CL points where the drop-cutter found no contact
   std::size_t contact_jump_edges = 0;    // edges left whole below the CL floor (triangle_list.h), not in max/p99

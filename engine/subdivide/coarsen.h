@@ -1,15 +1,10 @@
 #pragma once
 // Coarsening of a dense offset mesh (beyond the paper): a scan or a fine CAD export has edges far shorter than
 // the interval L, and a path through every vertex would run rows far closer than needed. Edges are collapsed
-// greedily, v into u (u keeps its exact position, so exact-mode CL points stay exact), while
-//   - the edge is short: edge_over_interval(u, v) < short_edge_ratio;
-//   - every edge the collapse leaves at u stays <= target_ratio of its interval, by contact distance AND by CL
-//     length (the CL bound keeps the chord sag round convex ridges, where contacts coincide, near h);
-//   - u inherits min(L_u, L_v), so a required interval never grows;
-//   - no face turns by more than max_normal_change_deg or degenerates (no fold-overs);
-//   - OpenMesh's link condition holds; a boundary vertex moves only along its boundary and only when it lies
-//     within boundary_tolerance_mm of the new boundary segment (the outline is kept).
-// Passes repeat until one collapses nothing. Result: edges mostly between ~0.5 L and target_ratio L.
+// greedily, v into u, under the rules of EdgeCollapser (edge_collapse.h): no vertex moves, so it needs no
+// drop-cutter and runs first, on the paper positions. Passes repeat until one collapses nothing. Result: edges
+// mostly between ~0.5 L and target_ratio L: a collapse roughly doubles its neighbours' edges, so edges already
+// near L / 2 stay (remesh.h takes exact-mode meshes further).
 #include <cstddef>
 
 #include "engine/subdivide/triangle_list.h"
