@@ -168,8 +168,9 @@ void add_dryrun_options(CLI::App& c, DryrunArgs& a) {
 
 int run_dryrun(const DryrunArgs& args) {
   DryrunArgs a = args;
-  const PlanJobResult plan = plan_step(a);
   const common::PortProfile port = dryrun_port(a);
+  a.plan.baud = port.baud;  // the plan's line-rate warning judges the rate of this dry run, not the profile's
+  const PlanJobResult plan = plan_step(a);
   std::vector<SimulatorRun> runs = resume_steps(a, plan, port, {stream_step(a, plan, port)});
   const engine::VerifyResult verified = verify_step(a, plan, runs);
   return print_dryrun_summary(a.out_dir, a.plan.mesh, plan, port, stream_totals(runs, port), verified, a.speed);

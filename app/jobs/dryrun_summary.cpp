@@ -55,6 +55,9 @@ StreamTotals stream_totals(const std::vector<SendRecord>& sends, const common::P
   double unheld_s = 0;
   for (const auto& r : sends) {
     ++t.sends;
+    if (r.outcome.status != dnc::StreamStatus::Completed)
+      t.interruptions.push_back(
+          {t.sends, dnc::to_string(r.outcome.status), r.outcome.reason, r.outcome.last_line_written});
     t.seconds += r.outcome.seconds;
     t.held_s += r.outcome.held_s;
     unheld_s += std::max(0.0, r.outcome.seconds - r.outcome.held_s);
@@ -109,6 +112,9 @@ int print_dryrun_summary(const std::filesystem::path& out_dir, const std::string
       << "  verification    max under-cut " << fmt_number(s.max_undercut_mm, 4) << " mm, max over-cut "
       << fmt_number(s.max_overcut_mm, 4) << " mm, allowance " << fmt_number(s.allowance_mm, 4) << " mm, "
       << fmt_number(s.within_allowance_pct, 2) << " % within, coverage " << fmt_number(s.coverage_pct, 2) << " %\n";
+  for (const auto& i : t.interruptions)
+    out << "  interrupted     send " << i.send << " after line " << i.last_line_written << ": " << i.reason
+        << "; resumed from the journal\n";
   for (const auto& alarm : t.alarms) out << "  alarm           " << alarm << "\n";
   for (const auto& c : checks)
     out << "  " << (c.ok ? "ok   " : c.critical ? "FAIL " : "WARN ") << c.name << ": " << c.detail << "\n";
@@ -123,6 +129,10 @@ int print_dryrun_summary(const std::filesystem::path& out_dir, const std::string
   json checks_json = json::array();
   for (const auto& c : checks)
     checks_json.push_back({{"check", c.name}, {"ok", c.ok}, {"critical", c.critical}, {"detail", c.detail}});
+  json interruptions = json::array();
+  for (const auto& i : t.interruptions)
+    interruptions.push_back(
+        {{"send", i.send}, {"status", i.status}, {"reason", i.reason}, {"last_line_written", i.last_line_written}});
   const json verify = {{"max_undercut_mm", s.max_undercut_mm},   {"p99_undercut_mm", s.p99_undercut_mm},
                        {"mean_undercut_mm", s.mean_undercut_mm}, {"max_overcut_mm", s.max_overcut_mm},
                        {"within_allowance_pct", s.within_allowance_pct}, {"coverage_pct", s.coverage_pct},
@@ -138,7 +148,8 @@ int print_dryrun_summary(const std::filesystem::path& out_dir, const std::string
        {{"sends", t.sends}, {"seconds", t.seconds}, {"baud", port.baud}, {"wire_bytes", t.wire_bytes},
         {"line_efficiency", t.line_efficiency}, {"xoff_holds", t.xoff_holds}, {"held_s", t.held_s},
         {"bytes_after_xoff_max", t.bytes_after_xoff_max}, {"overflows", t.overflows},
-        {"starvations", t.starvations}, {"starvation_dwell_s", t.starvation_dwell_s}, {"alarms", t.alarms}}},
+        {"starvations", t.starvations}, {"starvation_dwell_s", t.starvation_dwell_s}, {"alarms", t.alarms},
+        {"interruptions", interruptions}, {"line_rate_warning", plan.line_rate_warning}}},
       {"verify", verify}};
   common::write_file_atomically(out_dir / "verify.json", verify.dump(2) + "\n");
   common::write_file_atomically(out_dir / "dryrun.json", report.dump(2) + "\n");

@@ -18,6 +18,13 @@ struct SendRecord {
   nlohmann::json state;
 };
 
+/// A send that ended before the program did (the dry run resumed after it).
+struct SendInterruption {
+  std::size_t send = 0;               // 1-based
+  std::string status, reason;         // dnc::to_string(outcome.status), outcome.reason
+  std::size_t last_line_written = 0;
+};
+
 /// The sends of one job added up (a resumed job has several).
 struct StreamTotals {
   std::size_t sends = 0;
@@ -26,6 +33,7 @@ struct StreamTotals {
   std::size_t xoff_holds = 0, bytes_after_xoff_max = 0, overflows = 0, starvations = 0;
   double starvation_dwell_s = 0;
   std::vector<std::string> alarms;  // "number text (block N)" of every simulator
+  std::vector<SendInterruption> interruptions;
 };
 
 /// Adds up the sends; alarms raised by faults the user asked for are listed too.

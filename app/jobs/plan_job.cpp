@@ -43,6 +43,8 @@ void check_arguments(const PlanJobArgs& a, double radius_mm) {
   if (a.stop_after.empty() && a.output.empty()) throw common::InputError("-o PROGRAM is required");
   if (!a.stop_after.empty() && a.export_offset.empty())
     throw common::InputError("--stop-after subdivide needs --export-offset FILE.ply");
+  if (a.baud && !common::is_standard_baud(*a.baud))
+    throw common::InputError("--baud " + std::to_string(*a.baud) + ": not a standard rate");
   if (!a.export_offset.empty() && a.strategy != "spiral")
     throw common::InputError("--export-offset needs --strategy spiral (the parallel strategy has no offset mesh)");
 }
@@ -107,8 +109,8 @@ PlanJobResult run_plan_job(const PlanJobArgs& a) {
   s.stage_seconds.insert(s.stage_seconds.begin(), {"load", load_s});
 
   if (!a.export_offset.empty()) engine::export_offset_ply(*result.refined, a.export_offset);
-  const common::PortProfile port =
-      common::load_port_profile(common::locate_profile(common::ProfileKind::Port, a.port));
+  common::PortProfile port = common::load_port_profile(common::locate_profile(common::ProfileKind::Port, a.port));
+  if (a.baud) port.baud = *a.baud;  // the line-rate warning must judge the rate the program is sent at
   std::string warning;
   if (!request.stop_after_subdivide) {
     const auto t_write = std::chrono::steady_clock::now();

@@ -20,6 +20,7 @@ struct PlanJobArgs {
   double scallop_mm = 0;
   std::string strategy = "spiral", mode = "exact", interval_model = "eq2", stop_after, export_offset;
   double spacing_mm = 0, sampling_mm = 0, resume_interval_s = 5;
+  std::optional<int> baud;            // the rate the program will be streamed at (default: the port profile's)
   bool no_coarsen = false, arcs = false;
 };
 
@@ -28,16 +29,17 @@ struct PlanJobResult {
   engine::LoadedMesh design;          // the mesh as planned (verification compares against it)
   common::MachineProfile machine;
   common::ToolProfile tool;
-  common::PortProfile port;
+  common::PortProfile port;           // the port profile, with `baud` applied
   double radius_mm = 0;
-  std::string line_rate_warning;      // non-empty: the line cannot keep up with the programmed feed
+  std::string line_rate_warning;      // non-empty: the line (at `port.baud`) cannot keep up with the feed
 };
 
 /// Declares the planning options on `command`. With `plan_command` also the MESH positional, -o, --report,
 /// --stop-after and --export-offset, and --scallop is required; `run` and `dryrun` choose those themselves.
 void add_plan_options(CLI::App& command, PlanJobArgs& args, bool plan_command);
 
-/// Runs the job; writes a.output (+ sidecar) and a.report when set. InputError for bad arguments or input.
+/// Runs the job; writes a.output (+ sidecar) and a.report when set. InputError for bad arguments or input
+/// (a.baud not a standard rate among them). The line-rate warning is judged at a.baud when set.
 PlanJobResult run_plan_job(const PlanJobArgs& args);
 
 /// One line for the terminal: strategy, CL points, rows, retracts, feed length, time.

@@ -2,9 +2,13 @@
 // process), verifies what the simulator executed, and reports; with a fault it resumes from the journal.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "common/atomic_file.h"
+#include "common/profile_locator.h"
+#include "dnc/journal/journal_reader.h"
 #include "engine/mesh/height_field_mesh.h"
 #include "engine/mesh/mesh_writer.h"
 #include "support/temp_dir.h"
@@ -46,6 +50,31 @@ std::filesystem::path write_holed_saddle(const test_support::TempDir& dir) {
   return path;
 }
 
+// A 40 mm wave z = 3 sin(x/7) cos(y/9): crests, troughs and saddles, nothing like the dome or the saddle.
+std::filesystem::path write_wave(const test_support::TempDir& dir) {
+  engine::GridSpec grid;
+  grid.x_min_mm = grid.y_min_mm = -20;
+  grid.x_max_mm = grid.y_max_mm = 20;
+  grid.cells_x = grid.cells_y = 30;
+  const auto mesh = engine::make_height_field_mesh(
+      [](double x, double y) { return 3.0 * std::sin(x / 7.0) * std::cos(y / 9.0); }, grid);
+  const auto path = dir.path() / "wave.stl";
+  engine::write_mesh(mesh, path);
+  return path;
+}
+
+// The bundled port profile with another baud rate, written into `dir`.
+std::filesystem::path write_port_profile(const test_support::TempDir& dir, int baud) {
+  std::string text = common::read_file(common::config_dir() / "ports" / "802d-default.toml");
+  const std::string line = "baud = 19200";
+  const auto at = text.find(line);
+  EXPECT_NE(at, std::string::npos) << "the bundled port profile has no '" << line << "' line";
+  if (at != std::string::npos) text.replace(at, line.size(), "baud = " + std::to_string(baud));
+  const auto path = dir.path() / ("port-" + std::to_string(baud) + ".toml");
+  common::write_file_atomically(path, text);
+  return path;
+}
+
 void expect_part_verifies(const json& report) {
   const json& v = report.at("verify");
   EXPECT_LE(v.at("max_overcut_mm").get<double>(), 0.0025) << report.dump(2);
@@ -81,6 +110,79 @@ TEST(DryrunJob, LineDropIsResumedAndThePartStillVerifies) {
   const json report = read_json(out / "dryrun.json");
   EXPECT_EQ(report.at("stream").at("sends").get<int>(), 2) << "the drop must interrupt the first send";
   expect_part_verifies(report);
+}
+
+// The controller resets when block 1200 is due (buffer cleared, program aborted, position kept): the dry run
+// must see the send end, resume from the journal at a line the control had not executed, and the part must
+// verify as if nothing happened.
+TEST(DryrunJob, ControllerResetIsResumedAndThePartStillVerifies) {
+  constexpr std::size_t kResetBlock = 1200;
+  test_support::TempDir dir;
+  const auto mesh = write_wave(dir);
+  const auto out = dir.path() / "out";
+  const auto r = run_command(spiraldnc_binary() + " -q dryrun " + mesh.string() +
+                             " --radius 3 --scallop 0.05 --baud 57600 --fault reset-at-block=" +
+                             std::to_string(kResetBlock) + " --out " + out.string());
+  ASSERT_TRUE(std::filesystem::exists(out / "dryrun.json")) << r.err;
+  EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
+  const json report = read_json(out / "dryrun.json");
+  expect_part_verifies(report);
+  const json& v = report.at("verify");
+  EXPECT_LE(v.at("max_undercut_mm").get<double>(), v.at("allowance_mm").get<double>()) << v.dump(2);
+
+  // The reset happened, on the first simulator, at the block asked for.
+  const json sim1 = read_json(out / "sim-1.json");
+  EXPECT_EQ(sim1.at("resets").get<int>(), 1) << sim1.dump(2);
+  EXPECT_EQ(sim1.at("blocks_executed").get<std::size_t>(), kResetBlock - 1);
+  EXPECT_TRUE(sim1.at("alarms").empty());
+
+  // The first send was reported interrupted, and the job was resumed once and then completed.
+  const json& stream = report.at("stream");
+  EXPECT_EQ(stream.at("sends").get<int>(), 2);
+  ASSERT_EQ(stream.at("interruptions").size(), 1u) << stream.dump(2);
+  EXPECT_EQ(stream.at("interruptions")[0].at("send").get<int>(), 1);
+  EXPECT_NE(stream.at("interruptions")[0].at("status").get<std::string>(), "completed");
+  EXPECT_NE(r.out.find("interrupted     send 1"), std::string::npos) << r.out;
+
+  // The journal: two segments, the resume restarting part-way, at or before the first block the reset threw
+  // away (lines are blocks: the program has no empty lines), and completed.
+  const dnc::JournalState journal = dnc::read_journal(out / "job.journal");
+  EXPECT_EQ(journal.segments, 2);
+  EXPECT_EQ(journal.segment.index, 1);
+  EXPECT_GT(journal.segment.restart_block, 1u);
+  EXPECT_LE(journal.segment.restart_block, kResetBlock);
+  EXPECT_TRUE(journal.completed());
+}
+
+// The line-rate warning judges the rate the dry run streams at (--baud), not the port profile's baud.
+TEST(DryrunJob, LineRateWarningJudgesTheBaudOfTheDryRun) {
+  test_support::TempDir dir;
+  engine::GridSpec grid;
+  grid.x_min_mm = grid.y_min_mm = -8;
+  grid.x_max_mm = grid.y_max_mm = 8;
+  grid.cells_x = grid.cells_y = 8;
+  const auto mesh = dir.path() / "cap.stl";
+  engine::write_mesh(engine::make_height_field_mesh([](double x, double y) { return -(x * x + y * y) / 100.0; }, grid),
+                     mesh);
+  const auto slow_port = write_port_profile(dir, 1200);
+  const std::string plan_options = " --radius 3 --scallop 0.05 --port-profile " + slow_port.string();
+
+  // Premise: at the profile's 1200 baud the line cannot keep up, and `plan` says so.
+  const auto planned = run_command(spiraldnc_binary() + " plan " + mesh.string() + plan_options + " -o " +
+                                   (dir.path() / "cap.mpf").string());
+  ASSERT_EQ(planned.exit_code, 0) << planned.err;
+  ASSERT_NE((planned.out + planned.err).find("(1200 baud)"), std::string::npos) << planned.out << planned.err;
+
+  // The dry run streams at 115200 baud, which keeps up: no warning.
+  const auto out = dir.path() / "out";
+  const auto r = run_command(spiraldnc_binary() + " -q dryrun " + mesh.string() + plan_options +
+                             " --baud 115200 --out " + out.string());
+  ASSERT_TRUE(std::filesystem::exists(out / "dryrun.json")) << r.err;
+  const json report = read_json(out / "dryrun.json");
+  EXPECT_EQ(report.at("stream").at("baud").get<int>(), 115200);
+  EXPECT_EQ(report.at("stream").at("line_rate_warning").get<std::string>(), "") << report.at("stream").dump(2);
+  EXPECT_EQ(r.out.find("line rate"), std::string::npos) << r.out;
+  EXPECT_EQ((r.out + r.err).find("1200 baud"), std::string::npos) << r.out << r.err;
 }
 
 TEST(DryrunJob, MissingMeshIsInputError) {
