@@ -1,17 +1,12 @@
 // `spiraldnc bench dropcutter MESH --radius R --grid G [--threads N] [--dump FILE]`: drops the ball on the
 // regular XY grid x = xmin + i*G (up to xmax), y likewise, over the mesh's bounding box and prints one JSON
 // line {points, hits, seconds, points_per_s, cpu_seconds, points_per_cpu_s, ...}; --dump writes "x y z" (tool tip) for each hit.
-#include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <iostream>
-#include <memory>
 #include <string>
 #include <vector>
 
-#include <nlohmann/json.hpp>
-#include <sys/resource.h>
-
+#include "app/commands/bench/bench_report.h"
 #include "app/commands/bench/bench_table.h"
 #include "common/atomic_file.h"
 #include "common/error.h"
@@ -29,14 +24,6 @@ struct DropcutterOptions {
   std::string dump_path;
 };
 
-// CPU seconds of this process (all threads): on a shared machine wall time also counts other jobs.
-double process_cpu_seconds() {
-  rusage usage{};
-  getrusage(RUSAGE_SELF, &usage);
-  return static_cast<double>(usage.ru_utime.tv_sec + usage.ru_stime.tv_sec) +
-         1e-6 * static_cast<double>(usage.ru_utime.tv_usec + usage.ru_stime.tv_usec);
-}
-
 // Grid positions min + i * step for i = 0.. while within max (a hair of slack for rounding).
 std::vector<double> axis(double min_mm, double max_mm, double step_mm) {
   std::vector<double> values;
@@ -53,10 +40,9 @@ int run_dropcutter(const DropcutterOptions& options) {
   if (options.threads < 1 || options.threads > 256) throw common::InputError("--threads must be 1..256");
 
   const engine::LoadedMesh loaded = engine::load_mesh(options.mesh_path);
-  const auto index_start = std::chrono::steady_clock::now();
+  const BenchClock index_clock;
   const engine::DropCutter cutter(loaded.mesh, options.radius_mm);
-  const double index_seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - index_start).count();
+  const double index_seconds = index_clock.wall_s();
 
   const engine::Vec3 lo = cutter.bounds_min_mm(), hi = cutter.bounds_max_mm();
   if ((hi.x - lo.x) / options.grid_mm > 1e5 || (hi.y - lo.y) / options.grid_mm > 1e5)
@@ -64,11 +50,9 @@ int run_dropcutter(const DropcutterOptions& options) {
   const std::vector<double> xs = axis(lo.x, hi.x, options.grid_mm), ys = axis(lo.y, hi.y, options.grid_mm);
   const std::size_t points = xs.size() * ys.size();
 
-  const auto start = std::chrono::steady_clock::now();
-  const double cpu_start = process_cpu_seconds();
+  const BenchClock drop_clock;
   const std::vector<engine::DropResult> results = engine::drop_grid(cutter, xs, ys, options.threads);
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  const double cpu_seconds = process_cpu_seconds() - cpu_start;
+  const double seconds = drop_clock.wall_s(), cpu_seconds = drop_clock.cpu_s();
 
   std::size_t hits = 0;
   for (const engine::DropResult& r : results) hits += r.hit ? 1 : 0;
@@ -89,24 +73,25 @@ int run_dropcutter(const DropcutterOptions& options) {
       {"bench", "dropcutter"}, {"mesh", options.mesh_path}, {"triangles", cutter.triangle_count()},
       {"radius_mm", options.radius_mm}, {"grid_mm", options.grid_mm}, {"threads", options.threads},
       {"points", points}, {"hits", hits}, {"index_seconds", index_seconds}, {"seconds", seconds},
-      {"points_per_s", seconds > 0 ? static_cast<double>(points) / seconds : 0.0},
-      {"cpu_seconds", cpu_seconds},
-      {"points_per_cpu_s", cpu_seconds > 0 ? static_cast<double>(points) / cpu_seconds : 0.0}};
-  std::cout << figures.dump() << "\n";
+      {"points_per_s", per_second(static_cast<double>(points), seconds)}, {"cpu_seconds", cpu_seconds},
+      {"points_per_cpu_s", per_second(static_cast<double>(points), cpu_seconds)}};
+  print_bench_line(figures);
   return common::kExitOk;
 }
 
 }  // namespace
 
 void add_dropcutter_bench(CLI::App& bench, CommandTable& table) {
-  auto options = std::make_shared<DropcutterOptions>();
-  CLI::App* sub = bench.add_subcommand("dropcutter", "Drop a ball cutter on a grid over a mesh");
-  sub->add_option("mesh", options->mesh_path, "Mesh file (.stl .obj .ply .off), mm")->required();
-  sub->add_option("--radius", options->radius_mm, "Ball radius, mm")->required();
-  sub->add_option("--grid", options->grid_mm, "Grid step in X and Y, mm")->required();
-  sub->add_option("--threads", options->threads, "Worker threads (default 2)");
-  sub->add_option("--dump", options->dump_path, "Write 'x y z' (tool tip, mm) for each point that touches the mesh");
-  table.push_back({sub, [options]() { return run_dropcutter(*options); }});
+  register_bench<DropcutterOptions>(
+      bench, table, "dropcutter", "Drop a ball cutter on a grid over a mesh",
+      [](CLI::App& c, DropcutterOptions& o) {
+        c.add_option("mesh", o.mesh_path, "Mesh file (.stl .obj .ply .off), mm")->required();
+        c.add_option("--radius", o.radius_mm, "Ball radius, mm")->required();
+        c.add_option("--grid", o.grid_mm, "Grid step in X and Y, mm")->required();
+        c.add_option("--threads", o.threads, "Worker threads (default 2)");
+        c.add_option("--dump", o.dump_path, "Write 'x y z' (tool tip, mm) for each point that touches the mesh");
+      },
+      run_dropcutter);
 }
 
 }  // namespace app

@@ -2,13 +2,10 @@
 // 0.1 mm, the planner's kind of path): blocks and bytes before and after merging at the chord tolerance, with
 // the gouge re-check of every merged segment against the exact dome. One JSON line on stdout.
 #include <algorithm>
-#include <chrono>
 #include <cmath>
-#include <iostream>
-#include <memory>
-#include <nlohmann/json.hpp>
 #include <numbers>
 
+#include "app/commands/bench/bench_report.h"
 #include "app/commands/bench/bench_table.h"
 #include "common/error.h"
 #include "engine/gcode/post_program.h"
@@ -82,7 +79,7 @@ int run_post_bench(const PostBenchOptions& o) {
   merge.chord_tolerance_mm = o.tolerance_mm;
   merge.fit_arcs = o.arcs;
   merge.guard = &dome;
-  const auto t0 = std::chrono::steady_clock::now();
+  const BenchClock timer;
   engine::ToolPath merged;
   engine::MergeStats stats;
   {
@@ -91,7 +88,7 @@ int run_post_bench(const PostBenchOptions& o) {
     stats = merger.stats();
   }
   const std::string compact = engine::post_to_string(merged, settings, engine::MergeOptions{.chord_tolerance_mm = 0}, &after);
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double seconds = timer.wall_s();
   // Independent check of the result: the deepest cut of any written move (arcs: 256 sub-chords each).
   double max_gouge_mm = 0;
   engine::Vec3 from = merged.start_tip_mm();
@@ -115,7 +112,7 @@ int run_post_bench(const PostBenchOptions& o) {
     }
     from = m.end_tip_mm;
   }
-  nlohmann::json j{{"bench", "post"},
+  const nlohmann::json j{{"bench", "post"},
                    {"path", "spiral on a dome R50, ball R4, 0.1 mm samples"},
                    {"moves_in", path.moves().size()},
                    {"tolerance_mm", o.tolerance_mm},
@@ -139,22 +136,24 @@ int run_post_bench(const PostBenchOptions& o) {
                    {"peak_bytes_per_s_before", before.report.peak_bytes_per_s},
                    {"peak_bytes_per_s_after", after.report.peak_bytes_per_s},
                    {"merge_and_write_s", seconds}};
-  std::cout << j.dump() << "\n";
+  print_bench_line(j);
   return max_gouge_mm <= o.tolerance_mm + 1e-12 ? common::kExitOk : common::kExitRuntime;
 }
 
 }  // namespace
 
 void add_post_bench(CLI::App& bench, CommandTable& table) {
-  auto o = std::make_shared<PostBenchOptions>();
-  CLI::App* cmd = bench.add_subcommand("post", "Post-process a dense path: blocks, bytes and merge factor");
-  cmd->add_option("--radius", o->max_radius_mm, "Outer radius of the spiral, mm")->capture_default_str();
-  cmd->add_option("--step-over", o->step_over_mm, "Distance between turns, mm")->capture_default_str();
-  cmd->add_option("--step", o->step_mm, "Sampling step along the path, mm")->capture_default_str();
-  cmd->add_option("--tolerance", o->tolerance_mm, "Chord and gouge tolerance, mm")->capture_default_str();
-  cmd->add_option("--feed", o->feed_mm_per_min, "Programmed feed, mm/min")->capture_default_str();
-  cmd->add_flag("--arcs", o->arcs, "Fit G2/G3 arcs too");
-  table.push_back({cmd, [o]() -> int { return run_post_bench(*o); }});
+  register_bench<PostBenchOptions>(
+      bench, table, "post", "Post-process a dense path: blocks, bytes and merge factor",
+      [](CLI::App& c, PostBenchOptions& o) {
+        c.add_option("--radius", o.max_radius_mm, "Outer radius of the spiral, mm")->capture_default_str();
+        c.add_option("--step-over", o.step_over_mm, "Distance between turns, mm")->capture_default_str();
+        c.add_option("--step", o.step_mm, "Sampling step along the path, mm")->capture_default_str();
+        c.add_option("--tolerance", o.tolerance_mm, "Chord and gouge tolerance, mm")->capture_default_str();
+        c.add_option("--feed", o.feed_mm_per_min, "Programmed feed, mm/min")->capture_default_str();
+        c.add_flag("--arcs", o.arcs, "Fit G2/G3 arcs too");
+      },
+      run_post_bench);
 }
 
 }  // namespace app

@@ -2,12 +2,10 @@
 // --triangles triangles that the benchmark generates itself (a dome of radius 0.8 * span, as the test
 // surfaces), printing the stage statistics as one JSON line. Default paper mode; --mode exact builds the
 // drop-cutter first (its build time is reported apart as dropcutter_build_s) and drops every CL point.
-#include <sys/resource.h>
-
 #include <cmath>
-#include <iostream>
 #include <memory>
 
+#include "app/commands/bench/bench_report.h"
 #include "app/commands/bench/bench_table.h"
 #include "common/error.h"
 #include "engine/geometry/drop_cutter.h"
@@ -17,15 +15,6 @@
 namespace app {
 
 namespace {
-
-// CPU seconds (user + system, all threads) this process has used: on a shared machine the wall clock
-// mostly measures the other jobs, so the bench reports both.
-double process_cpu_s() {
-  rusage usage{};
-  getrusage(RUSAGE_SELF, &usage);
-  const auto seconds = [](const timeval& t) { return static_cast<double>(t.tv_sec) + t.tv_usec * 1e-6; };
-  return seconds(usage.ru_utime) + seconds(usage.ru_stime);
-}
 
 struct RefineBenchOptions {
   std::size_t triangles = 1000000;
@@ -61,36 +50,43 @@ int run_refine_bench(const RefineBenchOptions& options) {
   refine.coarsen = !options.no_coarsen;
   refine.vertex_limit = options.vertex_limit;
   std::unique_ptr<engine::DropCutter> drop_cutter;
-  const double build_before_s = process_cpu_s();
+  const BenchClock build_timer;
   if (refine.mode == engine::RefineMode::exact) drop_cutter = std::make_unique<engine::DropCutter>(design, refine.radius_mm);
-  const double dropcutter_build_cpu_s = process_cpu_s() - build_before_s;
-  const double cpu_before_s = process_cpu_s();
+  const double dropcutter_build_cpu_s = build_timer.cpu_s();
+  const BenchClock stage_timer;
   const engine::RefinedOffset refined = engine::refine_offset_mesh(design, refine, drop_cutter.get());
-  const double stage_cpu_s = process_cpu_s() - cpu_before_s;
-  std::string json = engine::refine_stats_json(refined.stats);
-  json.pop_back();  // add the bench's own parameters to the stage's object
-  std::cout << json << ",\"stage_cpu_s\":" << stage_cpu_s << ",\"dropcutter_build_cpu_s\":" << dropcutter_build_cpu_s
-            << ",\"mode\":\"" << options.mode << "\",\"bench\":\"refine\",\"span_mm\":" << options.span_mm
-            << ",\"radius_mm\":" << options.radius_mm
-            << ",\"scallop_mm\":" << options.scallop_mm << ",\"model\":\"" << options.model
-            << "\",\"coarsen\":" << (refine.coarsen ? "true" : "false") << "}" << std::endl;
+  const double stage_cpu_s = stage_timer.cpu_s();
+  // The stage's own figures, then the bench's parameters.
+  nlohmann::ordered_json figures = nlohmann::ordered_json::parse(engine::refine_stats_json(refined.stats));
+  figures["stage_cpu_s"] = stage_cpu_s;
+  figures["dropcutter_build_cpu_s"] = dropcutter_build_cpu_s;
+  figures["mode"] = options.mode;
+  figures["bench"] = "refine";
+  figures["span_mm"] = options.span_mm;
+  figures["radius_mm"] = options.radius_mm;
+  figures["scallop_mm"] = options.scallop_mm;
+  figures["model"] = options.model;
+  figures["coarsen"] = refine.coarsen;
+  print_bench_line(figures);
   return common::kExitOk;
 }
 
 }  // namespace
 
 void add_refine_bench(CLI::App& bench, CommandTable& table) {
-  auto options = std::make_shared<RefineBenchOptions>();
-  CLI::App* sub = bench.add_subcommand("refine", "Curvature, offset and local subdivision of a generated surface");
-  sub->add_option("--triangles", options->triangles, "Triangles of the generated dome (default 1000000)");
-  sub->add_option("--span", options->span_mm, "Width of the dome's square footprint, mm (default 100)");
-  sub->add_option("--radius", options->radius_mm, "Ball radius r, mm (default 4)");
-  sub->add_option("--scallop", options->scallop_mm, "Scallop height h, mm (default 0.01)");
-  sub->add_option("--model", options->model, "Interval model eq2 | eq3 | eq4 (default eq2)");
-  sub->add_option("--mode", options->mode, "paper | exact (default paper)");
-  sub->add_flag("--no-coarsen", options->no_coarsen, "Skip the coarsening of edges far below the interval");
-  sub->add_option("--vertex-limit", options->vertex_limit, "Offset vertex limit (default 20000000)");
-  table.push_back({sub, [options]() { return run_refine_bench(*options); }});
+  register_bench<RefineBenchOptions>(
+      bench, table, "refine", "Curvature, offset and local subdivision of a generated surface",
+      [](CLI::App& c, RefineBenchOptions& o) {
+        c.add_option("--triangles", o.triangles, "Triangles of the generated dome (default 1000000)");
+        c.add_option("--span", o.span_mm, "Width of the dome's square footprint, mm (default 100)");
+        c.add_option("--radius", o.radius_mm, "Ball radius r, mm (default 4)");
+        c.add_option("--scallop", o.scallop_mm, "Scallop height h, mm (default 0.01)");
+        c.add_option("--model", o.model, "Interval model eq2 | eq3 | eq4 (default eq2)");
+        c.add_option("--mode", o.mode, "paper | exact (default paper)");
+        c.add_flag("--no-coarsen", o.no_coarsen, "Skip the coarsening of edges far below the interval");
+        c.add_option("--vertex-limit", o.vertex_limit, "Offset vertex limit (default 20000000)");
+      },
+      run_refine_bench);
 }
 
 }  // namespace app

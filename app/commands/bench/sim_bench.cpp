@@ -9,16 +9,13 @@
 #include <termios.h>
 #include <unistd.h>
 
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <iostream>
-#include <memory>
-#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
+#include "app/commands/bench/bench_report.h"
 #include "app/commands/bench/bench_table.h"
 #include "common/atomic_file.h"
 #include "common/error.h"
@@ -104,7 +101,7 @@ int run_sim_bench(const SimBenchArgs& a) {
   tio.c_iflag |= IXON;  // the kernel obeys the control's XOFF
   ::tcsetattr(fd, TCSANOW, &tio);
 
-  const auto start = std::chrono::steady_clock::now();
+  const BenchClock timer;
   ProgramGenerator gen(static_cast<std::size_t>(a.megabytes * 1e6));
   std::string chunk;
   std::size_t sent = 0;
@@ -125,15 +122,15 @@ int run_sim_bench(const SimBenchArgs& a) {
   int status = 0;
   rusage usage{};
   ::wait4(pid, &status, 0, &usage);
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double seconds = timer.wall_s();
   const auto r = nlohmann::json::parse(common::read_file(report));
   std::filesystem::remove_all(dir);
-  nlohmann::json j = {{"bench", "sim"},
+  const nlohmann::json j = {{"bench", "sim"},
                       {"mode", a.mode},
                       {"program_bytes", sent},
                       {"blocks", gen.blocks()},
                       {"seconds", seconds},
-                      {"bytes_per_s", sent / seconds},
+                      {"bytes_per_s", per_second(static_cast<double>(sent), seconds)},
                       {"sim_peak_rss_kb", usage.ru_maxrss},
                       {"sim_cpu_s", usage.ru_utime.tv_sec + usage.ru_utime.tv_usec / 1e6 + usage.ru_stime.tv_sec +
                                         usage.ru_stime.tv_usec / 1e6},
@@ -145,21 +142,23 @@ int run_sim_bench(const SimBenchArgs& a) {
                       {"alarms", r["alarms"]},
                       {"buffer_max_level_bytes", r["buffer"]["max_level_bytes"]},
                       {"line_lost", lost}};
-  std::cout << j.dump() << std::endl;
+  print_bench_line(j);
   return r["state"] == "done" && !lost ? common::kExitOk : common::kExitRuntime;
 }
 
 }  // namespace
 
 void add_sim_bench(CLI::App& bench, CommandTable& table) {
-  CLI::App* sub = bench.add_subcommand("sim", "Simulator memory and rate on a large program");
-  auto args = std::make_shared<SimBenchArgs>();
-  sub->add_option("--megabytes", args->megabytes, "Size of the generated program (MB; default 200)");
-  sub->add_option("--baud", args->baud, "Wire rate given to the simulator (default 100000000)");
-  sub->add_option("--speed", args->speed, "Simulator --speed (default 1000)");
-  sub->add_option("--mode", args->mode, "Simulator --mode: execute (default) or receive")
-      ->check(CLI::IsMember({"execute", "receive"}));
-  table.push_back({sub, [args]() { return run_sim_bench(*args); }});
+  register_bench<SimBenchArgs>(
+      bench, table, "sim", "Simulator memory and rate on a large program",
+      [](CLI::App& c, SimBenchArgs& a) {
+        c.add_option("--megabytes", a.megabytes, "Size of the generated program (MB; default 200)");
+        c.add_option("--baud", a.baud, "Wire rate given to the simulator (default 100000000)");
+        c.add_option("--speed", a.speed, "Simulator --speed (default 1000)");
+        c.add_option("--mode", a.mode, "Simulator --mode: execute (default) or receive")
+            ->check(CLI::IsMember({"execute", "receive"}));
+      },
+      run_sim_bench);
 }
 
 }  // namespace app

@@ -8,11 +8,10 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
-#include <iostream>
-#include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
 
+#include "app/commands/bench/bench_report.h"
 #include "app/commands/bench/bench_table.h"
 #include "common/error.h"
 #include "dnc/stream/stream_request.h"
@@ -75,12 +74,12 @@ int run(const BenchOptions& o) {
     const dnc::StreamOutcome out = dnc::run_stream(request);
     int status = 0;
     ::waitpid(pid, &status, 0);
-    nlohmann::json j = {{"baud", baud}, {"status", dnc::to_string(out.status)}, {"bytes", out.wire_bytes},
+    const nlohmann::json j = {{"baud", baud}, {"status", dnc::to_string(out.status)}, {"bytes", out.wire_bytes},
                         {"seconds", out.seconds}, {"line_bytes_per_s", request.port.line_bytes_per_s()},
                         {"bytes_per_s", out.bytes_per_s}, {"line_efficiency", out.line_efficiency},
-                        {"cpu_s", out.cpu_s}, {"cpu_percent", out.seconds > 0 ? 100.0 * out.cpu_s / out.seconds : 0},
+                        {"cpu_s", out.cpu_s}, {"cpu_percent", 100.0 * per_second(out.cpu_s, out.seconds)},
                         {"xoff", out.xoff_count}};
-    std::cout << j.dump() << std::endl;
+    print_bench_line(j);
   }
   std::filesystem::remove_all(dir);
   return common::kExitOk;
@@ -89,11 +88,13 @@ int run(const BenchOptions& o) {
 }  // namespace
 
 void add_stream_bench(CLI::App& bench, CommandTable& table) {
-  auto o = std::make_shared<BenchOptions>();
-  CLI::App* sub = bench.add_subcommand("stream", "Streaming efficiency and CPU per baud rate (against the simulator)");
-  sub->add_option("--baud", o->bauds, "Baud rates to measure (repeatable)");
-  sub->add_option("--seconds", o->seconds, "Line time per baud rate (program size = line rate x seconds)");
-  table.push_back({sub, [o]() { return run(*o); }});
+  register_bench<BenchOptions>(
+      bench, table, "stream", "Streaming efficiency and CPU per baud rate (against the simulator)",
+      [](CLI::App& c, BenchOptions& o) {
+        c.add_option("--baud", o.bauds, "Baud rates to measure (repeatable)");
+        c.add_option("--seconds", o.seconds, "Line time per baud rate (program size = line rate x seconds)");
+      },
+      run);
 }
 
 }  // namespace app

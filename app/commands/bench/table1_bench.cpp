@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "app/commands/bench/bench_report.h"
 #include "app/commands/bench/bench_table.h"
 #include "common/atomic_file.h"
 #include "common/error.h"
@@ -55,10 +56,6 @@ struct Row {
   double plan_seconds = 0;
   engine::VerifyResult verify;
 };
-
-double seconds_since(std::chrono::steady_clock::time_point t) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
-}
 
 std::string fixed(double v, int decimals) {
   char b[64];
@@ -246,7 +243,7 @@ int run_table1(const Table1Options& o) {
                                    {"within_allowance_pct", r.verify.stats.within_allowance_pct},
                                    {"retracts", r.plan.retracts}, {"planning_seconds", r.plan_seconds},
                                    {"verify_seconds", r.verify.seconds}};
-      std::cout << line.dump() << std::endl;
+      print_bench_line(line);
     }
     all.emplace_back(&c, std::move(rows));
     // Rewritten after every surface, so a long run leaves the finished surfaces on disk.

@@ -2,12 +2,9 @@
 // z = sqrt(80^2 - x^2 - y^2) - 80, the dome of make_named_surface) of --moves short moves over a 100 x 100 mm
 // part is cut into a --cells x --cells grid with a ball of --radius on --threads threads; one JSON line.
 // Target (issue 6): 1000 x 1000 cells, 1,000,000 moves, under 10 s on 2 cores.
-#include <chrono>
 #include <cmath>
-#include <ctime>
-#include <iostream>
-#include <nlohmann/json.hpp>
 
+#include "app/commands/bench/bench_report.h"
 #include "app/commands/bench/bench_table.h"
 #include "common/error.h"
 #include "engine/verify/zmap_cutter.h"
@@ -34,8 +31,7 @@ int run_zmap_bench(const ZMapBenchOptions& o) {
   const engine::BallCutter ball(o.radius_mm);
   const long per_row = o.moves / o.rows;
   const double step = 2 * half / per_row, spacing = 2 * half / (o.rows - 1);
-  const auto started = std::chrono::steady_clock::now();
-  const std::clock_t cpu_started = std::clock();
+  const BenchClock timer;
   engine::ZMapCutter cutter(map, ball, o.threads);
   cutter.begin({-half, -half, 20});
   cutter.move(engine::rapid_to({-half, -half, dome_mm(-half, -half) + 1}));
@@ -47,39 +43,41 @@ int run_zmap_bench(const ZMapBenchOptions& o) {
     }
   }
   cutter.end();
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   // CPU time of all threads: the figure that does not depend on what else shares the cores.
-  const double cpu_seconds = static_cast<double>(std::clock() - cpu_started) / CLOCKS_PER_SEC;
+  const double seconds = timer.wall_s(), cpu_seconds = timer.cpu_s();
   std::size_t reached = 0;
   for (int j = 0; j < map.grid().cells_y; ++j) {
     for (int i = 0; i < map.grid().cells_x; ++i) reached += map.reached(i, j) ? 1 : 0;
   }
-  nlohmann::json out = {{"bench", "zmap"},
-                        {"moves", cutter.totals().moves},
-                        {"cells", map.grid().cell_count()},
-                        {"grid_mm", map.grid().cell_mm},
-                        {"radius_mm", o.radius_mm},
-                        {"threads", o.threads},
-                        {"feed_length_mm", cutter.totals().feed_length_mm},
-                        {"reached_pct", 100.0 * reached / map.grid().cell_count()},
-                        {"seconds", seconds},
-                        {"cpu_seconds", cpu_seconds},
-                        {"moves_per_s", cutter.totals().moves / seconds}};
-  std::cout << out.dump() << "\n";
+  const nlohmann::json figures = {
+      {"bench", "zmap"},
+      {"moves", cutter.totals().moves},
+      {"cells", map.grid().cell_count()},
+      {"grid_mm", map.grid().cell_mm},
+      {"radius_mm", o.radius_mm},
+      {"threads", o.threads},
+      {"feed_length_mm", cutter.totals().feed_length_mm},
+      {"reached_pct", 100.0 * reached / map.grid().cell_count()},
+      {"seconds", seconds},
+      {"cpu_seconds", cpu_seconds},
+      {"moves_per_s", per_second(static_cast<double>(cutter.totals().moves), seconds)}};
+  print_bench_line(figures);
   return common::kExitOk;
 }
 
 }  // namespace
 
 void add_zmap_bench(CLI::App& bench, CommandTable& table) {
-  auto options = std::make_shared<ZMapBenchOptions>();
-  CLI::App* sub = bench.add_subcommand("zmap", "Cut a generated program into a Z-map");
-  sub->add_option("--moves", options->moves, "Number of feed moves in the program")->capture_default_str();
-  sub->add_option("--cells", options->cells, "Grid cells per side of the 100 mm part")->capture_default_str();
-  sub->add_option("--radius", options->radius_mm, "Ball radius in mm")->capture_default_str();
-  sub->add_option("--threads", options->threads, "Threads cutting the map")->capture_default_str();
-  sub->add_option("--rows", options->rows, "Zig-zag rows of the program")->capture_default_str();
-  table.push_back({sub, [options]() { return run_zmap_bench(*options); }});
+  register_bench<ZMapBenchOptions>(
+      bench, table, "zmap", "Cut a generated program into a Z-map",
+      [](CLI::App& c, ZMapBenchOptions& o) {
+        c.add_option("--moves", o.moves, "Number of feed moves in the program")->capture_default_str();
+        c.add_option("--cells", o.cells, "Grid cells per side of the 100 mm part")->capture_default_str();
+        c.add_option("--radius", o.radius_mm, "Ball radius in mm")->capture_default_str();
+        c.add_option("--threads", o.threads, "Threads cutting the map")->capture_default_str();
+        c.add_option("--rows", o.rows, "Zig-zag rows of the program")->capture_default_str();
+      },
+      run_zmap_bench);
 }
 
 }  // namespace app
