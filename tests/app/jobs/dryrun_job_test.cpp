@@ -24,43 +24,34 @@ json read_json(const std::filesystem::path& p) {
   return json::parse(in);
 }
 
+// z = height(x, y) over the square |x|, |y| <= half_width_mm (cells x cells), written to DIR/<name>.stl.
+std::filesystem::path write_part(const test_support::TempDir& dir, const std::string& name, double half_width_mm,
+                                 int cells, const engine::HeightFunction& height, const engine::CellFilter& keep = {}) {
+  engine::GridSpec grid;
+  grid.x_min_mm = grid.y_min_mm = -half_width_mm;
+  grid.x_max_mm = grid.y_max_mm = half_width_mm;
+  grid.cells_x = grid.cells_y = cells;
+  const auto path = dir.path() / (name + ".stl");
+  engine::write_mesh(engine::make_height_field_mesh(height, grid, keep), path);
+  return path;
+}
+
 // A 40 mm gentle dome: quick to plan and stream.
 std::filesystem::path write_dome(const test_support::TempDir& dir) {
-  engine::GridSpec grid;
-  grid.x_min_mm = grid.y_min_mm = -20;
-  grid.x_max_mm = grid.y_max_mm = 20;
-  grid.cells_x = grid.cells_y = 30;
-  const auto mesh = engine::make_height_field_mesh(
-      [](double x, double y) { return std::sqrt(std::max(0.0, 6400.0 - x * x - y * y)) - 80.0; }, grid);
-  const auto path = dir.path() / "dome.stl";
-  engine::write_mesh(mesh, path);
-  return path;
+  return write_part(dir, "dome", 20, 30,
+                    [](double x, double y) { return std::sqrt(std::max(0.0, 6400.0 - x * x - y * y)) - 80.0; });
 }
 
 // A 40 mm saddle with a round hole: concave and convex at once, and an inner boundary.
 std::filesystem::path write_holed_saddle(const test_support::TempDir& dir) {
-  engine::GridSpec grid;
-  grid.x_min_mm = grid.y_min_mm = -20;
-  grid.x_max_mm = grid.y_max_mm = 20;
-  grid.cells_x = grid.cells_y = 30;
-  const auto mesh = engine::make_height_field_mesh([](double x, double y) { return (x * x - y * y) / 160.0; }, grid,
-                                                   [](double x, double y) { return x * x + y * y > 36.0; });
-  const auto path = dir.path() / "holed-saddle.stl";
-  engine::write_mesh(mesh, path);
-  return path;
+  return write_part(dir, "holed-saddle", 20, 30, [](double x, double y) { return (x * x - y * y) / 160.0; },
+                    [](double x, double y) { return x * x + y * y > 36.0; });
 }
 
 // A 40 mm wave z = 3 sin(x/7) cos(y/9): crests, troughs and saddles, nothing like the dome or the saddle.
 std::filesystem::path write_wave(const test_support::TempDir& dir) {
-  engine::GridSpec grid;
-  grid.x_min_mm = grid.y_min_mm = -20;
-  grid.x_max_mm = grid.y_max_mm = 20;
-  grid.cells_x = grid.cells_y = 30;
-  const auto mesh = engine::make_height_field_mesh(
-      [](double x, double y) { return 3.0 * std::sin(x / 7.0) * std::cos(y / 9.0); }, grid);
-  const auto path = dir.path() / "wave.stl";
-  engine::write_mesh(mesh, path);
-  return path;
+  return write_part(dir, "wave", 20, 30,
+                    [](double x, double y) { return 3.0 * std::sin(x / 7.0) * std::cos(y / 9.0); });
 }
 
 // The bundled port profile with another baud rate, written into `dir`.
@@ -157,13 +148,7 @@ TEST(DryrunJob, ControllerResetIsResumedAndThePartStillVerifies) {
 // The line-rate warning judges the rate the dry run streams at (--baud), not the port profile's baud.
 TEST(DryrunJob, LineRateWarningJudgesTheBaudOfTheDryRun) {
   test_support::TempDir dir;
-  engine::GridSpec grid;
-  grid.x_min_mm = grid.y_min_mm = -8;
-  grid.x_max_mm = grid.y_max_mm = 8;
-  grid.cells_x = grid.cells_y = 8;
-  const auto mesh = dir.path() / "cap.stl";
-  engine::write_mesh(engine::make_height_field_mesh([](double x, double y) { return -(x * x + y * y) / 100.0; }, grid),
-                     mesh);
+  const auto mesh = write_part(dir, "cap", 8, 8, [](double x, double y) { return -(x * x + y * y) / 100.0; });
   const auto slow_port = write_port_profile(dir, 1200);
   const std::string plan_options = " --radius 3 --scallop 0.05 --port-profile " + slow_port.string();
 
