@@ -24,17 +24,14 @@ struct RunArgs {
 
 int run_job(RunArgs a) {
   if (a.plan.output.empty()) a.plan.output = std::filesystem::path(a.plan.mesh).stem().string() + ".mpf";
+  a.plan.baud = a.baud;  // the line-rate warning is judged at the rate the job streams at
   const PlanJobResult plan = run_plan_job(a.plan);
   std::cout << plan_summary_line(plan.summary) << "\n";
 
   dnc::StreamRequest request;
   request.program = a.plan.output;
   request.device = a.device;
-  request.port = plan.port;
-  if (a.baud) {
-    if (!common::is_standard_baud(*a.baud)) throw common::InputError("--baud " + std::to_string(*a.baud) + ": not a standard rate");
-    request.port.baud = *a.baud;
-  }
+  request.port = plan.port;  // with --baud applied (run_plan_job checks it is a standard rate)
   if (a.handshake)
     request.port.handshake = *a.handshake == "rtscts" ? common::Handshake::RtsCts
                              : *a.handshake == "none" ? common::Handshake::None

@@ -1,9 +1,12 @@
 #include "engine/offset/refine_offset.h"
 
 #include <chrono>
+#include <cmath>
 #include <limits>
 #include <optional>
 #include <sstream>
+
+#include <spdlog/spdlog.h>
 
 #include "common/error.h"
 #include "engine/offset/exact_snap.h"
@@ -36,8 +39,10 @@ void check_options(const RefineOptions& options, const CutterLocator* locator) {
 // The exact CL surface for remeshing: the drop-cutter's position and contact, with the interval of the
 // contact's design face (the smallest of its three vertices', so a required interval is never overstated).
 SurfaceSampler exact_sampler(const CutterLocator& locator, const TriMesh& design_mesh, const VertexIntervals& intervals) {
-  return [&locator, &design_mesh, &intervals](double x_mm, double y_mm) -> std::optional<SurfaceSample> {
-    const auto location = locator.locate(x_mm, y_mm);
+  return [&locator, &design_mesh, &intervals](double x_mm, double y_mm,
+                                              double floor_cl_z_mm) -> std::optional<SurfaceSample> {
+    const auto location = std::isfinite(floor_cl_z_mm) ? locator.locate_above(x_mm, y_mm, floor_cl_z_mm)
+                                                        : locator.locate(x_mm, y_mm);
     if (!location || location->face < 0 || location->face >= static_cast<std::int64_t>(design_mesh.n_faces()))
       return std::nullopt;
     SurfaceSample sample;
@@ -104,11 +109,15 @@ RefinedOffset refine_offset_mesh(const TriMesh& design_mesh, const RefineOptions
       stage = Clock::now();
       RemeshOptions remesh_options;
       remesh_options.vertex_limit = options.vertex_limit;
+      remesh_options.ball_radius_mm = options.radius_mm;
       const RemeshResult remeshed =
           remesh_towards_interval(list, exact_sampler(*locator, design_mesh, intervals), remesh_options);
       stats.remesh_vertices_in = remeshed.vertices_before;
       stats.remesh_vertices_out = remeshed.vertices_after;
       stats.remesh_s = seconds_since(stage);
+      spdlog::debug("remesh: {} -> {} vertices in {} passes ({} splits, {} collapses, {} flips, {} moves), {:.3f} s",
+                    remeshed.vertices_before, remeshed.vertices_after, remeshed.passes, remeshed.splits,
+                    remeshed.collapses, remeshed.flips, remeshed.moves, stats.remesh_s);
     }
   }
 

@@ -32,8 +32,10 @@ struct SurfaceSample {
   bool concave_unreachable = false;
 };
 
-/// The CL surface at (x, y), or nothing where the ball touches nothing. Must be safe to call from two threads.
-using SurfaceSampler = std::function<std::optional<SurfaceSample>(double x_mm, double y_mm)>;
+/// The CL surface at (x, y), or nothing where the ball touches nothing; floor_cl_z_mm is a lower bound on the
+/// answer's CL height (-inf when none is known) that a drop-cutter can use to search less. Must be safe to call
+/// from two threads.
+using SurfaceSampler = std::function<std::optional<SurfaceSample>(double x_mm, double y_mm, double floor_cl_z_mm)>;
 
 struct RemeshOptions {
   double split_ratio = 1.0;
@@ -45,6 +47,7 @@ struct RemeshOptions {
   int max_passes = 12;
   std::size_t vertex_limit = 5000000;  // InputError when splits would pass it
   int threads = 2;                     // for the samples of a pass
+  double ball_radius_mm = 0;           // > 0: samples get floors (the ball cannot sit below a known contact)
 };
 
 struct RemeshResult {
