@@ -59,4 +59,31 @@ SnapStats snap_to_exact(TriangleList& list, const CutterLocator& locator, std::v
   return total;
 }
 
+SnapStats resample_all(TriangleList& list, const SurfaceSampler& sampler) {
+  const std::size_t n = list.vertex_count();
+  std::vector<std::optional<SurfaceSample>> samples(n);
+  auto work = [&](std::size_t first, std::size_t stride) {
+    for (std::size_t v = first; v < n; v += stride) samples[v] = sampler(list.cl_points[v][0], list.cl_points[v][1]);
+  };
+  std::thread helper(work, 1, 2);
+  work(0, 2);
+  helper.join();
+  SnapStats stats;
+  for (std::size_t v = 0; v < n; ++v) {
+    if (!samples[v]) {
+      ++stats.unreachable;
+      continue;
+    }
+    const SurfaceSample& s = *samples[v];
+    stats.max_move_mm = std::max(stats.max_move_mm, (s.cl_point - list.cl_points[v]).norm());
+    list.cl_points[v] = s.cl_point;
+    list.contacts[v] = s.contact;
+    list.interval_mm[v] = s.interval_mm;
+    list.curvature_radius_mm[v] = s.curvature_radius_mm;
+    list.concave_unreachable[v] = s.concave_unreachable ? 1 : 0;
+    ++stats.snapped;
+  }
+  return stats;
+}
+
 }  // namespace engine

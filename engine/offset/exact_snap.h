@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "engine/offset/cutter_locator.h"
+#include "engine/subdivide/remesh.h"
 #include "engine/subdivide/triangle_list.h"
 
 namespace engine {
@@ -22,5 +23,9 @@ struct SnapStats {
 /// less a 1e-6 mm margin).
 SnapStats snap_to_exact(TriangleList& list, const CutterLocator& locator, std::vector<std::uint8_t>* only,
                         bool paper_offset_floor = false);
+
+/// Re-samples every vertex at its (x, y): CL point, contact, interval, curvature and flag all from `sampler`;
+/// a vertex the sampler misses keeps its values and is counted unreachable. Two threads.
+SnapStats resample_all(TriangleList& list, const SurfaceSampler& sampler);
 
 }  // namespace engine

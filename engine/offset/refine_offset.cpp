@@ -9,6 +9,7 @@
 #include <spdlog/spdlog.h>
 
 #include "common/error.h"
+#include "engine/offset/cl_surface_interpolator.h"
 #include "engine/offset/exact_snap.h"
 #include "engine/offset/offset_vertices.h"
 #include "engine/offset/refine_stats.h"
@@ -39,10 +40,8 @@ void check_options(const RefineOptions& options, const CutterLocator* locator) {
 // The exact CL surface for remeshing: the drop-cutter's position and contact, with the interval of the
 // contact's design face (the smallest of its three vertices', so a required interval is never overstated).
 SurfaceSampler exact_sampler(const CutterLocator& locator, const TriMesh& design_mesh, const VertexIntervals& intervals) {
-  return [&locator, &design_mesh, &intervals](double x_mm, double y_mm,
-                                              double floor_cl_z_mm) -> std::optional<SurfaceSample> {
-    const auto location = std::isfinite(floor_cl_z_mm) ? locator.locate_above(x_mm, y_mm, floor_cl_z_mm)
-                                                        : locator.locate(x_mm, y_mm);
+  return [&locator, &design_mesh, &intervals](double x_mm, double y_mm) -> std::optional<SurfaceSample> {
+    const auto location = locator.locate(x_mm, y_mm);
     if (!location || location->face < 0 || location->face >= static_cast<std::int64_t>(design_mesh.n_faces()))
       return std::nullopt;
     SurfaceSample sample;
@@ -59,6 +58,28 @@ SurfaceSampler exact_sampler(const CutterLocator& locator, const TriMesh& design
     }
     return sample;
   };
+}
+
+// Remeshes the exact CL mesh towards the interval (remesh.h) on a linear stand-in of itself, then re-drops
+// every vertex: the remesher's many samples cost a fraction of a drop each, and the result is exact again.
+void remesh_exact(TriangleList& list, const CutterLocator& locator, const TriMesh& design_mesh,
+                  const VertexIntervals& intervals, const RefineOptions& options, RefineStats* stats) {
+  const auto stage = Clock::now();
+  RemeshOptions remesh_options;
+  remesh_options.vertex_limit = options.vertex_limit;
+  const ClSurfaceInterpolator stand_in(list);
+  const SurfaceSampler interpolated = [&stand_in](double x, double y) { return stand_in.sample(x, y); };
+  const RemeshResult remeshed = remesh_towards_interval(list, interpolated, remesh_options);
+  stats->remesh_vertices_in = remeshed.vertices_before;
+  stats->remesh_vertices_out = remeshed.vertices_after;
+  stats->remesh_s = seconds_since(stage);
+  spdlog::debug("remesh: {} -> {} vertices in {} passes ({} splits, {} collapses, {} flips, {} moves), {:.3f} s",
+                remeshed.vertices_before, remeshed.vertices_after, remeshed.passes, remeshed.splits,
+                remeshed.collapses, remeshed.flips, remeshed.moves, stats->remesh_s);
+  const auto drop_stage = Clock::now();
+  const SnapStats snap = resample_all(list, exact_sampler(locator, design_mesh, intervals));
+  stats->unreachable_vertices += snap.unreachable;
+  stats->exact_s += seconds_since(drop_stage);
 }
 
 }  // namespace
@@ -105,20 +126,7 @@ RefinedOffset refine_offset_mesh(const TriMesh& design_mesh, const RefineOptions
     stats.offset_vs_exact_max_mm = snap.max_move_mm;
     stats.unreachable_vertices = snap.unreachable;
     stats.exact_s += seconds_since(stage);
-    if (options.coarsen) {
-      stage = Clock::now();
-      RemeshOptions remesh_options;
-      remesh_options.vertex_limit = options.vertex_limit;
-      remesh_options.ball_radius_mm = options.radius_mm;
-      const RemeshResult remeshed =
-          remesh_towards_interval(list, exact_sampler(*locator, design_mesh, intervals), remesh_options);
-      stats.remesh_vertices_in = remeshed.vertices_before;
-      stats.remesh_vertices_out = remeshed.vertices_after;
-      stats.remesh_s = seconds_since(stage);
-      spdlog::debug("remesh: {} -> {} vertices in {} passes ({} splits, {} collapses, {} flips, {} moves), {:.3f} s",
-                    remeshed.vertices_before, remeshed.vertices_after, remeshed.passes, remeshed.splits,
-                    remeshed.collapses, remeshed.flips, remeshed.moves, stats.remesh_s);
-    }
+    if (options.coarsen) remesh_exact(list, *locator, design_mesh, intervals, options, &stats);
   }
 
   LocalLoopOptions loop_options;

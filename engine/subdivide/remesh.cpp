@@ -2,8 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <initializer_list>
-#include <limits>
 #include <thread>
 #include <vector>
 
@@ -18,22 +16,16 @@ using EdgeHandle = TriMesh::EdgeHandle;
 using Point = OpenMesh::Vec3d;
 
 constexpr double kNegligibleMove = 0.02;   // of the vertex's interval
-constexpr double kFloorSlack = 1e-7;        // mm below a floor, for rounding in the drop
 constexpr double kSettledFraction = 0.005;  // of the vertices: splits + collapses of a settled pass
 
 // Samples at many (x, y) at once on `threads` threads (a drop on a dense mesh costs microseconds).
-struct SampleRequest {
-  Point at;
-  double floor_cl_z_mm;
-};
-
 std::vector<std::optional<SurfaceSample>> sample_all(const SurfaceSampler& sampler,
-                                                     const std::vector<SampleRequest>& requests, int threads) {
+                                                     const std::vector<Point>& requests, int threads) {
   std::vector<std::optional<SurfaceSample>> out(requests.size());
   const std::size_t stride = requests.size() > 64 ? static_cast<std::size_t>(std::max(threads, 1)) : 1;
   auto work = [&](std::size_t first) {
     for (std::size_t i = first; i < requests.size(); i += stride)
-      out[i] = sampler(requests[i].at[0], requests[i].at[1], requests[i].floor_cl_z_mm);
+      out[i] = sampler(requests[i][0], requests[i][1]);
   };
   std::vector<std::thread> pool;
   for (std::size_t t = 1; t < stride; ++t) pool.emplace_back(work, t);
@@ -59,7 +51,7 @@ class Remesher {
   // STEP 1: every edge over split_ratio is split at a sample below its XY midpoint.
   std::size_t split_long_edges() {
     std::vector<EdgeHandle> edges;
-    std::vector<SampleRequest> midpoints;
+    std::vector<Point> midpoints;
     for (const auto edge : mesh_.edges()) {
       const VertexHandle va = mesh_.from_vertex_handle(mesh_.halfedge_handle(edge, 0));
       const VertexHandle vb = mesh_.to_vertex_handle(mesh_.halfedge_handle(edge, 0));
@@ -67,7 +59,7 @@ class Remesher {
       if (edge_over_interval(list_, a, b) <= options_.split_ratio || !edge_is_long(list_, a, b)) continue;
       edges.push_back(edge);
       const Point mid = (list_.cl_points[a] + list_.cl_points[b]) * 0.5;
-      midpoints.push_back({mid, floor_at(mid, {va, vb})});
+      midpoints.push_back(mid);
     }
     if (list_.vertex_count() + edges.size() > options_.vertex_limit)
       throw common::InputError("remeshing needs more than vertex_limit = " + std::to_string(options_.vertex_limit) +
@@ -92,7 +84,7 @@ class Remesher {
       VertexHandle from, to;
     };
     std::vector<Candidate> interior;
-    std::vector<SampleRequest> midpoints;
+    std::vector<Point> midpoints;
     for (const auto edge : mesh_.edges()) {
       const auto h = mesh_.halfedge_handle(edge, 0);
       const VertexHandle a = mesh_.from_vertex_handle(h), b = mesh_.to_vertex_handle(h);
@@ -100,7 +92,7 @@ class Remesher {
       if (edge_over_interval(list_, index(a), index(b)) >= options_.collapse_ratio) continue;
       interior.push_back({edge, a, b});
       const Point mid = (mesh_.point(a) + mesh_.point(b)) * 0.5;
-      midpoints.push_back({mid, floor_at(mid, {a, b})});
+      midpoints.push_back(mid);
     }
     const auto samples = sample_all(sampler_, midpoints, options_.threads);
     std::vector<std::uint8_t> touched(list_.vertex_count(), 0);
@@ -159,7 +151,7 @@ class Remesher {
   // STEP 4: interior vertices relaxed towards their ring's centroid, each move re-sampled and checked.
   std::size_t relax_vertices() {
     std::vector<VertexHandle> movable;
-    std::vector<SampleRequest> targets;
+    std::vector<Point> targets;
     for (const auto v : mesh_.vertices()) {
       if (mesh_.is_boundary(v) || mesh_.valence(v) < 3) continue;
       Point centroid(0, 0, 0), normal(0, 0, 0);
@@ -177,10 +169,7 @@ class Remesher {
       // A vertex already near its centroid is left alone: the drop it would cost changes almost nothing.
       if (options_.relax_step * step.norm() < kNegligibleMove * list_.interval_mm[index(v)]) continue;
       movable.push_back(v);
-      const Point target = p + options_.relax_step * step;
-      double floor = floor_at(target, {v});
-      for (const auto w : mesh_.vv_range(v)) floor = std::max(floor, floor_at(target, {w}));
-      targets.push_back({target, floor});
+      targets.push_back(p + options_.relax_step * step);
     }
     const auto samples = sample_all(sampler_, targets, options_.threads);
     std::size_t moves = 0;
@@ -192,20 +181,6 @@ class Remesher {
 
  private:
   static std::uint32_t index(VertexHandle v) { return static_cast<std::uint32_t>(v.idx()); }
-
-  // A lower bound on the CL height at `at`: the ball cannot sit below a design point within its reach, and the
-  // contacts of nearby vertices are such points. -inf when no radius is known or none is in reach.
-  double floor_at(const Point& at, std::initializer_list<VertexHandle> near) const {
-    double floor = -std::numeric_limits<double>::infinity();
-    const double r = options_.ball_radius_mm;
-    if (!(r > 0)) return floor;
-    for (const VertexHandle v : near) {
-      const Point& c = list_.contacts[index(v)];
-      const double d2 = (at[0] - c[0]) * (at[0] - c[0]) + (at[1] - c[1]) * (at[1] - c[1]);
-      if (d2 < r * r) floor = std::max(floor, c[2] + std::sqrt(r * r - d2) - kFloorSlack);
-    }
-    return floor;
-  }
 
   double worst_ring_measure(VertexHandle v) const {
     double worst = 0;

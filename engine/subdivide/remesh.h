@@ -12,8 +12,8 @@
 //     relax    interior vertices a step towards their ring's centroid in the tangent plane, re-sampled on
 //              the surface; kept only if no ring edge gets worse than max_ratio and no face folds
 //
-// Every vertex is a sample of the SurfaceSampler (for the planner: the drop-cutter, with the interval of the
-// contact's design face), so every CL point stays an exact, non-gouging cutter location. Boundary vertices never
+// Every vertex is a sample of the SurfaceSampler or an unmoved input vertex (for the planner: a linear stand-in
+// of the exact CL mesh, after which the offset stage re-drops every vertex; see refine_offset.cpp). Boundary vertices never
 // move (splits and boundary collapses keep the outline within boundary_tolerance_mm). Known limits: edges left
 // over split_ratio where a sample fails (no contact) are left to the caller's local subdivision.
 #include <cstddef>
@@ -32,10 +32,8 @@ struct SurfaceSample {
   bool concave_unreachable = false;
 };
 
-/// The CL surface at (x, y), or nothing where the ball touches nothing; floor_cl_z_mm is a lower bound on the
-/// answer's CL height (-inf when none is known) that a drop-cutter can use to search less. Must be safe to call
-/// from two threads.
-using SurfaceSampler = std::function<std::optional<SurfaceSample>(double x_mm, double y_mm, double floor_cl_z_mm)>;
+/// The CL surface at (x, y), or nothing where the ball touches nothing. Must be safe to call from two threads.
+using SurfaceSampler = std::function<std::optional<SurfaceSample>(double x_mm, double y_mm)>;
 
 struct RemeshOptions {
   double split_ratio = 1.0;
@@ -47,7 +45,6 @@ struct RemeshOptions {
   int max_passes = 12;
   std::size_t vertex_limit = 5000000;  // InputError when splits would pass it
   int threads = 2;                     // for the samples of a pass
-  double ball_radius_mm = 0;           // > 0: samples get floors (the ball cannot sit below a known contact)
 };
 
 struct RemeshResult {

@@ -207,12 +207,20 @@ std::string table_markdown(const std::vector<std::pair<const Case*, std::vector<
     const Row& widest = rows.back();
     const bool meets = spiral.verify.stats.max_undercut_mm <= c->allowance_mm;
     const bool no_gouge = spiral.verify.stats.max_overcut_mm <= spiral.verify.stats.gouge_tolerance_mm;
+    const bool parallel_meets = meets_allowance(widest);
+    const double ratio = spiral.plan.feed_length_mm / widest.plan.feed_length_mm;
+    const bool goal = meets && no_gouge && (!parallel_meets || ratio <= 1);
     md << "\nGoal check: spiral exact " << (meets ? "meets" : "does NOT meet") << " the allowance everywhere "
        << "(max under-cut " << fixed(spiral.verify.stats.max_undercut_mm, 4) << " mm), "
        << (no_gouge ? "no gouge beyond " : "gouges beyond ") << fixed(spiral.verify.stats.gouge_tolerance_mm, 3)
-       << " mm; its length is " << fixed(spiral.plan.feed_length_mm / widest.plan.feed_length_mm, 2)
-       << " x the widest parallel path that meets the allowance ("
-       << (spiral.plan.feed_length_mm <= widest.plan.feed_length_mm ? "goal met" : "goal NOT met") << ").\n\n";
+       << " mm; ";
+    if (parallel_meets) {
+      md << "its length is " << fixed(ratio, 2) << " x the widest parallel path that meets the allowance";
+    } else {  // nothing to be shorter than: no parallel spacing tried meets the allowance at all
+      md << "no parallel spacing tried meets the allowance (the narrowest, " << fixed(widest.spacing_mm, 3)
+         << " mm, still leaves " << fixed(widest.verify.stats.max_undercut_mm, 4) << " mm)";
+    }
+    md << " (" << (goal ? "goal met" : "goal NOT met") << ").\n\n";
   }
   return md.str();
 }

@@ -16,7 +16,7 @@ namespace {
 // sphere of radius 80 centred at z = -80): a sphere of radius R + r, contacts on the dome, L from Eq. 2.
 constexpr double kSphere = 80, kBall = 4, kScallop = 0.05;
 
-std::optional<engine::SurfaceSample> dome_sample(double x, double y, double floor_cl_z = -1e300) {
+std::optional<engine::SurfaceSample> dome_sample(double x, double y) {
   const double reach = kSphere + kBall;
   const double rr = reach * reach - x * x - y * y;
   if (rr < 0) return std::nullopt;
@@ -26,7 +26,6 @@ std::optional<engine::SurfaceSample> dome_sample(double x, double y, double floo
   s.contact = centre + (s.cl_point - centre) * (kSphere / reach);
   s.interval_mm = engine::path_interval_mm(kBall, kScallop, kSphere, engine::IntervalModel::exact_eq2);
   s.curvature_radius_mm = kSphere;
-  EXPECT_GE(s.cl_point[2], floor_cl_z) << "a floor above the surface at " << x << ", " << y;
   return s;
 }
 
@@ -68,9 +67,7 @@ TEST(Remesh, TakesADenseExactMeshTowardsTheIntervalWithEveryVertexOnTheSurface) 
   engine::TriangleList list = dense_dome(150);  // 0.4 mm cells against L ~ 1.3 mm
   const auto before = edge_ratios(list);
   const std::size_t vertices_before = list.vertex_count();
-  engine::RemeshOptions options;
-  options.ball_radius_mm = kBall;  // floors from nearby contacts: the sampler checks each is below the surface
-  const auto result = engine::remesh_towards_interval(list, dome_sample, options);
+  const auto result = engine::remesh_towards_interval(list, dome_sample, engine::RemeshOptions{});
   EXPECT_EQ(result.vertices_before, vertices_before);
   EXPECT_EQ(result.vertices_after, list.vertex_count());
   EXPECT_GT(result.collapses, 0u);
@@ -110,7 +107,7 @@ TEST(Remesh, SplitsEdgesOverTheIntervalOnTheSurface) {
 TEST(Remesh, ASamplerThatFindsNothingMovesNoVertex) {
   engine::TriangleList list = dense_dome(40);
   const engine::TriangleList original = list;
-  const auto nothing = [](double, double, double) -> std::optional<engine::SurfaceSample> { return std::nullopt; };
+  const auto nothing = [](double, double) -> std::optional<engine::SurfaceSample> { return std::nullopt; };
   const auto result = engine::remesh_towards_interval(list, nothing, engine::RemeshOptions{});
   EXPECT_EQ(result.splits + result.moves, 0u);
   for (std::size_t v = 0; v < list.vertex_count(); ++v) {  // survivors are original vertices, unmoved
