@@ -2,7 +2,7 @@
 // Remeshing of the exact CL surface towards the interval (beyond the paper). Coarsening (coarsen.h) only
 // collapses and leaves edges near L / 2 where the input already had them; a path through every vertex of such a
 // mesh is about 2 x area / L long. This is isotropic remeshing (Botsch and Kobbelt 2004) with the interval as
-// the target and the exact drop-cutter as the surface, so edges end up between about 0.6 L and L (median about 0.7-0.8 L):
+// the target and the exact drop-cutter as the surface, so edges end up between about 0.6 L and L (median about 0.7 L):
 //
 //   repeat until a pass splits and collapses fewer than 0.5 % of the vertices (at least 3, at most max_passes):
 //     split    edges over split_ratio (they exceed L): new vertex sampled at the XY midpoint
@@ -38,7 +38,9 @@ using SurfaceSampler = std::function<std::optional<SurfaceSample>(double x_mm, d
 struct RemeshOptions {
   double split_ratio = 1.0;
   double collapse_ratio = 0.7;
-  double max_ratio = 1.0;              // positions are exact already: no margin needed for a later re-drop
+  double max_ratio = 0.93;             // below 1: where the rows pass a triangle only at its corners, its centre
+                                       // (0.58 side away) keeps more than h; 0.93 held the Table 1 surfaces'
+                                       // worst spots within their allowance where 1.0 did not
   double max_normal_change_deg = 20;
   double boundary_tolerance_mm = 0.002;
   double relax_step = 0.5;             // fraction of the way to the tangential centroid

@@ -77,7 +77,7 @@ TEST(Remesh, TakesADenseExactMeshTowardsTheIntervalWithEveryVertexOnTheSurface) 
   EXPECT_LT(before[before.size() / 2], 0.45);
   EXPECT_GT(after[after.size() / 2], 0.65) << "median edge / interval after remeshing";
   EXPECT_LE(after.back(), 1.0 + 1e-12);
-  EXPECT_LT(list.vertex_count() * 4, vertices_before);
+  EXPECT_LT(list.vertex_count() * 3, vertices_before);
   for (std::size_t v = 0; v < list.vertex_count(); ++v) {  // every vertex an exact sample (or unmoved)
     const auto exact = dome_sample(list.cl_points[v][0], list.cl_points[v][1]);
     ASSERT_TRUE(exact);
