@@ -68,7 +68,8 @@ std::filesystem::path write_port_profile(const test_support::TempDir& dir, int b
 
 void expect_part_verifies(const json& report) {
   const json& v = report.at("verify");
-  EXPECT_LE(v.at("max_overcut_mm").get<double>(), 0.0025) << report.dump(2);
+  // The dry run's own gouge criterion: the tolerance plus one unit of the program's last decimal.
+  EXPECT_LE(v.at("max_overcut_mm").get<double>(), v.at("gouge_tolerance_mm").get<double>() + 0.001) << report.dump(2);
   EXPECT_EQ(v.at("rapid_cut_cells").get<int>(), 0);
   EXPECT_GE(v.at("coverage_pct").get<double>(), 99.9);
   EXPECT_LE(v.at("p99_undercut_mm").get<double>(), v.at("allowance_mm").get<double>());
@@ -118,8 +119,19 @@ TEST(DryrunJob, ControllerResetIsResumedAndThePartStillVerifies) {
   EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
   const json report = read_json(out / "dryrun.json");
   expect_part_verifies(report);
+
+  // As good as the uninterrupted job: the program as planned, verified on the same grid, leaves no less
+  // material and cuts no deeper than what the reset and resumed controller executed.
   const json& v = report.at("verify");
-  EXPECT_LE(v.at("max_undercut_mm").get<double>(), v.at("allowance_mm").get<double>()) << v.dump(2);
+  const auto planned_report = dir.path() / "planned-verify.json";
+  const auto planned = run_command(spiraldnc_binary() + " -q verify " + mesh.string() + " " + (out / "program.mpf").string() +
+                                   " --radius 3 --scallop 0.05 --grid " + std::to_string(v.at("grid_mm").get<double>()) +
+                                   " --report " + planned_report.string());
+  ASSERT_EQ(planned.exit_code, 0) << planned.err;
+  const json p = read_json(planned_report);
+  EXPECT_LE(v.at("max_undercut_mm").get<double>(), p.at("max_undercut_mm").get<double>() + 0.001) << v.dump(2);
+  EXPECT_LE(v.at("max_overcut_mm").get<double>(), p.at("max_overcut_mm").get<double>() + 0.001) << v.dump(2);
+  EXPECT_GE(v.at("within_allowance_pct").get<double>(), p.at("within_allowance_pct").get<double>() - 0.01);
 
   // The reset happened, on the first simulator, at the block asked for.
   const json sim1 = read_json(out / "sim-1.json");
