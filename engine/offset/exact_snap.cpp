@@ -59,17 +59,20 @@ SnapStats snap_to_exact(TriangleList& list, const CutterLocator& locator, std::v
   return total;
 }
 
-SnapStats resample_all(TriangleList& list, const SurfaceSampler& sampler) {
+SnapStats resample(TriangleList& list, const SurfaceSampler& sampler, const std::vector<std::uint8_t>* only) {
   const std::size_t n = list.vertex_count();
   std::vector<std::optional<SurfaceSample>> samples(n);
   auto work = [&](std::size_t first, std::size_t stride) {
-    for (std::size_t v = first; v < n; v += stride) samples[v] = sampler(list.cl_points[v][0], list.cl_points[v][1]);
+    for (std::size_t v = first; v < n; v += stride) {
+      if (only == nullptr || (*only)[v] != 0) samples[v] = sampler(list.cl_points[v][0], list.cl_points[v][1]);
+    }
   };
   std::thread helper(work, 1, 2);
   work(0, 2);
   helper.join();
   SnapStats stats;
   for (std::size_t v = 0; v < n; ++v) {
+    if (only != nullptr && (*only)[v] == 0) continue;
     if (!samples[v]) {
       ++stats.unreachable;
       continue;

@@ -24,8 +24,9 @@ struct SnapStats {
 SnapStats snap_to_exact(TriangleList& list, const CutterLocator& locator, std::vector<std::uint8_t>* only,
                         bool paper_offset_floor = false);
 
-/// Re-samples every vertex at its (x, y): CL point, contact, interval, curvature and flag all from `sampler`;
-/// a vertex the sampler misses keeps its values and is counted unreachable. Two threads.
-SnapStats resample_all(TriangleList& list, const SurfaceSampler& sampler);
+/// Re-samples every vertex v with (*only)[v] != 0 (every vertex when only is null) at its (x, y): CL point,
+/// contact, interval, curvature and flag all from `sampler`; a vertex the sampler misses keeps its values and is
+/// counted unreachable. Two threads.
+SnapStats resample(TriangleList& list, const SurfaceSampler& sampler, const std::vector<std::uint8_t>* only);
 
 }  // namespace engine

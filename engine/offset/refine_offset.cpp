@@ -1,6 +1,9 @@
 #include "engine/offset/refine_offset.h"
 
+#include <array>
+#include <bit>
 #include <chrono>
+#include <unordered_set>
 #include <cmath>
 #include <limits>
 #include <optional>
@@ -60,6 +63,15 @@ SurfaceSampler exact_sampler(const CutterLocator& locator, const TriMesh& design
   };
 }
 
+// A CL point's exact bit pattern, to tell vertices the remeshing left in place from moved or new ones.
+using PointKey = std::array<std::uint64_t, 3>;
+struct PointKeyHash {
+  std::size_t operator()(const PointKey& k) const { return k[0] * 0x9E3779B97F4A7C15ull ^ (k[1] + (k[2] << 7)); }
+};
+PointKey point_key(const OpenMesh::Vec3d& p) {
+  return {std::bit_cast<std::uint64_t>(p[0]), std::bit_cast<std::uint64_t>(p[1]), std::bit_cast<std::uint64_t>(p[2])};
+}
+
 // Remeshes the exact CL mesh towards the interval (remesh.h) on a linear stand-in of itself, then re-drops
 // every vertex: the remesher's many samples cost a fraction of a drop each, and the result is exact again.
 void remesh_exact(TriangleList& list, const CutterLocator& locator, const TriMesh& design_mesh,
@@ -68,6 +80,9 @@ void remesh_exact(TriangleList& list, const CutterLocator& locator, const TriMes
   RemeshOptions remesh_options;
   remesh_options.vertex_limit = options.vertex_limit;
   const ClSurfaceInterpolator stand_in(list);
+  std::unordered_set<PointKey, PointKeyHash> exact_points;
+  exact_points.reserve(list.vertex_count());
+  for (const auto& p : list.cl_points) exact_points.insert(point_key(p));
   const SurfaceSampler interpolated = [&stand_in](double x, double y) { return stand_in.sample(x, y); };
   const RemeshResult remeshed = remesh_towards_interval(list, interpolated, remesh_options);
   stats->remesh_vertices_in = remeshed.vertices_before;
@@ -76,8 +91,11 @@ void remesh_exact(TriangleList& list, const CutterLocator& locator, const TriMes
   spdlog::debug("remesh: {} -> {} vertices in {} passes ({} splits, {} collapses, {} flips, {} moves), {:.3f} s",
                 remeshed.vertices_before, remeshed.vertices_after, remeshed.passes, remeshed.splits,
                 remeshed.collapses, remeshed.flips, remeshed.moves, stats->remesh_s);
+  // Vertices the remeshing never moved are still where the drop-cutter put them: only the others are dropped.
   const auto drop_stage = Clock::now();
-  const SnapStats snap = resample_all(list, exact_sampler(locator, design_mesh, intervals));
+  std::vector<std::uint8_t> moved(list.vertex_count(), 1);
+  for (std::size_t v = 0; v < list.vertex_count(); ++v) moved[v] = exact_points.count(point_key(list.cl_points[v])) ? 0 : 1;
+  const SnapStats snap = resample(list, exact_sampler(locator, design_mesh, intervals), &moved);
   stats->unreachable_vertices += snap.unreachable;
   stats->exact_s += seconds_since(drop_stage);
 }
