@@ -11,6 +11,7 @@
 
 #include "common/atomic_file.h"
 #include "common/error.h"
+#include "engine/mesh/binary_stl_reader.h"
 #include "engine/mesh/soup_importer.h"
 #include "engine/mesh/stl_check.h"
 
@@ -52,7 +53,7 @@ void reject_non_finite_words(const std::filesystem::path& path, const std::strin
 
 }  // namespace
 
-SoupFile read_mesh_file(const std::filesystem::path& path) {
+SoupFile read_mesh_file(const std::filesystem::path& path, std::size_t vertex_limit) {
   const std::string name = path.string();
   std::error_code error;
   if (!std::filesystem::exists(path, error)) throw common::InputError(name + ": no such file");
@@ -63,17 +64,33 @@ SoupFile read_mesh_file(const std::filesystem::path& path) {
   if (std::filesystem::file_size(path, error) == 0) throw common::InputError(name + ": empty file");
 
   std::int64_t stl_triangles = -1;
-  bool binary_stl = false;
   if (ext == ".stl") {
-    const StlCheck check = check_stl_file(path);
+    const std::int64_t header_triangles = binary_stl_header_triangles(path);
+    // A surface has about half as many vertices as triangles (a closed genus-0 one exactly T/2 + 2, a disc
+    // more), so the header alone shows a file too large before its triangles are read.
+    if (vertex_limit > 0 && header_triangles >= 0 &&
+        static_cast<std::uint64_t>(header_triangles / 2 + 2) > vertex_limit)
+      throw common::InputError(name + ": binary STL of " + std::to_string(header_triangles) +
+                               " triangles means about " + std::to_string(header_triangles / 2 + 2) +
+                               " vertices, above vertex_limit " + std::to_string(vertex_limit) +
+                               " (machine profile [job] vertex_limit)");
+    const std::string bytes = common::read_file(path);
+    const StlCheck check = check_stl_bytes(bytes, name);
     stl_triangles = check.triangles;
-    binary_stl = check.binary;
+    if (check.binary) {
+      SoupFile file;
+      file.dropped_by_reader = read_binary_stl(bytes, file.soup);
+      const auto kept = static_cast<std::int64_t>(file.soup.triangles.size());
+      file.merged_by_reader = std::max<std::int64_t>(0, 3 * kept - static_cast<std::int64_t>(file.soup.points_mm.size()));
+      file.triangles_in = stl_triangles;
+      if (file.triangles_in == 0) throw common::InputError(name + ": empty mesh (no triangles)");
+      return file;
+    }
   }
-  if (!binary_stl) reject_non_finite_words(path, ext);
+  reject_non_finite_words(path, ext);
 
   SoupImporter importer;
   OpenMesh::IO::Options options;
-  if (binary_stl) options += OpenMesh::IO::Options::Binary;
   if (!OpenMesh::IO::IOManager().read(name, importer, options))
     throw common::InputError(name + ": cannot read as a " + ext.substr(1) + " mesh (unreadable or malformed)");
   if (importer.bad_indices() > 0)

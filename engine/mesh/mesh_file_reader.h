@@ -1,7 +1,8 @@
 #pragma once
-// Reading a mesh file into a triangle soup through OpenMesh::IO (STL ASCII/binary, OBJ, PLY, OFF), with
+// Reading a mesh file into a triangle soup (binary STL directly, ASCII STL, OBJ, PLY, OFF through OpenMesh::IO), with
 // the checks OpenMesh does not make: missing file, unknown extension, truncated binary STL, non-finite
 // coordinates, an empty mesh.
+#include <cstddef>
 #include <cstdint>
 #include <filesystem>
 
@@ -17,7 +18,8 @@ struct SoupFile {
 };
 
 /// Reads `path` (format by extension, any case). Throws common::InputError with one line naming the file:
-/// missing/unreadable, unknown extension, unparsable, truncated binary STL, non-finite coordinate, empty.
-SoupFile read_mesh_file(const std::filesystem::path& path);
+/// missing/unreadable, unknown extension, unparsable, truncated binary STL, non-finite coordinate, empty, and a
+/// binary STL whose header count means more than `vertex_limit` vertices (0 = no limit; checked before reading).
+SoupFile read_mesh_file(const std::filesystem::path& path, std::size_t vertex_limit = 0);
 
 }  // namespace engine

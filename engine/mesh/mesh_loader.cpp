@@ -66,6 +66,10 @@ LoadedMesh prepare_soup(TriangleSoup soup, std::int64_t triangles_in, std::int64
 
   const CleaningResult cleaning = clean_soup(soup, report.weld_tolerance_mm);
   clock.lap("weld and clean");
+  if (options.vertex_limit > 0 && soup.points_mm.size() > options.vertex_limit)
+    throw common::InputError(source + ": " + std::to_string(soup.points_mm.size()) + " vertices after welding (" +
+                             std::to_string(triangles_in) + " triangles) exceed vertex_limit " +
+                             std::to_string(options.vertex_limit) + " (machine profile [job] vertex_limit)");
   report.welded_vertices = cleaning.welded_vertices + merged_by_reader;
   report.degenerate_dropped = cleaning.degenerate_dropped + cleaning.duplicates_dropped + dropped_by_reader;
   if (soup.triangles.empty())
@@ -121,7 +125,7 @@ LoadedMesh prepare_soup(TriangleSoup soup, std::int64_t triangles_in, std::int64
 LoadedMesh load_mesh(const std::filesystem::path& path, const MeshLoadOptions& options) {
   const std::string source = path.string();
   PhaseClock clock(source);
-  SoupFile file = read_mesh_file(path);
+  SoupFile file = read_mesh_file(path, options.vertex_limit);
   clock.lap("read");
   return prepare_soup(std::move(file.soup), file.triangles_in, file.dropped_by_reader, file.merged_by_reader,
                       path.string(), options);

@@ -1,5 +1,5 @@
 #pragma once
-// Mesh input: STL (ASCII and binary), OBJ, PLY and OFF through OpenMesh::IO, then the same preparation for
+// Mesh input: binary STL read directly; ASCII STL, OBJ, PLY and OFF through OpenMesh::IO; then the same preparation for
 // files and generated meshes:
 //   read soup -> weld (tolerance relative to bbox) -> drop degenerate -> orient consistently, up on average
 //   -> build TriMesh (non-manifold edges split) -> components, boundary loops, visibility from +Z -> report.

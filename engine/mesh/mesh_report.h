@@ -1,6 +1,7 @@
 #pragma once
 // What loading a mesh found and did: the numbers a machinist sees before a job (and the warnings logged).
 // MeshLoadOptions sets the tolerances; LoadedMesh is the cleaned design mesh with its report.
+#include <cstddef>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -15,6 +16,9 @@ struct MeshLoadOptions {
   double weld_tolerance_relative = 1e-7;
   /// Log each warning through spdlog as it is found (tests may turn it off; report.warnings is always filled).
   bool log_warnings = true;
+  /// Most vertices a mesh may have (machine profile [job] vertex_limit; 0 = no limit): InputError beyond it,
+  /// from a binary STL's header count before reading, and from the vertex count after welding.
+  std::size_t vertex_limit = 0;
 };
 
 struct MeshReport {

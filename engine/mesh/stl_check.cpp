@@ -3,6 +3,8 @@
 #include <cctype>
 #include <cmath>
 #include <cstring>
+#include <algorithm>
+#include <system_error>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -50,8 +52,23 @@ float read_f32_le(const std::string& bytes, std::size_t at) {
 }  // namespace
 
 StlCheck check_stl_file(const std::filesystem::path& path) {
-  const std::string bytes = common::read_file(path);
-  const std::string name = path.string();
+  return check_stl_bytes(common::read_file(path), path.string());
+}
+
+std::int64_t binary_stl_header_triangles(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::string prefix(84 + 1024, '\0');
+  in.read(prefix.data(), static_cast<std::streamsize>(prefix.size()));
+  prefix.resize(static_cast<std::size_t>(std::max<std::streamsize>(0, in.gcount())));
+  if (prefix.size() < 84 || looks_ascii(prefix)) return -1;
+  std::error_code error;
+  const std::uintmax_t size = std::filesystem::file_size(path, error);
+  const std::uint64_t count = read_u32_le(prefix, 80);
+  if (error || size != 84 + 50 * count) return -1;
+  return static_cast<std::int64_t>(count);
+}
+
+StlCheck check_stl_bytes(const std::string& bytes, const std::string& name) {
   StlCheck check;
   if (looks_ascii(bytes)) {
     check.triangles = count_word(bytes, "endfacet");

@@ -1,0 +1,118 @@
+#include "engine/mesh/binary_stl_reader.h"
+
+#include <algorithm>
+#include <array>
+#include <bit>
+#include <cstring>
+#include <vector>
+
+namespace engine {
+namespace {
+
+struct CornerBits {
+  std::uint32_t x, y, z;
+  bool operator==(const CornerBits&) const = default;
+};
+
+CornerBits corner_bits(const char* at) {
+  CornerBits c;
+  std::memcpy(&c.x, at, 4);
+  std::memcpy(&c.y, at + 4, 4);
+  std::memcpy(&c.z, at + 8, 4);
+  if constexpr (std::endian::native == std::endian::big) {
+    c.x = __builtin_bswap32(c.x), c.y = __builtin_bswap32(c.y), c.z = __builtin_bswap32(c.z);
+  }
+  // -0 and +0 are the same point (OpenMesh's reader compares values, not bits).
+  constexpr std::uint32_t kNegativeZero = 0x80000000u;
+  if (c.x == kNegativeZero) c.x = 0;
+  if (c.y == kNegativeZero) c.y = 0;
+  if (c.z == kNegativeZero) c.z = 0;
+  return c;
+}
+
+std::uint64_t hash_of(const CornerBits& c) {
+  std::uint64_t h = (static_cast<std::uint64_t>(c.x) << 32 | c.y) * 0x9E3779B97F4A7C15ull;
+  h ^= (h >> 29) + static_cast<std::uint64_t>(c.z) * 0xC2B2AE3D27D4EB4Full;
+  return h ^ (h >> 32);
+}
+
+double to_double(std::uint32_t bits) { return static_cast<double>(std::bit_cast<float>(bits)); }
+
+// Open-addressing table from corner bits to point index (linear probing, grown at half load).
+class CornerTable {
+ public:
+  explicit CornerTable(std::size_t expected) { resize(std::bit_ceil(std::max<std::size_t>(expected * 2, 64))); }
+
+  // The point index of `c`, adding it (as index `next`) when new; `added` says which.
+  std::int64_t find_or_add(const CornerBits& c, std::int64_t next, bool& added) {
+    if (2 * (used_ + 1) > slots_.size()) grow();
+    std::size_t i = hash_of(c) & mask_;
+    while (slots_[i].index >= 0) {
+      if (slots_[i].bits == c) {
+        added = false;
+        return slots_[i].index;
+      }
+      i = (i + 1) & mask_;
+    }
+    slots_[i] = {c, next};
+    ++used_;
+    added = true;
+    return next;
+  }
+
+ private:
+  struct Slot {
+    CornerBits bits{};
+    std::int64_t index = -1;
+  };
+  void resize(std::size_t size) {
+    slots_.assign(size, Slot{});
+    mask_ = size - 1;
+  }
+  void grow() {
+    std::vector<Slot> old = std::move(slots_);
+    resize(old.size() * 2);
+    for (const Slot& s : old) {
+      if (s.index < 0) continue;
+      std::size_t i = hash_of(s.bits) & mask_;
+      while (slots_[i].index >= 0) i = (i + 1) & mask_;
+      slots_[i] = s;
+    }
+  }
+  std::vector<Slot> slots_;
+  std::size_t mask_ = 0;
+  std::size_t used_ = 0;
+};
+
+}  // namespace
+
+std::int64_t read_binary_stl(const std::string& bytes, TriangleSoup& soup) {
+  std::uint32_t count = 0;
+  std::memcpy(&count, bytes.data() + 80, 4);
+  if constexpr (std::endian::native == std::endian::big) count = __builtin_bswap32(count);
+  // A closed surface has about half as many points as triangles; the table grows if there are more.
+  CornerTable table(count / 2 + 16);
+  soup.points_mm.clear();
+  soup.triangles.clear();
+  soup.points_mm.reserve(count / 2 + 16);
+  soup.triangles.reserve(count);
+  std::int64_t skipped = 0;
+  for (std::uint32_t t = 0; t < count; ++t) {
+    const char* record = bytes.data() + 84 + 50 * static_cast<std::size_t>(t);
+    std::array<std::int64_t, 3> corner{};
+    for (int k = 0; k < 3; ++k) {
+      const CornerBits c = corner_bits(record + 12 + 12 * k);
+      bool added = false;
+      corner[k] = table.find_or_add(c, static_cast<std::int64_t>(soup.points_mm.size()), added);
+      if (added) soup.points_mm.push_back({to_double(c.x), to_double(c.y), to_double(c.z)});
+    }
+    if (corner[0] == corner[1] || corner[1] == corner[2] || corner[0] == corner[2]) {
+      ++skipped;
+      continue;
+    }
+    soup.triangles.push_back(corner);
+  }
+  return skipped;
+}
+
+}  // namespace engine
