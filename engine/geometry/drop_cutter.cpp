@@ -11,8 +11,8 @@ namespace {
 
 Vec3 to_vec3(const TriMesh::Point& p) { return {p[0], p[1], p[2]}; }
 
-std::vector<DropTriangle> prepare_triangles(const TriMesh& mesh) {
-  std::vector<DropTriangle> triangles;
+LargeArray<DropTriangle> prepare_triangles(const TriMesh& mesh) {
+  LargeArray<DropTriangle> triangles;
   triangles.reserve(mesh.n_faces());
   for (const auto face : mesh.faces()) {
     if (mesh.has_face_status() && mesh.status(face).deleted()) continue;

@@ -18,6 +18,7 @@
 #include "engine/geometry/cc_point.h"
 #include "engine/geometry/drop_triangle.h"
 #include "engine/geometry/triangle_bins.h"
+#include "engine/mesh/large_array.h"
 #include "engine/mesh/tri_mesh.h"
 
 namespace engine {
@@ -57,8 +58,8 @@ class DropCutter {
   void solve_bin(std::span<const std::uint32_t> items, double distance2, double top_z_mm, double x_mm, double y_mm,
                  double& best_centre_z, CCPoint& contact) const;
   double radius_mm_;
-  std::vector<DropTriangle> triangles_;
-  std::vector<Bound> bounds_;
+  LargeArray<DropTriangle> triangles_;
+  LargeArray<Bound> bounds_;
   TriangleBins bins_;
 };
 

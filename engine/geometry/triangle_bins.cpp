@@ -17,7 +17,7 @@ struct BinRange {
 
 }  // namespace
 
-TriangleBins::TriangleBins(const std::vector<DropTriangle>& triangles, double query_radius_mm) {
+TriangleBins::TriangleBins(std::span<const DropTriangle> triangles, double query_radius_mm) {
   if (triangles.size() >= std::numeric_limits<std::uint32_t>::max())
     throw common::InputError("mesh has too many triangles for the drop-cutter index");
   constexpr double inf = std::numeric_limits<double>::infinity();
@@ -52,7 +52,7 @@ TriangleBins::TriangleBins(const std::vector<DropTriangle>& triangles, double qu
 
   // Counting pass, then fill (CSR), then sort each bin by falling top height.
   const std::size_t bin_count = static_cast<std::size_t>(bins_x_) * static_cast<std::size_t>(bins_y_);
-  std::vector<std::uint64_t> counts(bin_count + 1, 0);
+  LargeArray<std::uint64_t> counts(bin_count + 1, 0);
   for (const DropTriangle& t : triangles) {
     const BinRange b = range_of(t);
     for (int j = b.y0; j <= b.y1; ++j)
@@ -63,7 +63,7 @@ TriangleBins::TriangleBins(const std::vector<DropTriangle>& triangles, double qu
     throw common::InputError("drop-cutter index too large: the mesh's triangles overlap too many bins");
   starts_.assign(counts.begin(), counts.end());
   items_.resize(counts[bin_count]);
-  std::vector<std::uint32_t> fill(starts_.begin(), starts_.end() - 1);
+  LargeArray<std::uint32_t> fill(starts_.begin(), starts_.end() - 1);
   for (std::uint32_t index = 0; index < triangles.size(); ++index) {
     const BinRange b = range_of(triangles[index]);
     for (int j = b.y0; j <= b.y1; ++j)

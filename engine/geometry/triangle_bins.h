@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "engine/geometry/drop_triangle.h"
+#include "engine/mesh/large_array.h"
 
 namespace engine {
 
@@ -25,7 +26,7 @@ class TriangleBins {
  public:
   TriangleBins() = default;
   /// Bins `triangles` (by index) for queries of radius `query_radius_mm` (>= 0; it only sets the bin size).
-  TriangleBins(const std::vector<DropTriangle>& triangles, double query_radius_mm);
+  TriangleBins(std::span<const DropTriangle> triangles, double query_radius_mm);
 
   /// The triangles of the bin holding (x, y), highest z_max first; every triangle whose XY box contains (x, y)
   /// is among them. Empty outside the grid (and for NaN).
@@ -57,9 +58,9 @@ class TriangleBins {
   Vec3 bounds_min_mm_, bounds_max_mm_;
   double bin_size_mm_ = 1;
   int bins_x_ = 0, bins_y_ = 0;
-  std::vector<std::uint32_t> starts_;  // bins_x_ * bins_y_ + 1 offsets into items_ (CSR layout)
-  std::vector<std::uint32_t> items_;
-  std::vector<double> top_z_mm_;       // per bin: highest z_max (-inf when empty)
+  LargeArray<std::uint32_t> starts_;  // bins_x_ * bins_y_ + 1 offsets into items_ (CSR layout)
+  LargeArray<std::uint32_t> items_;
+  LargeArray<double> top_z_mm_;       // per bin: highest z_max (-inf when empty)
 };
 
 template <class Visit>

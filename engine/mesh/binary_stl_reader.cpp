@@ -4,7 +4,10 @@
 #include <array>
 #include <bit>
 #include <cstring>
+#include <string>
 #include <vector>
+
+#include "common/error.h"
 
 namespace engine {
 namespace {
@@ -54,16 +57,16 @@ class CornerTable {
       }
       i = (i + 1) & mask_;
     }
-    slots_[i] = {c, next};
+    slots_[i] = {c, static_cast<std::int32_t>(next)};
     ++used_;
     added = true;
     return next;
   }
 
  private:
-  struct Slot {
+  struct Slot {  // 16 bytes: four slots per cache line
     CornerBits bits{};
-    std::int64_t index = -1;
+    std::int32_t index = -1;
   };
   void resize(std::size_t size) {
     slots_.assign(size, Slot{});
@@ -86,10 +89,12 @@ class CornerTable {
 
 }  // namespace
 
-std::int64_t read_binary_stl(const std::string& bytes, TriangleSoup& soup) {
+std::int64_t read_binary_stl(const std::string& bytes, const std::string& name, TriangleSoup& soup) {
   std::uint32_t count = 0;
   std::memcpy(&count, bytes.data() + 80, 4);
   if constexpr (std::endian::native == std::endian::big) count = __builtin_bswap32(count);
+  if (3ull * count > 0x7FFFFFF0ull)
+    throw common::InputError(name + ": binary STL of " + std::to_string(count) + " triangles: too many for the reader");
   // A closed surface has about half as many points as triangles; the table grows if there are more.
   CornerTable table(count / 2 + 16);
   soup.points_mm.clear();

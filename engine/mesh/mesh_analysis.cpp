@@ -13,7 +13,7 @@ namespace {
 Vec3 to_vec3(const TriMesh::Point& p) { return {p[0], p[1], p[2]}; }
 
 // Is the point `p` strictly below some other face (a vertical ray up from p hits it)?
-bool covered_from_above(const std::vector<DropTriangle>& triangles, const TriangleBins& bins, Vec3 p,
+bool covered_from_above(const LargeArray<DropTriangle>& triangles, const TriangleBins& bins, Vec3 p,
                         std::size_t self, double tolerance_mm) {
   for (const std::uint32_t index : bins.candidates(p.x, p.y)) {
     const DropTriangle& t = triangles[index];
@@ -89,7 +89,7 @@ MeshAnalysis analyse_mesh(const TriMesh& mesh) {
     if (analysis.non_manifold_vertices++ == 0) analysis.first_non_manifold_vertex_mm = to_vec3(mesh.point(vertex));
   }
 
-  std::vector<DropTriangle> triangles;
+  LargeArray<DropTriangle> triangles;
   triangles.reserve(mesh.n_faces());
   constexpr double inf = std::numeric_limits<double>::infinity();
   Vec3 lo{inf, inf, inf}, hi{-inf, -inf, -inf};

@@ -79,7 +79,7 @@ SoupFile read_mesh_file(const std::filesystem::path& path, std::size_t vertex_li
     stl_triangles = check.triangles;
     if (check.binary) {
       SoupFile file;
-      file.dropped_by_reader = read_binary_stl(bytes, file.soup);
+      file.dropped_by_reader = read_binary_stl(bytes, name, file.soup);
       const auto kept = static_cast<std::int64_t>(file.soup.triangles.size());
       file.merged_by_reader = std::max<std::int64_t>(0, 3 * kept - static_cast<std::int64_t>(file.soup.points_mm.size()));
       file.triangles_in = stl_triangles;

@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cstdio>
+#include <ctime>
 #include <string>
 
 #include <spdlog/spdlog.h>
@@ -38,19 +39,29 @@ class Warnings {
   bool log_;
 };
 
-// Phase times at debug level (-v): where a large mesh's load time goes.
+// Phase times at debug level (-v): where a large mesh's load time goes. CPU time (all threads) beside the wall
+// time, since other processes inflate the wall time on a shared machine.
 class PhaseClock {
  public:
   explicit PhaseClock(const std::string& source) : source_(source) {}
   void lap(const char* phase) {
     const auto now = std::chrono::steady_clock::now();
-    spdlog::debug("{}: {} {:.3f} s", source_, phase, std::chrono::duration<double>(now - last_).count());
+    const double cpu = cpu_seconds();
+    spdlog::debug("{}: {} {:.3f} s (cpu {:.3f} s)", source_, phase,
+                  std::chrono::duration<double>(now - last_).count(), cpu - last_cpu_);
     last_ = now;
+    last_cpu_ = cpu;
   }
 
  private:
+  static double cpu_seconds() {
+    timespec t{};
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+    return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+  }
   const std::string& source_;
   std::chrono::steady_clock::time_point last_ = std::chrono::steady_clock::now();
+  double last_cpu_ = cpu_seconds();
 };
 
 // Weld -> drop degenerate -> orient -> assemble -> analyse, filling the report (see mesh_loader.h).

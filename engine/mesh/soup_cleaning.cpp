@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <unordered_map>
-#include <unordered_set>
 #include <vector>
 
 namespace engine {
@@ -23,29 +22,72 @@ struct CellHash {
   }
 };
 
+// Marks the points that have another point within tolerance ("crowded"). Cells tolerance_mm wide are sorted
+// lexicographically; for each of the 9 (dx, dy) column offsets one pointer sweeps the sorted cells, since the
+// neighbour range (x+dx, y+dy, z-1 .. z+1) of a cell only moves forward as the cell does. Sequential memory
+// access, no hash lookups: on a clean mesh almost no point is crowded.
+std::vector<char> crowded_points(const LargeArray<Vec3>& points, const LargeArray<CellKey>& keys, double tol2) {
+  LargeArray<std::uint32_t> order(points.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = static_cast<std::uint32_t>(i);
+  auto less = [](const CellKey& a, const CellKey& b) {
+    return a.x != b.x ? a.x < b.x : a.y != b.y ? a.y < b.y : a.z < b.z;
+  };
+  std::sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) {
+    return less(keys[a], keys[b]) || (keys[a] == keys[b] && a < b);
+  });
+  LargeArray<std::size_t> cell_start;  // runs of equal keys in `order`
+  for (std::size_t k = 0; k < order.size(); ++k)
+    if (k == 0 || !(keys[order[k]] == keys[order[k - 1]])) cell_start.push_back(k);
+  const std::size_t cells = cell_start.size();
+  cell_start.push_back(order.size());
+  auto key_of = [&](std::size_t c) { return keys[order[cell_start[c]]]; };
+  std::vector<char> crowded(points.size(), 0);
+  for (int dx = -1; dx <= 1; ++dx)
+    for (int dy = -1; dy <= 1; ++dy) {
+      std::size_t k = 0;
+      for (std::size_t c = 0; c < cells; ++c) {
+        const CellKey u = key_of(c);
+        const CellKey first{u.x + dx, u.y + dy, u.z - 1}, last{u.x + dx, u.y + dy, u.z + 1};
+        while (k < cells && less(key_of(k), first)) ++k;
+        for (std::size_t n = k; n < cells && !less(last, key_of(n)); ++n)
+          for (std::size_t a = cell_start[c]; a < cell_start[c + 1]; ++a)
+            for (std::size_t b = cell_start[n]; b < cell_start[n + 1]; ++b) {
+              if (order[a] == order[b]) continue;
+              const Vec3 d = points[order[a]] - points[order[b]];
+              if (d.dot(d) <= tol2) crowded[order[a]] = crowded[order[b]] = 1;
+            }
+      }
+    }
+  return crowded;
+}
+
 // Maps each point to its representative (the first point within tolerance in input order).
-std::vector<std::int64_t> weld_map(const std::vector<Vec3>& points, double tolerance_mm) {
-  std::vector<std::int64_t> representative(points.size());
-  if (!(tolerance_mm > 0)) {
-    for (std::size_t i = 0; i < points.size(); ++i) representative[i] = static_cast<std::int64_t>(i);
-    return representative;
-  }
-  // Each occupied cell keeps its first representative; further ones are chained through next_in_cell
-  // (no vector per cell: one allocation per point was most of the time on large meshes).
-  std::unordered_map<CellKey, std::int64_t, CellHash> cells;
-  cells.reserve(points.size());
-  std::vector<std::int64_t> next_in_cell(points.size(), -1);
+LargeArray<std::int64_t> weld_map(const LargeArray<Vec3>& points, double tolerance_mm) {
+  LargeArray<std::int64_t> representative(points.size());
+  for (std::size_t i = 0; i < points.size(); ++i) representative[i] = static_cast<std::int64_t>(i);
+  if (!(tolerance_mm > 0) || points.empty()) return representative;
   const double tol2 = tolerance_mm * tolerance_mm;
   // Cells counted from the lower corner of the points, so the cell numbers stay small (the tolerance is a
   // fraction of the box) whatever the coordinates' offset from the origin.
-  Vec3 lo = points.empty() ? Vec3{} : points.front();
+  Vec3 lo = points.front();
   for (const Vec3& p : points) lo = {std::min(lo.x, p.x), std::min(lo.y, p.y), std::min(lo.z, p.z)};
   auto cell_of = [&](double v, double origin) {
     return static_cast<std::int64_t>(std::min(std::floor((v - origin) / tolerance_mm), 4.0e18));
   };
+  LargeArray<CellKey> keys(points.size());
+  for (std::size_t i = 0; i < points.size(); ++i)
+    keys[i] = {cell_of(points[i].x, lo.x), cell_of(points[i].y, lo.y), cell_of(points[i].z, lo.z)};
+  // A point with no other point within tolerance is its own representative and nobody else's, so the
+  // sequential weld below only needs the crowded points (same result, a small fraction of the work).
+  const std::vector<char> crowded = crowded_points(points, keys, tol2);
+
+  // Each occupied cell keeps its first representative; further ones are chained through next_in_cell.
+  std::unordered_map<CellKey, std::int64_t, CellHash> cells;
+  LargeArray<std::int64_t> next_in_cell(points.size(), -1);
   for (std::size_t i = 0; i < points.size(); ++i) {
+    if (!crowded[i]) continue;
     const Vec3 p = points[i];
-    const CellKey key{cell_of(p.x, lo.x), cell_of(p.y, lo.y), cell_of(p.z, lo.z)};
+    const CellKey key = keys[i];
     std::int64_t found = -1;
     for (int dx = -1; dx <= 1 && found < 0; ++dx)
       for (int dy = -1; dy <= 1 && found < 0; ++dy)
@@ -64,7 +106,6 @@ std::vector<std::int64_t> weld_map(const std::vector<Vec3>& points, double toler
       representative[i] = found;
       continue;
     }
-    representative[i] = static_cast<std::int64_t>(i);
     const auto [cell, inserted] = cells.try_emplace(key, static_cast<std::int64_t>(i));
     if (!inserted) {
       next_in_cell[i] = cell->second;
@@ -85,39 +126,69 @@ bool is_sliver(Vec3 a, Vec3 b, Vec3 c, double tolerance_mm) {
 
 CleaningResult clean_soup(TriangleSoup& soup, double tolerance_mm) {
   CleaningResult result;
-  const std::vector<std::int64_t> representative = weld_map(soup.points_mm, tolerance_mm);
+  const LargeArray<std::int64_t> representative = weld_map(soup.points_mm, tolerance_mm);
 
-  struct TriKeyHash {
-    std::size_t operator()(const std::array<std::int64_t, 3>& t) const {
-      return CellHash{}(CellKey{t[0], t[1], t[2]});
-    }
-  };
-  std::unordered_set<std::array<std::int64_t, 3>, TriKeyHash> seen;
-  seen.reserve(soup.triangles.size());
-  std::vector<std::array<std::int64_t, 3>> kept;
-  kept.reserve(soup.triangles.size());
-  for (auto triangle : soup.triangles) {
+  // Pass 1: weld the corners, mark degenerate triangles.
+  const std::size_t n = soup.triangles.size();
+  LargeArray<std::array<std::int64_t, 3>> welded(n);
+  std::vector<char> status(n, 0);  // 0 kept, 1 degenerate, 2 duplicate
+  for (std::size_t t = 0; t < n; ++t) {
+    auto& triangle = welded[t];
+    triangle = soup.triangles[t];
     for (auto& corner : triangle) corner = representative[static_cast<std::size_t>(corner)];
     const Vec3 a = soup.points_mm[static_cast<std::size_t>(triangle[0])];
     const Vec3 b = soup.points_mm[static_cast<std::size_t>(triangle[1])];
     const Vec3 c = soup.points_mm[static_cast<std::size_t>(triangle[2])];
     if (triangle[0] == triangle[1] || triangle[1] == triangle[2] || triangle[0] == triangle[2] ||
-        is_sliver(a, b, c, tolerance_mm)) {
+        is_sliver(a, b, c, tolerance_mm))
+      status[t] = 1;
+  }
+  // Pass 2: a repeat of an earlier non-degenerate triangle's corners is a duplicate. Repeats share their
+  // lowest corner, so the triangles are bucketed by it (counting sort) and each bucket sorted by the other two
+  // corners, then by input order: in a run of equal corners all but the first are duplicates.
+  LargeArray<std::array<std::int64_t, 3>> sorted(n);
+  LargeArray<std::uint64_t> bucket_start(soup.points_mm.size() + 1, 0);
+  for (std::size_t t = 0; t < n; ++t) {
+    if (status[t] != 0) continue;
+    sorted[t] = welded[t];
+    std::sort(sorted[t].begin(), sorted[t].end());
+    ++bucket_start[static_cast<std::size_t>(sorted[t][0]) + 1];
+  }
+  for (std::size_t v = 1; v < bucket_start.size(); ++v) bucket_start[v] += bucket_start[v - 1];
+  LargeArray<std::uint32_t> by_corner(bucket_start.back());
+  {
+    LargeArray<std::uint64_t> fill(bucket_start.begin(), bucket_start.end() - 1);
+    for (std::size_t t = 0; t < n; ++t)
+      if (status[t] == 0) by_corner[fill[static_cast<std::size_t>(sorted[t][0])]++] = static_cast<std::uint32_t>(t);
+  }
+  for (std::size_t v = 0; v + 1 < bucket_start.size(); ++v) {
+    const auto first = by_corner.begin() + static_cast<std::ptrdiff_t>(bucket_start[v]);
+    const auto last = by_corner.begin() + static_cast<std::ptrdiff_t>(bucket_start[v + 1]);
+    if (last - first < 2) continue;
+    std::sort(first, last, [&](std::uint32_t x, std::uint32_t y) {
+      return sorted[x][1] != sorted[y][1] ? sorted[x][1] < sorted[y][1]
+             : sorted[x][2] != sorted[y][2] ? sorted[x][2] < sorted[y][2] : x < y;
+    });
+    for (auto it = first + 1; it != last; ++it)
+      if (sorted[*it][1] == sorted[*(it - 1)][1] && sorted[*it][2] == sorted[*(it - 1)][2]) status[*it] = 2;
+  }
+  LargeArray<std::array<std::int64_t, 3>> kept;
+  kept.reserve(n);
+  for (std::size_t t = 0; t < n; ++t) {
+    const Vec3 a = soup.points_mm[static_cast<std::size_t>(welded[t][0])];
+    if (status[t] == 1) {
       if (result.degenerate_dropped++ == 0) result.first_degenerate_mm = a;
-      continue;
-    }
-    auto sorted = triangle;
-    std::sort(sorted.begin(), sorted.end());
-    if (!seen.insert(sorted).second) {
+    } else if (status[t] == 2) {
       if (result.duplicates_dropped++ == 0) result.first_duplicate_mm = a;
-      continue;
+    } else {
+      kept.push_back(welded[t]);
     }
-    kept.push_back(triangle);
   }
 
   // Renumber the points the kept triangles use; count the used points that were welded away.
-  std::vector<std::int64_t> new_index(soup.points_mm.size(), -1);
-  std::vector<Vec3> points;
+  LargeArray<std::int64_t> new_index(soup.points_mm.size(), -1);
+  LargeArray<Vec3> points;
+  points.reserve(soup.points_mm.size());
   for (auto& triangle : kept)
     for (auto& corner : triangle) {
       auto& slot = new_index[static_cast<std::size_t>(corner)];

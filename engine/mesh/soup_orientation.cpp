@@ -16,8 +16,8 @@ struct EdgeUse {
   bool forward;  // the triangle runs the edge from its lower to its higher vertex index
 };
 
-std::vector<EdgeUse> sorted_edge_uses(const TriangleSoup& soup) {
-  std::vector<EdgeUse> uses;
+LargeArray<EdgeUse> sorted_edge_uses(const TriangleSoup& soup) {
+  LargeArray<EdgeUse> uses;
   uses.reserve(soup.triangles.size() * 3);
   for (std::size_t t = 0; t < soup.triangles.size(); ++t)
     for (int k = 0; k < 3; ++k) {
@@ -43,9 +43,9 @@ void flip(std::array<std::int64_t, 3>& triangle) { std::swap(triangle[1], triang
 
 OrientationResult orient_soup(TriangleSoup& soup) {
   OrientationResult result;
-  const std::vector<EdgeUse> uses = sorted_edge_uses(soup);
+  const LargeArray<EdgeUse> uses = sorted_edge_uses(soup);
   const std::size_t n = soup.triangles.size();
-  std::vector<Neighbours> neighbours(n);
+  LargeArray<Neighbours> neighbours(n);
   for (std::size_t i = 0; i < uses.size();) {
     std::size_t j = i + 1;
     while (j < uses.size() && uses[j].low == uses[i].low && uses[j].high == uses[i].high) ++j;
@@ -65,7 +65,7 @@ OrientationResult orient_soup(TriangleSoup& soup) {
     i = j;
   }
 
-  std::vector<int> state(n, -1);  // -1 unvisited, 0 keep, 1 flip
+  LargeArray<int> state(n, -1);  // -1 unvisited, 0 keep, 1 flip
   std::vector<std::int64_t> patch, queue;
   for (std::size_t seed = 0; seed < n; ++seed) {
     if (state[seed] >= 0) continue;

@@ -6,12 +6,13 @@
 #include <vector>
 
 #include "engine/geometry/vec3.h"
+#include "engine/mesh/large_array.h"
 
 namespace engine {
 
 struct TriangleSoup {
-  std::vector<Vec3> points_mm;
-  std::vector<std::array<std::int64_t, 3>> triangles;  // indices into points_mm
+  LargeArray<Vec3> points_mm;
+  LargeArray<std::array<std::int64_t, 3>> triangles;  // indices into points_mm
 };
 
 }  // namespace engine

@@ -3,7 +3,10 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <thread>
 #include <vector>
+
+#include "engine/mesh/large_array.h"
 
 namespace engine {
 namespace {
@@ -25,47 +28,74 @@ bool height_at(const P& a, const P& b, const P& c, double x, double y, double& z
 
 VisibleRegion extract_visible_from_top(const TriMesh& design_mesh, double min_normal_z) {
   const std::size_t nf = design_mesh.n_faces();
-  std::vector<std::array<P, 3>> tri(nf);
+  LargeArray<std::array<P, 3>> tri(nf);
   P lo(1e300, 1e300, 0), hi(-1e300, -1e300, 0);
   for (const auto fh : design_mesh.faces()) {
     int k = 0;
     for (const auto vh : design_mesh.fv_range(fh)) tri[fh.idx()][k++] = design_mesh.point(vh);
     for (const P& p : tri[fh.idx()]) lo.minimize(p), hi.maximize(p);
   }
-  // XY bins about as many as faces; each face listed in every bin its bounding box touches.
+  // XY bins about as many as faces; each face listed in every bin its bounding box touches (CSR layout: a
+  // counting pass, then the fill; one vector per bin was a million allocations on a million faces).
   const int bins = std::max(1, static_cast<int>(std::sqrt(static_cast<double>(nf))));
   const double bw = std::max((hi[0] - lo[0]) / bins, 1e-9), bh = std::max((hi[1] - lo[1]) / bins, 1e-9);
   auto bin_x = [&](double x) { return std::clamp(static_cast<int>((x - lo[0]) / bw), 0, bins - 1); };
   auto bin_y = [&](double y) { return std::clamp(static_cast<int>((y - lo[1]) / bh), 0, bins - 1); };
-  std::vector<std::vector<std::uint32_t>> grid(static_cast<std::size_t>(bins) * bins);
+  struct Range {
+    int x0, x1, y0, y1;
+  };
+  auto range_of = [&](const std::array<P, 3>& t) {
+    return Range{bin_x(std::min({t[0][0], t[1][0], t[2][0]})), bin_x(std::max({t[0][0], t[1][0], t[2][0]})),
+                 bin_y(std::min({t[0][1], t[1][1], t[2][1]})), bin_y(std::max({t[0][1], t[1][1], t[2][1]}))};
+  };
+  const std::size_t bin_count = static_cast<std::size_t>(bins) * bins;
+  LargeArray<std::uint64_t> start(bin_count + 1, 0);
   for (std::uint32_t f = 0; f < nf; ++f) {
-    const auto& t = tri[f];
-    const int x0 = bin_x(std::min({t[0][0], t[1][0], t[2][0]})), x1 = bin_x(std::max({t[0][0], t[1][0], t[2][0]}));
-    const int y0 = bin_y(std::min({t[0][1], t[1][1], t[2][1]})), y1 = bin_y(std::max({t[0][1], t[1][1], t[2][1]}));
-    for (int j = y0; j <= y1; ++j)
-      for (int i = x0; i <= x1; ++i) grid[static_cast<std::size_t>(j) * bins + i].push_back(f);
+    const Range r = range_of(tri[f]);
+    for (int j = r.y0; j <= r.y1; ++j)
+      for (int i = r.x0; i <= r.x1; ++i) ++start[static_cast<std::size_t>(j) * bins + i + 1];
   }
-  VisibleRegion out;
+  for (std::size_t k = 1; k <= bin_count; ++k) start[k] += start[k - 1];
+  LargeArray<std::uint32_t> items(start[bin_count]);
+  {
+    LargeArray<std::uint64_t> fill(start.begin(), start.end() - 1);
+    for (std::uint32_t f = 0; f < nf; ++f) {
+      const Range r = range_of(tri[f]);
+      for (int j = r.y0; j <= r.y1; ++j)
+        for (int i = r.x0; i <= r.x1; ++i) items[fill[static_cast<std::size_t>(j) * bins + i]++] = f;
+    }
+  }
+  // The ray tests are independent per face: two threads share them; areas are summed afterwards in face
+  // order, so the totals do not depend on the split.
+  LargeArray<double> area(nf);
   std::vector<char> keep(nf, 0);
-  for (std::uint32_t f = 0; f < nf; ++f) {
-    const auto& t = tri[f];
-    const P n = (t[1] - t[0]) % (t[2] - t[0]);
-    const double area = 0.5 * n.norm();
-    out.area_in_mm2 += area;
-    bool visible = area > 0 && n[2] / (2 * area) > min_normal_z;
-    const P c = (t[0] + t[1] + t[2]) / 3.0;
-    const double eps = 1e-7 * (1 + std::abs(c[2]));
-    if (visible)
-      for (std::uint32_t g : grid[static_cast<std::size_t>(bin_y(c[1])) * bins + bin_x(c[0])]) {
+  auto test_faces = [&](std::size_t first, std::size_t step) {
+    for (std::size_t f = first; f < nf; f += step) {
+      const auto& t = tri[f];
+      const P n = (t[1] - t[0]) % (t[2] - t[0]);
+      area[f] = 0.5 * n.norm();
+      bool visible = area[f] > 0 && n[2] / (2 * area[f]) > min_normal_z;
+      const P c = (t[0] + t[1] + t[2]) / 3.0;
+      const double eps = 1e-7 * (1 + std::abs(c[2]));
+      const std::size_t k = static_cast<std::size_t>(bin_y(c[1])) * bins + bin_x(c[0]);
+      for (std::uint64_t it = start[k]; visible && it < start[k + 1]; ++it) {
+        const std::uint32_t g = items[it];
         double z = 0;
-        if (g != f && height_at(tri[g][0], tri[g][1], tri[g][2], c[0], c[1], z) && z > c[2] + eps) {
-          visible = false;
-          break;
-        }
+        if (g != f && height_at(tri[g][0], tri[g][1], tri[g][2], c[0], c[1], z) && z > c[2] + eps) visible = false;
       }
-    keep[f] = visible;
-    if (!visible) out.area_left_out_mm2 += area, ++out.faces_left_out;
+      keep[f] = visible;
+    }
+  };
+  constexpr std::size_t kStripe = 1;  // faces interleaved one by one: both threads see the same mix
+  std::thread helper(test_faces, kStripe, 2 * kStripe);
+  test_faces(0, 2 * kStripe);
+  helper.join();
+  VisibleRegion out;
+  for (std::size_t f = 0; f < nf; ++f) {
+    out.area_in_mm2 += area[f];
+    if (!keep[f]) out.area_left_out_mm2 += area[f], ++out.faces_left_out;
   }
+  out.mesh.reserve(design_mesh.n_vertices(), design_mesh.n_edges(), nf - out.faces_left_out);
   std::vector<TriMesh::VertexHandle> map(design_mesh.n_vertices());
   for (const auto fh : design_mesh.faces()) {
     if (!keep[fh.idx()]) continue;
