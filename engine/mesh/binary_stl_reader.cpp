@@ -5,6 +5,7 @@
 #include <bit>
 #include <cstring>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "common/error.h"
@@ -89,7 +90,7 @@ class CornerTable {
 
 }  // namespace
 
-std::int64_t read_binary_stl(const std::string& bytes, const std::string& name, TriangleSoup& soup) {
+std::int64_t read_binary_stl(std::string_view bytes, const std::string& name, TriangleSoup& soup) {
   std::uint32_t count = 0;
   std::memcpy(&count, bytes.data() + 80, 4);
   if constexpr (std::endian::native == std::endian::big) count = __builtin_bswap32(count);

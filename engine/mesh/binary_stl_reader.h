@@ -6,6 +6,7 @@
 // bit patterns, with the same result. ASCII STL, OBJ, PLY and OFF still go through OpenMesh.
 #include <cstdint>
 #include <string>
+#include <string_view>
 
 #include "engine/mesh/triangle_soup.h"
 
@@ -15,6 +16,6 @@ namespace engine {
 /// corners) into `soup`: corners with identical coordinates (+0 and -0 alike) share one point, points numbered
 /// in order of first appearance. A triangle with two identical corners keeps its points but is skipped, as
 /// OpenMesh's reader does; the return value counts those.
-std::int64_t read_binary_stl(const std::string& bytes, const std::string& name, TriangleSoup& soup);
+std::int64_t read_binary_stl(std::string_view bytes, const std::string& name, TriangleSoup& soup);
 
 }  // namespace engine

@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <fstream>
 #include <sstream>
+#include <string_view>
 #include <string>
 #include <system_error>
 
@@ -12,6 +14,7 @@
 #include "common/atomic_file.h"
 #include "common/error.h"
 #include "engine/mesh/binary_stl_reader.h"
+#include "engine/mesh/large_array.h"
 #include "engine/mesh/soup_importer.h"
 #include "engine/mesh/stl_check.h"
 
@@ -51,6 +54,20 @@ void reject_non_finite_words(const std::filesystem::path& path, const std::strin
   }
 }
 
+// The file in one read into a buffer of its size (common::read_file grows a string stream: several copies of a
+// 50 MB file).
+LargeArray<char> read_whole_file(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::error_code error;
+  const std::uintmax_t size = std::filesystem::file_size(path, error);
+  if (!in || error) throw common::InputError(path.string() + ": cannot open for reading");
+  LargeArray<char> bytes(static_cast<std::size_t>(size));
+  in.read(bytes.data(), static_cast<std::streamsize>(size));
+  if (static_cast<std::uintmax_t>(in.gcount()) != size)
+    throw common::InputError(path.string() + ": read failed after " + std::to_string(in.gcount()) + " bytes");
+  return bytes;
+}
+
 }  // namespace
 
 SoupFile read_mesh_file(const std::filesystem::path& path, std::size_t vertex_limit) {
@@ -74,7 +91,8 @@ SoupFile read_mesh_file(const std::filesystem::path& path, std::size_t vertex_li
                                " triangles means about " + std::to_string(header_triangles / 2 + 2) +
                                " vertices, above vertex_limit " + std::to_string(vertex_limit) +
                                " (machine profile [job] vertex_limit)");
-    const std::string bytes = common::read_file(path);
+    const LargeArray<char> file_bytes = read_whole_file(path);
+    const std::string_view bytes(file_bytes.data(), file_bytes.size());
     const StlCheck check = check_stl_bytes(bytes, name);
     stl_triangles = check.triangles;
     if (check.binary) {

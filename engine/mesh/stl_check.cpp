@@ -8,6 +8,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <string_view>
 
 #include "common/atomic_file.h"
 #include "common/error.h"
@@ -17,7 +18,7 @@ namespace {
 
 // An ASCII STL starts with "solid" and continues as text; binary files may also start with "solid" in
 // their 80-byte header, so the bytes after it decide.
-bool looks_ascii(const std::string& bytes) {
+bool looks_ascii(std::string_view bytes) {
   std::size_t start = 0;
   while (start < bytes.size() && std::isspace(static_cast<unsigned char>(bytes[start]))) ++start;
   if (bytes.compare(start, 5, "solid") != 0) return false;
@@ -29,20 +30,20 @@ bool looks_ascii(const std::string& bytes) {
   return bytes.find("facet", start) != std::string::npos || bytes.find("endsolid", start) != std::string::npos;
 }
 
-std::int64_t count_word(const std::string& text, const char* word) {
+std::int64_t count_word(std::string_view text, const char* word) {
   std::int64_t count = 0;
   const std::size_t length = std::strlen(word);
   for (std::size_t at = text.find(word); at != std::string::npos; at = text.find(word, at + length)) ++count;
   return count;
 }
 
-std::uint32_t read_u32_le(const std::string& bytes, std::size_t at) {
+std::uint32_t read_u32_le(std::string_view bytes, std::size_t at) {
   const auto* b = reinterpret_cast<const unsigned char*>(bytes.data() + at);
   return static_cast<std::uint32_t>(b[0]) | static_cast<std::uint32_t>(b[1]) << 8 |
          static_cast<std::uint32_t>(b[2]) << 16 | static_cast<std::uint32_t>(b[3]) << 24;
 }
 
-float read_f32_le(const std::string& bytes, std::size_t at) {
+float read_f32_le(std::string_view bytes, std::size_t at) {
   const std::uint32_t bits = read_u32_le(bytes, at);
   float value;
   std::memcpy(&value, &bits, sizeof value);
@@ -68,7 +69,7 @@ std::int64_t binary_stl_header_triangles(const std::filesystem::path& path) {
   return static_cast<std::int64_t>(count);
 }
 
-StlCheck check_stl_bytes(const std::string& bytes, const std::string& name) {
+StlCheck check_stl_bytes(std::string_view bytes, const std::string& name) {
   StlCheck check;
   if (looks_ascii(bytes)) {
     check.triangles = count_word(bytes, "endfacet");

@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <string>
+#include <string_view>
 
 namespace engine {
 
@@ -18,7 +19,7 @@ struct StlCheck {
 StlCheck check_stl_file(const std::filesystem::path& path);
 
 /// The same checks on the file's bytes already in memory; `name` names the file in messages.
-StlCheck check_stl_bytes(const std::string& bytes, const std::string& name);
+StlCheck check_stl_bytes(std::string_view bytes, const std::string& name);
 
 /// The triangle count the header of a binary STL claims, read from the file's first bytes only (no full read),
 /// or -1 when `path` looks like ASCII STL or its size disagrees with the count (check_stl_file names that).
