@@ -48,7 +48,7 @@ DropResult finish(double best_centre_z, const CCPoint& contact, double radius_mm
 DropCutter::DropCutter(const TriMesh& design_mesh, double radius_mm)
     : radius_mm_((check_radius(radius_mm), radius_mm)),
       triangles_(prepare_triangles(design_mesh)),
-      bins_(triangles_, radius_mm) {
+      bins_(TriangleBins::of_boxes(boxes_of(triangles_), radius_mm)) {
   bounds_.reserve(triangles_.size());
   const double r = radius_mm_;
   for (const DropTriangle& t : triangles_) {

@@ -17,20 +17,40 @@ struct BinRange {
 
 }  // namespace
 
-TriangleBins::TriangleBins(std::span<const DropTriangle> triangles, double query_radius_mm) {
+TriangleBox box_of(Vec3 a, Vec3 b, Vec3 c) {
+  return {std::min({a.x, b.x, c.x}), std::max({a.x, b.x, c.x}), std::min({a.y, b.y, c.y}),
+          std::max({a.y, b.y, c.y}), std::min({a.z, b.z, c.z}), std::max({a.z, b.z, c.z})};
+}
+
+LargeArray<TriangleBox> boxes_of(std::span<const DropTriangle> triangles) {
+  LargeArray<TriangleBox> boxes;
+  boxes.reserve(triangles.size());
+  for (const DropTriangle& t : triangles) boxes.push_back(box_of(t.v[0], t.v[1], t.v[2]));
+  return boxes;
+}
+
+TriangleBins::TriangleBins(const std::vector<DropTriangle>& triangles, double query_radius_mm) {
+  fill(boxes_of(triangles), query_radius_mm);
+}
+
+TriangleBins TriangleBins::of_boxes(std::span<const TriangleBox> triangles, double query_radius_mm) {
+  TriangleBins bins;
+  bins.fill(triangles, query_radius_mm);
+  return bins;
+}
+
+void TriangleBins::fill(std::span<const TriangleBox> triangles, double query_radius_mm) {
   if (triangles.size() >= std::numeric_limits<std::uint32_t>::max())
     throw common::InputError("mesh has too many triangles for the drop-cutter index");
   constexpr double inf = std::numeric_limits<double>::infinity();
   bounds_min_mm_ = {inf, inf, inf};
   bounds_max_mm_ = {-inf, -inf, -inf};
   double extent_sum = 0;
-  for (const DropTriangle& t : triangles) {
-    for (const Vec3& v : t.v) {
-      bounds_min_mm_ = {std::min(bounds_min_mm_.x, v.x), std::min(bounds_min_mm_.y, v.y),
-                        std::min(bounds_min_mm_.z, v.z)};
-      bounds_max_mm_ = {std::max(bounds_max_mm_.x, v.x), std::max(bounds_max_mm_.y, v.y),
-                        std::max(bounds_max_mm_.z, v.z)};
-    }
+  for (const TriangleBox& t : triangles) {
+    bounds_min_mm_ = {std::min(bounds_min_mm_.x, t.x_min), std::min(bounds_min_mm_.y, t.y_min),
+                      std::min(bounds_min_mm_.z, t.z_min)};
+    bounds_max_mm_ = {std::max(bounds_max_mm_.x, t.x_max), std::max(bounds_max_mm_.y, t.y_max),
+                      std::max(bounds_max_mm_.z, t.z_max)};
     extent_sum += std::max(t.x_max - t.x_min, t.y_max - t.y_min);
   }
   if (triangles.empty()) return;
@@ -46,14 +66,14 @@ TriangleBins::TriangleBins(std::span<const DropTriangle> triangles, double query
   bins_x_ = std::max(1, static_cast<int>(std::ceil(width / size)));
   bins_y_ = std::max(1, static_cast<int>(std::ceil(height / size)));
 
-  auto range_of = [&](const DropTriangle& t) {
+  auto range_of = [&](const TriangleBox& t) {
     return BinRange{cell_x(t.x_min), cell_x(t.x_max), cell_y(t.y_min), cell_y(t.y_max)};
   };
 
   // Counting pass, then fill (CSR), then sort each bin by falling top height.
   const std::size_t bin_count = static_cast<std::size_t>(bins_x_) * static_cast<std::size_t>(bins_y_);
   LargeArray<std::uint64_t> counts(bin_count + 1, 0);
-  for (const DropTriangle& t : triangles) {
+  for (const TriangleBox& t : triangles) {
     const BinRange b = range_of(t);
     for (int j = b.y0; j <= b.y1; ++j)
       for (int i = b.x0; i <= b.x1; ++i) ++counts[static_cast<std::size_t>(j) * bins_x_ + i + 1];

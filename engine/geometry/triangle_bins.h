@@ -22,11 +22,24 @@
 
 namespace engine {
 
+/// What the bins need of a triangle: its bounding box (48 bytes, against DropTriangle's 300).
+struct TriangleBox {
+  double x_min, x_max, y_min, y_max, z_min, z_max;
+};
+
+/// The bounding box of a triangle's corners.
+TriangleBox box_of(Vec3 a, Vec3 b, Vec3 c);
+
+/// The boxes of prepared triangles, in their order.
+LargeArray<TriangleBox> boxes_of(std::span<const DropTriangle> triangles);
+
 class TriangleBins {
  public:
   TriangleBins() = default;
   /// Bins `triangles` (by index) for queries of radius `query_radius_mm` (>= 0; it only sets the bin size).
-  TriangleBins(std::span<const DropTriangle> triangles, double query_radius_mm);
+  TriangleBins(const std::vector<DropTriangle>& triangles, double query_radius_mm);
+  /// The same from the triangles' boxes alone (by index).
+  static TriangleBins of_boxes(std::span<const TriangleBox> boxes, double query_radius_mm);
 
   /// The triangles of the bin holding (x, y), highest z_max first; every triangle whose XY box contains (x, y)
   /// is among them. Empty outside the grid (and for NaN).
@@ -47,6 +60,7 @@ class TriangleBins {
   std::size_t references() const { return items_.size(); }  // total triangle entries over all bins
 
  private:
+  void fill(std::span<const TriangleBox> boxes, double query_radius_mm);
   int cell_x(double x_mm) const;  // clamped to the grid
   int cell_y(double y_mm) const;
   void visit_bin(std::size_t k, double distance2, auto& visit) const {

@@ -3,9 +3,12 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <array>
+#include <thread>
 #include <vector>
 
 #include "engine/geometry/triangle_bins.h"
+#include "engine/mesh/large_array.h"
 
 namespace engine {
 namespace {
@@ -13,13 +16,13 @@ namespace {
 Vec3 to_vec3(const TriMesh::Point& p) { return {p[0], p[1], p[2]}; }
 
 // Is the point `p` strictly below some other face (a vertical ray up from p hits it)?
-bool covered_from_above(const LargeArray<DropTriangle>& triangles, const TriangleBins& bins, Vec3 p,
-                        std::size_t self, double tolerance_mm) {
+bool covered_from_above(const LargeArray<std::array<Vec3, 3>>& corners, const LargeArray<TriangleBox>& boxes,
+                        const TriangleBins& bins, Vec3 p, std::size_t self, double tolerance_mm) {
   for (const std::uint32_t index : bins.candidates(p.x, p.y)) {
-    const DropTriangle& t = triangles[index];
+    const TriangleBox& t = boxes[index];
     if (t.z_max <= p.z + tolerance_mm) break;  // sorted by falling top height
     if (index == self || p.x < t.x_min || p.x > t.x_max || p.y < t.y_min || p.y > t.y_max) continue;
-    const Vec3 a = t.v[0], b = t.v[1], c = t.v[2];
+    const Vec3 a = corners[index][0], b = corners[index][1], c = corners[index][2];
     const double det = (b.x - a.x) * (c.y - a.y) - (c.x - a.x) * (b.y - a.y);
     if (std::abs(det) < 1e-300) continue;
     const double l1 = ((p.x - a.x) * (c.y - a.y) - (c.x - a.x) * (p.y - a.y)) / det;
@@ -89,32 +92,46 @@ MeshAnalysis analyse_mesh(const TriMesh& mesh) {
     if (analysis.non_manifold_vertices++ == 0) analysis.first_non_manifold_vertex_mm = to_vec3(mesh.point(vertex));
   }
 
-  LargeArray<DropTriangle> triangles;
-  triangles.reserve(mesh.n_faces());
+  // Corners and boxes (120 bytes a face) for the vertical ray tests, indexed by face.
+  const std::size_t n = mesh.n_faces();
+  LargeArray<std::array<Vec3, 3>> corners(n);
+  LargeArray<TriangleBox> boxes(n, TriangleBox{0, 0, 0, 0, 0, 0});
+  std::vector<char> live(n, 0);
   constexpr double inf = std::numeric_limits<double>::infinity();
   Vec3 lo{inf, inf, inf}, hi{-inf, -inf, -inf};
   for (const auto face : mesh.faces()) {
-    Vec3 v[3];
-    int k = 0;
-    for (const auto vertex : mesh.fv_range(face)) v[k++] = to_vec3(mesh.point(vertex));
-    triangles.push_back(make_drop_triangle(v[0], v[1], v[2], face.idx()));
-    for (const Vec3& p : v) {
-      lo = {std::min(lo.x, p.x), std::min(lo.y, p.y), std::min(lo.z, p.z)};
-      hi = {std::max(hi.x, p.x), std::max(hi.y, p.y), std::max(hi.z, p.z)};
-    }
-  }
-  const TriangleBins bins(triangles, 0);
-  const double tolerance_mm = 1e-9 * (1 + (triangles.empty() ? 0 : distance(lo, hi)));
-  for (const auto face : mesh.faces()) {
     const auto i = static_cast<std::size_t>(face.idx());
-    const DropTriangle& t = triangles[i];
-    const Vec3 centroid = (t.v[0] + t.v[1] + t.v[2]) * (1.0 / 3);
-    const bool down = mesh.normal(face)[2] < -1e-9;
-    const bool under = !down && covered_from_above(triangles, bins, centroid, i, tolerance_mm);
-    if (down) ++analysis.faces_facing_down;
-    if (under) ++analysis.faces_under_other_faces;
-    if ((down || under) && analysis.faces_facing_down + analysis.faces_under_other_faces == 1)
-      analysis.first_hidden_face_mm = centroid;
+    int k = 0;
+    for (const auto vertex : mesh.fv_range(face)) corners[i][k++] = to_vec3(mesh.point(vertex));
+    boxes[i] = box_of(corners[i][0], corners[i][1], corners[i][2]);
+    live[i] = 1;
+    lo = {std::min(lo.x, boxes[i].x_min), std::min(lo.y, boxes[i].y_min), std::min(lo.z, boxes[i].z_min)};
+    hi = {std::max(hi.x, boxes[i].x_max), std::max(hi.y, boxes[i].y_max), std::max(hi.z, boxes[i].z_max)};
+  }
+  // Deleted faces (if any) keep a zero box and coincident corners (det 0), so no ray meets them.
+  const TriangleBins bins = TriangleBins::of_boxes(boxes, 0);
+  const double tolerance_mm = 1e-9 * (1 + (lo.x > hi.x ? 0 : distance(lo, hi)));
+  // The ray tests are independent per face: two threads share them; counts are taken afterwards in face order.
+  std::vector<char> hidden(n, 0);  // 1 facing down, 2 under another face
+  auto test_faces = [&](std::size_t first, std::size_t step) {
+    for (std::size_t i = first; i < n; i += step) {
+      if (!live[i]) continue;
+      const Vec3 centroid = (corners[i][0] + corners[i][1] + corners[i][2]) * (1.0 / 3);
+      if (mesh.normal(TriMesh::FaceHandle(static_cast<int>(i)))[2] < -1e-9)
+        hidden[i] = 1;
+      else if (covered_from_above(corners, boxes, bins, centroid, i, tolerance_mm))
+        hidden[i] = 2;
+    }
+  };
+  std::thread helper(test_faces, 1, 2);
+  test_faces(0, 2);
+  helper.join();
+  for (std::size_t i = 0; i < n; ++i) {
+    if (hidden[i] == 0) continue;
+    if (hidden[i] == 1) ++analysis.faces_facing_down;
+    if (hidden[i] == 2) ++analysis.faces_under_other_faces;
+    if (analysis.faces_facing_down + analysis.faces_under_other_faces == 1)
+      analysis.first_hidden_face_mm = (corners[i][0] + corners[i][1] + corners[i][2]) * (1.0 / 3);
   }
   return analysis;
 }

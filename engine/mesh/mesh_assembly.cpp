@@ -7,7 +7,9 @@ namespace engine {
 AssembledMesh assemble_mesh(const TriangleSoup& soup) {
   AssembledMesh result;
   TriMesh& mesh = result.mesh;
-  mesh.reserve(soup.points_mm.size(), soup.triangles.size() * 3 / 2, soup.triangles.size());
+  // Edges: at most three a face (faces split off); reserved memory that is never used is never touched. Too
+  // small a reserve (an open surface has a little over 3/2 edges a face) reallocated the edge array mid-way.
+  mesh.reserve(soup.points_mm.size(), soup.triangles.size() * 3, soup.triangles.size());
   for (const Vec3& p : soup.points_mm) mesh.add_vertex({p.x, p.y, p.z});
   // OpenMesh prints "complex edge" for each refused face; the loader reports them as one warning instead.
   const bool was_enabled = ::omerr().is_enabled();
