@@ -3,7 +3,10 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
+#include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -160,6 +163,86 @@ TEST(MeshLoader, ReportsAFaceUnderAnOverhang) {
   ASSERT_EQ(loaded.report.warnings.size(), 1u);
   EXPECT_NE(loaded.report.warnings[0].find("1 under other faces"), std::string::npos);
   EXPECT_NE(loaded.report.warnings[0].find("(0.0000, -0.3333, 5.0000)"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace engine
+
+namespace engine {
+namespace {
+
+// A binary STL of 10,000,000 triangles as a sparse file: the 84-byte header, then a hole up to the size the
+// count demands (no disk used). Its triangles are all zeros; only the header decides.
+std::filesystem::path sparse_ten_million_stl(const test_support::TempDir& dir) {
+  constexpr std::uint32_t count = 10'000'000;
+  std::string header(84, '\0');
+  std::memcpy(header.data(), "sparse binary STL", 17);
+  std::memcpy(header.data() + 80, &count, 4);
+  const auto path = dir.write("ten-million.stl", header);
+  std::filesystem::resize_file(path, 84 + 50ull * count);
+  return path;
+}
+
+TEST(MeshVertexLimit, TenMillionTriangleBinaryStlIsRejectedFromItsHeader) {
+  test_support::TempDir dir;
+  const auto path = sparse_ten_million_stl(dir);
+  MeshLoadOptions options = quiet();
+  options.vertex_limit = 5'000'000;  // the shipped machine profile's [job] vertex_limit
+  const auto start = std::chrono::steady_clock::now();
+  try {
+    load_mesh(path, options);
+    FAIL() << "a 10M-triangle STL passed vertex_limit 5000000";
+  } catch (const common::InputError& error) {
+    const std::string message = error.what();
+    EXPECT_NE(message.find("vertex_limit 5000000"), std::string::npos) << message;
+    EXPECT_NE(message.find("10000000 triangles"), std::string::npos) << message;
+    EXPECT_NE(message.find(path.string()), std::string::npos) << message;
+  }
+  // Before reading: 500 MB of triangles are never touched.
+  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 1.0);
+}
+
+TEST(MeshVertexLimit, HeaderAtTheLimitPassesAndWeldedVerticesAreCheckedAfterwards) {
+  // A flat 10 x 10 grid: 200 triangles (header estimate 102 vertices), 121 vertices after welding.
+  test_support::TempDir dir;
+  GridSpec grid;
+  grid.cells_x = grid.cells_y = 10;
+  const auto path = dir.path() / "grid.stl";
+  write_mesh(make_height_field_mesh([](double, double) { return 0.0; }, grid), path);
+  MeshLoadOptions options = quiet();
+  options.vertex_limit = 110;
+  try {
+    load_mesh(path, options);
+    FAIL() << "121 welded vertices passed vertex_limit 110";
+  } catch (const common::InputError& error) {
+    const std::string message = error.what();
+    EXPECT_NE(message.find("121 vertices after welding"), std::string::npos) << message;
+    EXPECT_NE(message.find("vertex_limit 110"), std::string::npos) << message;
+  }
+  options.vertex_limit = 101;  // below the header's 200 / 2 + 2: rejected before reading
+  try {
+    load_mesh(path, options);
+    FAIL() << "200 triangles passed vertex_limit 101";
+  } catch (const common::InputError& error) {
+    EXPECT_NE(std::string(error.what()).find("200 triangles means about 102 vertices"), std::string::npos)
+        << error.what();
+  }
+  options.vertex_limit = 121;
+  EXPECT_EQ(load_mesh(path, options).report.vertices, 121);
+  options.vertex_limit = 0;  // no limit
+  EXPECT_EQ(load_mesh(path, options).report.vertices, 121);
+}
+
+TEST(MeshVertexLimit, InMemoryAndTextMeshesAreCheckedAfterWelding) {
+  MeshLoadOptions options = quiet();
+  options.vertex_limit = 3;
+  test_support::TempDir dir;
+  // The ASCII square: 6 corners welded to 4.
+  EXPECT_THROW(load_mesh(dir.write("square.stl", ascii_stl_square()), options), common::InputError);
+  options.vertex_limit = 4;
+  EXPECT_EQ(load_mesh(dir.write("square4.stl", ascii_stl_square()), options).report.vertices, 4);
+  options.vertex_limit = 100;
+  EXPECT_THROW(prepare_mesh(make_named_surface("dome", 10), "dome", options), common::InputError);
 }
 
 }  // namespace
