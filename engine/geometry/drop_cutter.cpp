@@ -11,20 +11,31 @@ namespace {
 
 Vec3 to_vec3(const TriMesh::Point& p) { return {p[0], p[1], p[2]}; }
 
+// The prepared triangles of the mesh's live faces, in face order. Two threads share the work (each fills its
+// own half of the array; the live faces are listed first so the halves line up).
 LargeArray<DropTriangle> prepare_triangles(const TriMesh& mesh) {
-  LargeArray<DropTriangle> triangles;
-  triangles.reserve(mesh.n_faces());
+  std::vector<TriMesh::FaceHandle> faces;
+  faces.reserve(mesh.n_faces());
   for (const auto face : mesh.faces()) {
     if (mesh.has_face_status() && mesh.status(face).deleted()) continue;
-    Vec3 corner[3];
-    int k = 0;
-    for (const auto vertex : mesh.fv_range(face)) {
-      if (k == 3) break;
-      corner[k++] = to_vec3(mesh.point(vertex));
-    }
-    if (k != 3) continue;
-    triangles.push_back(make_drop_triangle(corner[0], corner[1], corner[2], face.idx()));
+    if (mesh.valence(face) >= 3) faces.push_back(face);
   }
+  LargeArray<DropTriangle> triangles(faces.size());
+  auto prepare = [&](std::size_t first, std::size_t last) {
+    for (std::size_t i = first; i < last; ++i) {
+      Vec3 corner[3];
+      int k = 0;
+      for (const auto vertex : mesh.fv_range(faces[i])) {
+        if (k == 3) break;
+        corner[k++] = to_vec3(mesh.point(vertex));
+      }
+      triangles[i] = make_drop_triangle(corner[0], corner[1], corner[2], faces[i].idx());
+    }
+  };
+  const std::size_t half = faces.size() / 2;
+  std::thread helper(prepare, half, faces.size());
+  prepare(0, half);
+  helper.join();
   return triangles;
 }
 

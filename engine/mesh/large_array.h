@@ -4,14 +4,19 @@
 // arrays of hundreds of MB once each; with 4 KiB pages every first touch is a page fault, and in this VM the
 // faults cost more than the work (perf: a third of the load time in exc_page_fault). Where the kernel has no
 // huge page to give, the buffer behaves like any other. Small buffers use the ordinary allocator.
-#include <sys/mman.h>
-
+// Freed large buffers are kept (up to 512 MiB in all) and handed out again for a request of about their size:
+// the stages of a load allocate and free arrays of similar sizes one after another, and a reused buffer needs
+// neither faults nor the kernel's zeroing of fresh pages.
 #include <cstddef>
-#include <cstdlib>
 #include <new>
 #include <vector>
 
 namespace engine {
+
+/// A buffer of `bytes` (a multiple of 2 MiB), 2 MiB aligned and huge-page advised, reused if one is cached.
+void* allocate_large_buffer(std::size_t bytes);
+/// Returns a buffer from allocate_large_buffer (cached for reuse, or freed when the cache is full).
+void free_large_buffer(void* buffer, std::size_t bytes) noexcept;
 
 template <class T>
 struct HugePageAllocator {
@@ -27,17 +32,14 @@ struct HugePageAllocator {
   T* allocate(std::size_t n) {
     const std::size_t bytes = n * sizeof(T);
     if (bytes < kThreshold) return static_cast<T*>(::operator new(bytes));
-    const std::size_t rounded = (bytes + kHugePage - 1) / kHugePage * kHugePage;
-    void* p = std::aligned_alloc(kHugePage, rounded);
-    if (p == nullptr) throw std::bad_alloc();
-    ::madvise(p, rounded, MADV_HUGEPAGE);  // advice only: failure leaves ordinary pages
-    return static_cast<T*>(p);
+    return static_cast<T*>(allocate_large_buffer((bytes + kHugePage - 1) / kHugePage * kHugePage));
   }
   void deallocate(T* p, std::size_t n) {
-    if (n * sizeof(T) < kThreshold)
+    const std::size_t bytes = n * sizeof(T);
+    if (bytes < kThreshold)
       ::operator delete(p);
     else
-      std::free(p);
+      free_large_buffer(p, (bytes + kHugePage - 1) / kHugePage * kHugePage);
   }
   template <class U>
   bool operator==(const HugePageAllocator<U>&) const {

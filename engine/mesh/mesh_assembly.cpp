@@ -6,7 +6,12 @@ namespace engine {
 
 AssembledMesh assemble_mesh(const TriangleSoup& soup) {
   AssembledMesh result;
-  TriMesh& mesh = result.mesh;
+  result.faces_split_off = assemble_mesh_into(soup, result.mesh);
+  return result;
+}
+
+std::int64_t assemble_mesh_into(const TriangleSoup& soup, TriMesh& mesh) {
+  std::int64_t faces_split_off = 0;
   // Edges: at most three a face (faces split off); reserved memory that is never used is never touched. Too
   // small a reserve (an open surface has a little over 3/2 edges a face) reallocated the edge array mid-way.
   mesh.reserve(soup.points_mm.size(), soup.triangles.size() * 3, soup.triangles.size());
@@ -24,12 +29,12 @@ AssembledMesh assemble_mesh(const TriangleSoup& soup) {
       vertex = mesh.add_vertex(copy);
     }
     mesh.add_face(corner[0], corner[1], corner[2]);
-    ++result.faces_split_off;
+    ++faces_split_off;
   }
   if (was_enabled) ::omerr().enable();
   mesh.update_face_normals();
   mesh.update_vertex_normals();
-  return result;
+  return faces_split_off;
 }
 
 TriangleSoup soup_from_mesh(const TriMesh& mesh) {

@@ -17,6 +17,10 @@ struct AssembledMesh {
 /// Builds the mesh; face i of the result is soup triangle i.
 AssembledMesh assemble_mesh(const TriangleSoup& soup);
 
+/// The same into `mesh` (which must be empty), returning the faces split off. OpenMesh's meshes have no move
+/// assignment, so moving an AssembledMesh's mesh elsewhere copies every property (0.3 s at 1M faces).
+std::int64_t assemble_mesh_into(const TriangleSoup& soup, TriMesh& mesh);
+
 /// The mesh's faces as a soup (deleted faces skipped), for re-preparing an in-memory mesh.
 TriangleSoup soup_from_mesh(const TriMesh& mesh);
 

@@ -104,9 +104,10 @@ LoadedMesh prepare_soup(TriangleSoup soup, std::int64_t triangles_in, std::int64
   warnings.add(orientation.non_orientable_edges, "edges where the surface cannot be oriented consistently",
                orientation.first_non_orientable_mm);
 
-  AssembledMesh assembled = assemble_mesh(soup);
+  assemble_mesh_into(soup, loaded.mesh);
+  soup = TriangleSoup{};  // its buffers go back for reuse (large_array.h)
   clock.lap("assemble");
-  const MeshAnalysis analysis = analyse_mesh(assembled.mesh);
+  const MeshAnalysis analysis = analyse_mesh(loaded.mesh);
   clock.lap("analyse");
   report.non_manifold_vertices = analysis.non_manifold_vertices;
   report.components = analysis.components;
@@ -119,7 +120,6 @@ LoadedMesh prepare_soup(TriangleSoup soup, std::int64_t triangles_in, std::int64
                    std::to_string(analysis.faces_under_other_faces) + " under other faces): a 3-axis cutter cannot reach them",
                analysis.first_hidden_face_mm);
 
-  loaded.mesh = std::move(assembled.mesh);
   report.triangles_kept = static_cast<std::int64_t>(loaded.mesh.n_faces());
   report.vertices = static_cast<std::int64_t>(loaded.mesh.n_vertices());
   if (options.log_warnings) {
