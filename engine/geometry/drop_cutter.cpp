@@ -71,6 +71,7 @@ DropCutter::DropCutter(const TriMesh& design_mesh, double radius_mm)
     }
     bounds_.push_back(b);
   }
+  release_cached_large_buffers();  // the temporary boxes' buffer is not kept for later stages
 }
 
 DropResult DropCutter::drop(double x_mm, double y_mm) const {

@@ -59,3 +59,15 @@ void free_large_buffer(void* buffer, std::size_t bytes) noexcept {
 }
 
 }  // namespace engine
+
+namespace engine {
+
+void release_cached_large_buffers() noexcept {
+  BufferCache& c = cache();
+  const std::lock_guard<std::mutex> lock(c.mutex);
+  for (const auto& [bytes, buffer] : c.free_buffers) std::free(buffer);
+  c.free_buffers.clear();
+  c.cached_bytes = 0;
+}
+
+}  // namespace engine

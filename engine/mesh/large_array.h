@@ -4,7 +4,7 @@
 // arrays of hundreds of MB once each; with 4 KiB pages every first touch is a page fault, and in this VM the
 // faults cost more than the work (perf: a third of the load time in exc_page_fault). Where the kernel has no
 // huge page to give, the buffer behaves like any other. Small buffers use the ordinary allocator.
-// Freed large buffers are kept (up to 512 MiB in all) and handed out again for a request of about their size:
+// Freed large buffers are kept (up to 512 MiB in all, until release_cached_large_buffers) and handed out again for a request of about their size:
 // the stages of a load allocate and free arrays of similar sizes one after another, and a reused buffer needs
 // neither faults nor the kernel's zeroing of fresh pages.
 #include <cstddef>
@@ -17,6 +17,8 @@ namespace engine {
 void* allocate_large_buffer(std::size_t bytes);
 /// Returns a buffer from allocate_large_buffer (cached for reuse, or freed when the cache is full).
 void free_large_buffer(void* buffer, std::size_t bytes) noexcept;
+/// Frees every cached buffer (the end of a stage: the memory goes back, the peak stays that of the stage).
+void release_cached_large_buffers() noexcept;
 
 template <class T>
 struct HugePageAllocator {

@@ -10,6 +10,7 @@
 #include "common/error.h"
 #include "engine/mesh/mesh_analysis.h"
 #include "engine/mesh/mesh_assembly.h"
+#include "engine/mesh/large_array.h"
 #include "engine/mesh/mesh_file_reader.h"
 #include "engine/mesh/soup_cleaning.h"
 #include "engine/mesh/soup_orientation.h"
@@ -135,6 +136,10 @@ LoadedMesh prepare_soup(TriangleSoup soup, std::int64_t triangles_in, std::int64
 
 LoadedMesh load_mesh(const std::filesystem::path& path, const MeshLoadOptions& options) {
   const std::string source = path.string();
+  // The stages' freed buffers serve the next stage; none are kept after the load (success or not).
+  struct ReleaseBuffers {
+    ~ReleaseBuffers() { release_cached_large_buffers(); }
+  } release;
   PhaseClock clock(source);
   SoupFile file = read_mesh_file(path, options.vertex_limit);
   clock.lap("read");

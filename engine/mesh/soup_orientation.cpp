@@ -17,16 +17,31 @@ struct EdgeUse {
 };
 
 LargeArray<EdgeUse> sorted_edge_uses(const TriangleSoup& soup) {
-  LargeArray<EdgeUse> uses;
-  uses.reserve(soup.triangles.size() * 3);
-  for (std::size_t t = 0; t < soup.triangles.size(); ++t)
-    for (int k = 0; k < 3; ++k) {
-      const std::int64_t a = soup.triangles[t][k], b = soup.triangles[t][(k + 1) % 3];
-      uses.push_back({std::min(a, b), std::max(a, b), static_cast<std::int64_t>(t), a < b});
-    }
-  std::sort(uses.begin(), uses.end(), [](const EdgeUse& x, const EdgeUse& y) {
-    return x.low != y.low ? x.low < y.low : x.high != y.high ? x.high < y.high : x.triangle < y.triangle;
-  });
+  // Counting sort by the low vertex (linear), then each vertex's few uses sorted by (high, triangle): the
+  // same order as one std::sort of all uses by (low, high, triangle), without its n log n.
+  LargeArray<std::uint64_t> start(soup.points_mm.size() + 1, 0);
+  for (const auto& triangle : soup.triangles)
+    for (int k = 0; k < 3; ++k)
+      ++start[static_cast<std::size_t>(std::min(triangle[k], triangle[(k + 1) % 3])) + 1];
+  for (std::size_t v = 1; v < start.size(); ++v) start[v] += start[v - 1];
+  LargeArray<EdgeUse> uses(soup.triangles.size() * 3);
+  {
+    LargeArray<std::uint64_t> fill(start.begin(), start.end() - 1);
+    for (std::size_t t = 0; t < soup.triangles.size(); ++t)
+      for (int k = 0; k < 3; ++k) {
+        const std::int64_t a = soup.triangles[t][k], b = soup.triangles[t][(k + 1) % 3];
+        uses[fill[static_cast<std::size_t>(std::min(a, b))]++] = {std::min(a, b), std::max(a, b),
+                                                                  static_cast<std::int64_t>(t), a < b};
+      }
+  }
+  for (std::size_t v = 0; v + 1 < start.size(); ++v) {
+    const auto first = uses.begin() + static_cast<std::ptrdiff_t>(start[v]);
+    const auto last = uses.begin() + static_cast<std::ptrdiff_t>(start[v + 1]);
+    if (last - first > 1)
+      std::sort(first, last, [](const EdgeUse& x, const EdgeUse& y) {
+        return x.high != y.high ? x.high < y.high : x.triangle < y.triangle;
+      });
+  }
   return uses;
 }
 

@@ -108,6 +108,7 @@ VisibleRegion extract_visible_from_top(const TriMesh& design_mesh, double min_no
     out.mesh.add_face(v[0], v[1], v[2]);
   }
   out.mesh.update_normals();
+  release_cached_large_buffers();
   return out;
 }
 
