@@ -83,14 +83,18 @@ std::vector<std::vector<TriMesh::VertexHandle>> boundary_loops(const TriMesh& me
 
 MeshAnalysis analyse_mesh(const TriMesh& mesh) {
   MeshAnalysis analysis;
-  int components = 0;
-  face_components(mesh, components);
-  analysis.components = components;
-  analysis.boundary_loops = static_cast<std::int64_t>(boundary_loops(mesh).size());
-  for (const auto vertex : mesh.vertices()) {
-    if (mesh.is_isolated(vertex) || mesh.is_manifold(vertex)) continue;
-    if (analysis.non_manifold_vertices++ == 0) analysis.first_non_manifold_vertex_mm = to_vec3(mesh.point(vertex));
-  }
+  // The topology (components, boundary loops, non-manifold vertices) on a thread of its own while the ray
+  // tests below run; both only read the mesh.
+  std::thread topology([&] {
+    int components = 0;
+    face_components(mesh, components);
+    analysis.components = components;
+    analysis.boundary_loops = static_cast<std::int64_t>(boundary_loops(mesh).size());
+    for (const auto vertex : mesh.vertices()) {
+      if (mesh.is_isolated(vertex) || mesh.is_manifold(vertex)) continue;
+      if (analysis.non_manifold_vertices++ == 0) analysis.first_non_manifold_vertex_mm = to_vec3(mesh.point(vertex));
+    }
+  });
 
   // Corners and boxes (120 bytes a face) for the vertical ray tests, indexed by face.
   const std::size_t n = mesh.n_faces();
@@ -126,6 +130,7 @@ MeshAnalysis analyse_mesh(const TriMesh& mesh) {
   std::thread helper(test_faces, 1, 2);
   test_faces(0, 2);
   helper.join();
+  topology.join();
   for (std::size_t i = 0; i < n; ++i) {
     if (hidden[i] == 0) continue;
     if (hidden[i] == 1) ++analysis.faces_facing_down;
