@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "app/commands/bench/bench_report.h"
 #include "app/commands/bench/bench_table.h"
 #include "common/atomic_file.h"
 #include "common/error.h"
@@ -55,10 +56,6 @@ struct Row {
   double plan_seconds = 0;
   engine::VerifyResult verify;
 };
-
-double seconds_since(std::chrono::steady_clock::time_point t) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
-}
 
 std::string fixed(double v, int decimals) {
   char b[64];
@@ -210,12 +207,20 @@ std::string table_markdown(const std::vector<std::pair<const Case*, std::vector<
     const Row& widest = rows.back();
     const bool meets = spiral.verify.stats.max_undercut_mm <= c->allowance_mm;
     const bool no_gouge = spiral.verify.stats.max_overcut_mm <= spiral.verify.stats.gouge_tolerance_mm;
+    const bool parallel_meets = meets_allowance(widest);
+    const double ratio = spiral.plan.feed_length_mm / widest.plan.feed_length_mm;
+    const bool goal = meets && no_gouge && (!parallel_meets || ratio <= 1);
     md << "\nGoal check: spiral exact " << (meets ? "meets" : "does NOT meet") << " the allowance everywhere "
        << "(max under-cut " << fixed(spiral.verify.stats.max_undercut_mm, 4) << " mm), "
        << (no_gouge ? "no gouge beyond " : "gouges beyond ") << fixed(spiral.verify.stats.gouge_tolerance_mm, 3)
-       << " mm; its length is " << fixed(spiral.plan.feed_length_mm / widest.plan.feed_length_mm, 2)
-       << " x the widest parallel path that meets the allowance ("
-       << (spiral.plan.feed_length_mm <= widest.plan.feed_length_mm ? "goal met" : "goal NOT met") << ").\n\n";
+       << " mm; ";
+    if (parallel_meets) {
+      md << "its length is " << fixed(ratio, 2) << " x the widest parallel path that meets the allowance";
+    } else {  // nothing to be shorter than: no parallel spacing tried meets the allowance at all
+      md << "no parallel spacing tried meets the allowance (the narrowest, " << fixed(widest.spacing_mm, 3)
+         << " mm, still leaves " << fixed(widest.verify.stats.max_undercut_mm, 4) << " mm)";
+    }
+    md << " (" << (goal ? "goal met" : "goal NOT met") << ").\n\n";
   }
   return md.str();
 }
@@ -246,7 +251,7 @@ int run_table1(const Table1Options& o) {
                                    {"within_allowance_pct", r.verify.stats.within_allowance_pct},
                                    {"retracts", r.plan.retracts}, {"planning_seconds", r.plan_seconds},
                                    {"verify_seconds", r.verify.seconds}};
-      std::cout << line.dump() << std::endl;
+      print_bench_line(line);
     }
     all.emplace_back(&c, std::move(rows));
     // Rewritten after every surface, so a long run leaves the finished surfaces on disk.
