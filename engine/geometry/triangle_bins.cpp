@@ -2,6 +2,7 @@
 
 #include <limits>
 #include <numeric>
+#include <thread>
 
 #include "common/error.h"
 
@@ -17,20 +18,40 @@ struct BinRange {
 
 }  // namespace
 
+TriangleBox box_of(Vec3 a, Vec3 b, Vec3 c) {
+  return {std::min({a.x, b.x, c.x}), std::max({a.x, b.x, c.x}), std::min({a.y, b.y, c.y}),
+          std::max({a.y, b.y, c.y}), std::min({a.z, b.z, c.z}), std::max({a.z, b.z, c.z})};
+}
+
+LargeArray<TriangleBox> boxes_of(std::span<const DropTriangle> triangles) {
+  LargeArray<TriangleBox> boxes;
+  boxes.reserve(triangles.size());
+  for (const DropTriangle& t : triangles) boxes.push_back(box_of(t.v[0], t.v[1], t.v[2]));
+  return boxes;
+}
+
 TriangleBins::TriangleBins(const std::vector<DropTriangle>& triangles, double query_radius_mm) {
+  fill(boxes_of(triangles), query_radius_mm);
+}
+
+TriangleBins TriangleBins::of_boxes(std::span<const TriangleBox> triangles, double query_radius_mm) {
+  TriangleBins bins;
+  bins.fill(triangles, query_radius_mm);
+  return bins;
+}
+
+void TriangleBins::fill(std::span<const TriangleBox> triangles, double query_radius_mm) {
   if (triangles.size() >= std::numeric_limits<std::uint32_t>::max())
     throw common::InputError("mesh has too many triangles for the drop-cutter index");
   constexpr double inf = std::numeric_limits<double>::infinity();
   bounds_min_mm_ = {inf, inf, inf};
   bounds_max_mm_ = {-inf, -inf, -inf};
   double extent_sum = 0;
-  for (const DropTriangle& t : triangles) {
-    for (const Vec3& v : t.v) {
-      bounds_min_mm_ = {std::min(bounds_min_mm_.x, v.x), std::min(bounds_min_mm_.y, v.y),
-                        std::min(bounds_min_mm_.z, v.z)};
-      bounds_max_mm_ = {std::max(bounds_max_mm_.x, v.x), std::max(bounds_max_mm_.y, v.y),
-                        std::max(bounds_max_mm_.z, v.z)};
-    }
+  for (const TriangleBox& t : triangles) {
+    bounds_min_mm_ = {std::min(bounds_min_mm_.x, t.x_min), std::min(bounds_min_mm_.y, t.y_min),
+                      std::min(bounds_min_mm_.z, t.z_min)};
+    bounds_max_mm_ = {std::max(bounds_max_mm_.x, t.x_max), std::max(bounds_max_mm_.y, t.y_max),
+                      std::max(bounds_max_mm_.z, t.z_max)};
     extent_sum += std::max(t.x_max - t.x_min, t.y_max - t.y_min);
   }
   if (triangles.empty()) return;
@@ -46,14 +67,14 @@ TriangleBins::TriangleBins(const std::vector<DropTriangle>& triangles, double qu
   bins_x_ = std::max(1, static_cast<int>(std::ceil(width / size)));
   bins_y_ = std::max(1, static_cast<int>(std::ceil(height / size)));
 
-  auto range_of = [&](const DropTriangle& t) {
+  auto range_of = [&](const TriangleBox& t) {
     return BinRange{cell_x(t.x_min), cell_x(t.x_max), cell_y(t.y_min), cell_y(t.y_max)};
   };
 
   // Counting pass, then fill (CSR), then sort each bin by falling top height.
   const std::size_t bin_count = static_cast<std::size_t>(bins_x_) * static_cast<std::size_t>(bins_y_);
-  std::vector<std::uint64_t> counts(bin_count + 1, 0);
-  for (const DropTriangle& t : triangles) {
+  LargeArray<std::uint64_t> counts(bin_count + 1, 0);
+  for (const TriangleBox& t : triangles) {
     const BinRange b = range_of(t);
     for (int j = b.y0; j <= b.y1; ++j)
       for (int i = b.x0; i <= b.x1; ++i) ++counts[static_cast<std::size_t>(j) * bins_x_ + i + 1];
@@ -63,17 +84,27 @@ TriangleBins::TriangleBins(const std::vector<DropTriangle>& triangles, double qu
     throw common::InputError("drop-cutter index too large: the mesh's triangles overlap too many bins");
   starts_.assign(counts.begin(), counts.end());
   items_.resize(counts[bin_count]);
-  std::vector<std::uint32_t> fill(starts_.begin(), starts_.end() - 1);
+  LargeArray<std::uint32_t> fill(starts_.begin(), starts_.end() - 1);
   for (std::uint32_t index = 0; index < triangles.size(); ++index) {
     const BinRange b = range_of(triangles[index]);
     for (int j = b.y0; j <= b.y1; ++j)
       for (int i = b.x0; i <= b.x1; ++i) items_[fill[static_cast<std::size_t>(j) * bins_x_ + i]++] = index;
   }
   top_z_mm_.assign(bin_count, -inf);
-  for (std::size_t k = 0; k < bin_count; ++k) {
-    const auto first = items_.begin() + starts_[k], last = items_.begin() + starts_[k + 1];
-    std::sort(first, last, [&](std::uint32_t a, std::uint32_t b) { return triangles[a].z_max > triangles[b].z_max; });
-    if (first != last) top_z_mm_[k] = triangles[*first].z_max;
+  // Each bin sorted on its own: two threads take half the bins each (same result as one thread).
+  auto sort_bins = [&](std::size_t first_bin, std::size_t last_bin) {
+    for (std::size_t k = first_bin; k < last_bin; ++k) {
+      const auto first = items_.begin() + starts_[k], last = items_.begin() + starts_[k + 1];
+      std::sort(first, last, [&](std::uint32_t a, std::uint32_t b) { return triangles[a].z_max > triangles[b].z_max; });
+      if (first != last) top_z_mm_[k] = triangles[*first].z_max;
+    }
+  };
+  if (items_.size() < 100000) {
+    sort_bins(0, bin_count);
+  } else {
+    std::thread helper(sort_bins, bin_count / 2, bin_count);
+    sort_bins(0, bin_count / 2);
+    helper.join();
   }
 }
 

@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cstdio>
+#include <ctime>
 #include <string>
 
 #include <spdlog/spdlog.h>
@@ -9,6 +10,7 @@
 #include "common/error.h"
 #include "engine/mesh/mesh_analysis.h"
 #include "engine/mesh/mesh_assembly.h"
+#include "engine/mesh/large_array.h"
 #include "engine/mesh/mesh_file_reader.h"
 #include "engine/mesh/soup_cleaning.h"
 #include "engine/mesh/soup_orientation.h"
@@ -38,19 +40,29 @@ class Warnings {
   bool log_;
 };
 
-// Phase times at debug level (-v): where a large mesh's load time goes.
+// Phase times at debug level (-v): where a large mesh's load time goes. CPU time (all threads) beside the wall
+// time, since other processes inflate the wall time on a shared machine.
 class PhaseClock {
  public:
   explicit PhaseClock(const std::string& source) : source_(source) {}
   void lap(const char* phase) {
     const auto now = std::chrono::steady_clock::now();
-    spdlog::debug("{}: {} {:.3f} s", source_, phase, std::chrono::duration<double>(now - last_).count());
+    const double cpu = cpu_seconds();
+    spdlog::debug("{}: {} {:.3f} s (cpu {:.3f} s)", source_, phase,
+                  std::chrono::duration<double>(now - last_).count(), cpu - last_cpu_);
     last_ = now;
+    last_cpu_ = cpu;
   }
 
  private:
+  static double cpu_seconds() {
+    timespec t{};
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+    return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+  }
   const std::string& source_;
   std::chrono::steady_clock::time_point last_ = std::chrono::steady_clock::now();
+  double last_cpu_ = cpu_seconds();
 };
 
 // Weld -> drop degenerate -> orient -> assemble -> analyse, filling the report (see mesh_loader.h).
@@ -66,6 +78,10 @@ LoadedMesh prepare_soup(TriangleSoup soup, std::int64_t triangles_in, std::int64
 
   const CleaningResult cleaning = clean_soup(soup, report.weld_tolerance_mm);
   clock.lap("weld and clean");
+  if (options.vertex_limit > 0 && soup.points_mm.size() > options.vertex_limit)
+    throw common::InputError(source + ": " + std::to_string(soup.points_mm.size()) + " vertices after welding (" +
+                             std::to_string(triangles_in) + " triangles) exceed vertex_limit " +
+                             std::to_string(options.vertex_limit) + " (machine profile [job] vertex_limit)");
   report.welded_vertices = cleaning.welded_vertices + merged_by_reader;
   report.degenerate_dropped = cleaning.degenerate_dropped + cleaning.duplicates_dropped + dropped_by_reader;
   if (soup.triangles.empty())
@@ -89,9 +105,10 @@ LoadedMesh prepare_soup(TriangleSoup soup, std::int64_t triangles_in, std::int64
   warnings.add(orientation.non_orientable_edges, "edges where the surface cannot be oriented consistently",
                orientation.first_non_orientable_mm);
 
-  AssembledMesh assembled = assemble_mesh(soup);
+  assemble_mesh_into(soup, loaded.mesh);
+  soup = TriangleSoup{};  // its buffers go back for reuse (large_array.h)
   clock.lap("assemble");
-  const MeshAnalysis analysis = analyse_mesh(assembled.mesh);
+  const MeshAnalysis analysis = analyse_mesh(loaded.mesh);
   clock.lap("analyse");
   report.non_manifold_vertices = analysis.non_manifold_vertices;
   report.components = analysis.components;
@@ -104,7 +121,6 @@ LoadedMesh prepare_soup(TriangleSoup soup, std::int64_t triangles_in, std::int64
                    std::to_string(analysis.faces_under_other_faces) + " under other faces): a 3-axis cutter cannot reach them",
                analysis.first_hidden_face_mm);
 
-  loaded.mesh = std::move(assembled.mesh);
   report.triangles_kept = static_cast<std::int64_t>(loaded.mesh.n_faces());
   report.vertices = static_cast<std::int64_t>(loaded.mesh.n_vertices());
   if (options.log_warnings) {
@@ -120,8 +136,12 @@ LoadedMesh prepare_soup(TriangleSoup soup, std::int64_t triangles_in, std::int64
 
 LoadedMesh load_mesh(const std::filesystem::path& path, const MeshLoadOptions& options) {
   const std::string source = path.string();
+  // The stages' freed buffers serve the next stage; none are kept after the load (success or not).
+  struct ReleaseBuffers {
+    ~ReleaseBuffers() { release_cached_large_buffers(); }
+  } release;
   PhaseClock clock(source);
-  SoupFile file = read_mesh_file(path);
+  SoupFile file = read_mesh_file(path, options.vertex_limit);
   clock.lap("read");
   return prepare_soup(std::move(file.soup), file.triangles_in, file.dropped_by_reader, file.merged_by_reader,
                       path.string(), options);

@@ -16,17 +16,32 @@ struct EdgeUse {
   bool forward;  // the triangle runs the edge from its lower to its higher vertex index
 };
 
-std::vector<EdgeUse> sorted_edge_uses(const TriangleSoup& soup) {
-  std::vector<EdgeUse> uses;
-  uses.reserve(soup.triangles.size() * 3);
-  for (std::size_t t = 0; t < soup.triangles.size(); ++t)
-    for (int k = 0; k < 3; ++k) {
-      const std::int64_t a = soup.triangles[t][k], b = soup.triangles[t][(k + 1) % 3];
-      uses.push_back({std::min(a, b), std::max(a, b), static_cast<std::int64_t>(t), a < b});
-    }
-  std::sort(uses.begin(), uses.end(), [](const EdgeUse& x, const EdgeUse& y) {
-    return x.low != y.low ? x.low < y.low : x.high != y.high ? x.high < y.high : x.triangle < y.triangle;
-  });
+LargeArray<EdgeUse> sorted_edge_uses(const TriangleSoup& soup) {
+  // Counting sort by the low vertex (linear), then each vertex's few uses sorted by (high, triangle): the
+  // same order as one std::sort of all uses by (low, high, triangle), without its n log n.
+  LargeArray<std::uint64_t> start(soup.points_mm.size() + 1, 0);
+  for (const auto& triangle : soup.triangles)
+    for (int k = 0; k < 3; ++k)
+      ++start[static_cast<std::size_t>(std::min(triangle[k], triangle[(k + 1) % 3])) + 1];
+  for (std::size_t v = 1; v < start.size(); ++v) start[v] += start[v - 1];
+  LargeArray<EdgeUse> uses(soup.triangles.size() * 3);
+  {
+    LargeArray<std::uint64_t> fill(start.begin(), start.end() - 1);
+    for (std::size_t t = 0; t < soup.triangles.size(); ++t)
+      for (int k = 0; k < 3; ++k) {
+        const std::int64_t a = soup.triangles[t][k], b = soup.triangles[t][(k + 1) % 3];
+        uses[fill[static_cast<std::size_t>(std::min(a, b))]++] = {std::min(a, b), std::max(a, b),
+                                                                  static_cast<std::int64_t>(t), a < b};
+      }
+  }
+  for (std::size_t v = 0; v + 1 < start.size(); ++v) {
+    const auto first = uses.begin() + static_cast<std::ptrdiff_t>(start[v]);
+    const auto last = uses.begin() + static_cast<std::ptrdiff_t>(start[v + 1]);
+    if (last - first > 1)
+      std::sort(first, last, [](const EdgeUse& x, const EdgeUse& y) {
+        return x.high != y.high ? x.high < y.high : x.triangle < y.triangle;
+      });
+  }
   return uses;
 }
 
@@ -43,9 +58,9 @@ void flip(std::array<std::int64_t, 3>& triangle) { std::swap(triangle[1], triang
 
 OrientationResult orient_soup(TriangleSoup& soup) {
   OrientationResult result;
-  const std::vector<EdgeUse> uses = sorted_edge_uses(soup);
+  const LargeArray<EdgeUse> uses = sorted_edge_uses(soup);
   const std::size_t n = soup.triangles.size();
-  std::vector<Neighbours> neighbours(n);
+  LargeArray<Neighbours> neighbours(n);
   for (std::size_t i = 0; i < uses.size();) {
     std::size_t j = i + 1;
     while (j < uses.size() && uses[j].low == uses[i].low && uses[j].high == uses[i].high) ++j;
@@ -65,7 +80,7 @@ OrientationResult orient_soup(TriangleSoup& soup) {
     i = j;
   }
 
-  std::vector<int> state(n, -1);  // -1 unvisited, 0 keep, 1 flip
+  LargeArray<int> state(n, -1);  // -1 unvisited, 0 keep, 1 flip
   std::vector<std::int64_t> patch, queue;
   for (std::size_t seed = 0; seed < n; ++seed) {
     if (state[seed] >= 0) continue;
