@@ -100,7 +100,9 @@ PlanJobResult run_plan_job(const PlanJobArgs& a) {
                              number(machine.max_feed_mm_per_min) + " mm/min");
 
   const auto t_load = std::chrono::steady_clock::now();
-  engine::LoadedMesh loaded = engine::load_mesh(a.mesh);
+  engine::MeshLoadOptions load_options;
+  load_options.vertex_limit = machine.vertex_limit;  // refuse a 10M-triangle file before reading it whole
+  engine::LoadedMesh loaded = engine::load_mesh(a.mesh, load_options);
   const double load_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_load).count();
   check_part_fits_machine(a.mesh, loaded.report, machine);
   engine::PlanResult result = engine::run_plan_pipeline(loaded.mesh, request);

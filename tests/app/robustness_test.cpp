@@ -3,6 +3,9 @@
 // stages' own suites are listed in docs/robustness.md with their tests.
 #include <gtest/gtest.h>
 
+#include <cstdint>
+#include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <random>
 
@@ -34,6 +37,27 @@ TEST(Robustness, BinaryGarbageMeshIsRejected) {
                                      " --scallop 0.05"),
                          "garbage.stl");
   EXPECT_FALSE(std::filesystem::exists(program)) << "no program may be written for a bad mesh";
+}
+
+// A real 10,000,000-triangle binary STL (84 + 50 * 10^7 bytes, sparse: no disk used) is beyond the shipped
+// machine profile's vertex_limit of 5,000,000: refused from its header, quickly, without reading it.
+TEST(Robustness, TenMillionTriangleMeshIsRejectedByTheVertexLimit) {
+  TempDir dir;
+  const auto mesh = dir.path() / "ten-million.stl";
+  {
+    std::string header(84, '\0');
+    const std::uint32_t count = 10'000'000;
+    std::memcpy(header.data() + 80, &count, sizeof count);
+    std::ofstream out(mesh, std::ios::binary);
+    out.write(header.data(), static_cast<std::streamsize>(header.size()));
+  }
+  std::filesystem::resize_file(mesh, 84 + 50ull * 10'000'000);
+  const auto program = dir.path() / "out.mpf";
+  const auto r = run_command(spiraldnc_binary() + " -q plan " + mesh.string() + " -o " + program.string() +
+                             " --radius 4 --scallop 0.05");
+  expect_one_line_exit_2(r, "vertex_limit");  // read whole, its zero triangles would say "empty mesh" instead
+  EXPECT_NE(r.err.find("ten-million.stl"), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(program));
 }
 
 TEST(Robustness, HugeCoordinatesAreRejectedAgainstTheMachineTravel) {
