@@ -5,6 +5,7 @@
 #include <algorithm>
 
 #include "engine/mesh/height_field_mesh.h"
+#include "engine/subdivide/list_of_mesh.h"
 
 namespace {
 
@@ -12,15 +13,7 @@ engine::TriangleList dense_plate(int cells, double interval_mm) {
   engine::GridSpec grid;
   grid.cells_x = grid.cells_y = cells;
   const engine::TriMesh mesh = engine::make_height_field_mesh([](double x, double) { return 0.2 * x; }, grid);
-  engine::TriangleList list;
-  for (const auto v : mesh.vertices()) list.add_vertex(mesh.point(v), mesh.point(v), interval_mm, 1e9, false);
-  for (const auto f : mesh.faces()) {
-    std::array<std::uint32_t, 3> t{};
-    int k = 0;
-    for (const auto v : mesh.fv_range(f)) t[k++] = static_cast<std::uint32_t>(v.idx());
-    list.triangles.push_back(t);
-  }
-  return list;
+  return engine_test::list_of_mesh(mesh, interval_mm);
 }
 
 TEST(Coarsen, CollapsesShortEdgesBelowTheTargetAndKeepsTheOutline) {

@@ -3,6 +3,8 @@
 #include <OpenMesh/Tools/Subdivider/Uniform/LoopT.hh>
 #include <gtest/gtest.h>
 
+#include "engine/subdivide/list_of_mesh.h"
+
 #include <algorithm>
 #include <set>
 
@@ -13,17 +15,7 @@ namespace {
 
 using engine::TriangleList;
 
-TriangleList list_of(const engine::TriMesh& mesh, double interval_mm) {
-  TriangleList list;
-  for (const auto v : mesh.vertices()) list.add_vertex(mesh.point(v), mesh.point(v), interval_mm, 1e9, false);
-  for (const auto f : mesh.faces()) {
-    std::array<std::uint32_t, 3> t{};
-    int k = 0;
-    for (const auto v : mesh.fv_range(f)) t[k++] = static_cast<std::uint32_t>(v.idx());
-    list.triangles.push_back(t);
-  }
-  return list;
-}
+TriangleList list_of(const engine::TriMesh& mesh, double interval_mm) { return engine_test::list_of_mesh(mesh, interval_mm); }
 
 // Index of the vertex of `mesh` at `p` (within 1e-9 mm), or -1.
 int find_vertex(const engine::TriMesh& mesh, const OpenMesh::Vec3d& p) {

@@ -9,6 +9,7 @@
 
 #include "engine/geometry/path_interval.h"
 #include "engine/mesh/height_field_mesh.h"
+#include "engine/subdivide/list_of_mesh.h"
 
 namespace {
 
@@ -36,18 +37,10 @@ engine::TriangleList dense_dome(int cells) {
   grid.x_max_mm = grid.y_max_mm = 30;
   grid.cells_x = grid.cells_y = cells;
   const engine::TriMesh mesh = engine::make_height_field_mesh([](double, double) { return 0.0; }, grid);
-  engine::TriangleList list;
-  for (const auto v : mesh.vertices()) {
-    const auto s = dome_sample(mesh.point(v)[0], mesh.point(v)[1]);
+  return engine_test::list_of_mesh(mesh, [](engine::TriangleList& list, const OpenMesh::Vec3d& p) {
+    const auto s = dome_sample(p[0], p[1]);
     list.add_vertex(s->cl_point, s->contact, s->interval_mm, s->curvature_radius_mm, false);
-  }
-  for (const auto f : mesh.faces()) {
-    std::array<std::uint32_t, 3> t{};
-    int k = 0;
-    for (const auto v : mesh.fv_range(f)) t[k++] = static_cast<std::uint32_t>(v.idx());
-    list.triangles.push_back(t);
-  }
-  return list;
+  });
 }
 
 std::vector<double> edge_ratios(const engine::TriangleList& list) {
