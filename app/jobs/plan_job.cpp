@@ -166,7 +166,7 @@ void add_plan_options(CLI::App& c, PlanJobArgs& a, bool plan_command) {
   c.add_option("--resume-every", args->resume_interval_s, "Resume marks at least every this many s of cutting");
   c.add_option("--port-profile", args->port, "Port profile NAME or PATH (line-rate warning; streaming)");
   c.add_flag("--arcs", args->arcs, "Fit G2/G3 arcs within the chord tolerance when posting");
-  c.add_flag("--no-coarsen", args->no_coarsen, "Keep dense meshes as they are (no edge collapse towards L)");
+  c.add_flag("--no-coarsen", args->no_coarsen, "Keep dense meshes as they are (no edge collapse or remeshing towards L)");
 }
 
 std::string plan_summary_line(const engine::PlanSummary& s) {
