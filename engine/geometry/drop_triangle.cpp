@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "engine/geometry/xy_barycentric.h"
+
 namespace engine {
 namespace {
 
@@ -69,11 +71,8 @@ bool facet_drop(const DropTriangle& tri, double x, double y, double r, double& b
   const Vec3 cc{x - r * n.x, y - r * n.y, centre_z - r * n.z};
   // Inside test by barycentric coordinates in XY (the facet projects one-to-one since n.z > 0).
   const Vec3 b = tri.v[1], c = tri.v[2];
-  const double det = (b.x - a.x) * (c.y - a.y) - (c.x - a.x) * (b.y - a.y);
-  if (det == 0) return false;
-  const double l1 = ((cc.x - a.x) * (c.y - a.y) - (c.x - a.x) * (cc.y - a.y)) / det;
-  const double l2 = ((b.x - a.x) * (cc.y - a.y) - (cc.x - a.x) * (b.y - a.y)) / det;
-  if (l1 < -kInsideSlack || l2 < -kInsideSlack || l1 + l2 > 1 + kInsideSlack) return false;
+  const auto w = xy_barycentric(a, b, c, cc.x, cc.y);
+  if (!w || w->l1 < -kInsideSlack || w->l2 < -kInsideSlack || w->l1 + w->l2 > 1 + kInsideSlack) return false;
   return offer(centre_z, CCPoint::Contact::Facet, cc, tri.face, best, contact);
 }
 

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "engine/geometry/triangle_bins.h"
+#include "engine/geometry/xy_barycentric.h"
 #include "engine/mesh/large_array.h"
 
 namespace engine {
@@ -23,10 +24,9 @@ bool covered_from_above(const LargeArray<std::array<Vec3, 3>>& corners, const La
     if (t.z_max <= p.z + tolerance_mm) break;  // sorted by falling top height
     if (index == self || p.x < t.x_min || p.x > t.x_max || p.y < t.y_min || p.y > t.y_max) continue;
     const Vec3 a = corners[index][0], b = corners[index][1], c = corners[index][2];
-    const double det = (b.x - a.x) * (c.y - a.y) - (c.x - a.x) * (b.y - a.y);
-    if (std::abs(det) < 1e-300) continue;
-    const double l1 = ((p.x - a.x) * (c.y - a.y) - (c.x - a.x) * (p.y - a.y)) / det;
-    const double l2 = ((b.x - a.x) * (p.y - a.y) - (p.x - a.x) * (b.y - a.y)) / det;
+    const auto w = xy_barycentric(a, b, c, p.x, p.y, 1e-300);
+    if (!w) continue;
+    const double l1 = w->l1, l2 = w->l2;
     // Strictly inside: a wall below a face's rim (a box side under its top edge) stays reachable.
     constexpr double kRim = 1e-9;
     if (l1 <= kRim || l2 <= kRim || l1 + l2 >= 1 - kRim) continue;

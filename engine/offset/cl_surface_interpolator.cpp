@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "engine/geometry/xy_barycentric.h"
+
 namespace engine {
 namespace {
 
@@ -28,10 +30,9 @@ std::optional<SurfaceSample> ClSurfaceInterpolator::sample(double x_mm, double y
     const DropTriangle& t = triangles_[index];
     if (x_mm < t.x_min || x_mm > t.x_max || y_mm < t.y_min || y_mm > t.y_max) continue;
     const Vec3 a = t.v[0], b = t.v[1], c = t.v[2];
-    const double det = (b.x - a.x) * (c.y - a.y) - (c.x - a.x) * (b.y - a.y);
-    if (std::abs(det) < 1e-300) continue;
-    const double l1 = ((x_mm - a.x) * (c.y - a.y) - (c.x - a.x) * (y_mm - a.y)) / det;
-    const double l2 = ((b.x - a.x) * (y_mm - a.y) - (x_mm - a.x) * (b.y - a.y)) / det;
+    const auto w = xy_barycentric(a, b, c, x_mm, y_mm, 1e-300);
+    if (!w) continue;
+    const double l1 = w->l1, l2 = w->l2;
     if (l1 < -kInside || l2 < -kInside || l1 + l2 > 1 + kInside) continue;
     const double l0 = 1 - l1 - l2;
     const auto& corners = list_.triangles[static_cast<std::size_t>(t.face)];
