@@ -82,6 +82,7 @@ class Controller {
   void run_blocks(double now_s);
   bool apply_block_faults(std::size_t block, double now_s);
   void check_received_block(const std::string& text, double now_s);
+  std::optional<BlockOutcome> interpret_checked(const std::string& text, std::size_t block, double now_s);
   void raise(AlarmKind kind, std::size_t block, const std::string& reason, double now_s);
   void abort_program(double now_s);
   void reset(double now_s);

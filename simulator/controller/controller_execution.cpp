@@ -3,6 +3,7 @@
 #include "simulator/controller/controller.h"
 
 #include <algorithm>
+#include <optional>
 
 namespace simulator {
 
@@ -50,17 +51,9 @@ void Controller::run_blocks(double now_s) {
     if (!block_arrivals_s_.empty()) block_arrivals_s_.pop_front();
     executed_lines_ = block;
     state_ = ControlState::Running;
-    const BlockOutcome outcome = interpreter_.interpret(text, block);
-    if (outcome.error) {
-      raise(AlarmKind::SyntaxError, block, *outcome.error, now_s);
-      return;
-    }
-    if (outcome.move) {
-      if (auto outside = executor_.outside_travel(*outcome.move)) {
-        raise(AlarmKind::AxisLimit, block, *outside, now_s);
-        return;
-      }
-    }
+    const std::optional<BlockOutcome> checked = interpret_checked(text, block, now_s);
+    if (!checked) return;
+    const BlockOutcome& outcome = *checked;
     n_number_ = outcome.n_number.value_or(-1);
     executor_.start(block, outcome, arrived_s);
     if (outcome.program_end) {
@@ -104,19 +97,28 @@ bool Controller::apply_block_faults(std::size_t block, double now_s) {
   return false;
 }
 
-void Controller::check_received_block(const std::string& text, double now_s) {
-  const std::size_t block = ++executed_lines_;
-  const BlockOutcome outcome = interpreter_.interpret(text, block);
+// A block interpreted and checked against the travel, for both modes; nothing (after raising the alarm) when it
+// does not parse or would leave the travel.
+std::optional<BlockOutcome> Controller::interpret_checked(const std::string& text, std::size_t block, double now_s) {
+  BlockOutcome outcome = interpreter_.interpret(text, block);
   if (outcome.error) {
     raise(AlarmKind::SyntaxError, block, *outcome.error, now_s);
-    return;
+    return std::nullopt;
   }
   if (outcome.move) {
     if (auto outside = executor_.outside_travel(*outcome.move)) {
       raise(AlarmKind::AxisLimit, block, *outside, now_s);
-      return;
+      return std::nullopt;
     }
   }
+  return outcome;
+}
+
+void Controller::check_received_block(const std::string& text, double now_s) {
+  const std::size_t block = ++executed_lines_;
+  const std::optional<BlockOutcome> checked = interpret_checked(text, block, now_s);
+  if (!checked) return;
+  const BlockOutcome& outcome = *checked;
   ++checked_blocks_;
   if (outcome.n_number) n_number_ = *outcome.n_number;
   if (program_out_) {
