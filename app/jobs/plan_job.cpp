@@ -86,6 +86,7 @@ PlanJobResult run_plan_job(const PlanJobArgs& a) {
   request.model = engine::parse_interval_model(a.interval_model);
   request.vertex_limit = machine.vertex_limit;
   request.coarsen = !a.no_coarsen;
+  request.ring_align = a.rings;
   request.path.safe_z_mm = a.safe_z_mm.value_or(machine.safe_z_mm);
   request.path.feed_mm_per_min = a.feed_mm_per_min.value_or(machine.feed_mm_per_min);
   request.path.plunge_feed_mm_per_min = std::min(machine.plunge_feed_mm_per_min, request.path.feed_mm_per_min);
@@ -167,6 +168,9 @@ void add_plan_options(CLI::App& c, PlanJobArgs& a, bool plan_command) {
   c.add_option("--port-profile", args->port, "Port profile NAME or PATH (line-rate warning; streaming)");
   c.add_flag("--arcs", args->arcs, "Fit G2/G3 arcs within the chord tolerance when posting");
   c.add_flag("--no-coarsen", args->no_coarsen, "Keep dense meshes as they are (no edge collapse or remeshing towards L)");
+  c.add_flag("--rings", args->rings,
+             "Exact mode: rows on rings parallel to the boundary instead of the isotropic remesh (shorter path; "
+             "see docs/reference/offset.md for its limits)");
 }
 
 std::string plan_summary_line(const engine::PlanSummary& s) {

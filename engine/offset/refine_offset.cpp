@@ -19,6 +19,7 @@
 #include "engine/subdivide/coarsen.h"
 #include "engine/subdivide/local_loop.h"
 #include "engine/subdivide/remesh.h"
+#include "engine/subdivide/ring_align.h"
 
 namespace engine {
 
@@ -84,13 +85,33 @@ void remesh_exact(TriangleList& list, const CutterLocator& locator, const TriMes
   exact_points.reserve(list.vertex_count());
   for (const auto& p : list.cl_points) exact_points.insert(point_key(p));
   const SurfaceSampler interpolated = [&stand_in](double x, double y) { return stand_in.sample(x, y); };
-  const RemeshResult remeshed = remesh_towards_interval(list, interpolated, remesh_options);
-  stats->remesh_vertices_in = remeshed.vertices_before;
-  stats->remesh_vertices_out = remeshed.vertices_after;
+  stats->remesh_vertices_in = list.vertex_count();
+  if (options.ring_align) {
+    // The levels' merges need a fine mesh: edges over ring_fine_split_ratio are split (no collapses, no
+    // relaxation, so vertices already exact stay exact) on the stand-in first.
+    RemeshOptions fine = remesh_options;
+    fine.split_ratio = fine.max_ratio = options.ring_fine_split_ratio;
+    fine.collapse_ratio = 0;
+    fine.relax_step = 0;
+    fine.max_passes = 8;
+    const RemeshResult split = remesh_towards_interval(list, interpolated, fine);
+    spdlog::debug("ring alignment: {} -> {} vertices by splits before slicing", split.vertices_before,
+                  split.vertices_after);
+  } else {
+    const RemeshResult remeshed = remesh_towards_interval(list, interpolated, remesh_options);
+    spdlog::debug("remesh: {} -> {} vertices in {} passes ({} splits, {} collapses, {} flips, {} moves)",
+                  remeshed.vertices_before, remeshed.vertices_after, remeshed.passes, remeshed.splits,
+                  remeshed.collapses, remeshed.flips, remeshed.moves);
+  }
+  if (options.ring_align) {
+    const RingAlignResult rings = align_to_boundary_rings(list, RingAlignOptions{});
+    stats->ring_levels = rings.levels;
+    stats->ring_off_level_left = rings.off_level_left;
+    spdlog::debug("ring alignment: {} -> {} vertices on {} levels ({} crossings, {} left between levels)",
+                  rings.vertices_before, rings.vertices_after, rings.levels, rings.crossings, rings.off_level_left);
+  }
+  stats->remesh_vertices_out = list.vertex_count();
   stats->remesh_s = seconds_since(stage);
-  spdlog::debug("remesh: {} -> {} vertices in {} passes ({} splits, {} collapses, {} flips, {} moves), {:.3f} s",
-                remeshed.vertices_before, remeshed.vertices_after, remeshed.passes, remeshed.splits,
-                remeshed.collapses, remeshed.flips, remeshed.moves, stats->remesh_s);
   // Vertices the remeshing never moved are still where the drop-cutter put them: only the others are dropped.
   const auto drop_stage = Clock::now();
   std::vector<std::uint8_t> moved(list.vertex_count(), 1);
@@ -132,7 +153,12 @@ RefinedOffset refine_offset_mesh(const TriMesh& design_mesh, const RefineOptions
   // paper position as a floor. Edges the drop lengthens past their interval are split below.
   if (options.coarsen) {
     stage = Clock::now();
-    const CoarsenResult coarsened = coarsen_offset(list, CoarsenOptions{}, &design_mesh);
+    CoarsenOptions coarsen_options;
+    if (exact && options.ring_align) {  // ring alignment needs a fine mesh to merge onto its levels
+      coarsen_options.short_edge_ratio = options.ring_fine_short_ratio;
+      coarsen_options.target_ratio = options.ring_fine_target_ratio;
+    }
+    const CoarsenResult coarsened = coarsen_offset(list, coarsen_options, &design_mesh);
     stats.vertices_removed = coarsened.vertices_removed;
     stats.coarsen_s = seconds_since(stage);
   }

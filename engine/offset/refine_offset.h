@@ -38,6 +38,11 @@ struct RefineOptions {
   std::size_t vertex_limit = 5000000;          // MachineProfile::vertex_limit; InputError beyond it
   bool coarsen = true;                         // collapse edges far shorter than L (dense scans, fine CAD);
                                                // exact mode then also remeshes towards L (remesh.h)
+  bool ring_align = false;                     // exact mode with coarsen: vertices moved onto rows parallel to
+                                               // the boundary (ring_align.h) instead of the isotropic remesh
+  double ring_fine_short_ratio = 0.2;          // with ring_align: coarsening keeps edges near these (of L),
+  double ring_fine_target_ratio = 0.45;        // fine enough for the levels' merges
+  double ring_fine_split_ratio = 0.6;          // and coarser meshes are split to below this first
 };
 
 /// Per offset vertex, parallel to the offset mesh's vertex indices.
@@ -75,6 +80,8 @@ struct RefineStats {
   std::size_t vertices_removed = 0;   // by coarsening
   std::size_t remesh_vertices_in = 0;   // exact mode: vertices before and after remeshing
   std::size_t remesh_vertices_out = 0;
+  std::size_t ring_levels = 0;          // exact mode: levels (rows) of the ring alignment
+  std::size_t ring_off_level_left = 0;  // vertices it could not move onto a level
   std::size_t generations = 0;        // subdivision passes over the triangle list
   std::size_t unreachable_vertices = 0;  // exact mode: CL points where the drop-cutter found no contact
   std::size_t contact_jump_edges = 0;    // edges left whole below the CL floor (triangle_list.h), not in max/p99

@@ -87,6 +87,8 @@ std::string refine_stats_json(const RefineStats& s) {
       {"vertices_removed", s.vertices_removed},
       {"remesh_vertices_in", s.remesh_vertices_in},
       {"remesh_vertices_out", s.remesh_vertices_out},
+      {"ring_levels", s.ring_levels},
+      {"ring_off_level_left", s.ring_off_level_left},
       {"generations", s.generations},
       {"unreachable_vertices", s.unreachable_vertices},
       {"contact_jump_edges", s.contact_jump_edges},

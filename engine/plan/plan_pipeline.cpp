@@ -94,6 +94,7 @@ PlanResult run_plan_pipeline(const TriMesh& design_mesh, const PlanRequest& requ
   refine.mode = request.mode;
   refine.vertex_limit = request.vertex_limit;
   refine.coarsen = request.coarsen;
+  refine.ring_align = request.ring_align;
   result.refined = refine_offset_mesh(visible.mesh, refine, &drop_cutter);
   s.offset_vertices = result.refined->offset_mesh.n_vertices();
   s.refine_json = refine_stats_json(result.refined->stats);

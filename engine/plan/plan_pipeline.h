@@ -26,6 +26,7 @@ struct PlanRequest {
   IntervalModel model = IntervalModel::exact_eq2;
   std::size_t vertex_limit = 5000000;
   bool coarsen = true;
+  bool ring_align = false;                     // exact mode: rows along rings from the boundary (ring_align.h)
   PathSettings path;                           // feeds, safe Z, resume interval, gouge tolerance
   double rapid_mm_per_min = 10000;             // for the machining time estimate
   double parallel_spacing_mm = 0;              // 0: Eq. 3 flat interval

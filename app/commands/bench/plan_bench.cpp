@@ -27,6 +27,7 @@ struct PlanBenchArgs {
   std::string surface = "dome", strategy = "spiral", mode = "exact", keep_dir;
   int cells = 707;  // 2 * 707^2 = 999,698 triangles
   double radius_mm = 4, scallop_mm = 0.05;
+  bool rings = false;
 };
 
 double since(std::chrono::steady_clock::time_point t) {
@@ -56,6 +57,7 @@ int run_plan_bench(const PlanBenchArgs& a) {
   request.scallop_mm = a.scallop_mm;
   request.strategy = engine::parse_plan_strategy(a.strategy);
   request.mode = engine::parse_refine_mode(a.mode);
+  request.ring_align = a.rings;
   request.vertex_limit = machine.vertex_limit;
   request.path.safe_z_mm = loaded.report.bbox_max_mm.z + 10;
   request.path.feed_mm_per_min = machine.feed_mm_per_min;
@@ -117,6 +119,7 @@ void add_plan_bench(CLI::App& bench, CommandTable& table) {
   c->add_option("--scallop", args->scallop_mm, "Scallop height in mm");
   c->add_option("--strategy", args->strategy, "spiral or parallel");
   c->add_option("--mode", args->mode, "exact or paper");
+  c->add_flag("--rings", args->rings, "Rows on rings from the boundary (plan --rings)");
   c->add_option("--keep", args->keep_dir, "Keep the STL and the program in this folder");
   table.push_back({c, [args]() { return run_plan_bench(*args); }});
 }

@@ -139,3 +139,22 @@ TEST(PlanPipeline, StopAfterSubdivideGivesTheOffsetMeshOnly) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(PlanPipeline, RingAlignedRowsCoverEveryVertexWithinTheIntervalOnAShorterPath) {
+  const auto design = engine::make_named_surface("dome", 120);
+  const auto isotropic = engine::run_plan_pipeline(design, request());
+  auto rings_request = request();
+  rings_request.ring_align = true;
+  const auto rings = engine::run_plan_pipeline(design, rings_request);
+  expect_every_offset_vertex_once(rings);
+  ASSERT_TRUE(rings.refined.has_value());
+  EXPECT_GT(rings.refined->stats.ring_levels, 5u);
+  EXPECT_LE(rings.summary.max_step_over_interval, 1.0 + 1e-9);
+  EXPECT_LE(deepest_gouge(design, rings.path), 0.002 + 1e-4);
+  EXPECT_LT(rings.summary.feed_length_mm, 0.95 * isotropic.summary.feed_length_mm)  // 0.92 measured
+      << rings.summary.feed_length_mm << " vs " << isotropic.summary.feed_length_mm;
+}
+
+}  // namespace
