@@ -1,5 +1,6 @@
 #include "engine/geometry/drop_cutter.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <thread>
@@ -10,6 +11,8 @@ namespace engine {
 namespace {
 
 Vec3 to_vec3(const TriMesh::Point& p) { return {p[0], p[1], p[2]}; }
+
+constexpr double kTangentBoundMargin = 1e-9;  // mm: rounding of the bound against the solve
 
 // The prepared triangles of the mesh's live faces, in face order. Two threads share the work (each fills its
 // own half of the array; the live faces are listed first so the halves line up).
@@ -117,8 +120,30 @@ void DropCutter::solve_bin(std::span<const std::uint32_t> items, double distance
     const double reach2 = r2 - (dx * dx + dy * dy);
     if (reach2 < 0 || below(b.z_max, reach2)) continue;
     if (b.plane_centre_z0 + b.plane_gx * x_mm + b.plane_gy * y_mm <= best_centre_z) continue;
-    drop_on_triangle(triangles_[index], x_mm, y_mm, radius_mm_, best_centre_z, contact);
+    const DropTriangle& tri = triangles_[index];
+    if (tri.has_plane && tangent_bound(tri, x_mm, y_mm, r2) <= best_centre_z) continue;
+    drop_on_triangle(tri, x_mm, y_mm, radius_mm_, best_centre_z, contact);
   }
+}
+
+// Where every corner is within reach, the centre height at which the ball touches the point p of the triangle,
+// f(p) = z(p) + sqrt(r^2 - |p - q|^2), is concave in p (z is linear on the facet): it lies below its tangent
+// plane at the centroid c, whose largest value on the triangle is at a corner:
+//   max f <= max_k z_k + s - (c - q) . (v_k - c) / s,   s = sqrt(r^2 - |c - q|^2).
+// Near a smooth contact this is within about r^-1 e^2 / 8 of the truth (e the edge length), where the box and
+// plane bounds above can be loose by e times the slope: on dense convex meshes it spares most solves.
+// +inf when a corner is out of reach (f is not defined there).
+double DropCutter::tangent_bound(const DropTriangle& tri, double x_mm, double y_mm, double r2) {
+  for (const Vec3& v : tri.v) {
+    const double dx = v.x - x_mm, dy = v.y - y_mm;
+    if (dx * dx + dy * dy >= r2) return std::numeric_limits<double>::infinity();
+  }
+  const double cx = (tri.v[0].x + tri.v[1].x + tri.v[2].x) / 3, cy = (tri.v[0].y + tri.v[1].y + tri.v[2].y) / 3;
+  const double qx = cx - x_mm, qy = cy - y_mm;
+  const double s = std::sqrt(r2 - (qx * qx + qy * qy));
+  double best = -std::numeric_limits<double>::infinity();
+  for (const Vec3& v : tri.v) best = std::max(best, v.z - (qx * (v.x - cx) + qy * (v.y - cy)) / s);
+  return best + s + kTangentBoundMargin;
 }
 
 std::vector<DropResult> drop_grid(const DropCutter& cutter, const std::vector<double>& xs_mm,

@@ -57,6 +57,8 @@ class DropCutter {
   };
   void solve_bin(std::span<const std::uint32_t> items, double distance2, double top_z_mm, double x_mm, double y_mm,
                  double& best_centre_z, CCPoint& contact) const;
+  /// Upper bound of the centre height touching `tri` from its tangent plane at the centroid (see the .cpp).
+  static double tangent_bound(const DropTriangle& tri, double x_mm, double y_mm, double r2);
   double radius_mm_;
   LargeArray<DropTriangle> triangles_;
   LargeArray<Bound> bounds_;
