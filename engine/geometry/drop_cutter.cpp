@@ -12,6 +12,16 @@ namespace {
 
 Vec3 to_vec3(const TriMesh::Point& p) { return {p[0], p[1], p[2]}; }
 
+// Floats no greater (no smaller) than v: the packed boxes must contain the exact ones.
+float float_down(double v) {
+  const auto f = static_cast<float>(v);
+  return static_cast<double>(f) > v ? std::nextafter(f, -std::numeric_limits<float>::infinity()) : f;
+}
+float float_up(double v) {
+  const auto f = static_cast<float>(v);
+  return static_cast<double>(f) < v ? std::nextafter(f, std::numeric_limits<float>::infinity()) : f;
+}
+
 constexpr double kTangentBoundMargin = 1e-9;  // mm: rounding of the bound against the solve
 
 // The prepared triangles of the mesh's live faces, in face order. Two threads share the work (each fills its
@@ -74,6 +84,12 @@ DropCutter::DropCutter(const TriMesh& design_mesh, double radius_mm)
     }
     bounds_.push_back(b);
   }
+  const auto items = bins_.all_items();
+  packed_.resize(items.size());
+  for (std::size_t k = 0; k < items.size(); ++k) {
+    const DropTriangle& t = triangles_[items[k]];
+    packed_[k] = {float_down(t.x_min), float_up(t.x_max), float_down(t.y_min), float_up(t.y_max), float_up(t.z_max)};
+  }
   release_cached_large_buffers();  // the temporary boxes' buffer is not kept for later stages
 }
 
@@ -112,13 +128,16 @@ void DropCutter::solve_bin(std::span<const std::uint32_t> items, double distance
     return gap >= 0 && gap * gap >= reach2;
   };
   if (below(top_z_mm, bin_reach2)) return;
-  for (const std::uint32_t index : items) {
-    const Bound& b = bounds_[index];
-    if (below(b.z_max, bin_reach2)) break;  // sorted by falling top: no later triangle of this bin can either
-    const double dx = x_mm < b.x_min ? b.x_min - x_mm : (x_mm > b.x_max ? x_mm - b.x_max : 0.0);
-    const double dy = y_mm < b.y_min ? b.y_min - y_mm : (y_mm > b.y_max ? y_mm - b.y_max : 0.0);
+  const PackedBox* packed = packed_.data() + bins_.offset_of(items);
+  for (std::size_t k = 0; k < items.size(); ++k) {
+    const PackedBox& p = packed[k];
+    if (below(p.z_max, bin_reach2)) break;  // sorted by falling top: no later triangle of this bin can either
+    const double dx = x_mm < p.x_min ? p.x_min - x_mm : (x_mm > p.x_max ? x_mm - p.x_max : 0.0);
+    const double dy = y_mm < p.y_min ? p.y_min - y_mm : (y_mm > p.y_max ? y_mm - p.y_max : 0.0);
     const double reach2 = r2 - (dx * dx + dy * dy);
-    if (reach2 < 0 || below(b.z_max, reach2)) continue;
+    if (reach2 < 0 || below(p.z_max, reach2)) continue;
+    const std::uint32_t index = items[k];
+    const Bound& b = bounds_[index];
     if (b.plane_centre_z0 + b.plane_gx * x_mm + b.plane_gy * y_mm <= best_centre_z) continue;
     const DropTriangle& tri = triangles_[index];
     if (tri.has_plane && tangent_bound(tri, x_mm, y_mm, r2) <= best_centre_z) continue;

@@ -50,6 +50,11 @@ class DropCutter {
  private:
   // The cheap rejections of one triangle in one 64-byte cache line, read before the triangle itself: XY box,
   // top height, and the centre height of the ball resting on the triangle's plane.
+  // The first rejection, in bin order beside the bins' entries (no indirection, 20 bytes a read): the XY box
+  // and top as floats rounded outwards, so they only ever bound more loosely.
+  struct PackedBox {
+    float x_min, x_max, y_min, y_max, z_max;
+  };
   struct alignas(64) Bound {
     double x_min, x_max, y_min, y_max;  // XY box of the corners
     double z_max;                       // top corner
@@ -63,6 +68,7 @@ class DropCutter {
   LargeArray<DropTriangle> triangles_;
   LargeArray<Bound> bounds_;
   TriangleBins bins_;
+  LargeArray<PackedBox> packed_;  // parallel to bins_.all_items()
 };
 
 /// Drops at every grid point (xs[i], ys[j]) using `threads` std::threads (rows interleaved; >= 1);
