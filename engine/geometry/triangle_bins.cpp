@@ -56,12 +56,12 @@ void TriangleBins::fill(std::span<const TriangleBox> triangles, double query_rad
   }
   if (triangles.empty()) return;
 
-  // Bin size: a third of the query radius (a drop then visits at most 7 x 7 bins, most of them pruned by
+  // Bin size: a fifth of the query radius (a drop then visits at most 11 x 11 bins, most of them pruned by
   // their top), never below 1.5 typical triangle extents (else a triangle is listed in many bins).
   const double width = bounds_max_mm_.x - bounds_min_mm_.x;
   const double height = bounds_max_mm_.y - bounds_min_mm_.y;
   const double mean_extent = extent_sum / static_cast<double>(triangles.size());
-  double size = std::max({std::max(query_radius_mm, 0.0) / 3, 1.5 * mean_extent, 1e-9 * (width + height), 1e-12});
+  double size = std::max({std::max(query_radius_mm, 0.0) / 5, 1.5 * mean_extent, 1e-9 * (width + height), 1e-12});
   size = std::max(size, std::sqrt(width * height / kMaxBins));
   bin_size_mm_ = size;
   bins_x_ = std::max(1, static_cast<int>(std::ceil(width / size)));
