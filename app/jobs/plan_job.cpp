@@ -95,6 +95,7 @@ PlanJobResult run_plan_job(const PlanJobArgs& a) {
   request.rapid_mm_per_min = machine.rapid_mm_per_min;
   request.parallel_spacing_mm = a.spacing_mm;
   request.parallel_sampling_mm = a.sampling_mm;
+  request.parallel_overrun_mm = a.overrun_mm;
   request.stop_after_subdivide = !a.stop_after.empty();
   if (request.path.feed_mm_per_min > machine.max_feed_mm_per_min)
     throw common::InputError("--feed " + number(request.path.feed_mm_per_min) + " is above the machine's " +
@@ -164,6 +165,9 @@ void add_plan_options(CLI::App& c, PlanJobArgs& a, bool plan_command) {
   c.add_option("--tool", args->tool, "Tool profile NAME or PATH (default: the machine profile's)");
   c.add_option("--spacing", args->spacing_mm, "Parallel: drive plane spacing in mm (default: Eq. 3)");
   c.add_option("--sampling", args->sampling_mm, "Parallel: drop-cutter step along a plane (default: spacing/4)");
+  c.add_option("--overrun", args->overrun_mm,
+               "Parallel: how far the ball centre may pass the part's outline in mm (default: 0.9 x the radius, "
+               "so the contact reaches the outline of a steep rim)");
   c.add_option("--resume-every", args->resume_interval_s, "Resume marks at least every this many s of cutting");
   c.add_option("--port-profile", args->port, "Port profile NAME or PATH (line-rate warning; streaming)");
   c.add_flag("--arcs", args->arcs, "Fit G2/G3 arcs within the chord tolerance when posting");

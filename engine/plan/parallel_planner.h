@@ -16,7 +16,8 @@ namespace engine {
 struct ParallelOptions {
   double spacing_mm = 1;       // between drive planes (> 0)
   double sampling_mm = 0.1;    // drop-cutter step along a plane (> 0)
-  Vec3 bounds_min_mm;          // region the ball centre covers (the design mesh's XY bounds)
+  Vec3 bounds_min_mm;          // region the ball centre covers (the pipeline: the design mesh's XY bounds
+                               // grown by the overrun)
   Vec3 bounds_max_mm;
 };
 

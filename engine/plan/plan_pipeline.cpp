@@ -74,8 +74,14 @@ PlanResult run_plan_pipeline(const TriMesh& design_mesh, const PlanRequest& requ
     ParallelOptions o;
     o.spacing_mm = request.parallel_spacing_mm > 0 ? request.parallel_spacing_mm : s.interval_flat_mm;
     o.sampling_mm = request.parallel_sampling_mm > 0 ? request.parallel_sampling_mm : o.spacing_mm / 4;
-    o.bounds_min_mm = drop_cutter.bounds_min_mm();
-    o.bounds_max_mm = drop_cutter.bounds_max_mm();
+    // The ball centre passes the outline by the overrun, so a contact can reach the part's edge (a rim whose
+    // normal leans outwards is touched from beyond the outline, as the spiral's offset boundary row does).
+    // Default 0.9 r: at r itself the ball only grazes the outline and its tip height falls vertically there,
+    // steeper than any gouge check can sample.
+    const double overrun =
+        request.parallel_overrun_mm >= 0 ? request.parallel_overrun_mm : kDefaultOverrunOfRadius * request.radius_mm;
+    o.bounds_min_mm = drop_cutter.bounds_min_mm() - Vec3{overrun, overrun, 0};
+    o.bounds_max_mm = drop_cutter.bounds_max_mm() + Vec3{overrun, overrun, 0};
     ParallelToolPath planned = plan_parallel(probe, o, settings);
     clock.lap("plan");
     s.cl_points = planned.cl_points;

@@ -18,6 +18,9 @@ enum class PlanStrategy { spiral, parallel };
 /// Parses "spiral" | "parallel"; InputError naming the value otherwise.
 PlanStrategy parse_plan_strategy(const std::string& name);
 
+/// The parallel strategy's default overrun of the outline, as a fraction of the ball radius.
+inline constexpr double kDefaultOverrunOfRadius = 0.9;
+
 struct PlanRequest {
   double radius_mm = 4;
   double scallop_mm = 0.01;
@@ -31,6 +34,7 @@ struct PlanRequest {
   double rapid_mm_per_min = 10000;             // for the machining time estimate
   double parallel_spacing_mm = 0;              // 0: Eq. 3 flat interval
   double parallel_sampling_mm = 0;             // 0: a quarter of the spacing
+  double parallel_overrun_mm = -1;             // ball centre beyond the outline; < 0: kDefaultOverrunOfRadius r
   bool stop_after_subdivide = false;           // refined offset mesh only, no tool path
 };
 

@@ -5,6 +5,7 @@
 #include "common/error.h"
 #include "engine/geometry/drop_cutter.h"
 #include "engine/plan/drop_cutter_probe.h"
+#include "engine/verify/design_raster.h"
 #include "plan_fixtures.h"
 
 namespace {
@@ -155,6 +156,28 @@ TEST(PlanPipeline, RingAlignedRowsCoverEveryVertexWithinTheIntervalOnAShorterPat
   EXPECT_LE(deepest_gouge(design, rings.path), 0.002 + 1e-4);
   EXPECT_LT(rings.summary.feed_length_mm, 0.95 * isotropic.summary.feed_length_mm)  // 0.92 measured
       << rings.summary.feed_length_mm << " vs " << isotropic.summary.feed_length_mm;
+}
+
+}  // namespace
+
+namespace {
+
+TEST(PlanPipeline, ParallelBaselineOverrunsTheOutlineSoTheContactReachesTheEdge) {
+  const auto design = engine::make_named_surface("saddle", 24);
+  const auto bounds = engine::mesh_bounds(design);
+  auto req = request();
+  req.strategy = engine::PlanStrategy::parallel;
+  auto max_tip_x = [](const engine::ToolPath& path) {
+    double x = -1e9;
+    for (const auto& m : path.moves()) x = std::max(x, m.end_tip_mm.x);
+    return x;
+  };
+  const auto beyond = engine::run_plan_pipeline(design, req);
+  EXPECT_NEAR(max_tip_x(beyond.path), bounds.x_max_mm + engine::kDefaultOverrunOfRadius * req.radius_mm, 1e-6);
+  EXPECT_LE(deepest_gouge(design, beyond.path), 0.002 + 1e-4);
+  req.parallel_overrun_mm = 0;
+  const auto within = engine::run_plan_pipeline(design, req);
+  EXPECT_NEAR(max_tip_x(within.path), bounds.x_max_mm, 1e-6);
 }
 
 }  // namespace
