@@ -52,6 +52,7 @@ constexpr Case kCases[] = {
 struct Row {
   std::string method, png;
   double spacing_mm = 0;  // parallel only
+  double scallop_mm = 0;  // the searched spiral row only: the h it was planned for
   engine::PlanSummary plan;
   double plan_seconds = 0;
   engine::VerifyResult verify;
@@ -114,6 +115,28 @@ engine::PlanRequest base_request(const engine::TriMesh& design, const Case& c) {
 
 bool meets_allowance(const Row& r) { return r.verify.stats.within_allowance_pct >= 100.0; }
 
+// "Goal check: <spiral row> meets the allowance ...; its length is x the widest parallel ... (goal met)."
+std::string goal_line(const Row& spiral, const Row& widest, double allowance_mm) {
+  const bool meets = spiral.verify.stats.max_undercut_mm <= allowance_mm;
+  const bool no_gouge = spiral.verify.stats.max_overcut_mm <= spiral.verify.stats.gouge_tolerance_mm;
+  const bool parallel_meets = meets_allowance(widest);
+  const double ratio = spiral.plan.feed_length_mm / widest.plan.feed_length_mm;
+  const bool goal = meets && no_gouge && (!parallel_meets || ratio <= 1);
+  std::ostringstream md;
+  md << "Goal check: " << spiral.method << " " << (meets ? "meets" : "does NOT meet") << " the allowance everywhere "
+     << "(max under-cut " << fixed(spiral.verify.stats.max_undercut_mm, 4) << " mm), "
+     << (no_gouge ? "no gouge beyond " : "gouges beyond ") << fixed(spiral.verify.stats.gouge_tolerance_mm, 3)
+     << " mm; ";
+  if (parallel_meets) {
+    md << "its length is " << fixed(ratio, 2) << " x the widest parallel path that meets the allowance";
+  } else {  // nothing to be shorter than: no parallel spacing tried meets the allowance at all
+    md << "no parallel spacing tried meets the allowance (the narrowest, " << fixed(widest.spacing_mm, 3)
+       << " mm, still leaves " << fixed(widest.verify.stats.max_undercut_mm, 4) << " mm)";
+  }
+  md << " (" << (goal ? "goal met" : "goal NOT met") << ").\n";
+  return md.str();
+}
+
 // The goal's yardstick: the widest parallel spacing whose path meets the allowance everywhere (bisection
 // between a spacing that meets it and one that does not, 5 halvings: within 3 % of the bracket).
 Row widest_parallel_meeting_allowance(const engine::TriMesh& design, const Case& c, const Table1Options& o,
@@ -150,10 +173,54 @@ Row widest_parallel_meeting_allowance(const engine::TriMesh& design, const Case&
   return best;
 }
 
+// The same yardstick for the spiral: the largest scallop height it may be planned for and still meet the
+// allowance (bisection as above, from the case's h; up to 2 h).
+Row widest_spiral_meeting_allowance(const engine::TriMesh& design, const Case& c, const Table1Options& o,
+                                    engine::PlanRequest spiral, const Row& at_h) {
+  auto plan_at = [&](double h) {
+    spiral.scallop_mm = h;
+    Row r = plan_and_verify(design, c, "spiral exact, widest scallop meeting the allowance", spiral, o);
+    r.scallop_mm = h;
+    return r;
+  };
+  double meets = c.scallop_mm, fails = 2 * c.scallop_mm;
+  Row best = at_h;
+  if (meets_allowance(at_h)) {
+    Row top = plan_at(fails);
+    if (meets_allowance(top)) return top;
+    best = plan_at(meets);  // the same plan as at_h, named for this row
+  } else {
+    fails = c.scallop_mm;
+    for (meets = 0.7 * c.scallop_mm;; meets *= 0.7) {
+      best = plan_at(meets);
+      if (meets_allowance(best)) break;
+      fails = meets;
+      if (meets < 0.3 * c.scallop_mm) {
+        best.method = "spiral exact, smallest scallop tried (none met the allowance)";
+        return best;
+      }
+    }
+  }
+  for (int k = 0; k < 4; ++k) {
+    Row trial = plan_at(0.5 * (meets + fails));
+    if (meets_allowance(trial)) {
+      meets = 0.5 * (meets + fails);
+      best = std::move(trial);
+    } else {
+      fails = 0.5 * (meets + fails);
+    }
+  }
+  return best;
+}
+
 std::vector<Row> run_case(const engine::TriMesh& design, const Case& c, const Table1Options& o) {
   std::vector<Row> rows;
   engine::PlanRequest spiral = base_request(design, c);
   rows.push_back(plan_and_verify(design, c, "spiral exact", spiral, o));
+  spiral.ring_align = true;
+  rows.push_back(plan_and_verify(design, c, "spiral exact, rings", spiral, o));
+  spiral.ring_align = false;
+  rows.push_back(widest_spiral_meeting_allowance(design, c, o, spiral, rows[0]));
   spiral.mode = engine::RefineMode::paper;
   rows.push_back(plan_and_verify(design, c, "spiral paper mode", spiral, o));
   // Parallel at the spiral's length: path length is close to area / spacing, so scale the spacing by the
@@ -195,32 +262,21 @@ std::string table_markdown(const std::vector<std::pair<const Case*, std::vector<
           "(%) | coverage (%) | retractions | planning time (s) | error map |\n"
        << "|---|---|---|---|---|---|---|---|---|---|\n";
     for (const Row& r : rows) {
-      md << "| " << r.method << " | " << (r.spacing_mm > 0 ? fixed(r.spacing_mm, 3) : "-") << " | "
+      md << "| " << r.method << " | "
+         << (r.spacing_mm > 0 ? fixed(r.spacing_mm, 3) : (r.scallop_mm > 0 ? "h = " + fixed(r.scallop_mm, 4) : "-"))
+         << " | "
          << fixed(r.plan.feed_length_mm, 1) << " | " << fixed(r.verify.stats.max_undercut_mm, 4) << " | "
          << fixed(r.verify.stats.max_overcut_mm, 4) << " | " << fixed(r.verify.stats.within_allowance_pct, 2)
          << " | " << fixed(r.verify.stats.coverage_pct, 2) << " | " << r.plan.retracts << " | "
          << fixed(r.plan_seconds, 2) << " | [png](" << r.png << ") |\n";
     }
     // The goal (issue 6), judged from the rows above: spiral exact meets the allowance with zero gouge and is
-    // no longer than the widest parallel path that meets it.
-    const Row& spiral = rows.front();
+    // no longer than the widest parallel path that meets it. Also said of the ring-aligned spiral (row 2) and
+    // of the spiral at the widest scallop meeting the allowance (row 3, the parallel yardstick's counterpart).
     const Row& widest = rows.back();
-    const bool meets = spiral.verify.stats.max_undercut_mm <= c->allowance_mm;
-    const bool no_gouge = spiral.verify.stats.max_overcut_mm <= spiral.verify.stats.gouge_tolerance_mm;
-    const bool parallel_meets = meets_allowance(widest);
-    const double ratio = spiral.plan.feed_length_mm / widest.plan.feed_length_mm;
-    const bool goal = meets && no_gouge && (!parallel_meets || ratio <= 1);
-    md << "\nGoal check: spiral exact " << (meets ? "meets" : "does NOT meet") << " the allowance everywhere "
-       << "(max under-cut " << fixed(spiral.verify.stats.max_undercut_mm, 4) << " mm), "
-       << (no_gouge ? "no gouge beyond " : "gouges beyond ") << fixed(spiral.verify.stats.gouge_tolerance_mm, 3)
-       << " mm; ";
-    if (parallel_meets) {
-      md << "its length is " << fixed(ratio, 2) << " x the widest parallel path that meets the allowance";
-    } else {  // nothing to be shorter than: no parallel spacing tried meets the allowance at all
-      md << "no parallel spacing tried meets the allowance (the narrowest, " << fixed(widest.spacing_mm, 3)
-         << " mm, still leaves " << fixed(widest.verify.stats.max_undercut_mm, 4) << " mm)";
-    }
-    md << " (" << (goal ? "goal met" : "goal NOT met") << ").\n\n";
+    md << "\n";
+    for (const Row* spiral : {&rows[0], &rows[1], &rows[2]}) md << goal_line(*spiral, widest, c->allowance_mm);
+    md << "\n";
   }
   return md.str();
 }
