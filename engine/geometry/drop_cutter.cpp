@@ -159,9 +159,9 @@ double DropCutter::tangent_bound(const DropTriangle& tri, double x_mm, double y_
   }
   const double cx = (tri.v[0].x + tri.v[1].x + tri.v[2].x) / 3, cy = (tri.v[0].y + tri.v[1].y + tri.v[2].y) / 3;
   const double qx = cx - x_mm, qy = cy - y_mm;
-  const double s = std::sqrt(r2 - (qx * qx + qy * qy));
+  const double s = std::sqrt(r2 - (qx * qx + qy * qy)), inv_s = 1 / s;
   double best = -std::numeric_limits<double>::infinity();
-  for (const Vec3& v : tri.v) best = std::max(best, v.z - (qx * (v.x - cx) + qy * (v.y - cy)) / s);
+  for (const Vec3& v : tri.v) best = std::max(best, v.z - (qx * (v.x - cx) + qy * (v.y - cy)) * inv_s);
   return best + s + kTangentBoundMargin;
 }
 
