@@ -2,7 +2,7 @@
 // Row-aligned remeshing of the CL mesh (beyond the paper; exact mode, after remesh.h). The spiral visits every
 // vertex, so on an isotropic mesh with edges e its rows zig-zag about 0.8 e apart and the path is about
 // 2 x area / L long. Here the mesh is cut along the level sets of the distance from the boundary
-// (boundary_distance.h) at ring_spacing intervals, and the vertices between the levels are merged onto them:
+// (boundary_distance.h) at ring_spacing intervals, and the vertices between the levels are removed:
 //
 //     level 2  *---*---*---*---*       every vertex lies on a level (a future row); each band between two
 //              |\  |  /|\  |  /|       levels holds only edges across it (<= max_ratio of the interval) and
@@ -20,8 +20,10 @@
 // Input: a fine mesh (edges well under L: the caller coarsens only to about 0.45 L first), or the bands'
 // diagonals exceed max_ratio and the vertices stay between levels.
 // New vertices are linear interpolations along CL mesh edges (the caller re-drops them: exact mode keeps
-// every final CL point a drop-cutter output). Known limits: vertices whose collapse every rule refuses stay
-// between levels (the planner still visits them once), and a connected area without boundary is left as is.
+// every final CL point a drop-cutter output). Known limits: vertices whose removal every rule refuses stay
+// between levels (the planner still visits them once, as a notch in its row); the field is first order where
+// fronts from two sides meet, so levels there are up to about a tenth of an interval off; a connected area
+// without boundary is left as is. Opt-in (plan --rings): see docs/reference/offset.md.
 #include <cstddef>
 
 #include "engine/subdivide/triangle_list.h"
@@ -33,9 +35,9 @@ struct RingAlignOptions {
                                       // of a band (0.9 left a fifth of the vertices between levels)
   double snap_fraction = 0.05;        // of ring_spacing: a vertex this close to a level lies on it (it widens
                                       // a band by up to twice this)
-  double max_ratio = 0.93;            // of the interval: every edge a collapse leaves
+  double max_ratio = 0.93;            // of the interval: every edge a re-triangulation or merge leaves
   double ring_step_ratio = 0.5;       // along-level edges shorter than this many intervals are merged
-  double max_normal_change_deg = 20;  // no collapse turns a face further (no fold-overs, ridges kept)
+  double max_normal_change_deg = 20;  // no new face turns further (no fold-overs, ridges kept)
   double boundary_tolerance_mm = 0.002;
 };
 
