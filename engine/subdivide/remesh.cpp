@@ -57,10 +57,7 @@ class Remesher {
       const VertexHandle vb = mesh_.to_vertex_handle(mesh_.halfedge_handle(edge, 0));
       const auto a = index(va), b = index(vb);
       // Edges below the CL floor are never split (triangle_list.h: a contact jumping across a bridged corner).
-      const double floor_mm = kMinClEdgeOverInterval * std::min(list_.interval_mm[a], list_.interval_mm[b]);
-      if (edge_over_interval(list_, a, b) <= options_.split_ratio ||
-          (list_.cl_points[a] - list_.cl_points[b]).norm() <= floor_mm)
-        continue;
+      if (edge_over_interval(list_, a, b) <= options_.split_ratio || below_cl_floor(list_, a, b)) continue;
       edges.push_back(edge);
       const Point mid = (list_.cl_points[a] + list_.cl_points[b]) * 0.5;
       midpoints.push_back(mid);

@@ -19,10 +19,13 @@ double edge_over_interval(const TriangleList& list, std::uint32_t a, std::uint32
   return (list.contacts[a] - list.contacts[b]).norm() / interval;
 }
 
-bool edge_is_long(const TriangleList& list, std::uint32_t a, std::uint32_t b) {
-  if (edge_over_interval(list, a, b) <= 1) return false;
+bool below_cl_floor(const TriangleList& list, std::uint32_t a, std::uint32_t b) {
   const double interval = std::min(list.interval_mm[a], list.interval_mm[b]);
-  return (list.cl_points[a] - list.cl_points[b]).norm() > kMinClEdgeOverInterval * interval;
+  return (list.cl_points[a] - list.cl_points[b]).norm() <= kMinClEdgeOverInterval * interval;
+}
+
+bool edge_is_long(const TriangleList& list, std::uint32_t a, std::uint32_t b) {
+  return edge_over_interval(list, a, b) > 1 && !below_cl_floor(list, a, b);
 }
 
 VertexTriangles build_vertex_triangles(const TriangleList& list) {

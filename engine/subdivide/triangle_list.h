@@ -32,6 +32,9 @@ double edge_over_interval(const TriangleList& list, std::uint32_t a, std::uint32
 /// arbitrarily close together, and no spacing removes the corner's residue (it is flagged, not hidden).
 inline constexpr double kMinClEdgeOverInterval = 1.0 / 16;
 
+/// True when the CL edge (a, b) is no longer than kMinClEdgeOverInterval of the smaller interval: never split.
+bool below_cl_floor(const TriangleList& list, std::uint32_t a, std::uint32_t b);
+
 /// True when the edge must be split: edge_over_interval > 1 and the CL edge is above the floor just named.
 bool edge_is_long(const TriangleList& list, std::uint32_t a, std::uint32_t b);
 
