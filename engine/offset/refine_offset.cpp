@@ -95,20 +95,18 @@ void remesh_exact(TriangleList& list, const CutterLocator& locator, const TriMes
     fine.relax_step = 0;
     fine.max_passes = 8;
     const RemeshResult split = remesh_towards_interval(list, interpolated, fine);
-    spdlog::debug("ring alignment: {} -> {} vertices by splits before slicing", split.vertices_before,
-                  split.vertices_after);
+    const RingAlignResult rings = align_to_boundary_rings(list, RingAlignOptions{});
+    stats->ring_levels = rings.levels;
+    stats->ring_off_level_left = rings.off_level_left;
+    spdlog::debug("ring alignment: {} -> {} vertices by splits, -> {} on {} levels ({} crossings, {} left between "
+                  "levels, {} faces refused)",
+                  split.vertices_before, split.vertices_after, rings.vertices_after, rings.levels, rings.crossings,
+                  rings.off_level_left, rings.faces_refused);
   } else {
     const RemeshResult remeshed = remesh_towards_interval(list, interpolated, remesh_options);
     spdlog::debug("remesh: {} -> {} vertices in {} passes ({} splits, {} collapses, {} flips, {} moves)",
                   remeshed.vertices_before, remeshed.vertices_after, remeshed.passes, remeshed.splits,
                   remeshed.collapses, remeshed.flips, remeshed.moves);
-  }
-  if (options.ring_align) {
-    const RingAlignResult rings = align_to_boundary_rings(list, RingAlignOptions{});
-    stats->ring_levels = rings.levels;
-    stats->ring_off_level_left = rings.off_level_left;
-    spdlog::debug("ring alignment: {} -> {} vertices on {} levels ({} crossings, {} left between levels)",
-                  rings.vertices_before, rings.vertices_after, rings.levels, rings.crossings, rings.off_level_left);
   }
   stats->remesh_vertices_out = list.vertex_count();
   stats->remesh_s = seconds_since(stage);

@@ -227,13 +227,16 @@ class OffLevelRemover {
   std::size_t failed_adds_ = 0;
 };
 
-void remove_off_level(TriMesh& mesh, const TriangleList& list, const Levels& levels, const RingAlignOptions& o) {
+// Returns how many new faces OpenMesh refused (a hole; none expected: new diagonals are never existing edges).
+std::size_t remove_off_level(TriMesh& mesh, const TriangleList& list, const Levels& levels,
+                             const RingAlignOptions& o) {
   OffLevelRemover remover(mesh, list, o);
   for (int pass = 0; pass < 2; ++pass) {
     for (const auto v : mesh.vertices()) {
       if (!mesh.status(v).deleted() && levels.level[v.idx()] == kOffLevel) remover.remove(v);
     }
   }
+  return remover.failed_adds();
 }
 
 // STEP 4: along-level edges far shorter than the interval merged (the survivor stays on the level).
@@ -261,18 +264,15 @@ RingAlignResult align_to_boundary_rings(TriangleList& list, const RingAlignOptio
     levels = classify(mesh, list, options);
   }
   result.vertices_before = list.vertex_count();
-  sliced.cl_points = list.cl_points;
-  sliced.contacts = list.contacts;
-  sliced.interval_mm = list.interval_mm;
-  sliced.curvature_radius_mm = list.curvature_radius_mm;
-  sliced.concave_unreachable = list.concave_unreachable;
+  sliced = list;  // every vertex with its attributes; the triangles are made anew
+  sliced.triangles.clear();
   Slicer slicer(list, levels, options.ring_spacing, sliced);
   for (const auto& tri : list.triangles) slicer.slice(tri);
   result.crossings = slicer.crossings();
 
   TriMesh mesh;
   if (build_tri_mesh(sliced, &mesh) > 0) return RingAlignResult{};  // slicing never should; keep the input
-  remove_off_level(mesh, sliced, levels, options);
+  result.faces_refused = remove_off_level(mesh, sliced, levels, options);
   merge_short_steps(mesh, sliced, levels, options);
   int highest = -1;
   for (const auto v : mesh.vertices()) {

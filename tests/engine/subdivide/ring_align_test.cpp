@@ -55,6 +55,7 @@ TEST(RingAlign, PutsEveryVertexOnARingParallelToTheOutlineAndKeepsTheSurfaceWhol
   EXPECT_EQ(result.vertices_after, list.vertex_count());
   EXPECT_GE(result.levels, static_cast<std::size_t>(kHalf / options.ring_spacing) - 1);
   EXPECT_LT(list.vertex_count(), result.vertices_before);  // fewer vertices than the fine input
+  EXPECT_EQ(result.faces_refused, 0u);
 
   // Vertices on their levels: the distance to the outline is a multiple of the spacing (within the fast
   // marching error and the snap), for all but the few the rules kept between levels.
