@@ -177,9 +177,10 @@ Row widest_parallel_meeting_allowance(const engine::TriMesh& design, const Case&
 // allowance (bisection as above, from the case's h; up to 2 h).
 Row widest_spiral_meeting_allowance(const engine::TriMesh& design, const Case& c, const Table1Options& o,
                                     engine::PlanRequest spiral, const Row& at_h) {
+  const std::string method = "spiral exact, widest scallop meeting the allowance";
   auto plan_at = [&](double h) {
     spiral.scallop_mm = h;
-    Row r = plan_and_verify(design, c, "spiral exact, widest scallop meeting the allowance", spiral, o);
+    Row r = plan_and_verify(design, c, method, spiral, o);
     r.scallop_mm = h;
     return r;
   };
@@ -188,7 +189,8 @@ Row widest_spiral_meeting_allowance(const engine::TriMesh& design, const Case& c
   if (meets_allowance(at_h)) {
     Row top = plan_at(fails);
     if (meets_allowance(top)) return top;
-    best = plan_at(meets);  // the same plan as at_h, named for this row
+    best.method = method;  // at_h itself, named for this row
+    best.scallop_mm = c.scallop_mm;
   } else {
     fails = c.scallop_mm;
     for (meets = 0.7 * c.scallop_mm;; meets *= 0.7) {
@@ -297,7 +299,7 @@ int run_table1(const Table1Options& o) {
       while (slug.find("--") != std::string::npos) slug.erase(slug.find("--"), 1);
       r.png = (out.stem() / (slug + ".png")).string();
       const std::string title = std::string(c.surface) + ": " + r.method + " r" + fixed(c.radius_mm, 0) + " h" +
-                                fixed(c.scallop_mm, 3);
+                                fixed(r.scallop_mm > 0 ? r.scallop_mm : c.scallop_mm, 3);
       engine::write_error_map_png(png_dir / (slug + ".png"), r.verify.machined, r.verify.error_mm,
                                   r.verify.stats, title);
       const nlohmann::json line = {{"bench", "table1"}, {"surface", c.surface}, {"method", r.method},
