@@ -47,6 +47,10 @@ void check_arguments(const PlanJobArgs& a, double radius_mm) {
     throw common::InputError("--baud " + std::to_string(*a.baud) + ": not a standard rate");
   if (!a.export_offset.empty() && a.strategy != "spiral")
     throw common::InputError("--export-offset needs --strategy spiral (the parallel strategy has no offset mesh)");
+  if (a.rings && (a.strategy != "spiral" || a.mode != "exact" || a.no_coarsen))
+    throw common::InputError("--rings needs --strategy spiral, --mode exact and coarsening (not --no-coarsen)");
+  if (a.overrun_mm && a.strategy != "parallel")
+    throw common::InputError("--overrun needs --strategy parallel (the spiral's first row is the offset boundary)");
 }
 
 // A part larger than the machine's travel (huge or mis-scaled coordinates: inches read as mm, a scan in um)

@@ -19,7 +19,8 @@ struct PlanJobArgs {
   std::optional<double> radius_mm, feed_mm_per_min, spindle_rpm, safe_z_mm;
   double scallop_mm = 0;
   std::string strategy = "spiral", mode = "exact", interval_model = "eq2", stop_after, export_offset;
-  double spacing_mm = 0, sampling_mm = 0, overrun_mm = -1, resume_interval_s = 5;
+  double spacing_mm = 0, sampling_mm = 0, resume_interval_s = 5;
+  std::optional<double> overrun_mm;   // parallel: none = the pipeline's default
   std::optional<int> baud;            // the rate the program will be streamed at (default: the port profile's)
   bool no_coarsen = false, rings = false, arcs = false;
 };

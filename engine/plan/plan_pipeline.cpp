@@ -2,6 +2,8 @@
 
 #include <chrono>
 
+#include <spdlog/fmt/fmt.h>
+
 #include "common/error.h"
 #include "engine/geometry/drop_cutter.h"
 #include "engine/plan/drop_cutter_probe.h"
@@ -78,8 +80,12 @@ PlanResult run_plan_pipeline(const TriMesh& design_mesh, const PlanRequest& requ
     // normal leans outwards is touched from beyond the outline, as the spiral's offset boundary row does).
     // Default 0.9 r: at r itself the ball only grazes the outline and its tip height falls vertically there,
     // steeper than any gouge check can sample.
-    const double overrun =
-        request.parallel_overrun_mm >= 0 ? request.parallel_overrun_mm : kDefaultOverrunOfRadius * request.radius_mm;
+    const double max_overrun = kDefaultOverrunOfRadius * request.radius_mm;
+    const double overrun = request.parallel_overrun_mm.value_or(max_overrun);
+    if (!(overrun >= 0 && overrun <= max_overrun))
+      throw common::InputError(fmt::format("--overrun {:g} mm: must lie between 0 and {:g} mm (0.9 x the radius: "
+                                           "nearer r the ball only grazes the outline, too steeply for the gouge "
+                                           "check)", overrun, max_overrun));
     o.bounds_min_mm = drop_cutter.bounds_min_mm() - Vec3{overrun, overrun, 0};
     o.bounds_max_mm = drop_cutter.bounds_max_mm() + Vec3{overrun, overrun, 0};
     ParallelToolPath planned = plan_parallel(probe, o, settings);

@@ -34,7 +34,8 @@ struct PlanRequest {
   double rapid_mm_per_min = 10000;             // for the machining time estimate
   double parallel_spacing_mm = 0;              // 0: Eq. 3 flat interval
   double parallel_sampling_mm = 0;             // 0: a quarter of the spacing
-  double parallel_overrun_mm = -1;             // ball centre beyond the outline; < 0: kDefaultOverrunOfRadius r
+  std::optional<double> parallel_overrun_mm;   // ball centre beyond the outline, 0 to kDefaultOverrunOfRadius r
+                                               // (InputError otherwise); none: kDefaultOverrunOfRadius r
   bool stop_after_subdivide = false;           // refined offset mesh only, no tool path
 };
 

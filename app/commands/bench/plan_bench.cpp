@@ -57,6 +57,8 @@ int run_plan_bench(const PlanBenchArgs& a) {
   request.scallop_mm = a.scallop_mm;
   request.strategy = engine::parse_plan_strategy(a.strategy);
   request.mode = engine::parse_refine_mode(a.mode);
+  if (a.rings && (request.strategy != engine::PlanStrategy::spiral || request.mode != engine::RefineMode::exact))
+    throw common::InputError("--rings needs --strategy spiral and --mode exact");
   request.ring_align = a.rings;
   request.vertex_limit = machine.vertex_limit;
   request.path.safe_z_mm = loaded.report.bbox_max_mm.z + 10;

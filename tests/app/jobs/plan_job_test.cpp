@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <limits>
+
 #include "common/error.h"
 #include "engine/mesh/height_field_mesh.h"
 #include "engine/mesh/mesh_writer.h"
@@ -66,6 +68,44 @@ TEST(PlanJob, NonStandardBaudIsInputError) {
     EXPECT_NE(std::string(e.what()).find("--baud 12345"), std::string::npos) << e.what();
   }
   EXPECT_FALSE(std::filesystem::exists(args.output)) << "nothing is planned after a bad argument";
+}
+
+// Each bad use of --rings and --overrun is refused with one line naming the flag, before anything is written.
+TEST(PlanJob, RingsAndOverrunOutsideTheirStrategyOrRangeAreInputErrors) {
+  test_support::TempDir dir;
+  struct Case {
+    const char* what;
+    void (*set)(app::PlanJobArgs&);
+    const char* says;
+  };
+  const Case cases[] = {
+      {"rings with paper mode", [](app::PlanJobArgs& a) { a.rings = true, a.mode = "paper"; }, "--rings needs"},
+      {"rings without coarsening", [](app::PlanJobArgs& a) { a.rings = true, a.no_coarsen = true; }, "--rings needs"},
+      {"rings with parallel", [](app::PlanJobArgs& a) { a.rings = true, a.strategy = "parallel"; }, "--rings needs"},
+      {"overrun with spiral", [](app::PlanJobArgs& a) { a.overrun_mm = 1.0; }, "--overrun needs"},
+      {"negative overrun", [](app::PlanJobArgs& a) { a.strategy = "parallel", a.overrun_mm = -1.0; }, "--overrun -1 mm"},
+      {"overrun at r", [](app::PlanJobArgs& a) { a.strategy = "parallel", a.overrun_mm = 3.0; }, "--overrun 3 mm"},
+      {"NaN overrun",
+       [](app::PlanJobArgs& a) { a.strategy = "parallel", a.overrun_mm = std::numeric_limits<double>::quiet_NaN(); },
+       "--overrun nan mm"},
+  };
+  for (const Case& c : cases) {
+    app::PlanJobArgs args = cap_job(dir);
+    c.set(args);
+    try {
+      app::run_plan_job(args);
+      ADD_FAILURE() << "no error for " << c.what;
+    } catch (const common::InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(c.says), std::string::npos) << c.what << ": " << e.what();
+      EXPECT_EQ(std::string(e.what()).find('\n'), std::string::npos) << c.what << ": one line";
+    }
+    EXPECT_FALSE(std::filesystem::exists(args.output)) << c.what << ": nothing written";
+  }
+  // Within range it plans (0.9 r = 2.7 mm for the 3 mm ball).
+  app::PlanJobArgs ok = cap_job(dir);
+  ok.strategy = "parallel";
+  ok.overrun_mm = 2.7;
+  EXPECT_GT(app::run_plan_job(ok).summary.cl_points, 0u);
 }
 
 }  // namespace
