@@ -16,6 +16,7 @@ using EdgeHandle = TriMesh::EdgeHandle;
 using Point = OpenMesh::Vec3d;
 
 constexpr double kNegligibleMove = 0.02;   // of the vertex's interval
+constexpr double kClearlyOver = 1.05;       // of max_ratio: the midpoint estimate's margin for a sample's shift
 constexpr double kSettledFraction = 0.005;  // of the vertices: splits + collapses of a settled pass
 
 // Samples at many (x, y) at once on `threads` threads (a drop on a dense mesh costs microseconds).
@@ -91,8 +92,9 @@ class Remesher {
       const VertexHandle a = mesh_.from_vertex_handle(h), b = mesh_.to_vertex_handle(h);
       if (mesh_.is_boundary(a) || mesh_.is_boundary(b)) continue;
       if (edge_over_interval(list_, index(a), index(b)) >= options_.collapse_ratio) continue;
-      interior.push_back({edge, a, b});
       const Point mid = (mesh_.point(a) + mesh_.point(b)) * 0.5;
+      if (merged_ring_clearly_too_long(a, b, mid)) continue;
+      interior.push_back({edge, a, b});
       midpoints.push_back(mid);
     }
     const auto samples = sample_all(sampler_, midpoints, options_.threads);
@@ -123,20 +125,26 @@ class Remesher {
 
   // STEP 3: interior edges flipped when that brings the four vertices' valences closer to 6 (4 on a boundary).
   std::size_t flip_towards_valence() {
+    // Valences and their targets are kept in arrays (OpenMesh counts a valence by circulating the ring), and
+    // the cheap valence test comes before OpenMesh's flip check.
+    std::vector<int> valence(mesh_.n_vertices()), target(mesh_.n_vertices());
+    for (const auto v : mesh_.vertices()) {
+      valence[v.idx()] = static_cast<int>(mesh_.valence(v));
+      target[v.idx()] = mesh_.is_boundary(v) ? 4 : 6;
+    }
     std::size_t flips = 0;
     for (const auto edge : mesh_.edges()) {
-      if (mesh_.status(edge).deleted() || mesh_.is_boundary(edge) || !mesh_.is_flip_ok(edge)) continue;
+      if (mesh_.status(edge).deleted() || mesh_.is_boundary(edge)) continue;
       const auto h0 = mesh_.halfedge_handle(edge, 0), h1 = mesh_.halfedge_handle(edge, 1);
       const VertexHandle a = mesh_.to_vertex_handle(h1), b = mesh_.to_vertex_handle(h0);
       const VertexHandle c = mesh_.to_vertex_handle(mesh_.next_halfedge_handle(h0));
       const VertexHandle d = mesh_.to_vertex_handle(mesh_.next_halfedge_handle(h1));
       auto deviation = [&](VertexHandle v, int change) {
-        const int target = mesh_.is_boundary(v) ? 4 : 6;
-        return std::abs(static_cast<int>(mesh_.valence(v)) + change - target);
+        return std::abs(valence[v.idx()] + change - target[v.idx()]);
       };
       const int before = deviation(a, 0) + deviation(b, 0) + deviation(c, 0) + deviation(d, 0);
       const int after = deviation(a, -1) + deviation(b, -1) + deviation(c, 1) + deviation(d, 1);
-      if (after >= before) continue;
+      if (after >= before || !mesh_.is_flip_ok(edge)) continue;
       if (edge_measure(list_, index(c), index(d), list_.interval_mm[index(c)]) > options_.max_ratio) continue;
       const Point pa = mesh_.point(a), pb = mesh_.point(b), pc = mesh_.point(c), pd = mesh_.point(d);
       const Point old0 = face_normal(pa, pb, pc), old1 = face_normal(pb, pa, pd);
@@ -144,6 +152,7 @@ class Remesher {
       if (turned_too_far(old0, old1, min_normal_dot_)) continue;  // a ridge: flipping would cut it
       if (turned_too_far(old0, new0, min_normal_dot_) || turned_too_far(old1, new1, min_normal_dot_)) continue;
       mesh_.flip(edge);
+      --valence[a.idx()], --valence[b.idx()], ++valence[c.idx()], ++valence[d.idx()];
       ++flips;
     }
     return flips;
@@ -182,6 +191,27 @@ class Remesher {
 
  private:
   static std::uint32_t index(VertexHandle v) { return static_cast<std::uint32_t>(v.idx()); }
+
+  // Before sampling: the merged vertex lands near the edge's midpoint (CL and contact), so a ring edge from
+  // there already well over max_ratio means the collapse would be refused. Most short edges of a settled mesh
+  // are refused this way; skipping their samples and link checks is most of a pass.
+  bool merged_ring_clearly_too_long(VertexHandle a, VertexHandle b, const Point& mid_cl) const {
+    const std::uint32_t ia = index(a), ib = index(b);
+    const Point mid_contact = (list_.contacts[ia] + list_.contacts[ib]) * 0.5;
+    const double interval = std::min(list_.interval_mm[ia], list_.interval_mm[ib]);
+    const double limit = kClearlyOver * options_.max_ratio;
+    for (const VertexHandle end : {a, b}) {
+      for (const auto w : mesh_.vv_range(end)) {
+        if (w == a || w == b) continue;
+        const std::uint32_t iw = index(w);
+        const double reach = limit * std::min(interval, list_.interval_mm[iw]);
+        if ((mid_cl - list_.cl_points[iw]).sqrnorm() > reach * reach ||
+            (mid_contact - list_.contacts[iw]).sqrnorm() > reach * reach)
+          return true;
+      }
+    }
+    return false;
+  }
 
   double worst_ring_measure(VertexHandle v) const {
     double worst = 0;
