@@ -29,3 +29,6 @@ set(SUITE_PROPERTIES RUN_SERIAL TRUE)
 spiraldnc_test_suite(simulator_tests simulator simulator engine)
 spiraldnc_test_suite(dnc_tests dnc dnc simulator engine)
 spiraldnc_test_suite(app_tests app app)
+# The program's operator new (app/large_allocation.cpp) is the executable's, not the app library's: the app
+# suite links it too, so its own test and every app test run with it.
+target_sources(app_tests PRIVATE "${PROJECT_SOURCE_DIR}/app/large_allocation.cpp")
