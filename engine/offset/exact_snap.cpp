@@ -59,12 +59,12 @@ SnapStats snap_to_exact(TriangleList& list, const CutterLocator& locator, std::v
   return total;
 }
 
-SnapStats resample(TriangleList& list, const SurfaceSampler& sampler, const std::vector<std::uint8_t>* only) {
+SnapStats resample(TriangleList& list, const GuidedSampler& sampler, const std::vector<std::uint8_t>* only) {
   const std::size_t n = list.vertex_count();
   std::vector<std::optional<SurfaceSample>> samples(n);
   auto work = [&](std::size_t first, std::size_t stride) {
     for (std::size_t v = first; v < n; v += stride) {
-      if (only == nullptr || (*only)[v] != 0) samples[v] = sampler(list.cl_points[v][0], list.cl_points[v][1]);
+      if (only == nullptr || (*only)[v] != 0) samples[v] = sampler(list.cl_points[v][0], list.cl_points[v][1], list.cl_points[v][2]);
     }
   };
   std::thread helper(work, 1, 2);

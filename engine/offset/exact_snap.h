@@ -3,6 +3,8 @@
 // point gouges. The (x, y) is kept; z and the contact point come from the CutterLocator (drop-cutter).
 #include <cstddef>
 #include <cstdint>
+#include <functional>
+#include <optional>
 #include <vector>
 
 #include "engine/offset/cutter_locator.h"
@@ -24,9 +26,14 @@ struct SnapStats {
 SnapStats snap_to_exact(TriangleList& list, const CutterLocator& locator, std::vector<std::uint8_t>* only,
                         bool paper_offset_floor = false);
 
-/// Re-samples every vertex v with (*only)[v] != 0 (every vertex when only is null) at its (x, y): CL point,
-/// contact, interval, curvature and flag all from `sampler`; a vertex the sampler misses keeps its values and is
-/// counted unreachable. Two threads.
-SnapStats resample(TriangleList& list, const SurfaceSampler& sampler, const std::vector<std::uint8_t>* only);
+/// A SurfaceSampler that is also given a guess of the answer's CL height (a sampler may search less with it;
+/// the answer must not depend on it). Must be safe to call from two threads.
+using GuidedSampler =
+    std::function<std::optional<SurfaceSample>(double x_mm, double y_mm, double guess_cl_z_mm)>;
+
+/// Re-samples every vertex v with (*only)[v] != 0 (every vertex when only is null) at its (x, y), its present
+/// CL height as the guess: CL point, contact, interval, curvature and flag all from `sampler`; a vertex the
+/// sampler misses keeps its values and is counted unreachable. Two threads.
+SnapStats resample(TriangleList& list, const GuidedSampler& sampler, const std::vector<std::uint8_t>* only);
 
 }  // namespace engine

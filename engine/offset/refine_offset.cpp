@@ -28,6 +28,9 @@ namespace {
 using Clock = std::chrono::steady_clock;
 
 constexpr std::size_t kMaxExactGenerations = 48;
+// Below a remeshed vertex's stand-in height the exact one rarely lies by more than this (a chord of a concave
+// CL surface sags e^2 / 8 R above it): the guided drop searches from there.
+constexpr double kGuessMarginMm = 0.05;
 
 double seconds_since(Clock::time_point start) {
   return std::chrono::duration<double>(Clock::now() - start).count();
@@ -41,11 +44,14 @@ void check_options(const RefineOptions& options, const CutterLocator* locator) {
   }
 }
 
-// The exact CL surface for remeshing: the drop-cutter's position and contact, with the interval of the
-// contact's design face (the smallest of its three vertices', so a required interval is never overstated).
-SurfaceSampler exact_sampler(const CutterLocator& locator, const TriMesh& design_mesh, const VertexIntervals& intervals) {
-  return [&locator, &design_mesh, &intervals](double x_mm, double y_mm) -> std::optional<SurfaceSample> {
-    const auto location = locator.locate(x_mm, y_mm);
+// The exact CL surface at (x, y): the drop-cutter's position and contact, with the interval of the contact's
+// design face (the smallest of its three vertices', so a required interval is never overstated). A guessed CL
+// height lets the drop skip every triangle that cannot lift the ball above the guess less a margin; where the
+// answer is lower still, the locator falls back to the full drop, so the answer is exact either way.
+GuidedSampler exact_sampler(const CutterLocator& locator, const TriMesh& design_mesh, const VertexIntervals& intervals) {
+  return [&locator, &design_mesh, &intervals](double x_mm, double y_mm,
+                                              double guess_cl_z_mm) -> std::optional<SurfaceSample> {
+    const auto location = locator.locate_above(x_mm, y_mm, guess_cl_z_mm - kGuessMarginMm);
     if (!location || location->face < 0 || location->face >= static_cast<std::int64_t>(design_mesh.n_faces()))
       return std::nullopt;
     SurfaceSample sample;

@@ -5,6 +5,7 @@
 #include "common/error.h"
 #include "engine/mesh/height_field_mesh.h"
 #include "engine/offset/refine_offset.h"
+#include "engine/geometry/drop_cutter.h"
 
 namespace {
 
@@ -34,6 +35,52 @@ TEST(DropCutterLocator, ExactModeWithTheRealDropCutterLeavesNoGougingClPoint) {
       ASSERT_NEAR(p[2] - 4, drop.tip_z_mm, 1e-9) << p;
       // The contact is on the ball's surface: r from the CL point.
       EXPECT_NEAR(engine::distance(engine::Vec3{p[0], p[1], p[2]}, refined.vertex_data[v.idx()].contact), 4, 1e-6);
+    }
+  }
+}
+
+TEST(DropCutterLocator, LocateAboveIsTheFullDropWhateverTheFloor) {
+  // The floor is only a search hint: below the answer it prunes, above it the locator falls back to the
+  // full drop. Either way the answer is the same (the remeshed vertices' re-drops guess from a chord).
+  for (const char* name : {"dome", "bowl", "face"}) {
+    SCOPED_TRACE(name);
+    const engine::TriMesh design = engine::make_named_surface(name, 16);
+    const engine::DropCutter drop_cutter(design, 4);
+    const engine::DropCutterLocator locator(drop_cutter);
+    int compared = 0;
+    for (double x = -40; x <= 40; x += 7.3) {
+      for (double y = -40; y <= 40; y += 6.1) {
+        const auto full = locator.locate(x, y);
+        if (!full) continue;
+        for (const double offset : {-5.0, -0.05, -1e-9, 1e-9, 0.05, 5.0}) {
+          const auto above = locator.locate_above(x, y, full->cl_point.z + offset);
+          ASSERT_TRUE(above) << x << " " << y << " " << offset;
+          EXPECT_NEAR(above->cl_point.z, full->cl_point.z, 1e-12) << x << " " << y << " " << offset;
+          ++compared;
+        }
+      }
+    }
+    EXPECT_GT(compared, 300);
+  }
+}
+
+TEST(DropCutterLocator, ExactModeWithCoarseningAndRemeshingLeavesEveryVertexExact) {
+  // Remeshed vertices are re-dropped from their stand-in height as a guess: on the concave bowl that guess is
+  // above the answer (a chord over a concave CL surface), on the dome below it.
+  for (const char* name : {"dome", "bowl"}) {
+    SCOPED_TRACE(name);
+    const engine::TriMesh design = engine::make_named_surface(name, 60);
+    const engine::DropCutter drop_cutter(design, 4);
+    engine::RefineOptions options;
+    options.radius_mm = 4;
+    options.scallop_mm = 0.05;
+    const auto refined = engine::refine_offset_mesh(design, options, &drop_cutter);
+    EXPECT_GT(refined.stats.remesh_vertices_in, 0u);
+    for (const auto v : refined.offset_mesh.vertices()) {
+      const auto p = refined.offset_mesh.point(v);
+      const engine::DropResult drop = drop_cutter.drop(p[0], p[1]);
+      ASSERT_TRUE(drop.hit) << p;
+      ASSERT_NEAR(p[2] - 4, drop.tip_z_mm, 1e-9) << p;
     }
   }
 }
