@@ -62,8 +62,9 @@ PlanResult run_plan_pipeline(const TriMesh& design_mesh, const PlanRequest& requ
   const VisibleRegion visible = extract_visible_from_top(design_mesh);
   s.area_in_mm2 = visible.area_in_mm2;
   s.area_left_out_mm2 = visible.area_left_out_mm2;
-  if (visible.mesh.n_faces() == 0) throw common::InputError("no part of the mesh is visible from +Z");
-  result.drop_cutter = std::make_shared<const DropCutter>(visible.mesh, request.radius_mm);
+  const TriMesh& region = visible.mesh_of(design_mesh);
+  if (region.n_faces() == 0) throw common::InputError("no part of the mesh is visible from +Z");
+  result.drop_cutter = std::make_shared<const DropCutter>(region, request.radius_mm);
   const DropCutter& drop_cutter = *result.drop_cutter;
   const DropCutterProbe probe(drop_cutter);
   clock.lap("visible_and_index");
@@ -107,7 +108,7 @@ PlanResult run_plan_pipeline(const TriMesh& design_mesh, const PlanRequest& requ
   refine.vertex_limit = request.vertex_limit;
   refine.coarsen = request.coarsen;
   refine.ring_align = request.ring_align;
-  result.refined = refine_offset_mesh(visible.mesh, refine, &drop_cutter);
+  result.refined = refine_offset_mesh(region, refine, &drop_cutter);
   s.offset_vertices = result.refined->offset_mesh.n_vertices();
   s.refine_json = refine_stats_json(result.refined->stats);
   clock.lap("refine");

@@ -95,6 +95,13 @@ VisibleRegion extract_visible_from_top(const TriMesh& design_mesh, double min_no
     out.area_in_mm2 += area[f];
     if (!keep[f]) out.area_left_out_mm2 += area[f], ++out.faces_left_out;
   }
+  std::size_t used_vertices = 0;
+  for (const auto vh : design_mesh.vertices()) used_vertices += design_mesh.is_isolated(vh) ? 0 : 1;
+  if (out.faces_left_out == 0 && used_vertices == design_mesh.n_vertices()) {
+    out.whole = true;
+    release_cached_large_buffers();
+    return out;
+  }
   out.mesh.reserve(design_mesh.n_vertices(), design_mesh.n_edges(), nf - out.faces_left_out);
   std::vector<TriMesh::VertexHandle> map(design_mesh.n_vertices());
   for (const auto fh : design_mesh.faces()) {

@@ -9,10 +9,14 @@
 namespace engine {
 
 struct VisibleRegion {
-  TriMesh mesh;                  // the kept faces (vertices re-indexed, unused ones dropped)
+  TriMesh mesh;                  // the kept faces (vertices re-indexed, unused ones dropped); empty when whole
+  bool whole = false;            // every face kept and every vertex used: the input itself is the region
   double area_in_mm2 = 0;        // total area of the input mesh
   double area_left_out_mm2 = 0;  // area of the faces dropped
   std::size_t faces_left_out = 0;
+
+  /// The region's mesh: `mesh`, or the input when whole (not copied: a million faces take half a second).
+  const TriMesh& mesh_of(const TriMesh& design_mesh) const { return whole ? design_mesh : mesh; }
 };
 
 /// Keeps the faces whose normal points up (n_z > min_normal_z) and whose centroid is not covered from above by

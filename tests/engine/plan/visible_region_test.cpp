@@ -17,10 +17,24 @@ engine::GridSpec grid(int cells) {
 TEST(VisibleRegion, AnOpenHeightFieldIsKeptWhole) {
   const auto mesh = engine::make_height_field_mesh([](double x, double y) { return 0.01 * (x * x - y * y); }, grid(10));
   const auto v = engine::extract_visible_from_top(mesh);
-  EXPECT_EQ(v.mesh.n_faces(), mesh.n_faces());
+  EXPECT_TRUE(v.whole);
+  EXPECT_EQ(&v.mesh_of(mesh), &mesh);  // the input itself, not a copy
+  EXPECT_EQ(v.mesh.n_faces(), 0u);
   EXPECT_EQ(v.faces_left_out, 0u);
   EXPECT_DOUBLE_EQ(v.area_left_out_mm2, 0);
   EXPECT_GT(v.area_in_mm2, 400);
+}
+
+TEST(VisibleRegion, AnIsolatedVertexMakesTheRegionACopyWithoutIt) {
+  // Every face kept, but a vertex no face uses (a degenerate triangle's, dropped by the loader) would become
+  // a CL point no row can reach: the region is rebuilt without it.
+  auto mesh = engine::make_height_field_mesh([](double x, double y) { return 0.01 * (x * x + y * y); }, grid(6));
+  mesh.add_vertex({0, 0, 50});
+  const auto v = engine::extract_visible_from_top(mesh);
+  EXPECT_FALSE(v.whole);
+  EXPECT_EQ(v.faces_left_out, 0u);
+  EXPECT_EQ(v.mesh_of(mesh).n_faces(), mesh.n_faces());
+  EXPECT_EQ(v.mesh_of(mesh).n_vertices(), mesh.n_vertices() - 1);
 }
 
 TEST(VisibleRegion, AClosedBoxKeepsOnlyItsTop) {
@@ -37,7 +51,8 @@ TEST(VisibleRegion, AClosedBoxKeepsOnlyItsTop) {
   quad(3, 2, 6, 7);
   quad(2, 0, 4, 6);
   const auto r = engine::extract_visible_from_top(box);
-  EXPECT_EQ(r.mesh.n_faces(), 2u);
+  EXPECT_FALSE(r.whole);
+  EXPECT_EQ(r.mesh_of(box).n_faces(), 2u);
   EXPECT_EQ(r.faces_left_out, 10u);
   EXPECT_NEAR(r.area_in_mm2, 2 * 400 + 4 * 100, 1e-9);
   EXPECT_NEAR(r.area_left_out_mm2, 400 + 4 * 100, 1e-9);
