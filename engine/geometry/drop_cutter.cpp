@@ -76,7 +76,8 @@ DropCutter::DropCutter(const TriMesh& design_mesh, double radius_mm)
   bounds_.reserve(triangles_.size());
   const double r = radius_mm_;
   for (const DropTriangle& t : triangles_) {
-    Bound b{t.x_min, t.x_max, t.y_min, t.y_max, t.z_max, std::numeric_limits<double>::infinity(), 0, 0};
+    Bound b{std::numeric_limits<double>::infinity(), 0, 0, (t.v[0].x + t.v[1].x + t.v[2].x) / 3,
+            (t.v[0].y + t.v[1].y + t.v[2].y) / 3, {t.v[0], t.v[1], t.v[2]}};
     if (t.has_plane) {
       b.plane_centre_z0 = t.plane_z0 + r * t.inv_normal_z;
       b.plane_gx = t.plane_gx;
@@ -103,11 +104,13 @@ DropResult DropCutter::drop_above(double x_mm, double y_mm, double floor_tip_z_m
   CCPoint contact;
   // Seed: the triangles straight below (x, y) usually hold or nearly hold the answer, and a high best
   // early lets the bounds below reject most other candidates without solving them.
-  for (const std::uint32_t index : bins_.candidates(x_mm, y_mm)) {
-    const Bound& b = bounds_[index];
+  const std::span<const std::uint32_t> below = bins_.candidates(x_mm, y_mm);
+  const PackedBox* packed = packed_.data() + bins_.offset_of(below);
+  for (std::size_t k = 0; k < below.size(); ++k) {
+    const PackedBox& b = packed[k];
     if (b.z_max + r <= best_centre_z) break;
     if (x_mm < b.x_min || x_mm > b.x_max || y_mm < b.y_min || y_mm > b.y_max) continue;
-    drop_on_triangle(triangles_[index], x_mm, y_mm, r, best_centre_z, contact);
+    drop_on_triangle(triangles_[below[k]], x_mm, y_mm, r, best_centre_z, contact);
   }
   bins_.for_each_bin_near(x_mm, y_mm, r, [&](std::span<const std::uint32_t> items, double d2, double top_z) {
     solve_bin(items, d2, top_z, x_mm, y_mm, best_centre_z, contact);
@@ -139,9 +142,8 @@ void DropCutter::solve_bin(std::span<const std::uint32_t> items, double distance
     const std::uint32_t index = items[k];
     const Bound& b = bounds_[index];
     if (b.plane_centre_z0 + b.plane_gx * x_mm + b.plane_gy * y_mm <= best_centre_z) continue;
-    const DropTriangle& tri = triangles_[index];
-    if (tri.has_plane && tangent_bound(tri, x_mm, y_mm, r2) <= best_centre_z) continue;
-    drop_on_triangle(tri, x_mm, y_mm, radius_mm_, best_centre_z, contact);
+    if (std::isfinite(b.plane_centre_z0) && tangent_bound(b, x_mm, y_mm, r2) <= best_centre_z) continue;
+    drop_on_triangle(triangles_[index], x_mm, y_mm, radius_mm_, best_centre_z, contact);
   }
 }
 
@@ -152,12 +154,12 @@ void DropCutter::solve_bin(std::span<const std::uint32_t> items, double distance
 // Near a smooth contact this is within about r^-1 e^2 / 8 of the truth (e the edge length), where the box and
 // plane bounds above can be loose by e times the slope: on dense convex meshes it spares most solves.
 // +inf when a corner is out of reach (f is not defined there).
-double DropCutter::tangent_bound(const DropTriangle& tri, double x_mm, double y_mm, double r2) {
+double DropCutter::tangent_bound(const Bound& tri, double x_mm, double y_mm, double r2) {
   for (const Vec3& v : tri.v) {
     const double dx = v.x - x_mm, dy = v.y - y_mm;
     if (dx * dx + dy * dy >= r2) return std::numeric_limits<double>::infinity();
   }
-  const double cx = (tri.v[0].x + tri.v[1].x + tri.v[2].x) / 3, cy = (tri.v[0].y + tri.v[1].y + tri.v[2].y) / 3;
+  const double cx = tri.centroid_x, cy = tri.centroid_y;
   const double qx = cx - x_mm, qy = cy - y_mm;
   const double s = std::sqrt(r2 - (qx * qx + qy * qy)), inv_s = 1 / s;
   double best = -std::numeric_limits<double>::infinity();

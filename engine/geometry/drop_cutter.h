@@ -48,22 +48,22 @@ class DropCutter {
   std::size_t triangle_count() const { return triangles_.size(); }
 
  private:
-  // The cheap rejections of one triangle in one 64-byte cache line, read before the triangle itself: XY box,
-  // top height, and the centre height of the ball resting on the triangle's plane.
   // The first rejection, in bin order beside the bins' entries (no indirection, 20 bytes a read): the XY box
   // and top as floats rounded outwards, so they only ever bound more loosely.
   struct PackedBox {
     float x_min, x_max, y_min, y_max, z_max;
   };
-  struct alignas(64) Bound {
-    double x_min, x_max, y_min, y_max;  // XY box of the corners
-    double z_max;                       // top corner
+  // The next two rejections of one triangle, read before the triangle itself (112 bytes against its 304: near
+  // a smooth contact on a dense mesh most reads stop here, and each is a miss in a large mesh's array).
+  struct Bound {
     double plane_centre_z0, plane_gx, plane_gy;  // centre z on the plane <= z0 + gx x + gy y (+inf if vertical)
+    double centroid_x, centroid_y;               // for the tangent-plane bound
+    Vec3 v[3];                                   // the corners
   };
   void solve_bin(std::span<const std::uint32_t> items, double distance2, double top_z_mm, double x_mm, double y_mm,
                  double& best_centre_z, CCPoint& contact) const;
   /// Upper bound of the centre height touching `tri` from its tangent plane at the centroid (see the .cpp).
-  static double tangent_bound(const DropTriangle& tri, double x_mm, double y_mm, double r2);
+  static double tangent_bound(const Bound& tri, double x_mm, double y_mm, double r2);
   double radius_mm_;
   LargeArray<DropTriangle> triangles_;
   LargeArray<Bound> bounds_;
