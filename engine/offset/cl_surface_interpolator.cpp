@@ -8,34 +8,33 @@
 namespace engine {
 namespace {
 
-std::vector<DropTriangle> cl_triangles(const TriangleList& list) {
-  std::vector<DropTriangle> triangles;
-  triangles.reserve(list.triangles.size());
-  auto at = [&](std::uint32_t v) { return Vec3{list.cl_points[v][0], list.cl_points[v][1], list.cl_points[v][2]}; };
-  for (std::size_t t = 0; t < list.triangles.size(); ++t) {
-    const auto& tri = list.triangles[t];
-    triangles.push_back(make_drop_triangle(at(tri[0]), at(tri[1]), at(tri[2]), static_cast<std::int64_t>(t)));
-  }
-  return triangles;
+Vec3 vec3(const OpenMesh::Vec3d& p) { return {p[0], p[1], p[2]}; }
+
+LargeArray<TriangleBox> cl_boxes(const TriangleList& list) {
+  LargeArray<TriangleBox> boxes;
+  boxes.reserve(list.triangles.size());
+  for (const auto& tri : list.triangles)
+    boxes.push_back(box_of(vec3(list.cl_points[tri[0]]), vec3(list.cl_points[tri[1]]), vec3(list.cl_points[tri[2]])));
+  return boxes;
 }
 
 }  // namespace
 
 ClSurfaceInterpolator::ClSurfaceInterpolator(const TriangleList& list)
-    : list_(list), triangles_(cl_triangles(list)), bins_(triangles_, 0) {}
+    : list_(list), boxes_(cl_boxes(list)), bins_(TriangleBins::of_boxes(boxes_, 0)) {}
 
 std::optional<SurfaceSample> ClSurfaceInterpolator::sample(double x_mm, double y_mm) const {
   constexpr double kInside = 1e-12;
   for (const std::uint32_t index : bins_.candidates(x_mm, y_mm)) {
-    const DropTriangle& t = triangles_[index];
-    if (x_mm < t.x_min || x_mm > t.x_max || y_mm < t.y_min || y_mm > t.y_max) continue;
-    const Vec3 a = t.v[0], b = t.v[1], c = t.v[2];
-    const auto w = xy_barycentric(a, b, c, x_mm, y_mm, 1e-300);
+    const TriangleBox& box = boxes_[index];
+    if (x_mm < box.x_min || x_mm > box.x_max || y_mm < box.y_min || y_mm > box.y_max) continue;
+    const auto& corners = list_.triangles[index];
+    const auto w = xy_barycentric(vec3(list_.cl_points[corners[0]]), vec3(list_.cl_points[corners[1]]),
+                                  vec3(list_.cl_points[corners[2]]), x_mm, y_mm, 1e-300);
     if (!w) continue;
     const double l1 = w->l1, l2 = w->l2;
     if (l1 < -kInside || l2 < -kInside || l1 + l2 > 1 + kInside) continue;
     const double l0 = 1 - l1 - l2;
-    const auto& corners = list_.triangles[static_cast<std::size_t>(t.face)];
     SurfaceSample s;
     s.cl_point = l0 * list_.cl_points[corners[0]] + l1 * list_.cl_points[corners[1]] + l2 * list_.cl_points[corners[2]];
     s.cl_point[0] = x_mm;  // exactly where asked, not off by the rounding of the weights

@@ -9,7 +9,6 @@
 #include <optional>
 #include <vector>
 
-#include "engine/geometry/drop_triangle.h"
 #include "engine/geometry/triangle_bins.h"
 #include "engine/subdivide/remesh.h"
 #include "engine/subdivide/triangle_list.h"
@@ -26,7 +25,7 @@ class ClSurfaceInterpolator {
 
  private:
   TriangleList list_;
-  std::vector<DropTriangle> triangles_;  // XY boxes and corners of the CL triangles, for the bins
+  LargeArray<TriangleBox> boxes_;  // XY boxes of the CL triangles, in list order, for the bins
   TriangleBins bins_;
 };
 
