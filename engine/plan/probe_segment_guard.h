@@ -10,8 +10,10 @@ class ProbeSegmentGuard : public SegmentGuard {
  public:
   /// Keeps a reference to `probe`, which must outlive the guard.
   ProbeSegmentGuard(const TipProbe& probe, GougeGuardOptions options) : probe_(probe), options_(options) {}
+  /// Clear when no sample dips more than refine_fraction x tolerance below the probe: the samples' spacing
+  /// (sample_spacing_mm) keeps the dips between them within the rest of the tolerance, as in the planner.
   bool segment_clear(const Vec3& from_tip, const Vec3& to_tip) const override {
-    return !segment_dips_below(probe_, from_tip, to_tip, options_, options_.tolerance_mm);
+    return !segment_dips_below(probe_, from_tip, to_tip, options_, options_.refine_fraction * options_.tolerance_mm);
   }
 
  private:
