@@ -173,11 +173,12 @@ Row widest_parallel_meeting_allowance(const engine::TriMesh& design, const Case&
   return best;
 }
 
-// The same yardstick for the spiral: the largest scallop height it may be planned for and still meet the
-// allowance (bisection as above, from the case's h; up to 2 h).
+// The same yardstick for a spiral (`spiral` as planned for `at_h`, named `name`): the largest scallop height it
+// may be planned for and still meet the allowance (bisection as above, from the case's h; up to 2 h, or down
+// to 0.3 h when h itself leaves too much).
 Row widest_spiral_meeting_allowance(const engine::TriMesh& design, const Case& c, const Table1Options& o,
-                                    engine::PlanRequest spiral, const Row& at_h) {
-  const std::string method = "spiral exact, widest scallop meeting the allowance";
+                                    engine::PlanRequest spiral, const Row& at_h, const std::string& name) {
+  const std::string method = name + ", widest scallop meeting the allowance";
   auto plan_at = [&](double h) {
     spiral.scallop_mm = h;
     Row r = plan_and_verify(design, c, method, spiral, o);
@@ -198,12 +199,12 @@ Row widest_spiral_meeting_allowance(const engine::TriMesh& design, const Case& c
       if (meets_allowance(best)) break;
       fails = meets;
       if (meets < 0.3 * c.scallop_mm) {
-        best.method = "spiral exact, smallest scallop tried (none met the allowance)";
+        best.method = name + ", smallest scallop tried (none met the allowance)";
         return best;
       }
     }
   }
-  for (int k = 0; k < 4; ++k) {
+  for (int k = 0; k < 5; ++k) {  // as many halvings as the parallel search
     Row trial = plan_at(0.5 * (meets + fails));
     if (meets_allowance(trial)) {
       meets = 0.5 * (meets + fails);
@@ -222,7 +223,10 @@ std::vector<Row> run_case(const engine::TriMesh& design, const Case& c, const Ta
   spiral.ring_align = true;
   rows.push_back(plan_and_verify(design, c, "spiral exact, rings", spiral, o));
   spiral.ring_align = false;
-  rows.push_back(widest_spiral_meeting_allowance(design, c, o, spiral, rows[0]));
+  rows.push_back(widest_spiral_meeting_allowance(design, c, o, spiral, rows[0], "spiral exact"));
+  spiral.ring_align = true;
+  rows.push_back(widest_spiral_meeting_allowance(design, c, o, spiral, rows[1], "spiral exact, rings"));
+  spiral.ring_align = false;
   spiral.mode = engine::RefineMode::paper;
   rows.push_back(plan_and_verify(design, c, "spiral paper mode", spiral, o));
   // Parallel at the spiral's length: path length is close to area / spacing, so scale the spacing by the
@@ -274,10 +278,11 @@ std::string table_markdown(const std::vector<std::pair<const Case*, std::vector<
     }
     // The goal (issue 6), judged from the rows above: spiral exact meets the allowance with zero gouge and is
     // no longer than the widest parallel path that meets it. Also said of the ring-aligned spiral (row 2) and
-    // of the spiral at the widest scallop meeting the allowance (row 3, the parallel yardstick's counterpart).
+    // of both spirals at the widest scallop meeting the allowance (rows 3 and 4, the parallel yardstick's
+    // counterparts).
     const Row& widest = rows.back();
     md << "\n";
-    for (const Row* spiral : {&rows[0], &rows[1], &rows[2]}) md << goal_line(*spiral, widest, c->allowance_mm);
+    for (const Row* spiral : {&rows[0], &rows[1], &rows[2], &rows[3]}) md << goal_line(*spiral, widest, c->allowance_mm);
     md << "\n";
   }
   return md.str();
