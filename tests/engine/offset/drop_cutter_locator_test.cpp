@@ -9,16 +9,22 @@
 
 namespace {
 
+// Exact-mode refinement of `design` for a ball of radius 4 and a scallop of 0.05 mm.
+engine::RefinedOffset refine_exact(const engine::TriMesh& design, const engine::DropCutter& drop_cutter,
+                                   bool coarsen) {
+  engine::RefineOptions options;
+  options.radius_mm = 4;
+  options.scallop_mm = 0.05;
+  options.coarsen = coarsen;
+  return engine::refine_offset_mesh(design, options, &drop_cutter);
+}
+
 TEST(DropCutterLocator, ExactModeWithTheRealDropCutterLeavesNoGougingClPoint) {
   for (const char* name : {"dome", "bowl", "face", "two-areas"}) {
     SCOPED_TRACE(name);
     const engine::TriMesh design = engine::make_named_surface(name, 12);
     const engine::DropCutter drop_cutter(design, 4);
-    engine::RefineOptions options;
-    options.radius_mm = 4;
-    options.scallop_mm = 0.05;
-    options.coarsen = false;
-    const auto refined = engine::refine_offset_mesh(design, options, &drop_cutter);
+    const auto refined = refine_exact(design, drop_cutter, false);
     EXPECT_LE(refined.stats.p99_edge_over_interval, 1.0);
     if (std::string(name) == "face") {
       // The coarse face has creases the ball bridges: a handful of edges there may stay long (reported).
@@ -71,10 +77,7 @@ TEST(DropCutterLocator, ExactModeWithCoarseningAndRemeshingLeavesEveryVertexExac
     SCOPED_TRACE(name);
     const engine::TriMesh design = engine::make_named_surface(name, 60);
     const engine::DropCutter drop_cutter(design, 4);
-    engine::RefineOptions options;
-    options.radius_mm = 4;
-    options.scallop_mm = 0.05;
-    const auto refined = engine::refine_offset_mesh(design, options, &drop_cutter);
+    const auto refined = refine_exact(design, drop_cutter, true);
     EXPECT_GT(refined.stats.remesh_vertices_in, 0u);
     for (const auto v : refined.offset_mesh.vertices()) {
       const auto p = refined.offset_mesh.point(v);
