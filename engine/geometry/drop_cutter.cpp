@@ -105,7 +105,8 @@ DropResult DropCutter::drop_above(double x_mm, double y_mm, double floor_tip_z_m
   // Seed: the triangles straight below (x, y) usually hold or nearly hold the answer, and a high best
   // early lets the bounds below reject most other candidates without solving them.
   const std::span<const std::uint32_t> below = bins_.candidates(x_mm, y_mm);
-  const PackedBox* packed = packed_.data() + bins_.offset_of(below);
+  // Outside the grid the span is empty and has no position in the bins' array (offset_of needs a real one).
+  const PackedBox* packed = below.empty() ? nullptr : packed_.data() + bins_.offset_of(below);
   for (std::size_t k = 0; k < below.size(); ++k) {
     const PackedBox& b = packed[k];
     if (b.z_max + r <= best_centre_z) break;

@@ -58,8 +58,9 @@ class TriangleBins {
   int bins_y() const { return bins_y_; }
   double bin_size_mm() const { return bin_size_mm_; }
   std::size_t references() const { return items_.size(); }  // total triangle entries over all bins
-  /// Position of a span handed out by candidates() or for_each_bin_near() in the one array of all entries,
-  /// so a caller may keep data parallel to it (DropCutter's packed boxes).
+  /// Position of a non-empty span handed out by candidates() or for_each_bin_near() in the one array of all
+  /// entries, so a caller may keep data parallel to it (DropCutter's packed boxes). An empty span from
+  /// candidates() (outside the grid) has no position: its data() is null.
   std::size_t offset_of(std::span<const std::uint32_t> items) const {
     return static_cast<std::size_t>(items.data() - items_.data());
   }
