@@ -50,6 +50,7 @@ MachineProfile load_machine_profile(const std::filesystem::path& path) {
 
   m.feed_mm_per_min = r.number_or("job.feed_mm_per_min", m.feed_mm_per_min, 1, 1e6);
   m.plunge_feed_mm_per_min = r.number_or("job.plunge_feed_mm_per_min", m.plunge_feed_mm_per_min, 1, 1e6);
+  m.approach_clearance_mm = r.number_or("job.approach_clearance_mm", m.approach_clearance_mm, 0.1, 100);
   m.spindle_rpm = r.number_or("job.spindle_rpm", m.spindle_rpm, 0, 1e6);
   m.gouge_tolerance_mm = r.number_or("job.gouge_tolerance_mm", m.gouge_tolerance_mm, 1e-6, 1);
   m.chord_tolerance_mm = r.number_or("job.chord_tolerance_mm", m.chord_tolerance_mm, 1e-6, 1);

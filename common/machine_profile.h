@@ -36,6 +36,7 @@ struct MachineProfile {
   // [job] defaults that flags override
   double feed_mm_per_min = 1500;
   double plunge_feed_mm_per_min = 300;
+  double approach_clearance_mm = 1;         // with a known stock top: entries rapid down to this above it
   double spindle_rpm = 12000;
   double gouge_tolerance_mm = 0.002;
   double chord_tolerance_mm = 0.002;

@@ -146,6 +146,7 @@ engine::VerifyResult verify_step(const DryrunArgs& a, const PlanJobResult& plan,
   request.allowance_mm = a.allowance_mm.value_or(a.plan.scallop_mm);
   request.gouge_tolerance_mm = plan.machine.gouge_tolerance_mm;
   request.grid_mm = a.grid_mm;
+  if (a.plan.stock_mm) request.stock_mm = *a.plan.stock_mm;  // the Z-map's stock is the one the plan assumed
   engine::VerifyResult result = engine::verify_moves(
       plan.design.mesh, request, [&](engine::MoveSink& sink) { engine::read_trace_csv(joined, sink); });
   engine::write_error_map_png(fs::path(a.out_dir) / "errormap.png", result.machined, result.error_mm, result.stats,

@@ -23,6 +23,7 @@ std::string number(double v) {
 
 // The checks a machinist gets as one line each before any work starts (exit 2).
 constexpr double kLargestBallRadiusMm = 100;  // as the tool profiles allow
+constexpr double kLargestStockMm = 1000;       // more is a units mistake
 
 void check_arguments(const PlanJobArgs& a, double radius_mm) {
   if (!std::isfinite(radius_mm) || radius_mm <= 0)
@@ -38,6 +39,9 @@ void check_arguments(const PlanJobArgs& a, double radius_mm) {
   if (a.spindle_rpm && !(*a.spindle_rpm > 0))
     throw common::InputError("--spindle " + number(*a.spindle_rpm) + ": must be > 0 rpm");
   if (!(a.resume_interval_s > 0)) throw common::InputError("--resume-every must be > 0 s");
+  if (a.stock_mm && !(*a.stock_mm >= 0 && *a.stock_mm <= kLargestStockMm))
+    throw common::InputError("--stock " + number(*a.stock_mm) + ": the stock top must be 0 to " +
+                             number(kLargestStockMm) + " mm above the part's highest point");
   if (!a.stop_after.empty() && a.stop_after != "subdivide")
     throw common::InputError("--stop-after '" + a.stop_after + "': only 'subdivide' is supported");
   if (a.stop_after.empty() && a.output.empty()) throw common::InputError("-o PROGRAM is required");
@@ -111,6 +115,10 @@ PlanJobResult run_plan_job(const PlanJobArgs& a) {
   engine::LoadedMesh loaded = engine::load_mesh(a.mesh, load_options);
   const double load_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_load).count();
   check_part_fits_machine(a.mesh, loaded.report, machine);
+  if (a.stock_mm) {
+    request.path.stock_top_z_mm = loaded.report.bbox_max_mm.z + *a.stock_mm;
+    request.path.approach_clearance_mm = machine.approach_clearance_mm;
+  }
   engine::PlanResult result = engine::run_plan_pipeline(loaded.mesh, request);
   engine::PlanSummary& s = result.summary;
   s.triangles_in = static_cast<std::size_t>(loaded.report.triangles_in);
@@ -172,6 +180,9 @@ void add_plan_options(CLI::App& c, PlanJobArgs& a, bool plan_command) {
   c.add_option("--overrun", args->overrun_mm,
                "Parallel: how far the ball centre may pass the part's outline in mm (default: 0.9 x the radius, "
                "so the contact reaches the outline of a steep rim)");
+  c.add_option("--stock", args->stock_mm,
+               "Stock top above the part's highest point in mm, as verify's --stock: entries rapid down to the "
+               "profile's approach_clearance_mm above it and plunge from there (default: plunge from the safe Z)");
   c.add_option("--resume-every", args->resume_interval_s, "Resume marks at least every this many s of cutting");
   c.add_option("--port-profile", args->port, "Port profile NAME or PATH (line-rate warning; streaming)");
   c.add_flag("--arcs", args->arcs, "Fit G2/G3 arcs within the chord tolerance when posting");

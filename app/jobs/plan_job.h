@@ -21,6 +21,7 @@ struct PlanJobArgs {
   std::string strategy = "spiral", mode = "exact", interval_model = "eq2", stop_after, export_offset;
   double spacing_mm = 0, sampling_mm = 0, resume_interval_s = 5;
   std::optional<double> overrun_mm;   // parallel: none = the pipeline's default
+  std::optional<double> stock_mm;     // stock top above the part's highest point; none = unknown
   std::optional<int> baud;            // the rate the program will be streamed at (default: the port profile's)
   bool no_coarsen = false, rings = false, arcs = false;
 };

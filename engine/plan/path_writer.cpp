@@ -1,6 +1,7 @@
 #include "engine/plan/path_writer.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <string>
 
@@ -24,6 +25,16 @@ PathWriter::PathWriter(const PathSettings& settings) : settings_(settings) {
   if (!(settings_.feed_mm_per_min > 0) || !(settings_.plunge_feed_mm_per_min > 0))
     throw common::InputError("feed and plunge feed must be > 0 mm/min");
   if (!(settings_.radius_mm > 0)) throw common::InputError("--radius must be > 0 mm");
+  if (settings_.stock_top_z_mm) {
+    if (!std::isfinite(*settings_.stock_top_z_mm)) throw common::InputError("the stock top must be a number");
+    if (!(settings_.approach_clearance_mm > 0))
+      throw common::InputError("approach_clearance_mm must be > 0 mm (the profile's [job] table)");
+    const double approach_z = *settings_.stock_top_z_mm + settings_.approach_clearance_mm;
+    if (!(approach_z < settings_.safe_z_mm))
+      throw common::InputError("--stock: the approach height Z " + mm(approach_z) + " (stock top " +
+                               mm(*settings_.stock_top_z_mm) + " + clearance " + mm(settings_.approach_clearance_mm) +
+                               ") is not below --safe-z " + mm(settings_.safe_z_mm));
+  }
 }
 
 Vec3 PathWriter::tip_of(const Vec3& cl_mm) {
@@ -56,17 +67,35 @@ void PathWriter::push(Move m, bool resume_here) {
   path_.move(m);
 }
 
+void PathWriter::check_rapid(const Vec3& from, const Vec3& to, const std::string& blame) const {
+  if (!settings_.probe) return;
+  GougeGuardOptions check = settings_.gouge;
+  check.max_sample_spacing_mm = std::max(0.05, settings_.radius_mm / 4);
+  if (segment_dips_below(*settings_.probe, from, to, check, 0))
+    throw common::InputError(blame + ": the rapid from (" +
+                             mm(from.x) + ", " + mm(from.y) + ", " + mm(from.z) + ") to (" + mm(to.x) + ", " +
+                             mm(to.y) + ", " + mm(to.z) + ") would pass through the part");
+}
+
 void PathWriter::rapid_at_safe_height_to(const Vec3& tip) {
   const Vec3 to{tip.x, tip.y, settings_.safe_z_mm};
-  if (settings_.probe) {
-    GougeGuardOptions check = settings_.gouge;
-    check.max_sample_spacing_mm = std::max(0.05, settings_.radius_mm / 4);
-    if (segment_dips_below(*settings_.probe, at_tip_, to, check, 0))
-      throw common::InputError("--safe-z " + mm(settings_.safe_z_mm) + " mm is too low: the rapid from (" +
-                               mm(at_tip_.x) + ", " + mm(at_tip_.y) + ") to (" + mm(to.x) + ", " + mm(to.y) +
-                               ") would pass through the part");
-  }
+  check_rapid(at_tip_, to, "--safe-z " + mm(settings_.safe_z_mm) + " mm is too low");
   push(rapid_to(to), true);  // a job re-entered here starts at the safe height above the next row
+}
+
+// From the safe height above `tip`: G0 to the approach height when the stock top is known, G1 the rest.
+void PathWriter::descend_to(const Vec3& tip, std::int64_t cl_index) {
+  if (settings_.stock_top_z_mm) {
+    const double approach_z = *settings_.stock_top_z_mm + settings_.approach_clearance_mm;
+    if (approach_z > tip.z) {
+      const Vec3 above{tip.x, tip.y, approach_z};
+      check_rapid(at_tip_, above, "--stock: the approach height Z " + mm(approach_z) + " is inside the part");
+      push(rapid_to(above), false);
+    }
+  }
+  Move down = feed_to(tip, settings_.plunge_feed_mm_per_min);
+  down.cl_index = cl_index;
+  push(down, false);
 }
 
 void PathWriter::enter_from_safe_height(const Vec3& cl_mm, std::int64_t cl_index) {
@@ -83,9 +112,7 @@ void PathWriter::enter_from_safe_height(const Vec3& cl_mm, std::int64_t cl_index
     }
     rapid_at_safe_height_to(tip);
   }
-  Move down = feed_to(tip, settings_.plunge_feed_mm_per_min);
-  down.cl_index = cl_index;
-  push(down, false);
+  descend_to(tip, cl_index);
 }
 
 void PathWriter::retract_and_reenter(const Vec3& cl_mm, std::int64_t cl_index) {

@@ -4,10 +4,15 @@
 //   - entering from the safe height: G0 above the point, G1 down at the plunge feed;
 //   - retract / re-entry (the paper's two extra CL positions): G0 up to the safe height above the last point,
 //     G0 across above the new start (checked against the part), G1 down at the plunge feed;
+//   - with a known stock top, every entry rapids down to the approach height (stock top + approach clearance,
+//     SINUMERIK's reference plane + safety distance) and plunges only from there: uncut stock may stand
+//     anywhere up to its top, so without it the plunge starts at the safe height;
 //   - exact mode: every CL tip below the probe is lifted onto it, and when the path is finished every feed
 //     segment passes the gouge guard (drop points inserted, guard_feed_moves.h, on `threads` workers);
 //   - resume marks at every row start and after at most `resume_interval_s` of machining.
 #include <cstdint>
+#include <optional>
+#include <string>
 
 #include "engine/plan/gouge_guard.h"
 #include "engine/plan/tip_probe.h"
@@ -20,6 +25,8 @@ struct PathSettings {
   double safe_z_mm = 10;                // tip height of retracts and of the rapids between rows
   double feed_mm_per_min = 1500;
   double plunge_feed_mm_per_min = 300;
+  std::optional<double> stock_top_z_mm; // tip Z of the stock's top (at or above the part); unset: unknown
+  double approach_clearance_mm = 1;     // entries rapid down to stock top + this, then plunge
   double resume_interval_s = 5;         // at most this much feed time between resume marks
   bool exact = true;                    // gouge guard on feed moves (needs `probe`)
   GougeGuardOptions gouge;
@@ -36,7 +43,8 @@ struct PathStats {
 
 class PathWriter {
  public:
-  /// Throws InputError when exact mode has no probe or the settings are not positive.
+  /// Throws InputError when exact mode has no probe, the settings are not positive, or the approach height
+  /// (stock top + clearance) is not below the safe height.
   explicit PathWriter(const PathSettings& settings);
 
   /// A new row start reached from the safe height (first point of the job or of a new area / pass).
@@ -55,6 +63,8 @@ class PathWriter {
   Vec3 tip_of(const Vec3& cl_mm);
   void push(Move m, bool resume_here);
   void rapid_at_safe_height_to(const Vec3& tip);
+  void check_rapid(const Vec3& from, const Vec3& to, const std::string& blame) const;
+  void descend_to(const Vec3& tip, std::int64_t cl_index);
   PathSettings settings_;
   PathStats stats_;
   ToolPath path_;

@@ -42,6 +42,14 @@ TEST(Profiles, BundledMachineProfileLoads) {
   EXPECT_EQ(m.xoff_free_below_bytes, 120u);
   EXPECT_GT(m.x.max_mm, m.x.min_mm);
   EXPECT_EQ(m.tool, "ball-r4");
+  EXPECT_EQ(m.approach_clearance_mm, 1.0);
+}
+
+TEST(Profiles, MachineRejectsApproachClearanceOutOfRange) {
+  const auto text = replace_once(read_bundled(ProfileKind::Machine, "siemens-802d"), "approach_clearance_mm = 1.0",
+                                 "approach_clearance_mm = 0.0");
+  EXPECT_NE(rejection(load_machine_profile, text).find("job.approach_clearance_mm: 0 is out of range"),
+            std::string::npos);
 }
 
 TEST(Profiles, BundledPortProfilesLoad) {

@@ -18,6 +18,7 @@
 #include "common/atomic_file.h"
 #include "common/error.h"
 #include "common/log.h"
+#include "common/machine_profile.h"
 #include "engine/mesh/height_field_mesh.h"
 #include "engine/mesh/mesh_loader.h"
 #include "engine/mesh/mesh_writer.h"
@@ -109,7 +110,12 @@ engine::PlanRequest base_request(const engine::TriMesh& design, const Case& c) {
   r.radius_mm = c.radius_mm;
   r.scallop_mm = c.scallop_mm;
   r.path.radius_mm = c.radius_mm;
-  r.path.safe_z_mm = engine::mesh_bounds(design).z_max_mm + 5;
+  // The stock the Z-map starts from is known to both strategies alike: entries rapid down to the machine
+  // profile's approach clearance above it and plunge from there, as `plan --stock` does.
+  const double top_mm = engine::mesh_bounds(design).z_max_mm;
+  r.path.safe_z_mm = top_mm + 5;
+  r.path.stock_top_z_mm = top_mm + engine::VerifyRequest{}.stock_mm;
+  r.path.approach_clearance_mm = common::MachineProfile{}.approach_clearance_mm;
   return r;
 }
 
@@ -259,7 +265,10 @@ std::string table_markdown(const std::vector<std::pair<const Case*, std::vector<
      << o.grid_mm << " mm cells (engine/verify, exact swept-ball envelope).\n"
      << "Regenerate: `spiraldnc bench table1` (from the repository root; writes this file and docs/table1/*.png).\n\n"
      << "Under-cut = machined - design where positive (material left), over-cut = its negative part (gouge), "
-        "within = cells with -0.002 <= error <= allowance. Planning time is wall time on this machine.\n\n";
+        "within = cells with -0.002 <= error <= allowance. Planning time is wall time on this machine.\n\n"
+     << "Every path starts from the Z-map's stock, " << engine::VerifyRequest{}.stock_mm << " mm above the part, with "
+     << "rapids at 5 mm above the part; entries rapid down to " << common::MachineProfile{}.approach_clearance_mm
+     << " mm above the stock and plunge from there (`plan --stock`); the plunges count as path length.\n\n";
   for (const auto& [c, rows] : all) {
     md << "## " << c->label << ": cutter radius " << c->radius_mm << " mm, scallop " << c->scallop_mm
        << " mm, allowance " << c->allowance_mm << " mm\n\n"

@@ -7,8 +7,11 @@
 #include <limits>
 
 #include "common/error.h"
+#include "engine/gcode/program_reader.h"
 #include "engine/mesh/height_field_mesh.h"
+#include "engine/mesh/mesh_loader.h"
 #include "engine/mesh/mesh_writer.h"
+#include "engine/verify/verify_run.h"
 #include "support/temp_dir.h"
 
 namespace {
@@ -106,6 +109,70 @@ TEST(PlanJob, RingsAndOverrunOutsideTheirStrategyOrRangeAreInputErrors) {
   ok.strategy = "parallel";
   ok.overrun_mm = 2.7;
   EXPECT_GT(app::run_plan_job(ok).summary.cl_points, 0u);
+}
+
+// Verifies the program `args` wrote against its mesh with the stock top `stock_mm` above the part.
+engine::VerifyResult verify_written(const app::PlanJobArgs& args, double stock_mm) {
+  const engine::LoadedMesh design = engine::load_mesh(args.mesh);
+  engine::VerifyRequest request;
+  request.radius_mm = *args.radius_mm;
+  request.allowance_mm = 0.08;
+  request.grid_mm = 0.1;
+  request.stock_mm = stock_mm;
+  engine::ReadOptions read;
+  read.start_tip_mm = engine::verify_start_tip_mm(design.mesh, request);
+  return engine::verify_moves(design.mesh, request, [&](engine::MoveSink& sink) {
+    engine::read_program_file_or_throw(args.output, sink, read);
+  });
+}
+
+// With --stock the entries rapid down to the profile's approach clearance (1 mm) above the stock top and plunge
+// from there: less feed and time, and no rapid through the stock the plan was told of. A Z-map given a higher
+// stock than the plan was sees those rapids cut it (the descent is real, and the stock matters).
+TEST(PlanJob, StockTopLetsEntriesRapidDownToTheApproachHeight) {
+  test_support::TempDir dir;
+  app::PlanJobArgs unknown = cap_job(dir);
+  unknown.output = (dir.path() / "unknown.mpf").string();
+  const app::PlanJobResult from_safe = app::run_plan_job(unknown);
+
+  app::PlanJobArgs known = cap_job(dir);
+  known.output = (dir.path() / "known.mpf").string();
+  known.stock_mm = 0.5;
+  const app::PlanJobResult from_approach = app::run_plan_job(known);
+
+  // The cap's top is Z 0 and the profile's safe Z 10: each entry plunges 10 - 1.5 = 8.5 mm less at feed.
+  const double entries = static_cast<double>(from_safe.summary.retracts + 1);
+  EXPECT_EQ(from_safe.summary.retracts, from_approach.summary.retracts);
+  EXPECT_NEAR(from_safe.summary.feed_length_mm - from_approach.summary.feed_length_mm, 8.5 * entries, 0.01);
+  EXPECT_LT(from_approach.summary.machining_time_s, from_safe.summary.machining_time_s);
+
+  EXPECT_EQ(verify_written(unknown, 0.5).stats.rapid_cut_cells, 0u);
+  const engine::VerifyResult as_planned = verify_written(known, 0.5);
+  EXPECT_EQ(as_planned.stats.rapid_cut_cells, 0u);
+  EXPECT_LE(as_planned.stats.max_overcut_mm, as_planned.stats.gouge_tolerance_mm);
+  EXPECT_GT(verify_written(known, 2.0).stats.rapid_cut_cells, 0u) << "the rapids stop 1 mm above the 0.5 mm stock";
+}
+
+// A stock top that is negative, not a number, or leaves no room below the safe height is refused in one line.
+TEST(PlanJob, BadStockIsAnInputErrorNamingTheFlag) {
+  test_support::TempDir dir;
+  const std::pair<double, const char*> cases[] = {
+      {-0.5, "--stock -0.5"},
+      {std::numeric_limits<double>::quiet_NaN(), "--stock nan"},
+      {9.5, "is not below --safe-z"},  // 0 + 9.5 + 1 >= 10
+  };
+  for (const auto& [stock, says] : cases) {
+    app::PlanJobArgs args = cap_job(dir);
+    args.stock_mm = stock;
+    try {
+      app::run_plan_job(args);
+      ADD_FAILURE() << "no error for --stock " << stock;
+    } catch (const common::InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(says), std::string::npos) << e.what();
+      EXPECT_EQ(std::string(e.what()).find('\n'), std::string::npos) << e.what();
+    }
+    EXPECT_FALSE(std::filesystem::exists(args.output)) << "nothing written for --stock " << stock;
+  }
 }
 
 }  // namespace

@@ -169,4 +169,33 @@ TEST(PathWriter, RapidAtSafeHeightThroughThePartIsRejected) {
   EXPECT_EQ(ok.stats().retracts, 1u);
 }
 
+// With the stock top known, every entry is G0 across at safe Z (the resume point), G0 down to the approach
+// height (stock top + clearance), then G1 down at the plunge feed; the corner escapes of the path too.
+TEST(PathWriter, KnownStockTopEntriesRapidDownToTheApproachHeight) {
+  World w(20, [](double x, double y) { return std::abs(x) > 8 || std::abs(y) < 2.1; });
+  w.settings.stock_top_z_mm = 0.5;  // the dome's apex tip is at 0
+  w.settings.approach_clearance_mm = 1;
+  const auto rows = engine::plan_spiral_rows(*w.graph);
+  const auto out = engine::spiral_tool_path(*w.graph, rows, w.settings);
+  ASSERT_GE(out.stats.retracts, 1u);
+  const auto& moves = out.path.moves();
+  std::size_t entries = 0;
+  for (std::size_t k = 0; k + 2 < moves.size(); ++k) {
+    if (!moves[k].resume_point || moves[k].kind != MoveKind::Rapid) continue;
+    ++entries;
+    EXPECT_EQ(moves[k].end_tip_mm.z, w.settings.safe_z_mm);
+    EXPECT_EQ(moves[k + 1].kind, MoveKind::Rapid);
+    EXPECT_EQ(moves[k + 1].end_tip_mm.z, 1.5);
+    EXPECT_EQ(moves[k + 1].end_tip_mm.x, moves[k].end_tip_mm.x);
+    EXPECT_EQ(moves[k + 2].kind, MoveKind::Feed);
+    EXPECT_EQ(moves[k + 2].feed_mm_per_min, w.settings.plunge_feed_mm_per_min);
+    EXPECT_LE(moves[k + 2].end_tip_mm.z, 0.0);  // at or below the apex
+  }
+  EXPECT_EQ(entries, out.stats.retracts + 1);
+
+  // The approach height must leave room below the safe height.
+  w.settings.stock_top_z_mm = 9.0;
+  EXPECT_THROW(engine::PathWriter{w.settings}, common::InputError);
+}
+
 }  // namespace
