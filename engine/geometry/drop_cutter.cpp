@@ -10,8 +10,6 @@
 namespace engine {
 namespace {
 
-Vec3 to_vec3(const TriMesh::Point& p) { return {p[0], p[1], p[2]}; }
-
 // Floats no greater (no smaller) than v: the packed boxes must contain the exact ones.
 float float_down(double v) {
   const auto f = static_cast<float>(v);

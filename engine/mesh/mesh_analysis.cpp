@@ -14,8 +14,6 @@
 namespace engine {
 namespace {
 
-Vec3 to_vec3(const TriMesh::Point& p) { return {p[0], p[1], p[2]}; }
-
 // Is the point `p` strictly below some other face (a vertical ray up from p hits it)?
 bool covered_from_above(const LargeArray<std::array<Vec3, 3>>& corners, const LargeArray<TriangleBox>& boxes,
                         const TriangleBins& bins, Vec3 p, std::size_t self, double tolerance_mm) {

@@ -4,6 +4,8 @@
 // said by its parameter name (design_mesh / offset_mesh).
 #include <OpenMesh/Core/Mesh/TriMesh_ArrayKernelT.hh>
 
+#include "engine/geometry/vec3.h"
+
 namespace engine {
 
 struct MeshTraits : public OpenMesh::DefaultTraits {
@@ -16,5 +18,8 @@ struct MeshTraits : public OpenMesh::DefaultTraits {
 };
 
 using TriMesh = OpenMesh::TriMesh_ArrayKernelT<MeshTraits>;
+
+/// The engine's Vec3 of a mesh point (the same three doubles).
+inline Vec3 to_vec3(const TriMesh::Point& p) { return {p[0], p[1], p[2]}; }
 
 }  // namespace engine

@@ -8,13 +8,11 @@
 namespace engine {
 namespace {
 
-Vec3 vec3(const OpenMesh::Vec3d& p) { return {p[0], p[1], p[2]}; }
-
 LargeArray<TriangleBox> cl_boxes(const TriangleList& list) {
   LargeArray<TriangleBox> boxes;
   boxes.reserve(list.triangles.size());
   for (const auto& tri : list.triangles)
-    boxes.push_back(box_of(vec3(list.cl_points[tri[0]]), vec3(list.cl_points[tri[1]]), vec3(list.cl_points[tri[2]])));
+    boxes.push_back(box_of(to_vec3(list.cl_points[tri[0]]), to_vec3(list.cl_points[tri[1]]), to_vec3(list.cl_points[tri[2]])));
   return boxes;
 }
 
@@ -29,8 +27,8 @@ std::optional<SurfaceSample> ClSurfaceInterpolator::sample(double x_mm, double y
     const TriangleBox& box = boxes_[index];
     if (x_mm < box.x_min || x_mm > box.x_max || y_mm < box.y_min || y_mm > box.y_max) continue;
     const auto& corners = list_.triangles[index];
-    const auto w = xy_barycentric(vec3(list_.cl_points[corners[0]]), vec3(list_.cl_points[corners[1]]),
-                                  vec3(list_.cl_points[corners[2]]), x_mm, y_mm, 1e-300);
+    const auto w = xy_barycentric(to_vec3(list_.cl_points[corners[0]]), to_vec3(list_.cl_points[corners[1]]),
+                                  to_vec3(list_.cl_points[corners[2]]), x_mm, y_mm, 1e-300);
     if (!w) continue;
     const double l1 = w->l1, l2 = w->l2;
     if (l1 < -kInside || l2 < -kInside || l1 + l2 > 1 + kInside) continue;
