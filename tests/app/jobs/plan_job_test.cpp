@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <fstream>
+#include <iterator>
 #include <limits>
 
 #include "common/error.h"
@@ -145,6 +147,10 @@ TEST(PlanJob, StockTopLetsEntriesRapidDownToTheApproachHeight) {
   EXPECT_EQ(from_safe.summary.retracts, from_approach.summary.retracts);
   EXPECT_NEAR(from_safe.summary.feed_length_mm - from_approach.summary.feed_length_mm, 8.5 * entries, 0.01);
   EXPECT_LT(from_approach.summary.machining_time_s, from_safe.summary.machining_time_s);
+  std::ifstream program(known.output);
+  const std::string text((std::istreambuf_iterator<char>(program)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find(";stock top Z0.5: entries rapid to Z1.5, then plunge"), std::string::npos)
+      << "the program says what its rapids below the safe height assume";
 
   EXPECT_EQ(verify_written(unknown, 0.5).stats.rapid_cut_cells, 0u);
   const engine::VerifyResult as_planned = verify_written(known, 0.5);
