@@ -138,10 +138,9 @@ PlanJobResult run_plan_job(const PlanJobArgs& a) {
     post.fit_arcs = a.arcs;
     post.header_comments = {"spiraldnc plan " + s.strategy + " " + s.mode + " r=" + number(radius_mm) +
                             " h=" + number(a.scallop_mm) + " tool " + tool.name};
-    if (request.path.stock_top_z_mm) {  // the operator sees what the rapids below the safe height assume
+    if (const auto approach_z = request.path.approach_z_mm()) {  // what the rapids below the safe height assume
       post.header_comments.push_back("stock top Z" + number(*request.path.stock_top_z_mm) + ": entries rapid to Z" +
-                                     number(*request.path.stock_top_z_mm + request.path.approach_clearance_mm) +
-                                     ", then plunge");
+                                     number(*approach_z) + ", then plunge");
     }
     const engine::PostResult posted =
         engine::post_planned_program(result, machine, tool, port, post, a.output);

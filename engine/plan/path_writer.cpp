@@ -25,13 +25,12 @@ PathWriter::PathWriter(const PathSettings& settings) : settings_(settings) {
   if (!(settings_.feed_mm_per_min > 0) || !(settings_.plunge_feed_mm_per_min > 0))
     throw common::InputError("feed and plunge feed must be > 0 mm/min");
   if (!(settings_.radius_mm > 0)) throw common::InputError("--radius must be > 0 mm");
-  if (settings_.stock_top_z_mm) {
+  if (const auto approach_z = settings_.approach_z_mm()) {
     if (!std::isfinite(*settings_.stock_top_z_mm)) throw common::InputError("the stock top must be a number");
     if (!(settings_.approach_clearance_mm > 0))
       throw common::InputError("approach_clearance_mm must be > 0 mm (the profile's [job] table)");
-    const double approach_z = *settings_.stock_top_z_mm + settings_.approach_clearance_mm;
-    if (!(approach_z < settings_.safe_z_mm))
-      throw common::InputError("--stock: the approach height Z " + mm(approach_z) + " (stock top " +
+    if (!(*approach_z < settings_.safe_z_mm))
+      throw common::InputError("--stock: the approach height Z " + mm(*approach_z) + " (stock top " +
                                mm(*settings_.stock_top_z_mm) + " + clearance " + mm(settings_.approach_clearance_mm) +
                                ") is not below --safe-z " + mm(settings_.safe_z_mm));
   }
@@ -85,13 +84,11 @@ void PathWriter::rapid_at_safe_height_to(const Vec3& tip) {
 
 // From the safe height above `tip`: G0 to the approach height when the stock top is known, G1 the rest.
 void PathWriter::descend_to(const Vec3& tip, std::int64_t cl_index) {
-  if (settings_.stock_top_z_mm) {
-    const double approach_z = *settings_.stock_top_z_mm + settings_.approach_clearance_mm;
-    if (approach_z > tip.z) {
-      const Vec3 above{tip.x, tip.y, approach_z};
-      check_rapid(at_tip_, above, "--stock: the approach height Z " + mm(approach_z) + " is inside the part");
-      push(rapid_to(above), false);
-    }
+  const auto approach_z = settings_.approach_z_mm();
+  if (approach_z && *approach_z > tip.z) {
+    const Vec3 above{tip.x, tip.y, *approach_z};
+    check_rapid(at_tip_, above, "--stock: the approach height Z " + mm(*approach_z) + " is inside the part");
+    push(rapid_to(above), false);
   }
   Move down = feed_to(tip, settings_.plunge_feed_mm_per_min);
   down.cl_index = cl_index;

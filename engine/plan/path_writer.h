@@ -32,6 +32,11 @@ struct PathSettings {
   GougeGuardOptions gouge;
   const TipProbe* probe = nullptr;      // exact mode; also checks the rapids at the safe height when given
   unsigned threads = 2;                 // workers of the exact-mode gouge guard
+
+  /// The tip Z entries rapid down to before they plunge: stock top + clearance; none while the stock is unknown.
+  std::optional<double> approach_z_mm() const {
+    return stock_top_z_mm ? std::optional<double>(*stock_top_z_mm + approach_clearance_mm) : std::nullopt;
+  }
 };
 
 struct PathStats {

@@ -30,6 +30,11 @@
 namespace app {
 namespace {
 
+// Every path starts from the stock the Z-map starts from, and its entries plunge from the profile's approach
+// clearance above it (`plan --stock`), for both strategies alike.
+const double kStockMm = engine::VerifyRequest{}.stock_mm;
+const double kApproachClearanceMm = common::MachineProfile{}.approach_clearance_mm;
+
 struct Table1Options {
   std::string data_dir = "data", out = "docs/table1.md", write_data, only;
   double grid_mm = 0.1;
@@ -110,12 +115,10 @@ engine::PlanRequest base_request(const engine::TriMesh& design, const Case& c) {
   r.radius_mm = c.radius_mm;
   r.scallop_mm = c.scallop_mm;
   r.path.radius_mm = c.radius_mm;
-  // The stock the Z-map starts from is known to both strategies alike: entries rapid down to the machine
-  // profile's approach clearance above it and plunge from there, as `plan --stock` does.
   const double top_mm = engine::mesh_bounds(design).z_max_mm;
   r.path.safe_z_mm = top_mm + 5;
-  r.path.stock_top_z_mm = top_mm + engine::VerifyRequest{}.stock_mm;
-  r.path.approach_clearance_mm = common::MachineProfile{}.approach_clearance_mm;
+  r.path.stock_top_z_mm = top_mm + kStockMm;
+  r.path.approach_clearance_mm = kApproachClearanceMm;
   return r;
 }
 
@@ -266,8 +269,8 @@ std::string table_markdown(const std::vector<std::pair<const Case*, std::vector<
      << "Regenerate: `spiraldnc bench table1` (from the repository root; writes this file and docs/table1/*.png).\n\n"
      << "Under-cut = machined - design where positive (material left), over-cut = its negative part (gouge), "
         "within = cells with -0.002 <= error <= allowance. Planning time is wall time on this machine.\n\n"
-     << "Every path starts from the Z-map's stock, " << engine::VerifyRequest{}.stock_mm << " mm above the part, with "
-     << "rapids at 5 mm above the part; entries rapid down to " << common::MachineProfile{}.approach_clearance_mm
+     << "Every path starts from the Z-map's stock, " << kStockMm << " mm above the part, with "
+     << "rapids at 5 mm above the part; entries rapid down to " << kApproachClearanceMm
      << " mm above the stock and plunge from there (`plan --stock`); the plunges count as path length.\n\n";
   for (const auto& [c, rows] : all) {
     md << "## " << c->label << ": cutter radius " << c->radius_mm << " mm, scallop " << c->scallop_mm
