@@ -40,6 +40,9 @@ nlohmann::json report_json(const VerifyOptions& o, const engine::VerifyResult& r
                       {"max_undercut_mm", s.max_undercut_mm},
                       {"p99_undercut_mm", s.p99_undercut_mm},
                       {"mean_undercut_mm", s.mean_undercut_mm},
+                      {"max_undercut_normal_mm", s.max_undercut_normal_mm},
+                      {"p99_undercut_normal_mm", s.p99_undercut_normal_mm},
+                      {"within_allowance_normal_pct", s.within_allowance_normal_pct},
                       {"max_overcut_mm", s.max_overcut_mm},
                       {"within_allowance_pct", s.within_allowance_pct},
                       {"undercut_pct", s.undercut_pct},
@@ -98,7 +101,8 @@ int run_verify(VerifyOptions o) {
     std::cout << report.dump(2) << "\n";
   } else {
     common::write_file_atomically(o.report, report.dump(2) + "\n");
-    std::cout << "verify: max under-cut " << result.stats.max_undercut_mm << " mm, max over-cut "
+    std::cout << "verify: max under-cut " << result.stats.max_undercut_mm << " mm ("
+              << result.stats.max_undercut_normal_mm << " along the normal), max over-cut "
               << result.stats.max_overcut_mm << " mm, " << result.stats.within_allowance_pct
               << " % within " << result.stats.allowance_mm << " mm, coverage " << result.stats.coverage_pct
               << " % -> " << o.report << "\n";

@@ -38,9 +38,13 @@ std::vector<Check> verdict(const PlanJobResult& plan, const StreamTotals& t, con
        "max over-cut " + fmt_number(s.max_overcut_mm, 4) + " mm (tolerance " + fmt_number(s.gouge_tolerance_mm, 4) +
            " + rounding " + fmt_number(rounding_mm, 4) + ")"},
       {"no rapid through material", s.rapid_cut_cells == 0, std::to_string(s.rapid_cut_cells) + " cells"},
-      {"under-cut within allowance", s.max_undercut_mm <= s.allowance_mm + v.machined.grid().cell_mm * 0.01 + 1e-6,
-       "max under-cut " + fmt_number(s.max_undercut_mm, 4) + " mm (allowance " + fmt_number(s.allowance_mm, 4) + "), " +
-           fmt_number(100 - s.within_allowance_pct, 2) + " % of the part beyond it",
+      // Judged along the design's normal, the direction the scallop height (the allowance) is defined in: on a
+      // flank of slope a a scallop of h stands h / cos a above the design along Z.
+      {"under-cut within allowance",
+       s.max_undercut_normal_mm <= s.allowance_mm + v.machined.grid().cell_mm * 0.01 + 1e-6,
+       "max under-cut " + fmt_number(s.max_undercut_normal_mm, 4) + " mm along the normal (" +
+           fmt_number(s.max_undercut_mm, 4) + " along Z; allowance " + fmt_number(s.allowance_mm, 4) + "), " +
+           fmt_number(100 - s.within_allowance_normal_pct, 2) + " % of the part beyond it",
        false},
       {"coverage complete", s.coverage_pct >= 99.9, fmt_number(s.coverage_pct, 2) + " % of the part reached", false},
       {"no buffer overflow", t.overflows == 0, std::to_string(t.overflows) + " overflows"},
@@ -109,7 +113,8 @@ int print_dryrun_summary(const std::filesystem::path& out_dir, const std::string
                                      : "")
       << "\n"
       << (plan.line_rate_warning.empty() ? "" : "  line rate       " + plan.line_rate_warning + "\n")
-      << "  verification    max under-cut " << fmt_number(s.max_undercut_mm, 4) << " mm, max over-cut "
+      << "  verification    max under-cut " << fmt_number(s.max_undercut_mm, 4) << " mm ("
+      << fmt_number(s.max_undercut_normal_mm, 4) << " along the normal), max over-cut "
       << fmt_number(s.max_overcut_mm, 4) << " mm, allowance " << fmt_number(s.allowance_mm, 4) << " mm, "
       << fmt_number(s.within_allowance_pct, 2) << " % within, coverage " << fmt_number(s.coverage_pct, 2) << " %\n";
   for (const auto& i : t.interruptions)
@@ -135,6 +140,9 @@ int print_dryrun_summary(const std::filesystem::path& out_dir, const std::string
         {{"send", i.send}, {"status", i.status}, {"reason", i.reason}, {"last_line_written", i.last_line_written}});
   const json verify = {{"max_undercut_mm", s.max_undercut_mm},   {"p99_undercut_mm", s.p99_undercut_mm},
                        {"mean_undercut_mm", s.mean_undercut_mm}, {"max_overcut_mm", s.max_overcut_mm},
+                       {"max_undercut_normal_mm", s.max_undercut_normal_mm},
+                       {"p99_undercut_normal_mm", s.p99_undercut_normal_mm},
+                       {"within_allowance_normal_pct", s.within_allowance_normal_pct},
                        {"within_allowance_pct", s.within_allowance_pct}, {"coverage_pct", s.coverage_pct},
                        {"allowance_mm", s.allowance_mm},         {"gouge_tolerance_mm", s.gouge_tolerance_mm},
                        {"rapid_cut_cells", s.rapid_cut_cells},   {"grid_mm", v.machined.grid().cell_mm},

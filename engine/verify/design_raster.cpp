@@ -25,8 +25,10 @@ MeshBounds mesh_bounds(const TriMesh& design_mesh) {
   return b;
 }
 
-std::vector<double> rasterise_design(const TriMesh& design_mesh, const ZMapGrid& grid) {
+std::vector<double> rasterise_design(const TriMesh& design_mesh, const ZMapGrid& grid,
+                                     std::vector<float>* top_normal_z) {
   std::vector<double> top(grid.cell_count(), std::numeric_limits<double>::quiet_NaN());
+  if (top_normal_z != nullptr) top_normal_z->assign(grid.cell_count(), std::numeric_limits<float>::quiet_NaN());
   for (const auto f : design_mesh.faces()) {
     OpenMesh::Vec3d p[3];
     int n = 0;
@@ -42,6 +44,8 @@ std::vector<double> rasterise_design(const TriMesh& design_mesh, const ZMapGrid&
     const double x_lo = std::min({p[0][0], p[1][0], p[2][0]}), x_hi = std::max({p[0][0], p[1][0], p[2][0]});
     const double y_lo = std::min({p[0][1], p[1][1], p[2][1]}), y_hi = std::max({p[0][1], p[1][1], p[2][1]});
     if (!grid.columns_within(x_lo, x_hi, i0, i1) || !grid.rows_within(y_lo, y_hi, j0, j1)) continue;
+    const OpenMesh::Vec3d normal = OpenMesh::cross(p[1] - p[0], p[2] - p[0]);
+    const auto normal_z = static_cast<float>(std::abs(normal[2]) / normal.norm());
     const double eps = -1e-9;
     for (int j = j0; j <= j1; ++j) {
       const double y = grid.y_mm(j);
@@ -52,8 +56,12 @@ std::vector<double> rasterise_design(const TriMesh& design_mesh, const ZMapGrid&
         const double w0 = 1 - w1 - w2;
         if (w0 < eps || w1 < eps || w2 < eps) continue;
         const double z = w0 * p[0][2] + w1 * p[1][2] + w2 * p[2][2];
-        double& t = top[grid.index(i, j)];
-        if (std::isnan(t) || z > t) t = z;
+        const std::size_t k = grid.index(i, j);
+        double& t = top[k];
+        if (std::isnan(t) || z > t) {
+          t = z;
+          if (top_normal_z != nullptr) (*top_normal_z)[k] = normal_z;
+        }
       }
     }
   }

@@ -20,7 +20,10 @@ struct MeshBounds {
 /// Axis-aligned bounds of the mesh's vertices; throws common::InputError for a mesh without faces.
 MeshBounds mesh_bounds(const TriMesh& design_mesh);
 
-/// Highest design z at each cell centre of `grid` (index as ZMapGrid::index), NaN where nothing covers.
-std::vector<double> rasterise_design(const TriMesh& design_mesh, const ZMapGrid& grid);
+/// Highest design z at each cell centre of `grid` (index as ZMapGrid::index), NaN where nothing covers. With
+/// `top_normal_z`, also the |z| component of the unit normal of the triangle that gives each cell its top (NaN
+/// where nothing covers): cos of the slope, which turns a vertical error into one along the surface normal.
+std::vector<double> rasterise_design(const TriMesh& design_mesh, const ZMapGrid& grid,
+                                     std::vector<float>* top_normal_z = nullptr);
 
 }  // namespace engine

@@ -17,14 +17,27 @@ std::vector<double> error_field(const ZMap& machined, const std::vector<double>&
   return error;
 }
 
+namespace {
+
+// The 99th percentile of `values` (one per part cell; reordered).
+double p99(std::vector<double>& values) {
+  const double n = static_cast<double>(values.size());
+  const std::size_t rank = std::min(values.size() - 1, static_cast<std::size_t>(std::ceil(0.99 * n)) - 1);
+  std::nth_element(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(rank), values.end());
+  return values[rank];
+}
+
+}  // namespace
+
 ErrorStats error_stats(const ZMap& machined, const std::vector<double>& error_mm, double allowance_mm,
-                       double gouge_tolerance_mm) {
+                       double gouge_tolerance_mm, const std::vector<float>* top_normal_z) {
   ErrorStats s;
   s.allowance_mm = allowance_mm;
   s.gouge_tolerance_mm = gouge_tolerance_mm;
-  std::vector<double> undercut;
+  std::vector<double> undercut, undercut_normal;
   undercut.reserve(error_mm.size());
-  std::size_t within = 0, under = 0, gouge = 0;
+  undercut_normal.reserve(error_mm.size());
+  std::size_t within = 0, under = 0, gouge = 0, within_normal = 0;
   double sum = 0;
   const auto& heights = machined.heights_mm();
   for (std::size_t k = 0; k < error_mm.size(); ++k) {
@@ -44,13 +57,19 @@ ErrorStats error_stats(const ZMap& machined, const std::vector<double>& error_mm
     s.max_overcut_mm = std::max(s.max_overcut_mm, -e);
     sum += u;
     undercut.push_back(u);
+    // Along the normal: a cell without a normal (none given, or a vertical triangle) keeps its vertical error.
+    const double nz = top_normal_z != nullptr && std::isfinite((*top_normal_z)[k]) ? (*top_normal_z)[k] : 1.0;
+    const double un = u * nz;
+    s.max_undercut_normal_mm = std::max(s.max_undercut_normal_mm, un);
+    undercut_normal.push_back(un);
+    if (classify_error(e < 0 ? e : un, allowance_mm, gouge_tolerance_mm) == CellVerdict::Within) ++within_normal;
   }
   if (s.part_cells == 0) throw common::InputError("no cell of the Z-map grid lies on the design mesh");
   const double n = static_cast<double>(s.part_cells);
   s.mean_undercut_mm = sum / n;
-  const std::size_t rank = std::min(undercut.size() - 1, static_cast<std::size_t>(std::ceil(0.99 * n)) - 1);
-  std::nth_element(undercut.begin(), undercut.begin() + static_cast<std::ptrdiff_t>(rank), undercut.end());
-  s.p99_undercut_mm = undercut[rank];
+  s.p99_undercut_mm = p99(undercut);
+  s.p99_undercut_normal_mm = p99(undercut_normal);
+  s.within_allowance_normal_pct = 100.0 * within_normal / n;
   s.within_allowance_pct = 100.0 * within / n;
   s.undercut_pct = 100.0 * under / n;
   s.gouge_pct = 100.0 * gouge / n;

@@ -28,6 +28,10 @@ inline CellVerdict classify_error(double error_mm, double allowance_mm, double g
 struct ErrorStats {
   double allowance_mm = 0, gouge_tolerance_mm = 0;
   double max_undercut_mm = 0;   // largest positive error (0 if none)
+  // The same under-cut along the design's normal (vertical error x cos slope): the direction the scallop height
+  // is defined in. On a flank of slope a a scallop of h shows as h / cos a along Z. Equal to the vertical
+  // figures when no normals were given.
+  double max_undercut_normal_mm = 0, p99_undercut_normal_mm = 0, within_allowance_normal_pct = 0;
   double p99_undercut_mm = 0;   // 99th percentile of max(error, 0) over the part's cells
   double mean_undercut_mm = 0;  // mean of max(error, 0) over the part's cells
   double max_overcut_mm = 0;    // largest gouge depth, as a positive number (0 if none)
@@ -39,9 +43,10 @@ struct ErrorStats {
 /// The error field (machined - design; NaN outside the design), same indexing as the grid.
 std::vector<double> error_field(const ZMap& machined, const std::vector<double>& design_top_mm);
 
-/// Statistics of `error_mm` (from error_field) against the allowance; `machined` gives reach and rapid cuts.
+/// Statistics of `error_mm` (from error_field) against the allowance; `machined` gives reach and rapid cuts;
+/// `top_normal_z` (rasterise_design's, same indexing; may be null) gives the figures along the normal.
 /// Throws common::InputError when no cell of the grid lies on the part.
 ErrorStats error_stats(const ZMap& machined, const std::vector<double>& error_mm, double allowance_mm,
-                       double gouge_tolerance_mm);
+                       double gouge_tolerance_mm, const std::vector<float>* top_normal_z = nullptr);
 
 }  // namespace engine

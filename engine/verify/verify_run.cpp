@@ -37,13 +37,14 @@ VerifyResult verify_moves(const TriMesh& design_mesh, const VerifyRequest& reque
   const double longer = std::max(b.x_max_mm - b.x_min_mm, b.y_max_mm - b.y_min_mm);
   const double cell = request.grid_mm > 0 ? request.grid_mm : std::max(0.01, longer / 1000);
   const ZMapGrid grid = ZMapGrid::covering(b.x_min_mm, b.x_max_mm, b.y_min_mm, b.y_max_mm, cell);
-  VerifyResult result{ZMap(grid, b.z_max_mm + request.stock_mm), {}, {}, {}, {}, 0};
-  result.design_top_mm = rasterise_design(design_mesh, grid);
+  VerifyResult result{ZMap(grid, b.z_max_mm + request.stock_mm), {}, {}, {}, {}, {}, 0};
+  result.design_top_mm = rasterise_design(design_mesh, grid, &result.design_normal_z);
   ZMapCutter cutter_sink(result.machined, *cutter, request.threads);
   source(cutter_sink);
   result.totals = cutter_sink.totals();
   result.error_mm = error_field(result.machined, result.design_top_mm);
-  result.stats = error_stats(result.machined, result.error_mm, request.allowance_mm, request.gouge_tolerance_mm);
+  result.stats = error_stats(result.machined, result.error_mm, request.allowance_mm, request.gouge_tolerance_mm,
+                             &result.design_normal_z);
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   return result;
 }

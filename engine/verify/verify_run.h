@@ -3,7 +3,8 @@
 //   design mesh -> bounds -> Z-map grid over its XY extent, stock top = part top + stock_mm
 //               -> design top rasterised on the grid
 //   moves (G-code reader, simulator trace or a ToolPath) -> ZMapCutter (2 threads) -> machined Z-map
-//   machined - design -> error field -> statistics (and the PNG, by the caller)
+//   machined - design -> error field -> statistics, along Z and along the design's normal (and the PNG, by the
+//   caller; it shows the vertical error)
 #include <functional>
 #include <memory>
 #include <string>
@@ -32,6 +33,7 @@ struct VerifyRequest {
 struct VerifyResult {
   ZMap machined{ZMapGrid{}, 0.0};   // empty until verify_moves fills it
   std::vector<double> design_top_mm;
+  std::vector<float> design_normal_z;  // cos of the slope of the triangle giving each cell its top
   std::vector<double> error_mm;
   ErrorStats stats;
   ZMapCutTotals totals;

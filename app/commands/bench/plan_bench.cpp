@@ -4,6 +4,7 @@
 #include <chrono>
 #include <filesystem>
 #include <iostream>
+#include <optional>
 #include <nlohmann/json.hpp>
 #include <unistd.h>
 
@@ -28,6 +29,7 @@ struct PlanBenchArgs {
   int cells = 707;  // 2 * 707^2 = 999,698 triangles
   double radius_mm = 4, scallop_mm = 0.05;
   bool rings = false;
+  std::optional<double> stock_mm;  // as plan --stock: entries plunge from the approach height above it
 };
 
 double since(std::chrono::steady_clock::time_point t) {
@@ -62,6 +64,11 @@ int run_plan_bench(const PlanBenchArgs& a) {
   request.ring_align = a.rings;
   request.vertex_limit = machine.vertex_limit;
   request.path.safe_z_mm = loaded.report.bbox_max_mm.z + 10;
+  if (a.stock_mm) {
+    if (!(*a.stock_mm >= 0 && *a.stock_mm < 9)) throw common::InputError("--stock must be 0 to 9 mm (below the safe height)");
+    request.path.stock_top_z_mm = loaded.report.bbox_max_mm.z + *a.stock_mm;
+    request.path.approach_clearance_mm = machine.approach_clearance_mm;
+  }
   request.path.feed_mm_per_min = machine.feed_mm_per_min;
   request.path.plunge_feed_mm_per_min = machine.plunge_feed_mm_per_min;
   request.path.gouge.tolerance_mm = machine.gouge_tolerance_mm;
@@ -95,6 +102,7 @@ int run_plan_bench(const PlanBenchArgs& a) {
   j["feed_length_mm"] = s.feed_length_mm;
   j["area_over_interval_mm"] = area_over_l;
   j["feed_over_area_per_interval"] = s.feed_length_mm / area_over_l;
+  j["stock_mm"] = a.stock_mm ? nlohmann::json(*a.stock_mm) : nlohmann::json(nullptr);
   j["max_step_over_interval"] = s.max_step_over_interval;
   j["moves"] = result.path.moves().size();
   j["program_bytes"] = posted.report.bytes;
@@ -123,6 +131,7 @@ void add_plan_bench(CLI::App& bench, CommandTable& table) {
   c->add_option("--mode", args->mode, "exact or paper");
   c->add_flag("--rings", args->rings, "Rows on rings from the boundary (plan --rings)");
   c->add_option("--keep", args->keep_dir, "Keep the STL and the program in this folder");
+  c->add_option("--stock", args->stock_mm, "Stock top above the part in mm (plan --stock); none: plunge from safe Z");
   table.push_back({c, [args]() { return run_plan_bench(*args); }});
 }
 

@@ -27,6 +27,33 @@ TEST(DesignRasterTest, APlaneIsExactAtEveryCellCentreWithoutCracks) {
   }
 }
 
+TEST(DesignRasterTest, NormalZIsTheCosineOfTheSlopeOfTheTopTriangle) {
+  // A 30 degree flank (x < 0) beside a flat floor (x >= 0): each cell carries its own triangle's cos(slope).
+  GridSpec spec;
+  spec.x_min_mm = -10, spec.x_max_mm = 10, spec.y_min_mm = -5, spec.y_max_mm = 5;
+  spec.cells_x = 20, spec.cells_y = 10;
+  const double t = std::tan(30 * M_PI / 180);
+  const TriMesh mesh = make_height_field_mesh([t](double x, double) { return x < 0 ? -t * x : 0.0; }, spec,
+                                              [](double x, double) { return x < 8; });
+  const ZMapGrid grid = ZMapGrid::covering(-10, 10, -5, 5, 0.25);
+  std::vector<float> normal_z;
+  const std::vector<double> top = rasterise_design(mesh, grid, &normal_z);
+  ASSERT_EQ(normal_z.size(), grid.cell_count());
+  for (int j = 0; j < grid.cells_y; ++j) {
+    for (int i = 0; i < grid.cells_x; ++i) {
+      const double x = grid.x_mm(i);
+      const float nz = normal_z[grid.index(i, j)];
+      if (x > 8.01) {
+        EXPECT_TRUE(std::isnan(nz) && std::isnan(top[grid.index(i, j)])) << "off the part at x " << x;
+      } else if (x < -0.01) {
+        EXPECT_NEAR(nz, std::cos(30 * M_PI / 180), 1e-6) << "flank at x " << x;
+      } else if (x > 0.01) {
+        EXPECT_NEAR(nz, 1.0, 1e-6) << "floor at x " << x;
+      }
+    }
+  }
+}
+
 TEST(DesignRasterTest, CellsOffThePartAreNaNAndBoundsAreTheVertices) {
   GridSpec spec;
   spec.x_min_mm = 0, spec.x_max_mm = 10, spec.y_min_mm = 0, spec.y_max_mm = 10;

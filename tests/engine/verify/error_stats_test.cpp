@@ -37,6 +37,33 @@ TEST(ErrorStatsTest, CountsVerdictsPercentilesAndCoverageOfAHandMadeField) {
   EXPECT_TRUE(std::isnan(error[grid.index(0, 9)]));
 }
 
+TEST(ErrorStatsTest, UnderCutAlongTheNormalIsTheVerticalErrorTimesTheCosineOfTheSlope) {
+  // 10 x 10 cells, all 0.08 mm above the design: on a 60 degree flank (cos 0.5) except one column without a
+  // normal (a vertical triangle's cell keeps its vertical error) at 0.03 mm, and one cell gouged 0.01 mm.
+  const ZMapGrid grid = ZMapGrid::covering(0, 10, 0, 10, 1);
+  const std::vector<double> design(grid.cell_count(), 0.0);
+  std::vector<float> normal_z(grid.cell_count(), 0.5f);
+  ZMap machined(grid, 1.0);
+  for (int j = 0; j < 10; ++j) {
+    for (int i = 0; i < 10; ++i) machined.lower(grid.index(i, j), i == 0 ? 0.03 : 0.08, false);
+    normal_z[grid.index(0, j)] = std::numeric_limits<float>::quiet_NaN();
+  }
+  machined.lower(grid.index(5, 5), -0.01, false);
+  const std::vector<double> error = error_field(machined, design);
+
+  const ErrorStats along = error_stats(machined, error, 0.05, 0.002, &normal_z);
+  EXPECT_NEAR(along.max_undercut_mm, 0.08, 1e-12);         // the vertical figures are unchanged
+  EXPECT_NEAR(along.within_allowance_pct, 10.0, 1e-9);     // only the column at 0.03
+  EXPECT_NEAR(along.max_undercut_normal_mm, 0.04, 1e-6);   // 0.08 x 0.5
+  EXPECT_NEAR(along.p99_undercut_normal_mm, 0.04, 1e-6);
+  EXPECT_NEAR(along.within_allowance_normal_pct, 99.0, 1e-9);  // all but the gouged cell
+  EXPECT_NEAR(along.max_overcut_mm, 0.01, 1e-12);          // a gouge is judged along Z either way
+
+  const ErrorStats vertical = error_stats(machined, error, 0.05, 0.002);
+  EXPECT_NEAR(vertical.max_undercut_normal_mm, 0.08, 1e-12);  // no normals: the vertical figures
+  EXPECT_NEAR(vertical.within_allowance_normal_pct, vertical.within_allowance_pct, 1e-12);
+}
+
 TEST(ErrorStatsTest, ClassifiesAtTheBoundaries) {
   EXPECT_EQ(classify_error(0.05, 0.05, 0.002), CellVerdict::Within);
   EXPECT_EQ(classify_error(0.0501, 0.05, 0.002), CellVerdict::Undercut);
