@@ -65,7 +65,8 @@ int run_plan_bench(const PlanBenchArgs& a) {
   request.vertex_limit = machine.vertex_limit;
   request.path.safe_z_mm = loaded.report.bbox_max_mm.z + 10;
   if (a.stock_mm) {
-    if (!(*a.stock_mm >= 0 && *a.stock_mm < 9)) throw common::InputError("--stock must be 0 to 9 mm (below the safe height)");
+    // A stock top too high for the safe height is refused by the path writer's own check, as in plan.
+    if (!(*a.stock_mm >= 0)) throw common::InputError("--stock must be >= 0 mm above the part");
     request.path.stock_top_z_mm = loaded.report.bbox_max_mm.z + *a.stock_mm;
     request.path.approach_clearance_mm = machine.approach_clearance_mm;
   }

@@ -19,4 +19,15 @@ TEST(PlanBench, RingsOutsideSpiralExactExitTwoWithOneLine) {
   }
 }
 
+// A negative stock, and one whose approach height is not below the bench's safe height (10 mm over the part).
+TEST(PlanBench, BadStockExitsTwoWithOneLineNamingTheFlag) {
+  for (const char* args : {"--stock -1", "--stock 9.5"}) {
+    const auto r = run_command(spiraldnc_binary() + " -q bench plan --cells 20 " + args);
+    EXPECT_EQ(r.exit_code, 2) << args << ": " << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << args << ": " << r.err;
+    EXPECT_NE(r.err.find("--stock"), std::string::npos) << args << ": " << r.err;
+  }
+  EXPECT_EQ(run_command(spiraldnc_binary() + " -q bench plan --cells 20 --stock 0.5").exit_code, 0);
+}
+
 }  // namespace
