@@ -116,8 +116,7 @@ PlanJobResult run_plan_job(const PlanJobArgs& a) {
   const double load_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_load).count();
   check_part_fits_machine(a.mesh, loaded.report, machine);
   if (a.stock_mm) {
-    request.path.stock_top_z_mm = loaded.report.bbox_max_mm.z + *a.stock_mm;
-    request.path.approach_clearance_mm = machine.approach_clearance_mm;
+    request.path.set_stock(loaded.report.bbox_max_mm.z, *a.stock_mm, machine.approach_clearance_mm);
   }
   engine::PlanResult result = engine::run_plan_pipeline(loaded.mesh, request);
   engine::PlanSummary& s = result.summary;

@@ -33,6 +33,13 @@ struct PathSettings {
   const TipProbe* probe = nullptr;      // exact mode; also checks the rapids at the safe height when given
   unsigned threads = 2;                 // workers of the exact-mode gouge guard
 
+  /// Sets the stock top `stock_mm` above the part's highest point `part_top_z_mm` (verify's --stock convention)
+  /// and the clearance entries keep above it.
+  void set_stock(double part_top_z_mm, double stock_mm, double clearance_mm) {
+    stock_top_z_mm = part_top_z_mm + stock_mm;
+    approach_clearance_mm = clearance_mm;
+  }
+
   /// The tip Z entries rapid down to before they plunge: stock top + clearance; none while the stock is unknown.
   std::optional<double> approach_z_mm() const {
     return stock_top_z_mm ? std::optional<double>(*stock_top_z_mm + approach_clearance_mm) : std::nullopt;

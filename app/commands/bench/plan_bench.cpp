@@ -67,8 +67,7 @@ int run_plan_bench(const PlanBenchArgs& a) {
   if (a.stock_mm) {
     // A stock top too high for the safe height is refused by the path writer's own check, as in plan.
     if (!(*a.stock_mm >= 0)) throw common::InputError("--stock must be >= 0 mm above the part");
-    request.path.stock_top_z_mm = loaded.report.bbox_max_mm.z + *a.stock_mm;
-    request.path.approach_clearance_mm = machine.approach_clearance_mm;
+    request.path.set_stock(loaded.report.bbox_max_mm.z, *a.stock_mm, machine.approach_clearance_mm);
   }
   request.path.feed_mm_per_min = machine.feed_mm_per_min;
   request.path.plunge_feed_mm_per_min = machine.plunge_feed_mm_per_min;

@@ -117,8 +117,7 @@ engine::PlanRequest base_request(const engine::TriMesh& design, const Case& c) {
   r.path.radius_mm = c.radius_mm;
   const double top_mm = engine::mesh_bounds(design).z_max_mm;
   r.path.safe_z_mm = top_mm + 5;
-  r.path.stock_top_z_mm = top_mm + kStockMm;
-  r.path.approach_clearance_mm = kApproachClearanceMm;
+  r.path.set_stock(top_mm, kStockMm, kApproachClearanceMm);
   return r;
 }
 
