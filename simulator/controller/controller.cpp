@@ -89,7 +89,7 @@ void Controller::take_byte(char c, double now_s) {
 }
 
 void Controller::store(char c, double now_s) {
-  if (!buffer_.push(c)) {
+  if (!buffer_.push(c, now_s)) {
     ++overflows_;
     raise(AlarmKind::BufferOverflow, received_lines_ + 1,
           "byte " + std::to_string(bytes_received_) + " arrived with the " +
@@ -170,7 +170,7 @@ void Controller::reset(double now_s) {
 
 void Controller::pump_flow() {
   for (;;) {
-    const FlowRequest r = buffer_.flow_request();
+    const FlowRequest r = buffer_.flow_request(now_s_);  // what we send leaves now
     if (r == FlowRequest::None) break;
     if (line_dead_) continue;
     output_.push_back(static_cast<char>(r == FlowRequest::SendXoff ? config_.port.xoff_char : config_.port.xon_char));

@@ -154,6 +154,7 @@ HmiState Controller::snapshot(double now_s) const {
   s.bytes_corrupted = noise_.corrupted();
   s.bytes_after_xoff_max = buffer_.bytes_after_xoff_max();
   s.bytes_after_xoff_total = buffer_.bytes_after_xoff_total();
+  s.bytes_before_xoff_left_total = buffer_.bytes_before_xoff_left_total();
   s.xoff_sent = buffer_.xoff_count();
   s.overflows = overflows_;
   s.resets = resets_;

@@ -44,6 +44,7 @@ std::string to_json_line(const HmiState& s, bool with_events) {
   j["bytes_corrupted"] = s.bytes_corrupted;
   j["bytes_after_xoff_max"] = s.bytes_after_xoff_max;
   j["bytes_after_xoff_total"] = s.bytes_after_xoff_total;
+  j["bytes_before_xoff_left_total"] = s.bytes_before_xoff_left_total;
   j["xoff_sent"] = s.xoff_sent;
   j["overflows"] = s.overflows;
   j["resets"] = s.resets;

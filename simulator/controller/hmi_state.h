@@ -35,8 +35,9 @@ struct HmiState {
   std::size_t bytes_received = 0;         // every byte taken off the wire, leader and discarded ones too
   std::size_t bytes_discarded = 0;        // after an abort or reset, until a new program's '%'
   std::size_t bytes_corrupted = 0;        // noise fault
-  std::size_t bytes_after_xoff_max = 0;   // longest run of bytes after one XOFF
+  std::size_t bytes_after_xoff_max = 0;   // longest run of bytes after one XOFF left
   std::size_t bytes_after_xoff_total = 0;
+  std::size_t bytes_before_xoff_left_total = 0;  // delivered after an XOFF fell due, before we sent it
   std::size_t xoff_sent = 0;
   std::size_t overflows = 0;
   std::size_t resets = 0;

@@ -18,8 +18,10 @@ ReceiveBuffer::ReceiveBuffer(const ReceiveBufferConfig& config) : config_(config
   ring_.resize(config_.capacity_bytes);
 }
 
-bool ReceiveBuffer::push(char byte) {
-  if (xoff_sent_) {
+bool ReceiveBuffer::push(char byte, double arrived_s) {
+  if (xoff_sent_ && arrived_s < xoff_left_s_) {
+    ++before_xoff_left_total_;
+  } else if (xoff_sent_) {
     ++after_xoff_run_;
     ++after_xoff_total_;
     after_xoff_max_ = std::max(after_xoff_max_, after_xoff_run_);
@@ -32,9 +34,10 @@ bool ReceiveBuffer::push(char byte) {
   return true;
 }
 
-FlowRequest ReceiveBuffer::flow_request() {
+FlowRequest ReceiveBuffer::flow_request(double now_s) {
   if (!xoff_sent_ && (hold_ || free_bytes() < config_.xoff_free_below_bytes)) {
     xoff_sent_ = true;
+    xoff_left_s_ = now_s;
     after_xoff_run_ = 0;
     ++xoff_count_;
     return FlowRequest::SendXoff;

@@ -10,7 +10,14 @@
 //   operator hold (set_hold)                -> XOFF whatever the level, XON after it when there is room
 //
 // Bytes that arrive while our XOFF is in force are counted (total, and the longest run after one XOFF):
-// that is how much a sender overran the control.
+// that is how much a sender overran the control. A byte counts only when it arrived at or after the XOFF
+// left: the session reads the line in ticks, so it may find the threshold crossed a little late (a tick,
+// or a stall of ours), and bytes the line delivered before our XOFF went out are our lateness, not the
+// sender's overrun. They are counted apart (bytes_before_xoff_left_total) so the excuse stays visible.
+//
+//   XOFF due            XOFF leaves (flow_request(now))
+//   ----|-------------------|--------------------------> time
+//        before_xoff_left    after_xoff (charged to the sender)
 #include <cstddef>
 #include <optional>
 #include <string>
@@ -31,10 +38,12 @@ class ReceiveBuffer {
   /// Throws common::InputError when the thresholds do not fit the capacity (xon above xoff, both below it).
   explicit ReceiveBuffer(const ReceiveBufferConfig& config);
 
-  /// Stores one byte. Returns false (and stores nothing) when the buffer is full: an overflow.
-  bool push(char byte);
-  /// The flow character to send now, if any (call after push() and after take_block()).
-  FlowRequest flow_request();
+  /// Stores one byte that finished arriving at `arrived_s`. Returns false (and stores nothing) when the
+  /// buffer is full: an overflow. Callers without a clock pass 0 to push() and flow_request() alike.
+  bool push(char byte, double arrived_s);
+  /// The flow character to send at `now_s`, if any (call after push() and after take_block()); an XOFF
+  /// returned here is taken to leave at `now_s`.
+  FlowRequest flow_request(double now_s);
   /// Bytes that may still be pushed before an XOFF becomes due (0 once XOFF is in force or due).
   std::size_t bytes_until_xoff() const;
 
@@ -53,6 +62,8 @@ class ReceiveBuffer {
   bool xoff_in_force() const { return xoff_sent_; }
   std::size_t bytes_after_xoff_total() const { return after_xoff_total_; }
   std::size_t bytes_after_xoff_max() const { return after_xoff_max_; }
+  /// Bytes that arrived after an XOFF fell due but before it left (the reader's lateness, not counted above).
+  std::size_t bytes_before_xoff_left_total() const { return before_xoff_left_total_; }
   std::size_t xoff_count() const { return xoff_count_; }
   std::size_t max_level_bytes() const { return max_level_; }
 
@@ -67,6 +78,8 @@ class ReceiveBuffer {
   std::size_t after_xoff_run_ = 0;
   std::size_t after_xoff_total_ = 0;
   std::size_t after_xoff_max_ = 0;
+  std::size_t before_xoff_left_total_ = 0;
+  double xoff_left_s_ = 0;
   std::size_t xoff_count_ = 0;
   std::size_t max_level_ = 0;
 };

@@ -1,6 +1,7 @@
 #include "simulator/controller/wire_pacer.h"
 
 #include <algorithm>
+#include <cmath>
 
 #include "common/error.h"
 
@@ -30,6 +31,8 @@ double WirePacer::lateness_s(std::size_t k) const {
 void WirePacer::consume(std::size_t bytes) {
   credit_bytes_ = std::max(0.0, credit_bytes_ - static_cast<double>(bytes));
 }
+
+void WirePacer::line_idle() { credit_bytes_ -= std::floor(credit_bytes_); }
 
 double WirePacer::seconds_until(std::size_t bytes) const {
   const double missing = static_cast<double>(bytes) - credit_bytes_;

@@ -2,7 +2,8 @@
 // WirePacer: a pty moves bytes instantly, a serial line does not. The pacer hands out credit for
 // baud / bits-per-character bytes per second of real time, so the simulator takes bytes off the master no
 // faster than the line could carry them. Credit does not pile up while the line is idle beyond a small
-// burst (one UART FIFO's worth, or one tick's worth at high rates), as a real line cannot catch up either.
+// burst (one UART FIFO's worth, or one tick's worth at high rates), as a real line cannot catch up either;
+// and it lapses as soon as the line is found empty, so only bytes that were waiting ever use it.
 #include <cstddef>
 
 namespace simulator {
@@ -23,6 +24,9 @@ class WirePacer {
   void consume(std::size_t bytes);
   /// Drops all credit (the line was stopped: bytes held by the sender's flow control do not accrue).
   void reset_credit() { credit_bytes_ = 0; }
+  /// The line was found empty: credit for whole bytes lapses (nothing was waiting to use it), so later
+  /// bytes are not dated back into the idle time; the fraction of a byte in transit is kept.
+  void line_idle();
   /// Seconds until `bytes` of credit will be available (0 when already there).
   double seconds_until(std::size_t bytes) const;
 

@@ -139,6 +139,7 @@ class Session {
       const std::size_t n = std::min({pacer_.available(), controller_->bytes_until_flow_change(), kChunkBytes});
       if (n == 0) break;
       const PtyRead r = pty_.read(buf, n);
+      if (r.kind == PtyRead::Kind::WouldBlock || r.kind == PtyRead::Kind::NoSender) pacer_.line_idle();
       if (r.kind == PtyRead::Kind::WouldBlock) break;
       if (r.kind == PtyRead::Kind::NoSender) {
         if (connected_) controller_->sender_gone(sim);

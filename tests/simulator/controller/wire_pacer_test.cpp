@@ -47,3 +47,22 @@ TEST(WirePacer, CreditFromAStallDatesTheBytesBack) {
 
 }  // namespace
 }  // namespace simulator
+
+namespace simulator {
+namespace {
+
+// Credit from a stretch where the line was found empty must not date later bytes back into it: a sender
+// bursting after an idle spell would otherwise look as if the line had carried its bytes already.
+TEST(WirePacer, CreditLapsesWhenTheLineIsFoundEmpty) {
+  WirePacer p(1000.0, 100.0);
+  p.advance_to(0);
+  p.advance_to(0.0405);  // 40.5 bytes of credit, and nothing was waiting
+  p.line_idle();
+  EXPECT_EQ(p.available(), 0u);
+  EXPECT_NEAR(p.seconds_until(1), 0.0005, 1e-9) << "the half byte in transit is kept";
+  p.advance_to(0.0505);
+  EXPECT_EQ(p.available(), 10u) << "only the time since the line was found empty counts";
+}
+
+}  // namespace
+}  // namespace simulator
