@@ -90,7 +90,10 @@ TEST(SimSession, SenderIgnoringXoffCausesTheOverflowAlarm) {
   ASSERT_EQ(r["alarms"].size(), 1u);
   EXPECT_EQ(r["alarms"][0]["number"], 15160);
   EXPECT_EQ(r["alarms"][0]["kind"], "buffer_overflow");
-  EXPECT_GE(r["bytes_after_xoff_max"].get<int>(), 64 - 1) << "overflow must come after XOFF was sent";
+  // Every byte from the XOFF falling due to the overflow is counted: as the sender's overrun, or (those the
+  // line delivered in the tick before our XOFF left) as our own lateness.
+  EXPECT_GE(r["bytes_after_xoff_max"].get<int>() + r["bytes_before_xoff_left_total"].get<int>(), 64 - 1)
+      << "overflow must come after XOFF was sent";
   EXPECT_EQ(r["buffer"]["max_level_bytes"], 512);
 }
 

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <string>
 
 #include "support/temp_dir.h"
 
@@ -10,23 +11,22 @@ namespace {
 using test_support::run_command;
 using test_support::spiraldnc_binary;
 
+// `bench plan ARGS` on a small dome exits 2 with one line of error that contains `needle`.
+void expect_usage_error(const std::string& args, const std::string& needle) {
+  const auto r = run_command(spiraldnc_binary() + " -q bench plan --cells 20 " + args);
+  EXPECT_EQ(r.exit_code, 2) << args << ": " << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << args << ": " << r.err;
+  EXPECT_NE(r.err.find(needle), std::string::npos) << args << ": " << r.err;
+}
+
 TEST(PlanBench, RingsOutsideSpiralExactExitTwoWithOneLine) {
-  for (const char* args : {"--rings --mode paper", "--rings --strategy parallel"}) {
-    const auto r = run_command(spiraldnc_binary() + " -q bench plan --cells 20 " + args);
-    EXPECT_EQ(r.exit_code, 2) << args << ": " << r.err;
-    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << args << ": " << r.err;
-    EXPECT_NE(r.err.find("--rings needs"), std::string::npos) << args << ": " << r.err;
-  }
+  for (const char* args : {"--rings --mode paper", "--rings --strategy parallel"})
+    expect_usage_error(args, "--rings needs");
 }
 
 // A negative stock, and one whose approach height is not below the bench's safe height (10 mm over the part).
 TEST(PlanBench, BadStockExitsTwoWithOneLineNamingTheFlag) {
-  for (const char* args : {"--stock -1", "--stock 9.5"}) {
-    const auto r = run_command(spiraldnc_binary() + " -q bench plan --cells 20 " + args);
-    EXPECT_EQ(r.exit_code, 2) << args << ": " << r.err;
-    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << args << ": " << r.err;
-    EXPECT_NE(r.err.find("--stock"), std::string::npos) << args << ": " << r.err;
-  }
+  for (const char* args : {"--stock -1", "--stock 9.5"}) expect_usage_error(args, "--stock");
   EXPECT_EQ(run_command(spiraldnc_binary() + " -q bench plan --cells 20 --stock 0.5").exit_code, 0);
 }
 
