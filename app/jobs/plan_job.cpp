@@ -92,6 +92,7 @@ PlanJobResult run_plan_job(const PlanJobArgs& a) {
   request.strategy = engine::parse_plan_strategy(a.strategy);
   request.mode = engine::parse_refine_mode(a.mode);
   request.model = engine::parse_interval_model(a.interval_model);
+  request.curvature = engine::parse_curvature_measure(a.curvature);
   request.vertex_limit = machine.vertex_limit;
   request.coarsen = !a.no_coarsen;
   request.ring_align = a.rings;
@@ -173,6 +174,8 @@ void add_plan_options(CLI::App& c, PlanJobArgs& a, bool plan_command) {
   c.add_option("--strategy", args->strategy, "spiral (paper Sec. 3) or parallel (drive planes, zig-zag)");
   c.add_option("--mode", args->mode, "exact (no gouge, drop-cutter checked) or paper (the seed's positions)");
   c.add_option("--interval", args->interval_model, "Path interval model: eq2 (exact), eq3 (flat), eq4");
+  c.add_option("--curvature", args->curvature,
+               "Curvature the interval is judged by: principal (the most convex direction) or mean (Eq. 1)");
   c.add_option("--feed", args->feed_mm_per_min, "Cutting feed in mm/min (default: profile [job])");
   c.add_option("--spindle", args->spindle_rpm, "Spindle speed in rpm (default: profile [job])");
   c.add_option("--safe-z", args->safe_z_mm, "Tip Z of retracts and rapids (default: profile safe_z_mm)");

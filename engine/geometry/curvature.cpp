@@ -1,7 +1,10 @@
 #include "engine/geometry/curvature.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
+
+#include "common/error.h"
 
 namespace engine {
 
@@ -10,6 +13,7 @@ namespace {
 struct Accumulator {
   OpenMesh::Vec3d laplacian{0, 0, 0};  // sum_j (cot a_j + cot b_j) (Vj - Vi)
   double mixed_area = 0;
+  double angle_sum = 0;                // corner angles at the vertex (the angle deficit's sum)
 };
 
 // Phase 1: one pass over the faces adds each corner's cotangent terms and mixed Voronoi area.
@@ -37,6 +41,7 @@ std::vector<Accumulator> accumulate_cotangent_terms(const TriMesh& mesh) {
       const OpenMesh::Vec3d to_next = p[next] - p[k], to_prev = p[prev] - p[k];
       Accumulator& term = terms[id[k]];
       term.laplacian += cot[prev] * to_next + cot[next] * to_prev;
+      term.angle_sum += std::atan2(twice_area, dot[k]);
       if (!obtuse) {
         term.mixed_area += (to_next.sqrnorm() * cot[prev] + to_prev.sqrnorm() * cot[next]) / 8;
       } else {
@@ -47,18 +52,72 @@ std::vector<Accumulator> accumulate_cotangent_terms(const TriMesh& mesh) {
   return terms;
 }
 
-// Edge-based fallback: mean over the ring of the normal curvature 2 n.(Vi - Vj) / |Vi - Vj|^2.
-double mean_edge_curvature(const TriMesh& mesh, TriMesh::VertexHandle vertex, const OpenMesh::Vec3d& normal) {
+// Edge normal curvatures 2 n.(Vi - Vj) / |Vi - Vj|^2 over the ring: {mean, largest, smallest} (fallback).
+struct EdgeCurvatures {
+  double mean = 0, largest = 0, smallest = 0;
+};
+
+EdgeCurvatures edge_curvatures(const TriMesh& mesh, TriMesh::VertexHandle vertex, const OpenMesh::Vec3d& normal) {
+  EdgeCurvatures out;
   double sum = 0;
   int count = 0;
   for (const auto neighbour : mesh.vv_range(vertex)) {
     const OpenMesh::Vec3d d = mesh.point(vertex) - mesh.point(neighbour);
     const double length_sq = d.sqrnorm();
     if (!(length_sq > 0)) continue;
-    sum += 2 * OpenMesh::dot(normal, d) / length_sq;
+    const double k = 2 * OpenMesh::dot(normal, d) / length_sq;
+    out.largest = count == 0 ? k : std::max(out.largest, k);
+    out.smallest = count == 0 ? k : std::min(out.smallest, k);
+    sum += k;
     ++count;
   }
-  return count > 0 ? sum / count : 0;
+  if (count > 0) out.mean = sum / count;
+  return out;
+}
+
+// Eq. 1 at an interior vertex with area: |H| from the cotangent Laplacian, signed against the normal.
+bool interior_mean(const TriMesh& mesh, TriMesh::VertexHandle vertex, const Accumulator& term,
+                   const OpenMesh::Vec3d& normal, double& mean) {
+  if (mesh.is_boundary(vertex) || !(term.mixed_area > 0)) return false;
+  const double magnitude = term.laplacian.norm() / (4 * term.mixed_area);
+  mean = OpenMesh::dot(term.laplacian, normal) < 0 ? magnitude : -magnitude;
+  return true;
+}
+
+// Unknown vertices take the mean of their known neighbours, ring by ring outwards from the known ones (at
+// most 16 rings). Returns the vertices still unknown.
+std::vector<int> fill_from_known_neighbours(const TriMesh& mesh, std::vector<std::vector<double>*> channels,
+                                            std::vector<char> known) {
+  std::vector<int> pending;
+  for (const auto vertex : mesh.vertices()) {
+    if (!known[vertex.idx()]) pending.push_back(vertex.idx());
+  }
+  for (int ring = 0; ring < 16 && !pending.empty(); ++ring) {
+    std::vector<int> still_pending;
+    std::vector<std::pair<int, std::vector<double>>> found;
+    for (const int i : pending) {
+      std::vector<double> sum(channels.size(), 0);
+      int count = 0;
+      for (const auto neighbour : mesh.vv_range(TriMesh::VertexHandle(i))) {
+        if (!known[neighbour.idx()]) continue;
+        for (std::size_t c = 0; c < channels.size(); ++c) sum[c] += (*channels[c])[neighbour.idx()];
+        ++count;
+      }
+      if (count == 0) {
+        still_pending.push_back(i);
+        continue;
+      }
+      for (double& value : sum) value /= count;
+      found.emplace_back(i, std::move(sum));
+    }
+    if (found.empty()) break;
+    for (const auto& [i, values] : found) {
+      for (std::size_t c = 0; c < channels.size(); ++c) (*channels[c])[i] = values[c];
+      known[i] = 1;
+    }
+    pending.swap(still_pending);
+  }
+  return pending;
 }
 
 }  // namespace
@@ -66,6 +125,16 @@ double mean_edge_curvature(const TriMesh& mesh, TriMesh::VertexHandle vertex, co
 double curvature_radius_mm(double mean_curvature_per_mm) {
   if (!(std::abs(mean_curvature_per_mm) >= 1e-12)) return std::numeric_limits<double>::infinity();
   return 1 / mean_curvature_per_mm;
+}
+
+CurvatureMeasure parse_curvature_measure(const std::string& name) {
+  if (name == "principal") return CurvatureMeasure::principal;
+  if (name == "mean") return CurvatureMeasure::mean;
+  throw common::InputError("unknown curvature measure '" + name + "' (expected principal or mean)");
+}
+
+std::string curvature_measure_name(CurvatureMeasure measure) {
+  return measure == CurvatureMeasure::principal ? "principal" : "mean";
 }
 
 std::vector<double> mean_curvature_per_mm(const TriMesh& mesh, const std::vector<OpenMesh::Vec3d>& normals) {
@@ -76,45 +145,40 @@ std::vector<double> mean_curvature_per_mm(const TriMesh& mesh, const std::vector
   // Phase 2: interior vertices by Eq. 1, signed against the vertex normal.
   for (const auto vertex : mesh.vertices()) {
     const int i = vertex.idx();
-    if (mesh.is_boundary(vertex) || !(terms[i].mixed_area > 0)) continue;
-    const double magnitude = terms[i].laplacian.norm() / (4 * terms[i].mixed_area);
-    curvature[i] = OpenMesh::dot(terms[i].laplacian, normals[i]) < 0 ? magnitude : -magnitude;
+    known[i] = interior_mean(mesh, vertex, terms[i], normals[i], curvature[i]) ? 1 : 0;
+  }
+  // Phase 3: boundary (and area-less) vertices from their neighbours; a part without interior: its edges.
+  for (const int i : fill_from_known_neighbours(mesh, {&curvature}, known))
+    curvature[i] = edge_curvatures(mesh, TriMesh::VertexHandle(i), normals[i]).mean;
+  return curvature;
+}
+
+std::vector<PrincipalCurvatures> principal_curvatures_per_mm(const TriMesh& mesh,
+                                                             const std::vector<OpenMesh::Vec3d>& normals) {
+  const std::vector<Accumulator> terms = accumulate_cotangent_terms(mesh);
+  const std::size_t n = mesh.n_vertices();
+  std::vector<double> convex(n, 0), concave(n, 0);
+  std::vector<char> known(n, 0);
+  // Phase 2: interior vertices: H by Eq. 1, K = angle deficit / mixed area; noise may make H^2 < K (umbilic).
+  for (const auto vertex : mesh.vertices()) {
+    const int i = vertex.idx();
+    double mean = 0;
+    if (!interior_mean(mesh, vertex, terms[i], normals[i], mean)) continue;
+    const double gaussian = (2 * M_PI - terms[i].angle_sum) / terms[i].mixed_area;
+    const double spread = std::sqrt(std::max(0.0, mean * mean - gaussian));
+    convex[i] = mean + spread;
+    concave[i] = mean - spread;
     known[i] = 1;
   }
-  // Phase 3: boundary (and area-less) vertices take the mean of known neighbours, ring by ring inwards-out.
-  std::vector<int> pending;
-  for (const auto vertex : mesh.vertices()) {
-    if (!known[vertex.idx()]) pending.push_back(vertex.idx());
+  // Phase 3: as for the mean.
+  for (const int i : fill_from_known_neighbours(mesh, {&convex, &concave}, known)) {
+    const EdgeCurvatures edges = edge_curvatures(mesh, TriMesh::VertexHandle(i), normals[i]);
+    convex[i] = edges.largest;
+    concave[i] = edges.smallest;
   }
-  for (int ring = 0; ring < 16 && !pending.empty(); ++ring) {
-    std::vector<int> still_pending;
-    std::vector<std::pair<int, double>> found;
-    for (const int i : pending) {
-      double sum = 0;
-      int count = 0;
-      for (const auto neighbour : mesh.vv_range(TriMesh::VertexHandle(i))) {
-        if (known[neighbour.idx()]) {
-          sum += curvature[neighbour.idx()];
-          ++count;
-        }
-      }
-      if (count > 0) {
-        found.emplace_back(i, sum / count);
-      } else {
-        still_pending.push_back(i);
-      }
-    }
-    if (found.empty()) break;
-    for (const auto& [i, value] : found) {
-      curvature[i] = value;
-      known[i] = 1;
-    }
-    pending.swap(still_pending);
-  }
-  for (const int i : pending) {
-    curvature[i] = mean_edge_curvature(mesh, TriMesh::VertexHandle(i), normals[i]);
-  }
-  return curvature;
+  std::vector<PrincipalCurvatures> out(n);
+  for (std::size_t i = 0; i < n; ++i) out[i] = {convex[i], concave[i]};
+  return out;
 }
 
 }  // namespace engine

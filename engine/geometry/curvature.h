@@ -10,14 +10,46 @@
 // Boundary vertices have half a ring, so Eq. 1 is wrong there: they take the mean signed H of their interior
 // neighbours (propagated inwards ring by ring); a part with no interior vertex at all (a one-triangle-wide
 // strip) uses the mean normal curvature of its edges, 2 n.(Vi - Vj) / |Vi - Vj|^2.
+//
+// Principal curvatures (beyond Eq. 1): the paper takes one radius per contact point, which is exact only where
+// the surface bends alike in every direction. On a saddle or the flank of a bump the mean H lies between a
+// convex and a concave direction, and the interval it gives (Eq. 2) leaves up to twice h across rows that run
+// along the concave direction. So the interval is judged by the most convex normal curvature
+//
+//     k_max = H + sqrt(max(0, H^2 - K)),   k_min = H - sqrt(max(0, H^2 - K))      (K: Gaussian curvature)
+//
+// with K the angle deficit (2 pi - sum of the corner angles) over the same mixed area (Meyer et al. 2003), and
+// whether the ball fits a hollow by the most concave one, k_min. On a sphere k_max = k_min = H (no change).
+#include <string>
 #include <vector>
 
 #include "engine/mesh/tri_mesh.h"
 
 namespace engine {
 
+/// Which curvature the interval is judged by: the most convex principal curvature (default), or Eq. 1's mean.
+enum class CurvatureMeasure { principal, mean };
+
+/// Parses "principal" | "mean"; InputError naming the value otherwise.
+CurvatureMeasure parse_curvature_measure(const std::string& name);
+
+/// The name parse_curvature_measure accepts.
+std::string curvature_measure_name(CurvatureMeasure measure);
+
+/// Signed principal curvatures of a vertex (1/mm, > 0 convex): most_convex >= most_concave.
+struct PrincipalCurvatures {
+  double most_convex_per_mm = 0;
+  double most_concave_per_mm = 0;
+};
+
 /// Signed mean curvature H (1/mm, > 0 convex) per vertex index; `normals` as from angle_weighted_normals.
 std::vector<double> mean_curvature_per_mm(const TriMesh& mesh, const std::vector<OpenMesh::Vec3d>& normals);
+
+/// k_max and k_min per vertex index from H (Eq. 1) and the angle-deficit K; boundary (and area-less) vertices
+/// take the mean of their known neighbours ring by ring, as mean_curvature_per_mm does; a part with no interior
+/// vertex uses the largest and smallest normal curvature of its edges.
+std::vector<PrincipalCurvatures> principal_curvatures_per_mm(const TriMesh& mesh,
+                                                             const std::vector<OpenMesh::Vec3d>& normals);
 
 /// R = 1 / H (mm), +inf where |H| < 1e-12 1/mm.
 double curvature_radius_mm(double mean_curvature_per_mm);

@@ -6,20 +6,34 @@
 namespace engine {
 
 VertexIntervals compute_vertex_intervals(const TriMesh& design_mesh, double radius_mm, double scallop_mm,
-                                         IntervalModel model) {
+                                         IntervalModel model, CurvatureMeasure measure) {
   validate_interval_inputs(radius_mm, scallop_mm);
   VertexIntervals result;
   result.normals = angle_weighted_normals(design_mesh);
-  const std::vector<double> curvature = mean_curvature_per_mm(design_mesh, result.normals);
+  // Interval radius: the most convex direction (principal) or Eq. 1's mean; the ball's fit in a hollow: the
+  // most concave direction (the mean of a saddle-like hollow hides a groove narrower than the ball).
+  std::vector<double> interval_curvature, fit_curvature;
+  if (measure == CurvatureMeasure::mean) {
+    interval_curvature = mean_curvature_per_mm(design_mesh, result.normals);
+    fit_curvature = interval_curvature;
+  } else {
+    const auto principal = principal_curvatures_per_mm(design_mesh, result.normals);
+    interval_curvature.reserve(principal.size());
+    fit_curvature.reserve(principal.size());
+    for (const auto& k : principal) {
+      interval_curvature.push_back(k.most_convex_per_mm);
+      fit_curvature.push_back(k.most_concave_per_mm);
+    }
+  }
   const std::size_t n = design_mesh.n_vertices();
   result.curvature_radius_mm.resize(n);
   result.interval_mm.resize(n);
   result.concave_unreachable.resize(n);
   for (std::size_t i = 0; i < n; ++i) {
-    const double radius = curvature_radius_mm(curvature[i]);
+    const double radius = curvature_radius_mm(interval_curvature[i]);
     result.curvature_radius_mm[i] = radius;
     result.interval_mm[i] = path_interval_mm(radius_mm, scallop_mm, radius, model);
-    result.concave_unreachable[i] = ball_fits_concave(radius_mm, radius) ? 0 : 1;
+    result.concave_unreachable[i] = ball_fits_concave(radius_mm, curvature_radius_mm(fit_curvature[i])) ? 0 : 1;
     result.concave_flags += result.concave_unreachable[i];
   }
   return result;

@@ -143,7 +143,7 @@ RefinedOffset refine_offset_mesh(const TriMesh& design_mesh, const RefineOptions
 
   auto stage = Clock::now();
   const VertexIntervals intervals =
-      compute_vertex_intervals(design_mesh, options.radius_mm, options.scallop_mm, options.model);
+      compute_vertex_intervals(design_mesh, options.radius_mm, options.scallop_mm, options.model, options.curvature);
   stats.concave_flags = intervals.concave_flags;
   stats.normals_curvature_s = seconds_since(stage);
 

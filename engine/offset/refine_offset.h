@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "engine/geometry/curvature.h"
 #include "engine/geometry/path_interval.h"
 #include "engine/geometry/vec3.h"
 #include "engine/mesh/tri_mesh.h"
@@ -34,6 +35,7 @@ struct RefineOptions {
   double radius_mm = 4;                        // ball radius r
   double scallop_mm = 0.01;                    // scallop height h
   IntervalModel model = IntervalModel::exact_eq2;
+  CurvatureMeasure curvature = CurvatureMeasure::principal;  // the radius the interval is judged by
   RefineMode mode = RefineMode::exact;
   std::size_t vertex_limit = 5000000;          // MachineProfile::vertex_limit; InputError beyond it
   bool coarsen = true;                         // collapse edges far shorter than L (dense scans, fine CAD);
@@ -75,7 +77,7 @@ struct RefineStats {
                                       // exact mode: over the offset vertices (vertex + r n); paper mode with a
                                       // locator given: over every final vertex (offset and Loop positions)
   double offset_vs_exact_max_mm = 0;  // exact mode: over the offset vertices (vertex + r n) only
-  std::size_t concave_flags = 0;      // design vertices with R < 0 and |R| <= r
+  std::size_t concave_flags = 0;      // design vertices whose most concave radius is within r (ball cannot fit)
   std::size_t vertices_added = 0;     // by subdivision
   std::size_t vertices_removed = 0;   // by coarsening
   std::size_t remesh_vertices_in = 0;   // exact mode: vertices before and after remeshing

@@ -104,6 +104,8 @@ PlanResult run_plan_pipeline(const TriMesh& design_mesh, const PlanRequest& requ
   refine.radius_mm = request.radius_mm;
   refine.scallop_mm = request.scallop_mm;
   refine.model = request.model;
+  refine.curvature = request.curvature;
+  s.curvature = curvature_measure_name(request.curvature);
   refine.mode = request.mode;
   refine.vertex_limit = request.vertex_limit;
   refine.coarsen = request.coarsen;

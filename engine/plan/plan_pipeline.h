@@ -27,6 +27,7 @@ struct PlanRequest {
   PlanStrategy strategy = PlanStrategy::spiral;
   RefineMode mode = RefineMode::exact;         // exact: CL points exact and every segment gouge-guarded
   IntervalModel model = IntervalModel::exact_eq2;
+  CurvatureMeasure curvature = CurvatureMeasure::principal;  // the radius the spiral's interval is judged by
   std::size_t vertex_limit = 5000000;
   bool coarsen = true;
   bool ring_align = false;                     // exact mode: rows along rings from the boundary (ring_align.h)

@@ -11,6 +11,7 @@ std::string plan_summary_json(const PlanSummary& s) {
   nlohmann::ordered_json j;
   j["strategy"] = s.strategy;
   j["mode"] = s.mode;
+  if (!s.curvature.empty()) j["curvature"] = s.curvature;
   j["radius_mm"] = s.radius_mm;
   j["scallop_mm"] = s.scallop_mm;
   j["triangles_in"] = s.triangles_in;

@@ -15,6 +15,7 @@ namespace engine {
 struct PlanSummary {
   std::string strategy;                 // "spiral" | "parallel"
   std::string mode;                     // "exact" | "paper"
+  std::string curvature;                // the interval's curvature: "principal" | "mean" (spiral)
   double radius_mm = 0, scallop_mm = 0;
   std::size_t triangles_in = 0;         // design mesh faces as loaded
   std::size_t offset_vertices = 0;      // spiral: refined offset mesh vertices

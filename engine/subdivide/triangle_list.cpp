@@ -25,6 +25,10 @@ bool below_cl_floor(const TriangleList& list, std::uint32_t a, std::uint32_t b) 
 }
 
 bool edge_is_long(const TriangleList& list, std::uint32_t a, std::uint32_t b) {
+  if (list.concave_unreachable[a] != 0 || list.concave_unreachable[b] != 0) {
+    const double interval = std::min(list.interval_mm[a], list.interval_mm[b]);
+    return (list.cl_points[a] - list.cl_points[b]).norm() > interval;
+  }
   return edge_over_interval(list, a, b) > 1 && !below_cl_floor(list, a, b);
 }
 

@@ -36,6 +36,8 @@ inline constexpr double kMinClEdgeOverInterval = 1.0 / 16;
 bool below_cl_floor(const TriangleList& list, std::uint32_t a, std::uint32_t b);
 
 /// True when the edge must be split: edge_over_interval > 1 and the CL edge is above the floor just named.
+/// An edge with an end flagged concave_unreachable (the ball bridges a hollow narrower than itself, so its
+/// contact jumps however close the CL points come) is judged by its CL length against the interval instead.
 bool edge_is_long(const TriangleList& list, std::uint32_t a, std::uint32_t b);
 
 /// Vertex -> incident triangles (compressed rows), rebuilt after each change of the triangle list.

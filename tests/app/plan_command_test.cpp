@@ -55,6 +55,7 @@ TEST_F(PlanCommand, WritesAnMpfProgramAndAJsonReport) {
   EXPECT_LE(j["max_step_over_interval"].get<double>(), 1.0 + 1e-9);
   EXPECT_EQ(j["strategy"], "spiral");
   EXPECT_EQ(j["mode"], "exact");
+  EXPECT_EQ(j["curvature"], "principal");
 }
 
 TEST_F(PlanCommand, ParallelStrategy) {
@@ -89,6 +90,7 @@ TEST_F(PlanCommand, BadArgumentsExitTwoWithOneLine) {
   expect_one_line_exit_2(run_command(plan(out + " --radius 4 --scallop 4")), "--scallop");
   expect_one_line_exit_2(run_command(plan(out + " --radius 4 --scallop 0.1 --strategy zigzag")), "--strategy");
   expect_one_line_exit_2(run_command(plan(out + " --radius 4 --scallop 0.1 --mode fast")), "fast");
+  expect_one_line_exit_2(run_command(plan(out + " --radius 4 --scallop 0.1 --curvature gauss")), "gauss");
   expect_one_line_exit_2(run_command(plan(out + " --radius 4 --scallop 0.1 --safe-z -30")), "--safe-z");
   expect_one_line_exit_2(run_command(plan(out + " --radius 4 --scallop 0.1 --feed 99999")), "--feed");
   expect_one_line_exit_2(run_command(plan("--radius 4 --scallop 0.1")), "-o");
@@ -106,6 +108,29 @@ TEST_F(PlanCommand, VertexLimitOfTheProfileIsAnInputError) {
   const auto r = run_command(plan("-o " + (dir_.path() / "x.mpf").string() + " --radius 4 --scallop 0.05 --profile " +
                                   path.string()));
   expect_one_line_exit_2(r, "100");
+}
+
+// The bundled sample's bumps have saddle-shaped flanks (one direction convex, the other concave) where Eq. 1's
+// mean radius is concave or near flat: the interval it gives leaves 0.062 mm of a 0.05 mm scallop across rows
+// that run along the concave direction. Judged by the most convex direction, the cut stays within h (up to
+// 5 %: the normal-distance measure is the vertical error times the cosine of the slope of one triangle).
+TEST(PlanAccuracy, SampleFlanksStayWithinTheScallopWhenJudgedByTheConvexDirection) {
+  test_support::TempDir dir;
+  const std::string sample = std::string(SPIRALDNC_SOURCE_DIR) + "/data/sample-part.stl";
+  auto max_undercut_normal_mm = [&](const std::string& curvature) {
+    const auto program = dir.path() / (curvature + ".mpf"), report = dir.path() / (curvature + ".json");
+    const auto p = run_command(spiraldnc_binary() + " -q plan " + sample + " -o " + program.string() +
+                               " --radius 4 --scallop 0.05 --curvature " + curvature);
+    EXPECT_EQ(p.exit_code, 0) << p.err;
+    const auto v = run_command(spiraldnc_binary() + " -q verify " + sample + " " + program.string() +
+                               " --radius 4 --scallop 0.05 --grid 0.04 --report " + report.string());
+    EXPECT_EQ(v.exit_code, 0) << v.err;
+    const auto j = nlohmann::json::parse(slurp(report));
+    EXPECT_LE(j["max_overcut_mm"].get<double>(), 0.002 + 0.001) << curvature;
+    return j["max_undercut_normal_mm"].get<double>();
+  };
+  EXPECT_LE(max_undercut_normal_mm("principal"), 0.05 * 1.05);
+  EXPECT_GT(max_undercut_normal_mm("mean"), 0.05 * 1.1) << "the sample no longer shows what the mean misses";
 }
 
 }  // namespace

@@ -25,7 +25,7 @@ namespace app {
 namespace {
 
 struct PlanBenchArgs {
-  std::string surface = "dome", strategy = "spiral", mode = "exact", keep_dir;
+  std::string surface = "dome", strategy = "spiral", mode = "exact", curvature = "principal", keep_dir;
   int cells = 707;  // 2 * 707^2 = 999,698 triangles
   double radius_mm = 4, scallop_mm = 0.05;
   bool rings = false;
@@ -59,6 +59,7 @@ int run_plan_bench(const PlanBenchArgs& a) {
   request.scallop_mm = a.scallop_mm;
   request.strategy = engine::parse_plan_strategy(a.strategy);
   request.mode = engine::parse_refine_mode(a.mode);
+  request.curvature = engine::parse_curvature_measure(a.curvature);
   if (a.rings && (request.strategy != engine::PlanStrategy::spiral || request.mode != engine::RefineMode::exact))
     throw common::InputError("--rings needs --strategy spiral and --mode exact");
   request.ring_align = a.rings;
@@ -90,6 +91,7 @@ int run_plan_bench(const PlanBenchArgs& a) {
   j["surface"] = a.surface;
   j["strategy"] = s.strategy;
   j["mode"] = s.mode;
+  j["curvature"] = s.curvature;
   j["triangles_in"] = loaded.report.triangles_in;
   j["radius_mm"] = a.radius_mm;
   j["scallop_mm"] = a.scallop_mm;
@@ -129,6 +131,7 @@ void add_plan_bench(CLI::App& bench, CommandTable& table) {
   c->add_option("--scallop", args->scallop_mm, "Scallop height in mm");
   c->add_option("--strategy", args->strategy, "spiral or parallel");
   c->add_option("--mode", args->mode, "exact or paper");
+  c->add_option("--curvature", args->curvature, "principal or mean (plan --curvature)");
   c->add_flag("--rings", args->rings, "Rows on rings from the boundary (plan --rings)");
   c->add_option("--keep", args->keep_dir, "Keep the STL and the program in this folder");
   c->add_option("--stock", args->stock_mm, "Stock top above the part in mm (plan --stock); none: plunge from safe Z");

@@ -4,8 +4,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 #include <vector>
 
+#include "common/error.h"
 #include "engine/geometry/vertex_normals.h"
 #include "engine/mesh/height_field_mesh.h"
 
@@ -106,6 +108,70 @@ TEST(Curvature, FlatIsInfiniteRadius) {
   const TriMesh mesh = engine::make_height_field_mesh([](double x, double y) { return 0.3 * x + 0.1 * y; }, grid);
   for (const double radius : radii(mesh, false)) EXPECT_GT(std::abs(radius), 1e9);
   for (const double radius : radii(mesh, true)) EXPECT_GT(std::abs(radius), 1e9);
+}
+
+}  // namespace
+
+namespace {
+
+// Interior principal curvatures of `mesh` within `radius_mm` of the origin (away from the boundary's effect).
+std::vector<engine::PrincipalCurvatures> central_principal(const TriMesh& mesh, double radius_mm) {
+  const auto normals = engine::angle_weighted_normals(mesh);
+  const auto k = engine::principal_curvatures_per_mm(mesh, normals);
+  std::vector<engine::PrincipalCurvatures> out;
+  for (const auto v : mesh.vertices()) {
+    const auto p = mesh.point(v);
+    if (!mesh.is_boundary(v) && std::hypot(p[0], p[1]) < radius_mm) out.push_back(k[v.idx()]);
+  }
+  return out;
+}
+
+TEST(PrincipalCurvature, DomeIsUmbilicBothDirectionsHaveItsRadius) {
+  const auto ks = central_principal(engine::make_named_surface("dome", 30), 30);
+  ASSERT_GT(ks.size(), 50u);
+  for (const auto& k : ks) {
+    EXPECT_NEAR(1 / k.most_convex_per_mm, 80, 80 * 0.05);
+    EXPECT_NEAR(1 / k.most_concave_per_mm, 80, 80 * 0.05);
+  }
+}
+
+TEST(PrincipalCurvature, SaddleBendsOneWayConvexAndTheOtherConcave) {
+  // z = (x^2 - y^2) / 160: +-1/80 at the centre, where Eq. 1's mean is 0 and would call it flat.
+  const auto ks = central_principal(engine::make_named_surface("saddle", 40), 8);
+  ASSERT_GT(ks.size(), 5u);
+  for (const auto& k : ks) {
+    EXPECT_NEAR(k.most_convex_per_mm, 1.0 / 80, 0.1 / 80);
+    EXPECT_NEAR(k.most_concave_per_mm, -1.0 / 80, 0.1 / 80);
+  }
+}
+
+TEST(PrincipalCurvature, CylinderHasItsRadiusAcrossAndNoneAlong) {
+  // A convex cylinder of radius 30 along y: k_max = 1/30, k_min = 0; the mean (1/60) understates k_max twice.
+  engine::GridSpec grid;
+  grid.x_min_mm = grid.y_min_mm = -20;
+  grid.x_max_mm = grid.y_max_mm = 20;
+  grid.cells_x = grid.cells_y = 40;
+  const TriMesh mesh = engine::make_height_field_mesh([](double x, double) { return std::sqrt(900 - x * x); }, grid);
+  const auto ks = central_principal(mesh, 10);
+  ASSERT_GT(ks.size(), 50u);
+  const auto normals = engine::angle_weighted_normals(mesh);
+  const auto mean = engine::mean_curvature_per_mm(mesh, normals);
+  EXPECT_NEAR(mean[mesh.n_vertices() / 2], 1.0 / 60, 0.05 / 60);
+  for (const auto& k : ks) {
+    EXPECT_NEAR(k.most_convex_per_mm, 1.0 / 30, 0.05 / 30);
+    EXPECT_NEAR(k.most_concave_per_mm, 0, 0.05 / 30);
+  }
+}
+
+TEST(PrincipalCurvature, MeasureNamesRoundTripAndAnUnknownOneIsRefused) {
+  for (const auto m : {engine::CurvatureMeasure::principal, engine::CurvatureMeasure::mean})
+    EXPECT_EQ(engine::parse_curvature_measure(engine::curvature_measure_name(m)), m);
+  try {
+    engine::parse_curvature_measure("gauss");
+    FAIL() << "an unknown measure was accepted";
+  } catch (const common::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("'gauss'"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace
