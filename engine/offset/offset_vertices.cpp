@@ -11,29 +11,24 @@ VertexIntervals compute_vertex_intervals(const TriMesh& design_mesh, double radi
   VertexIntervals result;
   result.normals = angle_weighted_normals(design_mesh);
   // Interval radius: the most convex direction (principal) or Eq. 1's mean; the ball's fit in a hollow: the
-  // most concave direction (the mean of a saddle-like hollow hides a groove narrower than the ball).
-  std::vector<double> interval_curvature, fit_curvature;
+  // most concave direction (the mean of a saddle-like hollow hides a groove narrower than the ball). The mean
+  // is both at once.
+  std::vector<PrincipalCurvatures> curvature;
   if (measure == CurvatureMeasure::mean) {
-    interval_curvature = mean_curvature_per_mm(design_mesh, result.normals);
-    fit_curvature = interval_curvature;
+    for (const double h : mean_curvature_per_mm(design_mesh, result.normals)) curvature.push_back({h, h});
   } else {
-    const auto principal = principal_curvatures_per_mm(design_mesh, result.normals);
-    interval_curvature.reserve(principal.size());
-    fit_curvature.reserve(principal.size());
-    for (const auto& k : principal) {
-      interval_curvature.push_back(k.most_convex_per_mm);
-      fit_curvature.push_back(k.most_concave_per_mm);
-    }
+    curvature = principal_curvatures_per_mm(design_mesh, result.normals);
   }
   const std::size_t n = design_mesh.n_vertices();
   result.curvature_radius_mm.resize(n);
   result.interval_mm.resize(n);
   result.concave_unreachable.resize(n);
   for (std::size_t i = 0; i < n; ++i) {
-    const double radius = curvature_radius_mm(interval_curvature[i]);
+    const double radius = curvature_radius_mm(curvature[i].most_convex_per_mm);
     result.curvature_radius_mm[i] = radius;
     result.interval_mm[i] = path_interval_mm(radius_mm, scallop_mm, radius, model);
-    result.concave_unreachable[i] = ball_fits_concave(radius_mm, curvature_radius_mm(fit_curvature[i])) ? 0 : 1;
+    const double fit_radius = curvature_radius_mm(curvature[i].most_concave_per_mm);
+    result.concave_unreachable[i] = ball_fits_concave(radius_mm, fit_radius) ? 0 : 1;
     result.concave_flags += result.concave_unreachable[i];
   }
   return result;
