@@ -14,21 +14,30 @@ std::uint32_t TriangleList::add_vertex(const OpenMesh::Vec3d& cl, const OpenMesh
   return static_cast<std::uint32_t>(cl_points.size() - 1);
 }
 
+namespace {
+
+// The interval an edge is judged against: the smaller of its two ends'.
+double edge_interval_mm(const TriangleList& list, std::uint32_t a, std::uint32_t b) {
+  return std::min(list.interval_mm[a], list.interval_mm[b]);
+}
+
+double cl_length_mm(const TriangleList& list, std::uint32_t a, std::uint32_t b) {
+  return (list.cl_points[a] - list.cl_points[b]).norm();
+}
+
+}  // namespace
+
 double edge_over_interval(const TriangleList& list, std::uint32_t a, std::uint32_t b) {
-  const double interval = std::min(list.interval_mm[a], list.interval_mm[b]);
-  return (list.contacts[a] - list.contacts[b]).norm() / interval;
+  return (list.contacts[a] - list.contacts[b]).norm() / edge_interval_mm(list, a, b);
 }
 
 bool below_cl_floor(const TriangleList& list, std::uint32_t a, std::uint32_t b) {
-  const double interval = std::min(list.interval_mm[a], list.interval_mm[b]);
-  return (list.cl_points[a] - list.cl_points[b]).norm() <= kMinClEdgeOverInterval * interval;
+  return cl_length_mm(list, a, b) <= kMinClEdgeOverInterval * edge_interval_mm(list, a, b);
 }
 
 bool edge_is_long(const TriangleList& list, std::uint32_t a, std::uint32_t b) {
-  if (list.concave_unreachable[a] != 0 || list.concave_unreachable[b] != 0) {
-    const double interval = std::min(list.interval_mm[a], list.interval_mm[b]);
-    return (list.cl_points[a] - list.cl_points[b]).norm() > interval;
-  }
+  if (list.concave_unreachable[a] != 0 || list.concave_unreachable[b] != 0)
+    return cl_length_mm(list, a, b) > edge_interval_mm(list, a, b);
   return edge_over_interval(list, a, b) > 1 && !below_cl_floor(list, a, b);
 }
 
