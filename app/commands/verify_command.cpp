@@ -10,6 +10,7 @@
 #include <optional>
 
 #include "app/commands/command_table.h"
+#include "app/jobs/verify_report.h"
 #include "common/atomic_file.h"
 #include "common/error.h"
 #include "common/log.h"
@@ -30,33 +31,20 @@ struct VerifyOptions {
 
 nlohmann::json report_json(const VerifyOptions& o, const engine::VerifyResult& r, const std::string& source) {
   const engine::ErrorStats& s = r.stats;
-  nlohmann::json j = {{"mesh", o.mesh},
-                      {"program", o.program},
-                      {"source", source},
-                      {"cutter", o.request.cutter},
-                      {"radius_mm", o.request.radius_mm},
-                      {"allowance_mm", s.allowance_mm},
-                      {"gouge_tolerance_mm", s.gouge_tolerance_mm},
-                      {"max_undercut_mm", s.max_undercut_mm},
-                      {"p99_undercut_mm", s.p99_undercut_mm},
-                      {"mean_undercut_mm", s.mean_undercut_mm},
-                      {"max_undercut_normal_mm", s.max_undercut_normal_mm},
-                      {"p99_undercut_normal_mm", s.p99_undercut_normal_mm},
-                      {"within_allowance_normal_pct", s.within_allowance_normal_pct},
-                      {"max_overcut_mm", s.max_overcut_mm},
-                      {"within_allowance_pct", s.within_allowance_pct},
-                      {"undercut_pct", s.undercut_pct},
-                      {"gouge_pct", s.gouge_pct},
-                      {"coverage_pct", s.coverage_pct},
-                      {"part_cells", s.part_cells},
-                      {"rapid_cut_cells", s.rapid_cut_cells},
-                      {"feed_length_mm", r.totals.feed_length_mm},
-                      {"rapid_length_mm", r.totals.rapid_length_mm},
-                      {"moves", r.totals.moves},
-                      {"retracts", r.totals.retracts},
-                      {"grid_mm", r.machined.grid().cell_mm},
-                      {"grid_cells", {r.machined.grid().cells_x, r.machined.grid().cells_y}},
-                      {"seconds", r.seconds}};
+  nlohmann::json j = verify_stats_json(r);
+  j.update({{"mesh", o.mesh},
+            {"program", o.program},
+            {"source", source},
+            {"cutter", o.request.cutter},
+            {"radius_mm", o.request.radius_mm},
+            {"undercut_pct", s.undercut_pct},
+            {"gouge_pct", s.gouge_pct},
+            {"part_cells", s.part_cells},
+            {"feed_length_mm", r.totals.feed_length_mm},
+            {"rapid_length_mm", r.totals.rapid_length_mm},
+            {"moves", r.totals.moves},
+            {"retracts", r.totals.retracts},
+            {"grid_cells", {r.machined.grid().cells_x, r.machined.grid().cells_y}}});
   j["scallop_mm"] = o.scallop_mm ? nlohmann::json(*o.scallop_mm) : nlohmann::json(nullptr);
   return j;
 }

@@ -5,6 +5,7 @@
 #include <iostream>
 #include <sstream>
 
+#include "app/jobs/verify_report.h"
 #include "common/atomic_file.h"
 
 namespace app {
@@ -138,15 +139,7 @@ int print_dryrun_summary(const std::filesystem::path& out_dir, const std::string
   for (const auto& i : t.interruptions)
     interruptions.push_back(
         {{"send", i.send}, {"status", i.status}, {"reason", i.reason}, {"last_line_written", i.last_line_written}});
-  const json verify = {{"max_undercut_mm", s.max_undercut_mm},   {"p99_undercut_mm", s.p99_undercut_mm},
-                       {"mean_undercut_mm", s.mean_undercut_mm}, {"max_overcut_mm", s.max_overcut_mm},
-                       {"max_undercut_normal_mm", s.max_undercut_normal_mm},
-                       {"p99_undercut_normal_mm", s.p99_undercut_normal_mm},
-                       {"within_allowance_normal_pct", s.within_allowance_normal_pct},
-                       {"within_allowance_pct", s.within_allowance_pct}, {"coverage_pct", s.coverage_pct},
-                       {"allowance_mm", s.allowance_mm},         {"gouge_tolerance_mm", s.gouge_tolerance_mm},
-                       {"rapid_cut_cells", s.rapid_cut_cells},   {"grid_mm", v.machined.grid().cell_mm},
-                       {"seconds", v.seconds}};
+  const json verify = verify_stats_json(v);
   const json report = {
       {"mesh", mesh},
       {"passed", ok},
