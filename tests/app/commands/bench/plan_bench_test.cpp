@@ -30,4 +30,8 @@ TEST(PlanBench, BadStockExitsTwoWithOneLineNamingTheFlag) {
   EXPECT_EQ(run_command(spiraldnc_binary() + " -q bench plan --cells 20 --stock 0.5").exit_code, 0);
 }
 
+TEST(PlanBench, UnknownCurvatureMeasureExitsTwoWithOneLineNamingIt) {
+  expect_usage_error("--curvature gauss", "'gauss'");
+}
+
 }  // namespace
