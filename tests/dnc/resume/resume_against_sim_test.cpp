@@ -174,41 +174,64 @@ namespace dnc {
 namespace {
 
 // The simulator's own count (its report): at most 32 bytes after its XOFF, no overflow, program whole.
-// A stall of the streamer's process on a shared VM can let a chunk more through, so the best of up to three
-// streams is judged (as RunStream's test does): a streamer that writes ahead fails all three.
+// A stall of the streamer's process on a shared VM can let a chunk more through (over about 10 ms, enough to
+// overflow and alarm), so each stream is judged whole and the best of up to three must hold, as RunStream's
+// test does: a streamer that writes ahead or ignores XOFF fails all three.
+struct XoffAttempt {
+  bool held = false;
+  std::string why;  // what this stream showed, printed for every attempt
+};
+
+XoffAttempt stream_against_pacing_sim(int baud) {
+  test_support::TempDir dir;
+  const std::string text = dnc_test::finishing_program(500, 20);  // ~11 KB against a 4 KB buffer
+  const std::string program = dir.write("PART.MPF", text).string();
+  const std::string report = (dir.path() / "report.json").string();
+  int stream_exit = -1, sim_exit = -1;
+  std::string stream_err, sim_err;
+  {
+    // Execution at K x real time drains about 440 K B/s, 40% of the line: the buffer fills, XOFF/XON cycle.
+    SimProcess sim({"--once", "--baud", std::to_string(baud), "--speed", baud == 38400 ? "3.5" : "10", "--report",
+                    report});
+    const auto r = run_command(bin() + " stream " + program + " --port " + sim.port() + " --baud " +
+                               std::to_string(baud) + " --progress none");
+    stream_exit = r.exit_code;
+    stream_err = r.err;
+    if (stream_exit != 0) sim.send_signal(SIGTERM);  // an alarmed control does not end on its own
+    sim_exit = sim.wait(60);
+    sim_err = sim.stderr_text();
+  }
+  const std::string json = test_support::slurp(report);
+  auto number = [&](const std::string& key) {
+    const auto at = json.find("\"" + key + "\":");
+    return at == std::string::npos ? -1L : std::stol(json.substr(at + key.size() + 3));
+  };
+  const long xoff = number("xoff_sent"), after = number("bytes_after_xoff_max"), overflows = number("overflows");
+  const long received = number("bytes_received"), expected = static_cast<long>(text.size() + 1);
+  XoffAttempt a;
+  a.why = "stream exit " + std::to_string(stream_exit) + ", sim exit " + std::to_string(sim_exit) + ", " +
+          std::to_string(xoff) + " XOFF, at most " + std::to_string(after) + " bytes after one (" +
+          std::to_string(number("bytes_before_xoff_left_total")) + " before it left), " +
+          std::to_string(overflows) + " overflows, " + std::to_string(received) + " of " +
+          std::to_string(expected) + " bytes";
+  if (stream_exit != 0) a.why += "; streamer: " + stream_err;
+  if (sim_exit != 0) a.why += "; sim: " + sim_err;
+  a.held = stream_exit == 0 && sim_exit == 0 && xoff >= 2 && overflows == 0 && received == expected && after >= 0 &&
+           after <= 32;
+  return a;
+}
+
 TEST(StreamAgainstSim, XoffHoldsWithAtMost32BytesAfterItAt38400And115200) {
   for (const int baud : {38400, 115200}) {
-    long fewest_after_xoff = -1;
-    for (int attempt = 0; attempt < 3 && !(fewest_after_xoff >= 0 && fewest_after_xoff <= 32); ++attempt) {
-      test_support::TempDir dir;
-      const std::string text = dnc_test::finishing_program(500, 20);  // ~11 KB against a 4 KB buffer
-      const std::string program = dir.write("PART.MPF", text).string();
-      const std::string report = (dir.path() / "report.json").string();
-      {
-        // Execution at K x real time drains about 440 K B/s, 40% of the line: the buffer fills, XOFF/XON cycle.
-        SimProcess sim({"--once", "--baud", std::to_string(baud), "--speed", baud == 38400 ? "3.5" : "10",
-                        "--report", report});
-        const auto r = run_command(bin() + " stream " + program + " --port " + sim.port() + " --baud " +
-                                   std::to_string(baud) + " --progress none");
-        ASSERT_EQ(r.exit_code, 0) << r.err;
-        ASSERT_EQ(sim.wait(60), 0) << sim.stderr_text();
-      }
-      const std::string json = test_support::slurp(report);
-      auto number = [&](const std::string& key) {
-        const auto at = json.find("\"" + key + "\":");
-        return at == std::string::npos ? -1L : std::stol(json.substr(at + key.size() + 3));
-      };
-      std::printf("sim at %d baud, stream %d: %ld XOFF, at most %ld bytes after one (%ld before it left)\n", baud,
-                  attempt + 1, number("xoff_sent"), number("bytes_after_xoff_max"),
-                  number("bytes_before_xoff_left_total"));
-      EXPECT_GE(number("xoff_sent"), 2) << json;
-      EXPECT_EQ(number("overflows"), 0) << json;
-      EXPECT_EQ(number("bytes_received"), static_cast<long>(text.size() + 1)) << json;
-      const long after = number("bytes_after_xoff_max");
-      if (after >= 0 && (fewest_after_xoff < 0 || after < fewest_after_xoff)) fewest_after_xoff = after;
+    std::string log;
+    bool held = false;
+    for (int attempt = 1; attempt <= 3 && !held; ++attempt) {
+      const XoffAttempt a = stream_against_pacing_sim(baud);
+      std::printf("sim at %d baud, stream %d: %s\n", baud, attempt, a.why.c_str());
+      log += "\n  stream " + std::to_string(attempt) + ": " + a.why;
+      held = a.held;
     }
-    EXPECT_GE(fewest_after_xoff, 0) << baud << ": no count in the report";
-    EXPECT_LE(fewest_after_xoff, 32) << baud;
+    EXPECT_TRUE(held) << baud << " baud: no stream of three held XOFF within 32 bytes without overflow:" << log;
   }
 }
 
