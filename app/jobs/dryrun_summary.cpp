@@ -19,6 +19,14 @@ std::string fmt_number(double v, int decimals) {
   return buf;
 }
 
+// A share in %, two decimals; a few cells of a million print as "under 0.01", not as "0.00".
+std::string share_pct(double pct) { return pct > 0 && pct < 0.005 ? "under 0.01" : fmt_number(pct, 2); }
+
+// " at X.. Y.." for a worst cell, nothing when there is none.
+std::string at_xy(double x_mm, double y_mm) {
+  return std::isnan(x_mm) ? "" : " at X" + fmt_number(x_mm, 2) + " Y" + fmt_number(y_mm, 2);
+}
+
 // A failed critical check would scrap the part or stop the machine (exit 1); the others leave material that a
 // re-cut removes, and are warnings.
 struct Check {
@@ -36,16 +44,18 @@ std::vector<Check> verdict(const PlanJobResult& plan, const StreamTotals& t, con
   const double gouge_limit_mm = s.gouge_tolerance_mm + rounding_mm;
   return {
       {"no gouge", s.max_overcut_mm <= gouge_limit_mm,
-       "max over-cut " + fmt_number(s.max_overcut_mm, 4) + " mm (tolerance " + fmt_number(s.gouge_tolerance_mm, 4) +
+       "max over-cut " + fmt_number(s.max_overcut_mm, 4) + " mm" + at_xy(s.max_overcut_x_mm, s.max_overcut_y_mm) +
+           " (tolerance " + fmt_number(s.gouge_tolerance_mm, 4) +
            " + rounding " + fmt_number(rounding_mm, 4) + ")"},
       {"no rapid through material", s.rapid_cut_cells == 0, std::to_string(s.rapid_cut_cells) + " cells"},
       // Judged along the design's normal, the direction the scallop height (the allowance) is defined in: on a
       // flank of slope a a scallop of h stands h / cos a above the design along Z.
       {"under-cut within allowance",
        s.max_undercut_normal_mm <= s.allowance_mm + v.machined.grid().cell_mm * 0.01 + 1e-6,
-       "max under-cut " + fmt_number(s.max_undercut_normal_mm, 4) + " mm along the normal (" +
-           fmt_number(s.max_undercut_mm, 4) + " along Z; allowance " + fmt_number(s.allowance_mm, 4) + "), " +
-           fmt_number(100 - s.within_allowance_normal_pct, 2) + " % of the part beyond it",
+       "max under-cut " + fmt_number(s.max_undercut_normal_mm, 4) + " mm along the normal" +
+           at_xy(s.max_undercut_normal_x_mm, s.max_undercut_normal_y_mm) + " (" + fmt_number(s.max_undercut_mm, 4) +
+           " along Z; allowance " + fmt_number(s.allowance_mm, 4) + "), " +
+           share_pct(100 - s.within_allowance_normal_pct) + " % of the part beyond it",
        false},
       {"coverage complete", s.coverage_pct >= 99.9, fmt_number(s.coverage_pct, 2) + " % of the part reached", false},
       {"no buffer overflow", t.overflows == 0, std::to_string(t.overflows) + " overflows"},

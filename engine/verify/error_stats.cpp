@@ -27,6 +27,14 @@ double p99(std::vector<double>& values) {
   return values[rank];
 }
 
+// The centre of cell `k` (left NaN for k = the cell count: no such cell).
+void locate_cell(const ZMapGrid& grid, std::size_t k, double* x_mm, double* y_mm) {
+  if (k >= grid.cell_count()) return;
+  const auto columns = static_cast<std::size_t>(grid.cells_x);
+  *x_mm = grid.x_mm(static_cast<int>(k % columns));
+  *y_mm = grid.y_mm(static_cast<int>(k / columns));
+}
+
 }  // namespace
 
 ErrorStats error_stats(const ZMap& machined, const std::vector<double>& error_mm, double allowance_mm,
@@ -39,6 +47,7 @@ ErrorStats error_stats(const ZMap& machined, const std::vector<double>& error_mm
   undercut_normal.reserve(error_mm.size());
   std::size_t within = 0, under = 0, gouge = 0, within_normal = 0;
   double sum = 0;
+  std::size_t worst_under = error_mm.size(), worst_over = error_mm.size();
   const auto& heights = machined.heights_mm();
   for (std::size_t k = 0; k < error_mm.size(); ++k) {
     const double e = error_mm[k];
@@ -54,13 +63,19 @@ ErrorStats error_stats(const ZMap& machined, const std::vector<double>& error_mm
     }
     const double u = std::max(0.0, e);
     s.max_undercut_mm = std::max(s.max_undercut_mm, u);
-    s.max_overcut_mm = std::max(s.max_overcut_mm, -e);
+    if (-e > s.max_overcut_mm) {
+      s.max_overcut_mm = -e;
+      worst_over = k;
+    }
     sum += u;
     undercut.push_back(u);
     // Along the normal: a cell without a normal (none given, or a vertical triangle) keeps its vertical error.
     const double nz = top_normal_z != nullptr && std::isfinite((*top_normal_z)[k]) ? (*top_normal_z)[k] : 1.0;
     const double un = u * nz;
-    s.max_undercut_normal_mm = std::max(s.max_undercut_normal_mm, un);
+    if (un > s.max_undercut_normal_mm) {
+      s.max_undercut_normal_mm = un;
+      worst_under = k;
+    }
     undercut_normal.push_back(un);
     if (classify_error(e < 0 ? e : un, allowance_mm, gouge_tolerance_mm) == CellVerdict::Within) ++within_normal;
   }
@@ -74,6 +89,8 @@ ErrorStats error_stats(const ZMap& machined, const std::vector<double>& error_mm
   s.undercut_pct = 100.0 * under / n;
   s.gouge_pct = 100.0 * gouge / n;
   s.coverage_pct = 100.0 * s.reached_cells / n;
+  locate_cell(machined.grid(), worst_under, &s.max_undercut_normal_x_mm, &s.max_undercut_normal_y_mm);
+  locate_cell(machined.grid(), worst_over, &s.max_overcut_x_mm, &s.max_overcut_y_mm);
   return s;
 }
 

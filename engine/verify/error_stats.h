@@ -8,6 +8,7 @@
 // `gouge_tolerance_mm` absorbs only the program's coordinate rounding (0.001 mm words), not machining error.
 // Cells outside the design (NaN design height) do not count; cells never reached stay at the stock top and
 // count as under-cut and against coverage.
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -38,6 +39,10 @@ struct ErrorStats {
   double within_allowance_pct = 0, undercut_pct = 0, gouge_pct = 0;
   double coverage_pct = 0;      // part cells the cutter reached (went below the stock top)
   std::size_t part_cells = 0, reached_cells = 0, rapid_cut_cells = 0;
+  // Where the worst cells are (cell centre X, Y; NaN when there is no under-cut / over-cut): a machinist
+  // inspects or re-cuts there.
+  double max_undercut_normal_x_mm = std::nan(""), max_undercut_normal_y_mm = std::nan("");
+  double max_overcut_x_mm = std::nan(""), max_overcut_y_mm = std::nan("");
 };
 
 /// The error field (machined - design; NaN outside the design), same indexing as the grid.

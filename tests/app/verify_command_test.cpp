@@ -85,6 +85,10 @@ TEST(VerifyCommand, ParallelPassesOnAPlaneReportTheirScallopAndConsistentFields)
   EXPECT_EQ(j["grid_mm"].get<double>(), 0.02);
   EXPECT_EQ(j["rapid_cut_cells"].get<int>(), 0);
   EXPECT_EQ(j["source"], "gcode");
+  // The worst cell is on a cusp: midway between two passes 1.2 mm apart, within a cell.
+  ASSERT_TRUE(j["max_undercut_normal_at_mm"].is_array()) << j.dump();
+  const double worst_y_mm = j["max_undercut_normal_at_mm"][1].get<double>();
+  EXPECT_NEAR(std::fmod(worst_y_mm + 20, 1.2), 0.6, 0.02 + 1e-9) << worst_y_mm;
 }
 
 TEST(VerifyCommand, APngOfTheLayoutSizeIsWrittenAndDecodes) {
@@ -116,6 +120,11 @@ TEST(VerifyCommand, ARapidThroughThePartIsReportedAsGouge) {
   }
   EXPECT_GT(magenta, 500);  // the crash is drawn (the legend swatch alone is 18 x 18 = 324)
   EXPECT_NEAR(j["max_overcut_mm"].get<double>(), 0.5, 0.001);
+  // The deepest cell is under the tip of the rapid along X0 from Y0 to Y10.
+  ASSERT_TRUE(j["max_overcut_at_mm"].is_array()) << j.dump();
+  EXPECT_LE(std::abs(j["max_overcut_at_mm"][0].get<double>()), 0.1);
+  EXPECT_GE(j["max_overcut_at_mm"][1].get<double>(), -0.1);
+  EXPECT_LE(j["max_overcut_at_mm"][1].get<double>(), 10.1);
   EXPECT_GT(j["rapid_cut_cells"].get<int>(), 100);
   EXPECT_GT(j["gouge_pct"].get<double>(), 0);
   EXPECT_NE(r.err.find("rapid"), std::string::npos) << r.err;

@@ -64,6 +64,38 @@ TEST(ErrorStatsTest, UnderCutAlongTheNormalIsTheVerticalErrorTimesTheCosineOfThe
   EXPECT_NEAR(vertical.within_allowance_normal_pct, vertical.within_allowance_pct, 1e-12);
 }
 
+TEST(ErrorStatsTest, NamesTheCentresOfTheWorstUnderCutAndOverCutCells) {
+  // 8 x 6 cells of 0.5 mm from (-2, 1): all 0.01 above the design; cell (5, 2) 0.03 above it on a flank of
+  // cos 0.5 (0.015 along the normal) and cell (3, 4) 0.02 above it flat: the normal measure picks (3, 4).
+  // Cell (1, 3) gouged 0.004, cell (6, 0) 0.003.
+  const ZMapGrid grid = ZMapGrid::covering(-2, 2, 1, 4, 0.5);
+  ASSERT_EQ(grid.cells_x, 8);
+  const std::vector<double> design(grid.cell_count(), 0.0);
+  std::vector<float> normal_z(grid.cell_count(), 1.0f);
+  normal_z[grid.index(5, 2)] = 0.5f;
+  ZMap field(grid, 1.0);
+  for (int j = 0; j < grid.cells_y; ++j) {
+    for (int i = 0; i < grid.cells_x; ++i) {
+      const double z = i == 5 && j == 2 ? 0.03 : i == 3 && j == 4 ? 0.02 : i == 1 && j == 3 ? -0.004
+                       : i == 6 && j == 0 ? -0.003 : 0.01;
+      field.lower(grid.index(i, j), z, false);
+    }
+  }
+  const ErrorStats s = error_stats(field, error_field(field, design), 0.05, 0.002, &normal_z);
+  EXPECT_NEAR(s.max_undercut_normal_mm, 0.02, 1e-12);
+  EXPECT_NEAR(s.max_undercut_normal_x_mm, -2 + 3.5 * 0.5, 1e-12);
+  EXPECT_NEAR(s.max_undercut_normal_y_mm, 1 + 4.5 * 0.5, 1e-12);
+  EXPECT_NEAR(s.max_overcut_mm, 0.004, 1e-12);
+  EXPECT_NEAR(s.max_overcut_x_mm, -2 + 1.5 * 0.5, 1e-12);
+  EXPECT_NEAR(s.max_overcut_y_mm, 1 + 3.5 * 0.5, 1e-12);
+
+  ZMap clean(grid, 1.0);  // exactly on the design: no worst cell to name
+  for (std::size_t k = 0; k < grid.cell_count(); ++k) clean.lower(k, 0.0, false);
+  const ErrorStats none = error_stats(clean, error_field(clean, design), 0.05, 0.002, &normal_z);
+  EXPECT_TRUE(std::isnan(none.max_undercut_normal_x_mm));
+  EXPECT_TRUE(std::isnan(none.max_overcut_y_mm));
+}
+
 TEST(ErrorStatsTest, ClassifiesAtTheBoundaries) {
   EXPECT_EQ(classify_error(0.05, 0.05, 0.002), CellVerdict::Within);
   EXPECT_EQ(classify_error(0.0501, 0.05, 0.002), CellVerdict::Undercut);
