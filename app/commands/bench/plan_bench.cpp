@@ -91,7 +91,7 @@ int run_plan_bench(const PlanBenchArgs& a) {
   j["surface"] = a.surface;
   j["strategy"] = s.strategy;
   j["mode"] = s.mode;
-  j["curvature"] = s.curvature;
+  if (!s.curvature.empty()) j["curvature"] = s.curvature;  // as the plan report: spiral only
   j["triangles_in"] = loaded.report.triangles_in;
   j["radius_mm"] = a.radius_mm;
   j["scallop_mm"] = a.scallop_mm;

@@ -52,9 +52,6 @@ TEST(RunStream, CrLfLineEndsFromTheProfile) {
 }
 
 // At every baud the controller may see at most 32 bytes after it sent XOFF, counting every byte written.
-// A scheduling stall of this shared VM while an XOFF is on its way lets more bytes through than the
-// streamer would: the fewest bytes after XOFF of up to three streams are judged (a streamer that reacts late
-// fails all three), while every stream must complete without overflow or loss.
 // An attempt holds when nothing overflowed and at most 32 bytes followed any XOFF. A stall of the pty's
 // kernel worker or of the streamer on a shared VM (tens of ms seen in CI) delays one XOFF and overruns that
 // attempt, overflow included, so the best of up to three streams is judged: a streamer that writes ahead

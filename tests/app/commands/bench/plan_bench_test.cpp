@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <nlohmann/json.hpp>
 #include <string>
 
 #include "support/temp_dir.h"
@@ -32,6 +33,17 @@ TEST(PlanBench, BadStockExitsTwoWithOneLineNamingTheFlag) {
 
 TEST(PlanBench, UnknownCurvatureMeasureExitsTwoWithOneLineNamingIt) {
   expect_usage_error("--curvature gauss", "'gauss'");
+}
+
+// The curvature measure is the spiral's: the parallel line has no such key (as the plan report), the spiral
+// names the measure it was planned with.
+TEST(PlanBench, OnlyTheSpiralLineNamesItsCurvatureMeasure) {
+  const auto spiral = run_command(spiraldnc_binary() + " -q bench plan --cells 20 --curvature mean");
+  ASSERT_EQ(spiral.exit_code, 0) << spiral.err;
+  EXPECT_EQ(nlohmann::json::parse(spiral.out).value("curvature", ""), "mean") << spiral.out;
+  const auto parallel = run_command(spiraldnc_binary() + " -q bench plan --cells 20 --strategy parallel");
+  ASSERT_EQ(parallel.exit_code, 0) << parallel.err;
+  EXPECT_FALSE(nlohmann::json::parse(parallel.out).contains("curvature")) << parallel.out;
 }
 
 }  // namespace
