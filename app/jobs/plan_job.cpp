@@ -23,7 +23,7 @@ std::string number(double v) {
 
 // The checks a machinist gets as one line each before any work starts (exit 2).
 constexpr double kLargestBallRadiusMm = 100;  // as the tool profiles allow
-constexpr double kLargestStockMm = 1000;       // more is a units mistake
+constexpr double kLargestStockMm = 1000;       // more is a units mistake (also the longest link)
 
 void check_arguments(const PlanJobArgs& a, double radius_mm) {
   if (!std::isfinite(radius_mm) || radius_mm <= 0)
@@ -53,6 +53,14 @@ void check_arguments(const PlanJobArgs& a, double radius_mm) {
     throw common::InputError("--export-offset needs --strategy spiral (the parallel strategy has no offset mesh)");
   if (a.rings && (a.strategy != "spiral" || a.mode != "exact" || a.no_coarsen))
     throw common::InputError("--rings needs --strategy spiral, --mode exact and coarsening (not --no-coarsen)");
+  if (a.links != "retract" && a.links != "surface")
+    throw common::InputError("--links '" + a.links + "': expected retract or surface");
+  if (a.links == "surface" && a.strategy != "spiral")
+    throw common::InputError("--links surface needs --strategy spiral (the parallel passes are joined by rapids)");
+  if (a.link_max_mm && !(*a.link_max_mm > 0 && *a.link_max_mm <= kLargestStockMm))
+    throw common::InputError("--link-max " + number(*a.link_max_mm) + ": must be > 0 and at most " +
+                             number(kLargestStockMm) + " mm");
+  if (a.link_max_mm && a.links != "surface") throw common::InputError("--link-max needs --links surface");
   if (a.overrun_mm && a.strategy != "parallel")
     throw common::InputError("--overrun needs --strategy parallel (the spiral's first row is the offset boundary)");
 }
@@ -100,6 +108,8 @@ PlanJobResult run_plan_job(const PlanJobArgs& a) {
   request.path.feed_mm_per_min = a.feed_mm_per_min.value_or(machine.feed_mm_per_min);
   request.path.plunge_feed_mm_per_min = std::min(machine.plunge_feed_mm_per_min, request.path.feed_mm_per_min);
   request.path.resume_interval_s = a.resume_interval_s;
+  request.path.surface_links = a.links == "surface";
+  request.path.link_max_mm = a.link_max_mm.value_or(4 * radius_mm);
   request.path.gouge.tolerance_mm = machine.gouge_tolerance_mm;
   request.rapid_mm_per_min = machine.rapid_mm_per_min;
   request.parallel_spacing_mm = a.spacing_mm;
@@ -189,6 +199,12 @@ void add_plan_options(CLI::App& c, PlanJobArgs& a, bool plan_command) {
   c.add_option("--stock", args->stock_mm,
                "Stock top above the part's highest point in mm, as verify's --stock: entries rapid down to the "
                "profile's approach_clearance_mm above it and plunge from there (default: plunge from the safe Z)");
+  c.add_option("--links", args->links,
+               "Spiral corner escapes: retract (the paper: safe height and plunge) or surface (feed over the cut "
+               "surface where a short chain of cut vertices reaches the new row)");
+  c.add_option("--link-max", args->link_max_mm,
+               "With --links surface: longest link in mm (default: 4 x the radius); a link is also no longer than "
+               "the feed covers while the plunge it saves would take");
   c.add_option("--resume-every", args->resume_interval_s, "Resume marks at least every this many s of cutting");
   c.add_option("--port-profile", args->port, "Port profile NAME or PATH (line-rate warning; streaming)");
   c.add_flag("--arcs", args->arcs, "Fit G2/G3 arcs within the chord tolerance when posting");
@@ -201,7 +217,9 @@ void add_plan_options(CLI::App& c, PlanJobArgs& a, bool plan_command) {
 std::string plan_summary_line(const engine::PlanSummary& s) {
   std::ostringstream out;
   out << s.strategy << " " << s.mode << ": " << s.cl_points << " CL points, " << s.rows << " rows, " << s.retracts
-      << " retracts, " << s.corner_escapes << " corner escapes, feed " << s.feed_length_mm << " mm, "
+      << " retracts, " << s.corner_escapes << " corner escapes"
+      << (s.surface_links ? " (" + std::to_string(s.surface_links) + " linked over the surface)" : std::string())
+      << ", feed " << s.feed_length_mm << " mm, "
       << s.machining_time_s << " s machining, area left out " << s.area_left_out_mm2 << " mm2, " << s.seconds
       << " s";
   return out.str();

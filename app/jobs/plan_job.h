@@ -22,6 +22,8 @@ struct PlanJobArgs {
   double spacing_mm = 0, sampling_mm = 0, resume_interval_s = 5;
   std::optional<double> overrun_mm;   // parallel: none = the pipeline's default
   std::optional<double> stock_mm;     // stock top above the part's highest point; none = unknown
+  std::string links = "retract";      // spiral corner escapes: retract (the paper) or surface (surface_link.h)
+  std::optional<double> link_max_mm;  // longest surface link; none = 4 x the ball radius (two diameters)
   std::optional<int> baud;            // the rate the program will be streamed at (default: the port profile's)
   bool no_coarsen = false, rings = false, arcs = false;
 };

@@ -123,6 +123,23 @@ void PathWriter::feed_to_cl(const Vec3& cl_mm, std::int64_t cl_index, bool row_s
   push(m, row_start);
 }
 
+void PathWriter::link_over_surface(const std::vector<Vec3>& link_cl_mm, const std::vector<std::int64_t>& indices) {
+  for (std::size_t k = 0; k < link_cl_mm.size(); ++k) {
+    const Vec3 from = at_tip_;
+    feed_to_cl(link_cl_mm[k], indices[k], k + 1 == link_cl_mm.size());
+    stats_.surface_link_mm += distance(from, at_tip_);
+  }
+  ++stats_.surface_links;
+}
+
+double PathWriter::link_length_limit_mm(const Vec3& cl_mm) {
+  if (!started_) return 0;
+  const Vec3 tip = tip_of(cl_mm);
+  const double plunge_from_z = settings_.approach_z_mm().value_or(settings_.safe_z_mm);
+  const double plunge_mm = std::max(0.0, plunge_from_z - tip.z);
+  return std::min(settings_.link_max_mm, plunge_mm * settings_.feed_mm_per_min / settings_.plunge_feed_mm_per_min);
+}
+
 ToolPath PathWriter::finish() {
   if (started_ && at_tip_.z < settings_.safe_z_mm) push(rapid_to({at_tip_.x, at_tip_.y, settings_.safe_z_mm}), false);
   if (settings_.exact) {

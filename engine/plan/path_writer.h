@@ -13,6 +13,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "engine/plan/gouge_guard.h"
 #include "engine/plan/tip_probe.h"
@@ -32,6 +33,10 @@ struct PathSettings {
   GougeGuardOptions gouge;
   const TipProbe* probe = nullptr;      // exact mode; also checks the rapids at the safe height when given
   unsigned threads = 2;                 // workers of the exact-mode gouge guard
+  bool surface_links = false;           // spiral: corner escapes feed over the cut surface where a short chain
+                                        // of cut vertices reaches the new row (surface_link.h), else retract
+  double link_max_mm = 16;              // longest such link (CL length); also no longer than the plunge it
+                                        // saves takes at the plunge feed (link_length_limit_mm)
 
   /// Sets the stock top `stock_mm` above the part's highest point `part_top_z_mm` (verify's --stock convention)
   /// and the clearance entries keep above it.
@@ -48,6 +53,8 @@ struct PathSettings {
 
 struct PathStats {
   std::size_t retracts = 0;             // climbs to the safe height inside the job (not the final one)
+  std::size_t surface_links = 0;        // corner escapes joined over the cut surface instead (no retract)
+  double surface_link_mm = 0;           // their feed length
   std::size_t inserted_points = 0;      // exact mode: drop points added inside segments
   std::size_t lifted_points = 0;        // exact mode: CL tips raised onto the probe by more than the tolerance
   double max_gouge_found_mm = 0;        // deepest chord dip found before refinement
@@ -65,6 +72,12 @@ class PathWriter {
   void retract_and_reenter(const Vec3& cl_mm, std::int64_t cl_index);
   /// One cutting step to `cl_mm`; `row_start` marks a resume point.
   void feed_to_cl(const Vec3& cl_mm, std::int64_t cl_index, bool row_start);
+  /// Feeds along `link_cl_mm` (CL points of cut vertices, `indices` parallel; the last is the new row's start,
+  /// marked for resume) instead of a retract: counts one surface link.
+  void link_over_surface(const std::vector<Vec3>& link_cl_mm, const std::vector<std::int64_t>& indices);
+  /// The longest surface link worth taking to the row start `cl_mm` from the current point: settings'
+  /// link_max_mm, and no longer than the feed covers in the time the plunge to it takes (0 before the start).
+  double link_length_limit_mm(const Vec3& cl_mm);
   /// Final retract to the safe height; returns the finished path.
   ToolPath finish();
 

@@ -35,6 +35,8 @@ void add_totals(PlanSummary& s, const ToolPath& path, const PathStats& stats, do
   s.machining_time_s = t.machining_time_s;
   s.resume_points = t.resume_points;
   s.retracts = stats.retracts;
+  s.surface_links = stats.surface_links;
+  s.surface_link_mm = stats.surface_link_mm;
   s.inserted_points = stats.inserted_points;
   s.max_gouge_found_mm = stats.max_gouge_found_mm;
 }

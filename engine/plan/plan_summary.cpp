@@ -23,6 +23,8 @@ std::string plan_summary_json(const PlanSummary& s) {
   j["rows"] = s.rows;
   j["retracts"] = s.retracts;
   j["corner_escapes"] = s.corner_escapes;
+  j["surface_links"] = s.surface_links;
+  j["surface_link_mm"] = s.surface_link_mm;
   j["areas"] = s.areas;
   j["resume_points"] = s.resume_points;
   j["max_step_over_interval"] = s.max_step_over_interval;

@@ -23,6 +23,8 @@ struct PlanSummary {
   std::size_t inserted_points = 0;      // exact mode: drop points added inside segments
   double feed_length_mm = 0, rapid_length_mm = 0;
   std::size_t rows = 0, retracts = 0, corner_escapes = 0, areas = 0, resume_points = 0;
+  std::size_t surface_links = 0;        // spiral with surface links: corner escapes fed over the cut surface
+  double surface_link_mm = 0;           // their feed length (part of feed_length_mm)
   double max_step_over_interval = 0;    // spiral: contact distance of a step / smaller interval of its ends
   std::size_t contact_jump_steps = 0;   // steps left out of that maximum: CL step below the floor of
                                         // triangle_list.h (the ball bridges a concave corner; flagged there)

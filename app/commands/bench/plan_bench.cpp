@@ -28,7 +28,7 @@ struct PlanBenchArgs {
   std::string surface = "dome", strategy = "spiral", mode = "exact", curvature = "principal", keep_dir;
   int cells = 707;  // 2 * 707^2 = 999,698 triangles
   double radius_mm = 4, scallop_mm = 0.05;
-  bool rings = false;
+  bool rings = false, surface_links = false;
   std::optional<double> stock_mm;  // as plan --stock: entries plunge from the approach height above it
 };
 
@@ -70,6 +70,8 @@ int run_plan_bench(const PlanBenchArgs& a) {
     if (!(*a.stock_mm >= 0)) throw common::InputError("--stock must be >= 0 mm above the part");
     request.path.set_stock(loaded.report.bbox_max_mm.z, *a.stock_mm, machine.approach_clearance_mm);
   }
+  request.path.surface_links = a.surface_links;
+  request.path.link_max_mm = 4 * a.radius_mm;  // plan's default
   request.path.feed_mm_per_min = machine.feed_mm_per_min;
   request.path.plunge_feed_mm_per_min = machine.plunge_feed_mm_per_min;
   request.path.gouge.tolerance_mm = machine.gouge_tolerance_mm;
@@ -101,6 +103,8 @@ int run_plan_bench(const PlanBenchArgs& a) {
   j["rows"] = s.rows;
   j["retracts"] = s.retracts;
   j["corner_escapes"] = s.corner_escapes;
+  j["surface_links"] = s.surface_links;
+  j["surface_link_mm"] = s.surface_link_mm;
   j["feed_length_mm"] = s.feed_length_mm;
   j["area_over_interval_mm"] = area_over_l;
   j["feed_over_area_per_interval"] = s.feed_length_mm / area_over_l;
@@ -133,6 +137,7 @@ void add_plan_bench(CLI::App& bench, CommandTable& table) {
   c->add_option("--mode", args->mode, "exact or paper");
   c->add_option("--curvature", args->curvature, "principal or mean (plan --curvature)");
   c->add_flag("--rings", args->rings, "Rows on rings from the boundary (plan --rings)");
+  c->add_flag("--surface-links", args->surface_links, "Corner escapes linked over the cut surface (plan --links surface)");
   c->add_option("--keep", args->keep_dir, "Keep the STL and the program in this folder");
   c->add_option("--stock", args->stock_mm, "Stock top above the part in mm (plan --stock); none: plunge from safe Z");
   table.push_back({c, [args]() { return run_plan_bench(*args); }});

@@ -76,7 +76,7 @@ TEST(PlanJob, NonStandardBaudIsInputError) {
 }
 
 // Each bad use of --rings and --overrun is refused with one line naming the flag, before anything is written.
-TEST(PlanJob, RingsAndOverrunOutsideTheirStrategyOrRangeAreInputErrors) {
+TEST(PlanJob, RingsOverrunAndLinksOutsideTheirStrategyOrRangeAreInputErrors) {
   test_support::TempDir dir;
   struct Case {
     const char* what;
@@ -90,6 +90,11 @@ TEST(PlanJob, RingsAndOverrunOutsideTheirStrategyOrRangeAreInputErrors) {
       {"overrun with spiral", [](app::PlanJobArgs& a) { a.overrun_mm = 1.0; }, "--overrun needs"},
       {"negative overrun", [](app::PlanJobArgs& a) { a.strategy = "parallel", a.overrun_mm = -1.0; }, "--overrun -1 mm"},
       {"overrun at r", [](app::PlanJobArgs& a) { a.strategy = "parallel", a.overrun_mm = 3.0; }, "--overrun 3 mm"},
+      {"unknown link style", [](app::PlanJobArgs& a) { a.links = "hop"; }, "--links 'hop'"},
+      {"surface links with parallel", [](app::PlanJobArgs& a) { a.links = "surface", a.strategy = "parallel"; },
+       "--links surface needs"},
+      {"zero link length", [](app::PlanJobArgs& a) { a.links = "surface", a.link_max_mm = 0.0; }, "--link-max 0"},
+      {"link length without links", [](app::PlanJobArgs& a) { a.link_max_mm = 8.0; }, "--link-max needs"},
       {"NaN overrun",
        [](app::PlanJobArgs& a) { a.strategy = "parallel", a.overrun_mm = std::numeric_limits<double>::quiet_NaN(); },
        "--overrun nan mm"},
@@ -157,6 +162,39 @@ TEST(PlanJob, StockTopLetsEntriesRapidDownToTheApproachHeight) {
   EXPECT_EQ(as_planned.stats.rapid_cut_cells, 0u);
   EXPECT_LE(as_planned.stats.max_overcut_mm, as_planned.stats.gouge_tolerance_mm);
   EXPECT_GT(verify_written(known, 2.0).stats.rapid_cut_cells, 0u) << "the rapids stop 1 mm above the 0.5 mm stock";
+}
+
+// The bundled sample traps its Former Point 53 times; with surface links most of those corner escapes feed over
+// the cut surface instead of retracting: fewer retracts, less cutting and machining time, and the part comes out
+// the same (no gouge, no rapid through the stock, no more material left).
+TEST(PlanJob, SurfaceLinksReplaceMostRetractsOfTheSampleWithoutChangingTheCut) {
+  test_support::TempDir dir;
+  auto sample_job = [&](const std::string& links) {
+    app::PlanJobArgs a;
+    a.mesh = std::string(SPIRALDNC_SOURCE_DIR) + "/data/sample-part.stl";
+    a.output = (dir.path() / (links + ".mpf")).string();
+    a.radius_mm = 4;
+    a.scallop_mm = 0.05;
+    a.port = "802d-115200";
+    a.links = links;
+    return a;
+  };
+  const app::PlanJobArgs retract_args = sample_job("retract"), link_args = sample_job("surface");
+  const engine::PlanSummary retract = app::run_plan_job(retract_args).summary;
+  const engine::PlanSummary linked = app::run_plan_job(link_args).summary;
+  EXPECT_EQ(retract.surface_links, 0u);
+  EXPECT_EQ(linked.corner_escapes, retract.corner_escapes);  // the same rows
+  EXPECT_GE(linked.surface_links, retract.corner_escapes / 2);
+  EXPECT_EQ(linked.retracts + linked.surface_links, retract.retracts);
+  EXPECT_LT(linked.feed_length_mm, retract.feed_length_mm);
+  EXPECT_LT(linked.machining_time_s, 0.8 * retract.machining_time_s);
+  EXPECT_LE(linked.surface_link_mm, 16.0 * linked.surface_links);  // 4 x the radius each at most
+
+  const engine::VerifyResult before = verify_written(retract_args, 0.5), after = verify_written(link_args, 0.5);
+  EXPECT_EQ(after.stats.rapid_cut_cells, 0u);
+  EXPECT_LE(after.stats.max_overcut_mm, after.stats.gouge_tolerance_mm);
+  EXPECT_LE(after.stats.max_undercut_normal_mm, before.stats.max_undercut_normal_mm + 1e-9);
+  EXPECT_EQ(after.stats.coverage_pct, 100.0);
 }
 
 // A stock top that is negative, not a number, or leaves no room below the safe height is refused in one line.

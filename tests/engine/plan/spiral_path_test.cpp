@@ -115,6 +115,47 @@ TEST(SpiralPath, CornerEscapeRetractsToSafeHeightAndReenters) {
   EXPECT_EQ(seen, out.stats.retracts);
 }
 
+// With surface links the same corner escapes feed over cut vertices where a chain of them is short enough:
+// fewer retracts, the rows unchanged (every vertex first reached in the plan's order), every step an edge.
+// The escapes of this H-shaped part start 17-21 mm from where they are trapped: a 40 mm limit links some of
+// them (the plunge from Z10 at a fifth of the feed allows 50 mm), 16 mm none.
+TEST(SpiralPath, SurfaceLinksJoinCornerEscapesOverCutVerticesInsteadOfRetracting) {
+  World w(20, [](double x, double y) { return std::abs(x) > 8 || std::abs(y) < 2.1; });
+  const auto rows = engine::plan_spiral_rows(*w.graph);
+  ASSERT_GE(rows.corner_escapes, 1u);
+  w.settings.surface_links = true;
+  w.settings.link_max_mm = 16;
+  EXPECT_EQ(engine::spiral_tool_path(*w.graph, rows, w.settings).stats.surface_links, 0u);
+  w.settings.link_max_mm = 40;
+  const auto out = engine::spiral_tool_path(*w.graph, rows, w.settings);
+  EXPECT_GE(out.stats.surface_links, 1u);
+  EXPECT_EQ(out.stats.retracts + out.stats.surface_links, rows.corner_escapes + rows.areas - 1);
+  EXPECT_GT(out.stats.surface_link_mm, 16.0);
+  EXPECT_LE(out.stats.surface_link_mm, 40.0 * out.stats.surface_links + 1e-9);
+
+  std::vector<engine::VertexId> planned_order, first_visits;
+  for (const auto& row : rows.rows) planned_order.insert(planned_order.end(), row.vertices.begin(), row.vertices.end());
+  std::vector<std::uint8_t> seen(w.graph->vertex_count(), 0);
+  std::int64_t previous = -1;
+  for (const auto& m : out.path.moves()) {
+    if (m.kind != MoveKind::Feed) {
+      previous = -1;
+      continue;
+    }
+    if (m.cl_index < 0) continue;
+    const auto v = static_cast<engine::VertexId>(m.cl_index);
+    if (!seen[v]) first_visits.push_back(v), seen[v] = 1;
+    if (previous >= 0 && m.feed_mm_per_min == w.settings.feed_mm_per_min) {
+      ASSERT_TRUE(w.graph->adjacent(static_cast<engine::VertexId>(previous), v));
+    }
+    previous = m.cl_index;
+  }
+  EXPECT_EQ(first_visits, planned_order) << "a link reached a vertex before its row";
+
+  w.settings.surface_links = false;  // the paper's corner escape: every one retracts
+  EXPECT_EQ(engine::spiral_tool_path(*w.graph, rows, w.settings).stats.surface_links, 0u);
+}
+
 TEST(SpiralPath, ResumePointsAtRowStartsAndEveryFewSeconds) {
   World w(20);
   w.settings.exact = false;
