@@ -132,11 +132,12 @@ void PathWriter::link_over_surface(const std::vector<Vec3>& link_cl_mm, const st
   ++stats_.surface_links;
 }
 
-double PathWriter::link_length_limit_mm(const Vec3& cl_mm) {
+double PathWriter::link_length_limit_mm(const Vec3& cl_mm) const {
   if (!started_) return 0;
-  const Vec3 tip = tip_of(cl_mm);
+  // The CL point's own tip height: the probe's lift (tip_of) is a few um at most and would count twice.
+  const double tip_z_mm = cl_mm.z - settings_.radius_mm;
   const double plunge_from_z = settings_.approach_z_mm().value_or(settings_.safe_z_mm);
-  const double plunge_mm = std::max(0.0, plunge_from_z - tip.z);
+  const double plunge_mm = std::max(0.0, plunge_from_z - tip_z_mm);
   return std::min(settings_.link_max_mm, plunge_mm * settings_.feed_mm_per_min / settings_.plunge_feed_mm_per_min);
 }
 

@@ -77,7 +77,7 @@ class PathWriter {
   void link_over_surface(const std::vector<Vec3>& link_cl_mm, const std::vector<std::int64_t>& indices);
   /// The longest surface link worth taking to the row start `cl_mm` from the current point: settings'
   /// link_max_mm, and no longer than the feed covers in the time the plunge to it takes (0 before the start).
-  double link_length_limit_mm(const Vec3& cl_mm);
+  double link_length_limit_mm(const Vec3& cl_mm) const;
   /// Final retract to the safe height; returns the finished path.
   ToolPath finish();
 
