@@ -9,6 +9,8 @@
 //     anywhere up to its top, so without it the plunge starts at the safe height;
 //   - exact mode: every CL tip below the probe is lifted onto it, and when the path is finished every feed
 //     segment passes the gouge guard (drop points inserted, guard_feed_moves.h, on `threads` workers);
+//   - surface links (spiral, optional): a corner escape fed along cut CL points at the cutting feed, its end
+//     (the new row start) a resume point;
 //   - resume marks at every row start and after at most `resume_interval_s` of machining.
 #include <cstdint>
 #include <optional>

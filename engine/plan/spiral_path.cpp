@@ -7,8 +7,9 @@ namespace {
 
 // With surface links on: the chain over cut vertices from the current vertex to `start`, if one is short
 // enough to be worth more than the retract (PathWriter::link_length_limit_mm); empty otherwise.
-std::vector<VertexId> surface_link_to(const CLGraph& graph, const std::vector<std::uint8_t>& cut, const PathWriter& writer,
-                                      std::int64_t at, VertexId start, const PathSettings& settings) {
+std::vector<VertexId> surface_link_to(const CLGraph& graph, const std::vector<std::uint8_t>& cut,
+                                      const PathWriter& writer, std::int64_t at, VertexId start,
+                                      const PathSettings& settings) {
   if (!settings.surface_links || at < 0) return {};
   const double limit_mm = writer.link_length_limit_mm(graph.cl_mm(start));
   return find_surface_link(graph, cut, static_cast<VertexId>(at), start, limit_mm);

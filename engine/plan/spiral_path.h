@@ -1,7 +1,8 @@
 #pragma once
 // The spiral's rows as tool-tip moves: the first row enters from the safe height, edge-step rows continue
-// cutting, corner-escape and new-area rows retract and re-enter (PathWriter). Every move that ends at an offset
-// vertex carries that vertex's index in Move::cl_index.
+// cutting, corner-escape and new-area rows retract and re-enter (PathWriter); with settings.surface_links a
+// corner escape feeds over cut vertices to its row instead where a short chain reaches it (surface_link.h).
+// Every move that ends at an offset vertex carries that vertex's index in Move::cl_index.
 #include "engine/plan/cl_graph.h"
 #include "engine/plan/path_writer.h"
 #include "engine/plan/spiral_planner.h"

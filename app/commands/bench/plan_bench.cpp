@@ -137,7 +137,8 @@ void add_plan_bench(CLI::App& bench, CommandTable& table) {
   c->add_option("--mode", args->mode, "exact or paper");
   c->add_option("--curvature", args->curvature, "principal or mean (plan --curvature)");
   c->add_flag("--rings", args->rings, "Rows on rings from the boundary (plan --rings)");
-  c->add_flag("--surface-links", args->surface_links, "Corner escapes linked over the cut surface (plan --links surface)");
+  c->add_flag("--surface-links", args->surface_links,
+              "Corner escapes linked over the cut surface (plan --links surface)");
   c->add_option("--keep", args->keep_dir, "Keep the STL and the program in this folder");
   c->add_option("--stock", args->stock_mm, "Stock top above the part in mm (plan --stock); none: plunge from safe Z");
   table.push_back({c, [args]() { return run_plan_bench(*args); }});

@@ -60,7 +60,8 @@ TEST(SurfaceLink, TheShortestChainOfEdgesThroughCutVerticesOnly) {
   std::fill(p.cut.begin(), p.cut.end(), 1);
   const bool rising = p.graph->adjacent(p.at(0, 0), p.at(1, 1));
   const VertexId start = rising ? p.at(0, 0) : p.at(4, 0), end = rising ? p.at(4, 5) : p.at(0, 5);
-  EXPECT_NEAR(p.length(start, engine::find_surface_link(*p.graph, p.cut, start, end, 20)), 4 * std::sqrt(2.0) + 1, 1e-9);
+  const auto diagonal = engine::find_surface_link(*p.graph, p.cut, start, end, 20);
+  EXPECT_NEAR(p.length(start, diagonal), 4 * std::sqrt(2.0) + 1, 1e-9);
 }
 
 TEST(SurfaceLink, NoneBeyondTheLengthLimitOrWithoutACutChain) {
