@@ -109,7 +109,7 @@ PlanJobResult run_plan_job(const PlanJobArgs& a) {
   request.path.plunge_feed_mm_per_min = std::min(machine.plunge_feed_mm_per_min, request.path.feed_mm_per_min);
   request.path.resume_interval_s = a.resume_interval_s;
   request.path.surface_links = a.links == "surface";
-  request.path.link_max_mm = a.link_max_mm.value_or(4 * radius_mm);
+  request.path.link_max_mm = a.link_max_mm;
   request.path.gouge.tolerance_mm = machine.gouge_tolerance_mm;
   request.rapid_mm_per_min = machine.rapid_mm_per_min;
   request.parallel_spacing_mm = a.spacing_mm;

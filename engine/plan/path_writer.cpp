@@ -138,7 +138,8 @@ double PathWriter::link_length_limit_mm(const Vec3& cl_mm) const {
   const double tip_z_mm = cl_mm.z - settings_.radius_mm;
   const double plunge_from_z = settings_.approach_z_mm().value_or(settings_.safe_z_mm);
   const double plunge_mm = std::max(0.0, plunge_from_z - tip_z_mm);
-  return std::min(settings_.link_max_mm, plunge_mm * settings_.feed_mm_per_min / settings_.plunge_feed_mm_per_min);
+  const double link_max_mm = settings_.link_max_mm.value_or(kDefaultLinkMaxRadii * settings_.radius_mm);
+  return std::min(link_max_mm, plunge_mm * settings_.feed_mm_per_min / settings_.plunge_feed_mm_per_min);
 }
 
 ToolPath PathWriter::finish() {

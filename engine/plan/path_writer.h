@@ -23,6 +23,9 @@
 
 namespace engine {
 
+/// A surface link's default longest length, in ball radii (two tool diameters).
+inline constexpr double kDefaultLinkMaxRadii = 4;
+
 struct PathSettings {
   double radius_mm = 4;
   double safe_z_mm = 10;                // tip height of retracts and of the rapids between rows
@@ -37,8 +40,9 @@ struct PathSettings {
   unsigned threads = 2;                 // workers of the exact-mode gouge guard
   bool surface_links = false;           // spiral: corner escapes feed over the cut surface where a short chain
                                         // of cut vertices reaches the new row (surface_link.h), else retract
-  double link_max_mm = 16;              // longest such link (CL length); also no longer than the plunge it
-                                        // saves takes at the plunge feed (link_length_limit_mm)
+  std::optional<double> link_max_mm;    // longest such link (CL length); none: kDefaultLinkMaxRadii x radius_mm.
+                                        // Also no longer than the feed covers while the plunge it saves would
+                                        // take (link_length_limit_mm)
 
   /// Sets the stock top `stock_mm` above the part's highest point `part_top_z_mm` (verify's --stock convention)
   /// and the clearance entries keep above it.

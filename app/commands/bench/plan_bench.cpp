@@ -71,7 +71,6 @@ int run_plan_bench(const PlanBenchArgs& a) {
     request.path.set_stock(loaded.report.bbox_max_mm.z, *a.stock_mm, machine.approach_clearance_mm);
   }
   request.path.surface_links = a.surface_links;
-  request.path.link_max_mm = 4 * a.radius_mm;  // plan's default
   request.path.feed_mm_per_min = machine.feed_mm_per_min;
   request.path.plunge_feed_mm_per_min = machine.plunge_feed_mm_per_min;
   request.path.gouge.tolerance_mm = machine.gouge_tolerance_mm;
