@@ -23,7 +23,8 @@ std::string number(double v) {
 
 // The checks a machinist gets as one line each before any work starts (exit 2).
 constexpr double kLargestBallRadiusMm = 100;  // as the tool profiles allow
-constexpr double kLargestStockMm = 1000;       // more is a units mistake (also the longest link)
+constexpr double kLargestStockMm = 1000;       // more is a units mistake
+constexpr double kLongestLinkMm = 1000;        // likewise
 
 void check_arguments(const PlanJobArgs& a, double radius_mm) {
   if (!std::isfinite(radius_mm) || radius_mm <= 0)
@@ -57,9 +58,9 @@ void check_arguments(const PlanJobArgs& a, double radius_mm) {
     throw common::InputError("--links '" + a.links + "': expected retract or surface");
   if (a.links == "surface" && a.strategy != "spiral")
     throw common::InputError("--links surface needs --strategy spiral (the parallel passes are joined by rapids)");
-  if (a.link_max_mm && !(*a.link_max_mm > 0 && *a.link_max_mm <= kLargestStockMm))
+  if (a.link_max_mm && !(*a.link_max_mm > 0 && *a.link_max_mm <= kLongestLinkMm))
     throw common::InputError("--link-max " + number(*a.link_max_mm) + ": must be > 0 and at most " +
-                             number(kLargestStockMm) + " mm");
+                             number(kLongestLinkMm) + " mm");
   if (a.link_max_mm && a.links != "surface") throw common::InputError("--link-max needs --links surface");
   if (a.overrun_mm && a.strategy != "parallel")
     throw common::InputError("--overrun needs --strategy parallel (the spiral's first row is the offset boundary)");
