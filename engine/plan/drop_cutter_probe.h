@@ -19,6 +19,11 @@ class DropCutterProbe : public TipProbe {
     if (!d.hit || !(d.tip_z_mm > floor_tip_z_mm)) return std::nullopt;
     return d.tip_z_mm;
   }
+  std::optional<TipDrop> drop_with_contact(double x_mm, double y_mm) const override {
+    const DropResult d = drop_cutter_.drop(x_mm, y_mm);
+    if (!d.hit) return std::nullopt;
+    return TipDrop{d.tip_z_mm, d.contact.position_mm};
+  }
   double radius_mm() const override { return drop_cutter_.radius_mm(); }
 
  private:

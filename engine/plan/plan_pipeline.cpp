@@ -6,6 +6,7 @@
 
 #include "common/error.h"
 #include "engine/geometry/drop_cutter.h"
+#include "engine/plan/contour_planner.h"
 #include "engine/plan/drop_cutter_probe.h"
 #include "engine/plan/parallel_planner.h"
 #include "engine/plan/spiral_path.h"
@@ -46,14 +47,19 @@ void add_totals(PlanSummary& s, const ToolPath& path, const PathStats& stats, do
 PlanStrategy parse_plan_strategy(const std::string& name) {
   if (name == "spiral") return PlanStrategy::spiral;
   if (name == "parallel") return PlanStrategy::parallel;
-  throw common::InputError("--strategy '" + name + "': expected spiral or parallel");
+  if (name == "contour") return PlanStrategy::contour;
+  throw common::InputError("--strategy '" + name + "': expected spiral, parallel or contour");
 }
 
 PlanResult run_plan_pipeline(const TriMesh& design_mesh, const PlanRequest& request) {
   validate_interval_inputs(request.radius_mm, request.scallop_mm);
   PlanResult result;
   PlanSummary& s = result.summary;
-  s.strategy = request.strategy == PlanStrategy::spiral ? "spiral" : "parallel";
+  s.strategy = request.strategy == PlanStrategy::spiral     ? "spiral"
+               : request.strategy == PlanStrategy::parallel ? "parallel"
+                                                            : "contour";
+  if (request.strategy == PlanStrategy::contour && request.mode != RefineMode::exact)
+    throw common::InputError("--strategy contour needs --mode exact (its rows are re-dropped onto the part)");
   s.mode = request.mode == RefineMode::exact ? "exact" : "paper";
   s.radius_mm = request.radius_mm;
   s.scallop_mm = request.scallop_mm;
@@ -117,6 +123,17 @@ PlanResult run_plan_pipeline(const TriMesh& design_mesh, const PlanRequest& requ
   s.refine_json = refine_stats_json(result.refined->stats);
   clock.lap("refine");
   if (request.stop_after_subdivide) return result;
+  if (request.strategy == PlanStrategy::contour) {
+    ContourToolPath planned = plan_contour(*result.refined, probe, request.contour, settings);
+    clock.lap("moves");
+    s.cl_points = planned.cl_points;
+    s.rows = planned.rows;
+    s.areas = 1;
+    s.max_step_over_interval = planned.max_step_over_interval;
+    add_totals(s, planned.path, planned.stats, request.rapid_mm_per_min);
+    result.path = std::move(planned.path);
+    return result;
+  }
 
   const CLGraph graph(result.refined->offset_mesh);
   const SpiralPlan rows = plan_spiral_rows(graph);

@@ -6,6 +6,7 @@
 #include <optional>
 
 #include "engine/offset/refine_offset.h"
+#include "engine/plan/contour_planner.h"
 #include "engine/plan/path_writer.h"
 #include "engine/plan/plan_summary.h"
 
@@ -13,9 +14,9 @@ namespace engine {
 
 class DropCutter;
 
-enum class PlanStrategy { spiral, parallel };
+enum class PlanStrategy { spiral, parallel, contour };
 
-/// Parses "spiral" | "parallel"; InputError naming the value otherwise.
+/// Parses "spiral" | "parallel" | "contour"; InputError naming the value otherwise.
 PlanStrategy parse_plan_strategy(const std::string& name);
 
 /// The parallel strategy's default overrun of the outline, as a fraction of the ball radius.
@@ -37,6 +38,7 @@ struct PlanRequest {
   double parallel_sampling_mm = 0;             // 0: a quarter of the spacing
   std::optional<double> parallel_overrun_mm;   // ball centre beyond the outline, 0 to kDefaultOverrunOfRadius r
                                                // (InputError otherwise); none: kDefaultOverrunOfRadius r
+  ContourOptions contour;                      // contour strategy: level spacing and coverage
   bool stop_after_subdivide = false;           // refined offset mesh only, no tool path
 };
 

@@ -4,7 +4,15 @@
 // drop-cutter). The pipeline implements it with engine::DropCutter; tests may use analytic surfaces.
 #include <optional>
 
+#include "engine/geometry/vec3.h"
+
 namespace engine {
+
+/// A drop with the point the ball touches (when the probe knows it).
+struct TipDrop {
+  double tip_z_mm = 0;
+  std::optional<Vec3> contact_mm;
+};
 
 class TipProbe {
  public:
@@ -18,6 +26,12 @@ class TipProbe {
     const auto z = tip_z_mm(x_mm, y_mm);
     if (z && *z > floor_tip_z_mm) return z;
     return std::nullopt;
+  }
+  /// The drop at (x, y) with its contact point; this default knows no contact (analytic test surfaces).
+  virtual std::optional<TipDrop> drop_with_contact(double x_mm, double y_mm) const {
+    const auto z = tip_z_mm(x_mm, y_mm);
+    if (!z) return std::nullopt;
+    return TipDrop{*z, std::nullopt};
   }
   /// Ball radius (mm) the heights are for.
   virtual double radius_mm() const = 0;
