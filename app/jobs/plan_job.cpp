@@ -50,14 +50,15 @@ void check_arguments(const PlanJobArgs& a, double radius_mm) {
     throw common::InputError("--stop-after subdivide needs --export-offset FILE.ply");
   if (a.baud && !common::is_standard_baud(*a.baud))
     throw common::InputError("--baud " + std::to_string(*a.baud) + ": not a standard rate");
-  if (!a.export_offset.empty() && a.strategy != "spiral")
-    throw common::InputError("--export-offset needs --strategy spiral (the parallel strategy has no offset mesh)");
+  if (!a.export_offset.empty() && a.strategy == "parallel")
+    throw common::InputError("--export-offset needs --strategy spiral or contour (the parallel strategy has no "
+                             "offset mesh)");
   if (a.rings && (a.strategy != "spiral" || a.mode != "exact" || a.no_coarsen))
     throw common::InputError("--rings needs --strategy spiral, --mode exact and coarsening (not --no-coarsen)");
   if (a.links != "retract" && a.links != "surface")
     throw common::InputError("--links '" + a.links + "': expected retract or surface");
   if (a.links == "surface" && a.strategy != "spiral")
-    throw common::InputError("--links surface needs --strategy spiral (the parallel passes are joined by rapids)");
+    throw common::InputError("--links surface needs --strategy spiral (only its rows end in corner escapes)");
   if (a.link_max_mm && !(*a.link_max_mm > 0 && *a.link_max_mm <= kLongestLinkMm))
     throw common::InputError("--link-max " + number(*a.link_max_mm) + ": must be > 0 and at most " +
                              number(kLongestLinkMm) + " mm");
@@ -182,7 +183,9 @@ void add_plan_options(CLI::App& c, PlanJobArgs& a, bool plan_command) {
   c.add_option("--radius", args->radius_mm, "Ball radius r in mm (default: the tool profile's)");
   auto* scallop = c.add_option("--scallop", args->scallop_mm, "Scallop height h in mm (0 < h < r)");
   if (plan_command) scallop->required();
-  c.add_option("--strategy", args->strategy, "spiral (paper Sec. 3) or parallel (drive planes, zig-zag)");
+  c.add_option("--strategy", args->strategy,
+               "spiral (paper Sec. 3), parallel (drive planes, zig-zag) or contour (rows along levels offset from "
+               "the boundary; exact mode)");
   c.add_option("--mode", args->mode, "exact (no gouge, drop-cutter checked) or paper (the seed's positions)");
   c.add_option("--interval", args->interval_model, "Path interval model: eq2 (exact), eq3 (flat), eq4");
   c.add_option("--curvature", args->curvature,
@@ -220,6 +223,9 @@ std::string plan_summary_line(const engine::PlanSummary& s) {
   out << s.strategy << " " << s.mode << ": " << s.cl_points << " CL points, " << s.rows << " rows, " << s.retracts
       << " retracts, " << s.corner_escapes << " corner escapes"
       << (s.surface_links ? " (" + std::to_string(s.surface_links) + " linked over the surface)" : std::string())
+      << (s.strategy == "contour" ? ", " + std::to_string(s.levels) + " levels, " +
+                                        std::to_string(s.coverage_spurs) + " coverage spurs"
+                                  : std::string())
       << ", feed " << s.feed_length_mm << " mm, "
       << s.machining_time_s << " s machining, area left out " << s.area_left_out_mm2 << " mm2, " << s.seconds
       << " s";

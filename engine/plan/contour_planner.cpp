@@ -171,9 +171,10 @@ std::vector<double> distance_from_level(const RefinedOffset& refined, const std:
 }
 
 std::vector<Row> level_rows(const RefinedOffset& refined, double spacing, const TipProbe& probe, double cell_mm,
-                            unsigned threads) {
+                            unsigned threads, std::size_t* areas) {
   const TriMesh& mesh = refined.offset_mesh;
   const CLGraph graph(mesh);
+  *areas = graph.area_count();
   for (const auto& loops : graph.loops_of_area())
     if (loops.empty())
       throw common::InputError("the contour strategy needs a boundary on every connected area (a closed surface "
@@ -467,7 +468,7 @@ ContourToolPath plan_contour(const RefinedOffset& refined, const TipProbe& probe
   ContourToolPath out;
   double max_interval = 0;
   for (const OffsetVertexData& d : refined.vertex_data) max_interval = std::max(max_interval, d.interval_mm);
-  std::vector<Row> rows = level_rows(refined, options.level_spacing, probe, max_interval, settings.threads);
+  std::vector<Row> rows = level_rows(refined, options.level_spacing, probe, max_interval, settings.threads, &out.areas);
   for (const Row& r : rows) out.levels = std::max<std::size_t>(out.levels, r.level + 1);
   const double limit = options.coverage_ratio * 0.5;
   SegmentBins bins = row_step_bins(rows, max_interval);

@@ -128,7 +128,9 @@ PlanResult run_plan_pipeline(const TriMesh& design_mesh, const PlanRequest& requ
     clock.lap("moves");
     s.cl_points = planned.cl_points;
     s.rows = planned.rows;
-    s.areas = 1;
+    s.levels = planned.levels;
+    s.coverage_spurs = planned.spurs;
+    s.areas = planned.areas;
     s.max_step_over_interval = planned.max_step_over_interval;
     add_totals(s, planned.path, planned.stats, request.rapid_mm_per_min);
     result.path = std::move(planned.path);

@@ -25,6 +25,10 @@ std::string plan_summary_json(const PlanSummary& s) {
   j["corner_escapes"] = s.corner_escapes;
   j["surface_links"] = s.surface_links;
   j["surface_link_mm"] = s.surface_link_mm;
+  if (s.strategy == "contour") {
+    j["levels"] = s.levels;
+    j["coverage_spurs"] = s.coverage_spurs;
+  }
   j["areas"] = s.areas;
   j["resume_points"] = s.resume_points;
   j["max_step_over_interval"] = s.max_step_over_interval;

@@ -13,7 +13,7 @@
 namespace engine {
 
 struct PlanSummary {
-  std::string strategy;                 // "spiral" | "parallel"
+  std::string strategy;                 // "spiral" | "parallel" | "contour"
   std::string mode;                     // "exact" | "paper"
   std::string curvature;                // the interval's curvature: "principal" | "mean" (spiral)
   double radius_mm = 0, scallop_mm = 0;
@@ -25,7 +25,9 @@ struct PlanSummary {
   std::size_t rows = 0, retracts = 0, corner_escapes = 0, areas = 0, resume_points = 0;
   std::size_t surface_links = 0;        // spiral with surface links: corner escapes fed over the cut surface
   double surface_link_mm = 0;           // their feed length (part of feed_length_mm)
-  double max_step_over_interval = 0;    // spiral: contact distance of a step / smaller interval of its ends
+  std::size_t levels = 0;               // contour: levels offset from the boundary (the boundary is level 0)
+  std::size_t coverage_spurs = 0;       // contour: spurs into the gaps at the levels' corners
+  double max_step_over_interval = 0;    // spiral, contour: contact distance of a step / smaller interval of its ends
   std::size_t contact_jump_steps = 0;   // steps left out of that maximum: CL step below the floor of
                                         // triangle_list.h (the ball bridges a concave corner; flagged there)
   double max_gouge_found_mm = 0;        // exact mode: deepest chord dip found (and removed)

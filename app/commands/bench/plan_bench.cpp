@@ -104,6 +104,10 @@ int run_plan_bench(const PlanBenchArgs& a) {
   j["corner_escapes"] = s.corner_escapes;
   j["surface_links"] = s.surface_links;
   j["surface_link_mm"] = s.surface_link_mm;
+  if (s.strategy == "contour") {
+    j["levels"] = s.levels;
+    j["coverage_spurs"] = s.coverage_spurs;
+  }
   j["feed_length_mm"] = s.feed_length_mm;
   j["area_over_interval_mm"] = area_over_l;
   j["feed_over_area_per_interval"] = s.feed_length_mm / area_over_l;
@@ -132,7 +136,7 @@ void add_plan_bench(CLI::App& bench, CommandTable& table) {
   c->add_option("--cells", args->cells, "Grid cells per side (triangles = 2 cells^2; 707 -> 1 million)");
   c->add_option("--radius", args->radius_mm, "Ball radius in mm");
   c->add_option("--scallop", args->scallop_mm, "Scallop height in mm");
-  c->add_option("--strategy", args->strategy, "spiral or parallel");
+  c->add_option("--strategy", args->strategy, "spiral, parallel or contour");
   c->add_option("--mode", args->mode, "exact or paper");
   c->add_option("--curvature", args->curvature, "principal or mean (plan --curvature)");
   c->add_flag("--rings", args->rings, "Rows on rings from the boundary (plan --rings)");
