@@ -68,6 +68,20 @@ TEST_F(PlanCommand, ParallelStrategy) {
   EXPECT_GT(j["rows"].get<int>(), 10);
 }
 
+TEST_F(PlanCommand, ContourStrategyReportsItsLevelsAndSpurs) {
+  const auto program = dir_.path() / "c.mpf", report = dir_.path() / "c.json";
+  const auto r = run_command(plan("-o " + program.string() + " --radius 4 --scallop 0.3 --strategy contour --report " +
+                                  report.string()));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(slurp(report));
+  EXPECT_EQ(j["strategy"], "contour");
+  EXPECT_GT(j["levels"].get<int>(), 3);
+  EXPECT_TRUE(j.contains("coverage_spurs"));
+  EXPECT_EQ(j["rows"].get<int>(), j["levels"].get<int>());  // one loop a level on the dome
+  EXPECT_LE(j["max_step_over_interval"].get<double>(), 1.0 + 1e-9);
+  EXPECT_NE(slurp(program).find("M30"), std::string::npos);
+}
+
 TEST_F(PlanCommand, StopAfterSubdivideExportsTheOffsetMesh) {
   const auto ply = dir_.path() / "offset.ply";
   const auto r = run_command(plan("--radius 4 --scallop 0.3 --stop-after subdivide --export-offset " + ply.string()));

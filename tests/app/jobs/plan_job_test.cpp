@@ -75,7 +75,7 @@ TEST(PlanJob, NonStandardBaudIsInputError) {
   EXPECT_FALSE(std::filesystem::exists(args.output)) << "nothing is planned after a bad argument";
 }
 
-// Each bad use of --rings and --overrun is refused with one line naming the flag, before anything is written.
+// Each bad use of --rings, --overrun, --links and the contour strategy is refused with one line naming the flag, before anything is written.
 TEST(PlanJob, RingsOverrunAndLinksOutsideTheirStrategyOrRangeAreInputErrors) {
   test_support::TempDir dir;
   struct Case {
@@ -93,6 +93,11 @@ TEST(PlanJob, RingsOverrunAndLinksOutsideTheirStrategyOrRangeAreInputErrors) {
       {"unknown link style", [](app::PlanJobArgs& a) { a.links = "hop"; }, "--links 'hop'"},
       {"surface links with parallel", [](app::PlanJobArgs& a) { a.links = "surface", a.strategy = "parallel"; },
        "--links surface needs"},
+      {"surface links with contour", [](app::PlanJobArgs& a) { a.links = "surface", a.strategy = "contour"; },
+       "--links surface needs"},
+      {"rings with contour", [](app::PlanJobArgs& a) { a.rings = true, a.strategy = "contour"; }, "--rings needs"},
+      {"contour in paper mode", [](app::PlanJobArgs& a) { a.strategy = "contour", a.mode = "paper"; },
+       "--strategy contour needs --mode exact"},
       {"zero link length", [](app::PlanJobArgs& a) { a.links = "surface", a.link_max_mm = 0.0; }, "--link-max 0"},
       {"link length without links", [](app::PlanJobArgs& a) { a.link_max_mm = 8.0; }, "--link-max needs"},
       {"NaN overrun",
