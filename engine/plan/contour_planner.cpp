@@ -465,6 +465,13 @@ ContourToolPath plan_contour(const RefinedOffset& refined, const TipProbe& probe
                                          options.level_spacing));
   if (!(options.coverage_ratio > 0 && options.coverage_ratio <= 1))
     throw common::InputError(fmt::format("contour coverage ratio {:g}: must lie in (0, 1]", options.coverage_ratio));
+  // Coverage is judged by contact distance, which stops measuring the scallop where the contact jumps: a
+  // hollow narrower than the ball, or edges the refinement left whole for that reason.
+  if (refined.stats.concave_flags > 0 || refined.stats.contact_jump_edges > 0)
+    throw common::InputError(fmt::format(
+        "--strategy contour: the ball cannot follow the surface ({} design vertices in a hollow narrower than the "
+        "ball, {} edges where its contact jumps), so its coverage test does not hold there: use --strategy spiral",
+        refined.stats.concave_flags, refined.stats.contact_jump_edges));
   ContourToolPath out;
   double max_interval = 0;
   for (const OffsetVertexData& d : refined.vertex_data) max_interval = std::max(max_interval, d.interval_mm);

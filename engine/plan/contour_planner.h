@@ -48,8 +48,9 @@ struct ContourToolPath {
 };
 
 /// Plans `refined` (exact CL mesh with its vertex data) along levels; `probe` re-drops the points (required).
-/// Throws InputError for options out of range, a missing probe, an area without boundary, or PathWriter's
-/// own checks (a safe height that does not clear the part).
+/// Throws InputError for options out of range, an area without boundary, a surface the ball cannot follow
+/// (concave flags or contact jumps in refined.stats: coverage by contact distance does not hold there), or
+/// PathWriter's own checks (a safe height that does not clear the part).
 ContourToolPath plan_contour(const RefinedOffset& refined, const TipProbe& probe, const ContourOptions& options,
                              const PathSettings& settings);
 

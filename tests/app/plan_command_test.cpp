@@ -113,6 +113,17 @@ TEST_F(PlanCommand, BadArgumentsExitTwoWithOneLine) {
   EXPECT_FALSE(std::filesystem::exists(dir_.path() / "x.mpf"));
 }
 
+// The bundled sample has a hollow at the foot of its boss narrower than the 4 mm ball: the contour strategy
+// judges coverage by contact distance, which does not hold where the contact jumps, so it refuses the part.
+TEST_F(PlanCommand, ContourStrategyRefusesASurfaceTheBallCannotFollow) {
+  const std::string sample = std::string(SPIRALDNC_SOURCE_DIR) + "/data/sample-part.stl";
+  const auto program = dir_.path() / "s.mpf";
+  const auto r = run_command(spiraldnc_binary() + " -q plan " + sample + " -o " + program.string() +
+                             " --radius 4 --scallop 0.05 --strategy contour");
+  expect_one_line_exit_2(r, "use --strategy spiral");
+  EXPECT_FALSE(std::filesystem::exists(program));
+}
+
 TEST_F(PlanCommand, VertexLimitOfTheProfileIsAnInputError) {
   std::string profile = slurp(std::filesystem::path(SPIRALDNC_SOURCE_DIR) / "config/machines/siemens-802d.toml");
   const auto at = profile.find("vertex_limit = ");
