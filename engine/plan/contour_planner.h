@@ -1,28 +1,33 @@
 #pragma once
-// Contour strategy (beyond the paper; `plan --strategy contour`): rows along the level curves of the distance
-// from the boundary over the refined CL mesh, spaced a fixed fraction of the interval, instead of through the
-// mesh's vertices. The paper's rows are as far apart as the mesh's triangles are high (about 0.6 L on an
-// isotropic mesh); level rows can stand 0.9 L apart, so the path is about area / (0.9 L) long.
+// Contour strategy (beyond the paper; `plan --strategy contour`): rows along levels offset from the outline
+// over the refined CL mesh, a fixed fraction of the interval apart, instead of through the mesh's vertices.
+// The paper's rows are as far apart as the mesh's triangles are high (about 0.6 L on an isotropic mesh);
+// levels stand 0.91 L apart, so the path is about area / (0.91 L) long.
 //
-//   STEP 1  field T = distance from the boundary in intervals (boundary_distance.h)
-//   STEP 2  rows: the boundary loops (the paper's first row), then the loops of T = s, 2 s, ... (level_loops.h),
-//           every point re-dropped onto the design surface
-//   STEP 3  coverage: every CL vertex and face centre must lie within coverage_ratio x L / 2 of a row (in CL
-//           and in contact distance), the farthest a point between two cuts may be for the scallop to stay
-//           within h. Where it is not (the corners of a level, where the next level is sqrt 2 s away):
+//   STEP 1  level 0 = the boundary loops (the paper's first row)
+//   STEP 2  level k + 1 = where the contact distance from level k (in intervals, signed: + on its inner side,
+//           measured at the vertices within a band around it) reaches the spacing, by marching triangles
+//           (level_loops.h); every point re-dropped onto the design (exact CL point and contact). Each level
+//           is measured from the one before as cut, so the spacing does not drift across the part.
+//   STEP 3  coverage: every point of the surface (faces sampled, finely where near the limit) must lie within
+//           coverage_ratio x L / 2 of a row in contact distance, the farthest a point between two cuts may be
+//           for the scallop to stay within h. Where a level turns a corner the next is sqrt 2 spacings away:
 //
-//              level k   *-----*-----*       a spur from the nearest row point out to the uncovered point
-//                                    |  .    and back, inserted in that row; farthest points first, each
-//              level k+1 *-----*     |   u   spur covering its neighbours
-//                              |     |
-//   STEP 4  order: levels outside in, the nearest loop of a level next; each loop is entered at its point
-//           nearest the tool and walked once round. The step to it is a feed when within one interval (in CL
-//           and contact distance), else a retract and re-entry (PathWriter).
+//              level k    *-----*-----*            a spur from the row point nearest the uncovered point u
+//                                     |  u         out towards it (ending short of it by 0.7 x the limit)
+//              level k+1  *-----*  \  |            and back; farthest points first, each spur covering
+//                               |   \ |            its neighbours
 //
-// Every step is within an interval: points along a loop lie on the edges of one face, spurs are split.
-// Exact mode only (the CL points come from the drop-cutter). Known limits: the field is first order, so
-// levels are a few percent closer or farther than s where the mesh is irregular; coverage catches the
-// farther ones. A connected area without boundary has no field and is not cut (InputError).
+//   STEP 4  order: levels outside in; each loop entered at its point nearest the tool by one feed step (within
+//           an interval in CL and contact distance), cutting on along the last loop (up to 4 intervals) where
+//           that brings the next in reach; else a retract and re-entry (PathWriter).
+//
+// Every step is within an interval: points along a loop lie on the edges of one face; spurs are split.
+// Exact mode only (every point comes from the drop-cutter). Moves carry the offset vertex nearest each point
+// as cl_index (resume bookkeeping), not a vertex the point lies at. Known limits: the margin is that of the
+// coverage ratio (5 %), so where the curvature between vertices exceeds the vertices' estimate the scallop can
+// exceed h by a few percent (docs/reference/plan.md); a surface the ball cannot follow (concave flags, contact
+// jumps) is refused, as contact distance does not measure the scallop there.
 #include <cstddef>
 
 #include "engine/offset/refine_offset.h"
@@ -39,12 +44,12 @@ struct ContourOptions {
 struct ContourToolPath {
   ToolPath path;
   PathStats stats;
-  std::size_t rows = 0;                 // loops walked (boundary loops included)
-  std::size_t levels = 0;               // highest level + 1
-  std::size_t spurs = 0;                // coverage spurs inserted
-  std::size_t areas = 0;                // connected areas of the CL mesh
-  std::size_t cl_points = 0;            // row and spur points
-  double max_step_over_interval = 0;    // contact distance of a feed step / smaller interval of its ends
+  std::size_t rows = 0;               // loops walked (boundary loops included)
+  std::size_t levels = 0;             // highest level + 1
+  std::size_t spurs = 0;              // coverage spurs inserted
+  std::size_t areas = 0;              // connected areas of the CL mesh
+  std::size_t cl_points = 0;          // row and spur points
+  double max_step_over_interval = 0;  // contact distance of a feed step / smaller interval of its ends
 };
 
 /// Plans `refined` (exact CL mesh with its vertex data) along levels; `probe` re-drops the points (required).

@@ -102,8 +102,7 @@ class LevelSlicer {
 }  // namespace
 
 std::vector<LevelLoop> extract_level_loops(const TriMesh& cl_mesh, const std::vector<OffsetVertexData>& data,
-                                           const std::vector<double>& field, double spacing,
-                                           std::uint32_t max_level) {
+                                           const std::vector<double>& field, double spacing, std::uint32_t max_level) {
   if (!(spacing > 0)) return {};
   LevelSlicer slicer(cl_mesh, data, field, spacing, max_level);
   for (const auto f : cl_mesh.faces()) slicer.slice_face(f);

@@ -33,8 +33,8 @@ struct LevelPoint {
 };
 
 struct LevelLoop {
-  std::uint32_t level = 0;          // value = level x spacing
-  std::vector<LevelPoint> points;   // closed: the last point joins the first
+  std::uint32_t level = 0;         // value = level x spacing
+  std::vector<LevelPoint> points;  // closed: the last point joins the first
 };
 
 /// Loops of `field` (one value per vertex of `cl_mesh`, `data` parallel) at the multiples 1 .. max_level of

@@ -7,9 +7,9 @@
 
 #include "common/error.h"
 #include "engine/geometry/drop_cutter.h"
+#include "engine/mesh/height_field_mesh.h"
 #include "engine/plan/drop_cutter_probe.h"
 #include "engine/plan/plan_pipeline.h"
-#include "engine/mesh/height_field_mesh.h"
 #include "engine/verify/verify_run.h"
 
 namespace {
@@ -28,7 +28,7 @@ engine::PlanRequest contour_request(double scallop_mm = kScallopMm) {
 }
 
 engine::ErrorStats cut_on_a_zmap(const engine::TriMesh& design, const engine::ToolPath& path,
-                                double scallop_mm = kScallopMm) {
+                                 double scallop_mm = kScallopMm) {
   engine::VerifyRequest v;
   v.radius_mm = kRadiusMm;
   v.allowance_mm = scallop_mm;

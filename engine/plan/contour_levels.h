@@ -1,0 +1,21 @@
+#pragma once
+// Contour strategy STEPS 1-2 (contour_planner.h): the rows. Level 0 is the boundary loops; level k + 1 is
+// where the contact distance from level k reaches the spacing on its inner side (level_loops.h), each level
+// measured from the one before as cut (re-dropped, exact contacts), so the spacing does not drift as a global
+// distance field's first-order error would (one did, by up to 8 %).
+#include <cstddef>
+#include <vector>
+
+#include "engine/offset/refine_offset.h"
+#include "engine/plan/contour_rows.h"
+#include "engine/plan/tip_probe.h"
+
+namespace engine {
+
+/// The rows of `refined` at `spacing` intervals, levels in order; points re-dropped by `probe` on `threads`
+/// workers; `cell_mm` (>= the largest interval) bins the steps. *areas gets the mesh's connected areas.
+/// InputError for an area without boundary (a closed surface).
+std::vector<ContourRow> level_rows(const RefinedOffset& refined, double spacing, const TipProbe& probe, double cell_mm,
+                                   unsigned threads, std::size_t* areas);
+
+}  // namespace engine

@@ -1,0 +1,82 @@
+#include "engine/plan/contour_rows.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace engine {
+namespace {
+
+std::uint64_t pack(long x, long y) {
+  return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(x)) << 32) | static_cast<std::uint32_t>(y);
+}
+
+double point_segment(const Vec3& p, const Vec3& a, const Vec3& b) {
+  const Vec3 ab = b - a;
+  const double len2 = ab.dot(ab);
+  const double t = len2 > 0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
+  return distance(p, a + ab * t);
+}
+
+}  // namespace
+
+void redrop(ContourPoint& p, const TipProbe& probe) {
+  const auto d = probe.drop_with_contact(p.cl.x, p.cl.y);
+  if (!d) return;
+  p.cl.z = d->tip_z_mm + probe.radius_mm();
+  if (d->contact_mm) p.contact = *d->contact_mm;
+}
+
+ContourPoint vertex_point(const RefinedOffset& refined, TriMesh::VertexHandle v) {
+  const OffsetVertexData& d = refined.vertex_data[v.idx()];
+  const auto& p = refined.offset_mesh.point(v);
+  return {{p[0], p[1], p[2]}, d.contact, d.interval_mm, v.idx()};
+}
+
+double reach(const ContourPoint& s, const ContourPoint& a, const ContourPoint& b) {
+  return point_segment(s.contact, a.contact, b.contact) / s.interval_mm;
+}
+
+long CutStepBins::key(double v) const { return static_cast<long>(std::floor(v / cell_)); }
+
+void CutStepBins::add(const Step& s) {
+  const auto id = static_cast<std::uint32_t>(steps_.size());
+  steps_.push_back(s);
+  const long x0 = key(std::min(s.a.cl.x, s.b.cl.x)), x1 = key(std::max(s.a.cl.x, s.b.cl.x));
+  const long y0 = key(std::min(s.a.cl.y, s.b.cl.y)), y1 = key(std::max(s.a.cl.y, s.b.cl.y));
+  for (long x = x0; x <= x1; ++x)
+    for (long y = y0; y <= y1; ++y) bins_[pack(x, y)].push_back(id);
+}
+
+// Calls visit(step) for the steps binned within `rings` cells of p until it returns false.
+template <class Visit>
+void CutStepBins::for_each_near(const ContourPoint& p, long rings, Visit&& visit) const {
+  const long cx = key(p.cl.x), cy = key(p.cl.y);
+  for (long x = cx - rings; x <= cx + rings; ++x)
+    for (long y = cy - rings; y <= cy + rings; ++y) {
+      const auto it = bins_.find(pack(x, y));
+      if (it == bins_.end()) continue;
+      for (const std::uint32_t id : it->second)
+        if (!visit(steps_[id])) return;
+    }
+}
+
+bool CutStepBins::any_within(const ContourPoint& p, double limit, long rings) const {
+  bool found = false;
+  for_each_near(p, rings, [&](const Step& s) {
+    found = reach(p, s.a, s.b) <= limit;
+    return !found;
+  });
+  return found;
+}
+
+std::pair<double, const CutStepBins::Step*> CutStepBins::nearest(const ContourPoint& p, long rings) const {
+  std::pair<double, const Step*> best{std::numeric_limits<double>::infinity(), nullptr};
+  for_each_near(p, rings, [&](const Step& s) {
+    const double r = reach(p, s.a, s.b);
+    if (r < best.first) best = {r, &s};
+    return true;
+  });
+  return best;
+}
+
+}  // namespace engine

@@ -1,0 +1,83 @@
+#pragma once
+// The contour strategy's shared pieces (contour_planner.h): the points and rows it cuts, the re-drop onto the
+// design, and the cut steps binned in XY for its distance questions. Internal to engine/plan.
+#include <cstdint>
+#include <limits>
+#include <thread>
+#include <unordered_map>
+#include <utility>
+#include <vector>
+
+#include "engine/geometry/vec3.h"
+#include "engine/mesh/tri_mesh.h"
+#include "engine/offset/refine_offset.h"
+#include "engine/plan/tip_probe.h"
+
+namespace engine {
+
+/// A point the tool passes: a row point or a spur's end, with its contact and required interval.
+struct ContourPoint {
+  Vec3 cl;
+  Vec3 contact;
+  double interval_mm = 0;
+  std::int64_t vertex = -1;  // offset vertex it lies at or nearest to (resume bookkeeping)
+};
+
+/// One closed loop of a level, and the coverage spurs visited out and back after each of its points.
+struct ContourRow {
+  std::uint32_t level = 0;
+  std::vector<ContourPoint> points;
+  std::vector<std::vector<ContourPoint>> spurs;  // parallel to points
+};
+
+/// Moves `p` onto the exact CL surface at its (x, y), with its exact contact where the probe knows it.
+void redrop(ContourPoint& p, const TipProbe& probe);
+
+/// The offset vertex `v` as a point (its CL point, contact and interval).
+ContourPoint vertex_point(const RefinedOffset& refined, TriMesh::VertexHandle v);
+
+/// Contact distance of `s` from the step a-b, in s's intervals.
+double reach(const ContourPoint& s, const ContourPoint& a, const ContourPoint& b);
+
+/// Runs body(i, worker) for i in [0, n) on `threads` workers (interleaved chunks); body must be thread-safe.
+template <class Body>
+void parallel_for(std::size_t n, unsigned threads, Body&& body) {
+  constexpr std::size_t kChunk = 256;
+  threads = std::max(1u, threads);
+  auto work = [&](unsigned worker) {
+    for (std::size_t first = worker * kChunk; first < n; first += static_cast<std::size_t>(threads) * kChunk)
+      for (std::size_t i = first; i < std::min(n, first + kChunk); ++i) body(i, worker);
+  };
+  std::vector<std::thread> pool;
+  for (unsigned w = 1; w < threads; ++w) pool.emplace_back(work, w);
+  work(0);
+  for (auto& t : pool) t.join();
+}
+
+/// Cut steps (row steps and spurs) binned by the XY of their CL points, cells of `cell_mm`: a query `rings`
+/// cells around a point sees every step within rings x cell_mm of it in XY.
+class CutStepBins {
+ public:
+  struct Step {
+    ContourPoint a, b;
+    std::uint32_t row;
+    std::uint32_t anchor;  // row step: its first point; spur: the row point it starts at
+    bool spur = false;
+  };
+  explicit CutStepBins(double cell_mm) : cell_(cell_mm) {}
+  void add(const Step& s);
+  /// True when a step within `rings` cells of `p` has a reach up to `limit` (stops at the first).
+  bool any_within(const ContourPoint& p, double limit, long rings) const;
+  /// The nearest step within `rings` cells of `p` and its reach; {inf, nullptr} when none.
+  std::pair<double, const Step*> nearest(const ContourPoint& p, long rings) const;
+
+ private:
+  template <class Visit>
+  void for_each_near(const ContourPoint& p, long rings, Visit&& visit) const;
+  long key(double v) const;
+  double cell_;
+  std::vector<Step> steps_;
+  std::unordered_map<std::uint64_t, std::vector<std::uint32_t>> bins_;
+};
+
+}  // namespace engine

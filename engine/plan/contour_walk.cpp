@@ -1,0 +1,168 @@
+#include "engine/plan/contour_walk.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace engine {
+namespace {
+
+constexpr double kOverrunIntervals = 4;  // the longest re-cut along a row to reach the next one
+
+std::size_t nearest_point(const ContourRow& row, const Vec3& from) {
+  std::size_t best = 0;
+  double best_d = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < row.points.size(); ++i) {
+    const double d = distance(row.points[i].cl, from);
+    if (d < best_d) best_d = d, best = i;
+  }
+  return best;
+}
+
+class ContourWriter {
+ public:
+  ContourWriter(const PathSettings& settings, const TipProbe& probe, ContourToolPath& out)
+      : writer_(settings), probe_(probe), out_(out) {}
+
+  void walk(const ContourRow& row, std::size_t start) {
+    const std::size_t n = row.points.size();
+    enter(row.points[start]);
+    visit_spurs(row, start);
+    for (std::size_t s = 1; s <= n; ++s) {
+      const std::size_t i = (start + s) % n;
+      feed(row.points[i], false);
+      if (s < n) visit_spurs(row, i);
+    }
+    last_row_ = &row;
+    last_index_ = start;
+    ++out_.rows;
+  }
+  /// Where `next` is entered: its point nearest the tool when one feed step away; else the tool first goes on
+  /// along the row just cut (cutting it again) for at most kOverrunIntervals until such a point comes in reach.
+  std::size_t entry_into(const ContourRow& next) {
+    std::size_t s = nearest_point(next, at_.cl);
+    if (!last_row_ || within_step(at_, next.points[s])) return s;
+    const std::size_t n = last_row_->points.size();
+    double run = 0;
+    ContourPoint from = at_;
+    for (std::size_t k = 1; k < n && run <= kOverrunIntervals * at_.interval_mm; ++k) {
+      const ContourPoint& q = last_row_->points[(last_index_ + k) % n];
+      run += distance(from.cl, q.cl);
+      from = q;
+      const std::size_t t = nearest_point(next, q.cl);
+      if (!within_step(q, next.points[t])) continue;
+      for (std::size_t j = 1; j <= k; ++j) feed(last_row_->points[(last_index_ + j) % n], false);
+      return t;
+    }
+    return s;
+  }
+  bool started() const { return writer_.started(); }
+  const ContourPoint& at() const { return at_; }
+  ToolPath finish() {
+    ToolPath path = writer_.finish();
+    out_.stats = writer_.stats();
+    return path;
+  }
+
+ private:
+  void enter(const ContourPoint& p) {
+    if (!writer_.started()) {
+      writer_.enter_from_safe_height(p.cl, p.vertex);
+    } else if (within_step(at_, p)) {
+      feed(p, true);
+      return;
+    } else {
+      writer_.retract_and_reenter(p.cl, p.vertex);
+    }
+    at_ = p;
+    ++out_.cl_points;
+  }
+  void visit_spurs(const ContourRow& row, std::size_t i) {
+    for (const ContourPoint& target : row.spurs[i]) {
+      const ContourPoint home = row.points[i];
+      // Split so that no step exceeds 0.9 of the smaller interval.
+      const double len = std::max(step_over_interval(home, target), step_cl_over_interval(home, target));
+      const int parts = std::max(1, static_cast<int>(std::ceil(len / 0.9)));
+      for (int k = 1; k <= parts; ++k) feed(blend(home, target, static_cast<double>(k) / parts), false);
+      for (int k = parts - 1; k >= 0; --k) feed(blend(home, target, static_cast<double>(k) / parts), false);
+      ++out_.spurs;
+    }
+  }
+  ContourPoint blend(const ContourPoint& a, const ContourPoint& b, double t) const {
+    if (t <= 0) return a;
+    if (t >= 1) return b;
+    ContourPoint p{a.cl + (b.cl - a.cl) * t, a.contact + (b.contact - a.contact) * t,
+                   std::min(a.interval_mm, b.interval_mm), t < 0.5 ? a.vertex : b.vertex};
+    redrop(p, probe_);
+    return p;
+  }
+  static bool within_step(const ContourPoint& a, const ContourPoint& b) {
+    return step_over_interval(a, b) <= 1 && step_cl_over_interval(a, b) <= 1;
+  }
+  static double step_over_interval(const ContourPoint& a, const ContourPoint& b) {
+    return distance(a.contact, b.contact) / std::min(a.interval_mm, b.interval_mm);
+  }
+  static double step_cl_over_interval(const ContourPoint& a, const ContourPoint& b) {
+    return distance(a.cl, b.cl) / std::min(a.interval_mm, b.interval_mm);
+  }
+  void feed(const ContourPoint& p, bool row_start) {
+    out_.max_step_over_interval = std::max(out_.max_step_over_interval, step_over_interval(at_, p));
+    writer_.feed_to_cl(p.cl, p.vertex, row_start);
+    at_ = p;
+    ++out_.cl_points;
+  }
+  PathWriter writer_;
+  const TipProbe& probe_;
+  ContourToolPath& out_;
+  ContourPoint at_;
+  const ContourRow* last_row_ = nullptr;
+  std::size_t last_index_ = 0;
+};
+
+// Rows in cutting order: the lowest level first; of the rows one feed step away the lowest level, else the
+// nearest row of the lowest level left.
+void walk_rows(const std::vector<ContourRow>& rows, ContourWriter& w) {
+  std::vector<char> done(rows.size(), 0);
+  for (std::size_t left = rows.size(); left > 0; --left) {
+    std::size_t pick = rows.size(), pick_start = 0;
+    if (w.started()) {
+      double best = std::numeric_limits<double>::infinity();
+      std::uint32_t best_level = std::numeric_limits<std::uint32_t>::max();
+      for (std::size_t r = 0; r < rows.size(); ++r) {
+        if (done[r]) continue;
+        const std::size_t s = nearest_point(rows[r], w.at().cl);
+        const ContourPoint& p = rows[r].points[s];
+        const double d = std::max(distance(p.cl, w.at().cl), distance(p.contact, w.at().contact)) /
+                         std::min(p.interval_mm, w.at().interval_mm);
+        if (d <= 1 && (rows[r].level < best_level || (rows[r].level == best_level && d < best)))
+          best = d, best_level = rows[r].level, pick = r, pick_start = s;
+      }
+    }
+    if (pick == rows.size()) {
+      std::uint32_t low = std::numeric_limits<std::uint32_t>::max();
+      for (std::size_t r = 0; r < rows.size(); ++r)
+        if (!done[r]) low = std::min(low, rows[r].level);
+      double best = std::numeric_limits<double>::infinity();
+      for (std::size_t r = 0; r < rows.size(); ++r) {
+        if (done[r] || rows[r].level != low) continue;
+        const std::size_t s = w.started() ? nearest_point(rows[r], w.at().cl) : 0;
+        const double d = w.started() ? distance(rows[r].points[s].cl, w.at().cl) : static_cast<double>(r);
+        if (d < best) best = d, pick = r, pick_start = s;
+      }
+    }
+    done[pick] = 1;
+    if (w.started()) pick_start = w.entry_into(rows[pick]);
+    w.walk(rows[pick], pick_start);
+  }
+}
+
+}  // namespace
+
+void walk_contour_rows(const std::vector<ContourRow>& rows, const PathSettings& settings, const TipProbe& probe,
+                       ContourToolPath& out) {
+  ContourWriter writer(settings, probe, out);
+  walk_rows(rows, writer);
+  out.path = writer.finish();
+}
+
+}  // namespace engine
