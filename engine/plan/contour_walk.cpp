@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 namespace engine {
 namespace {
@@ -37,11 +38,16 @@ class ContourWriter {
     last_index_ = start;
     ++out_.rows;
   }
-  /// Where `next` is entered: its point nearest the tool when one feed step away; else the tool first goes on
-  /// along the row just cut (cutting it again) for at most kOverrunIntervals until such a point comes in reach.
-  std::size_t entry_into(const ContourRow& next) {
-    std::size_t s = nearest_point(next, at_.cl);
-    if (!last_row_ || within_step(at_, next.points[s])) return s;
+  struct Entry {
+    std::size_t overrun = 0;  // points cut again along the last row first (0: from where the tool is)
+    std::size_t start = 0;    // the point of the next row entered
+  };
+  /// How `next` is reached by one feed step: from the tool, or after cutting on along the row just cut for at
+  /// most kOverrunIntervals; none when neither reaches it.
+  std::optional<Entry> feed_entry(const ContourRow& next) const {
+    const std::size_t s = nearest_point(next, at_.cl);
+    if (within_step(at_, next.points[s])) return Entry{0, s};
+    if (!last_row_) return std::nullopt;
     const std::size_t n = last_row_->points.size();
     double run = 0;
     ContourPoint from = at_;
@@ -50,11 +56,14 @@ class ContourWriter {
       run += distance(from.cl, q.cl);
       from = q;
       const std::size_t t = nearest_point(next, q.cl);
-      if (!within_step(q, next.points[t])) continue;
-      for (std::size_t j = 1; j <= k; ++j) feed(last_row_->points[(last_index_ + j) % n], false);
-      return t;
+      if (within_step(q, next.points[t])) return Entry{k, t};
     }
-    return s;
+    return std::nullopt;
+  }
+  /// Cuts on along the last row as `e` says.
+  void overrun(const Entry& e) {
+    for (std::size_t j = 1; j <= e.overrun; ++j)
+      feed(last_row_->points[(last_index_ + j) % last_row_->points.size()], false);
   }
   bool started() const { return writer_.started(); }
   const ContourPoint& at() const { return at_; }
@@ -119,26 +128,26 @@ class ContourWriter {
   std::size_t last_index_ = 0;
 };
 
-// Rows in cutting order: the lowest level first; of the rows one feed step away the lowest level, else the
-// nearest row of the lowest level left.
+// Rows in cutting order: of the rows one feed step away (with an overrun, contour_walk.h) the lowest level,
+// then the shortest overrun; when none is, the nearest row of the lowest level left, by a retract. So an area
+// is finished before the next is entered, and a second loop of a level (around a hole) waits until the
+// first's levels run out instead of costing a retract each level.
 void walk_rows(const std::vector<ContourRow>& rows, ContourWriter& w) {
   std::vector<char> done(rows.size(), 0);
   for (std::size_t left = rows.size(); left > 0; --left) {
-    std::size_t pick = rows.size(), pick_start = 0;
-    if (w.started()) {
-      double best = std::numeric_limits<double>::infinity();
-      std::uint32_t best_level = std::numeric_limits<std::uint32_t>::max();
-      for (std::size_t r = 0; r < rows.size(); ++r) {
-        if (done[r]) continue;
-        const std::size_t s = nearest_point(rows[r], w.at().cl);
-        const ContourPoint& p = rows[r].points[s];
-        const double d = std::max(distance(p.cl, w.at().cl), distance(p.contact, w.at().contact)) /
-                         std::min(p.interval_mm, w.at().interval_mm);
-        if (d <= 1 && (rows[r].level < best_level || (rows[r].level == best_level && d < best)))
-          best = d, best_level = rows[r].level, pick = r, pick_start = s;
-      }
+    std::size_t pick = rows.size(), start = 0;
+    std::optional<ContourWriter::Entry> entry;
+    for (std::size_t r = 0; r < rows.size() && w.started(); ++r) {
+      if (done[r]) continue;
+      const auto e = w.feed_entry(rows[r]);
+      if (e && (!entry || rows[r].level < rows[pick].level ||
+                (rows[r].level == rows[pick].level && e->overrun < entry->overrun)))
+        entry = e, pick = r;
     }
-    if (pick == rows.size()) {
+    if (entry) {
+      w.overrun(*entry);
+      start = entry->start;
+    } else {
       std::uint32_t low = std::numeric_limits<std::uint32_t>::max();
       for (std::size_t r = 0; r < rows.size(); ++r)
         if (!done[r]) low = std::min(low, rows[r].level);
@@ -147,12 +156,11 @@ void walk_rows(const std::vector<ContourRow>& rows, ContourWriter& w) {
         if (done[r] || rows[r].level != low) continue;
         const std::size_t s = w.started() ? nearest_point(rows[r], w.at().cl) : 0;
         const double d = w.started() ? distance(rows[r].points[s].cl, w.at().cl) : static_cast<double>(r);
-        if (d < best) best = d, pick = r, pick_start = s;
+        if (d < best) best = d, pick = r, start = s;
       }
     }
     done[pick] = 1;
-    if (w.started()) pick_start = w.entry_into(rows[pick]);
-    w.walk(rows[pick], pick_start);
+    w.walk(rows[pick], start);
   }
 }
 
