@@ -1,14 +1,18 @@
 #include "engine/plan/contour_coverage.h"
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
+#include <unordered_map>
 
 namespace engine {
 namespace {
 
 constexpr int kCoarseSamplesPerEdge = 6;
 constexpr int kFineSamplesPerEdge = 16;
-constexpr double kFineMargin = 0.04;  // intervals below the limit at which a face is sampled finely
-constexpr double kSpurAim = 0.7;      // a spur ends this fraction of the limit short of its point
+constexpr double kFineMargin = 0.04;           // intervals below the limit at which a face is sampled finely
+constexpr double kSpurAim = 0.7;               // a spur ends this fraction of the limit short of its point
+constexpr double kAnchorSlackIntervals = 0.3;  // row points this much farther than the nearest may start a spur
 
 struct FaceCorners {
   ContourPoint corner[3];
@@ -28,6 +32,54 @@ void for_face_samples(const FaceCorners& f, int n, Visit&& visit) {
       if (!visit(p)) return;
     }
 }
+
+// The end of a spur from `from` towards `u`: kSpurAim x limit short of u, or u itself when nearer.
+ContourPoint spur_tip(const ContourPoint& from, const ContourPoint& u, double limit) {
+  const double gap = distance(from.contact, u.contact) / u.interval_mm;
+  if (!(gap > kSpurAim * limit)) return u;
+  const double t = 1 - kSpurAim * limit / gap;
+  return {from.cl + (u.cl - from.cl) * t, from.contact + (u.contact - from.contact) * t,
+          std::min(from.interval_mm, u.interval_mm), u.vertex};
+}
+
+struct SpurChoice {
+  std::uint32_t row = 0, anchor = 0;
+  ContourPoint tip;
+  std::size_t covers = 0;
+  double length = std::numeric_limits<double>::infinity();
+};
+
+// The open points binned by XY, to find those around a spur.
+class OpenPointBins {
+ public:
+  OpenPointBins(const std::vector<std::pair<double, ContourPoint>>& open, double cell_mm)
+      : open_(open), cell_(cell_mm) {
+    for (std::size_t k = 0; k < open.size(); ++k)
+      bins_[pack(key(open[k].second.cl.x), key(open[k].second.cl.y))].push_back(k);
+  }
+  // The indices within one cell around `p` that `keep` accepts.
+  template <class Keep>
+  std::vector<std::size_t> around(const ContourPoint& p, Keep&& keep) const {
+    std::vector<std::size_t> out;
+    for (long x = key(p.cl.x) - 1; x <= key(p.cl.x) + 1; ++x)
+      for (long y = key(p.cl.y) - 1; y <= key(p.cl.y) + 1; ++y) {
+        const auto it = bins_.find(pack(x, y));
+        if (it == bins_.end()) continue;
+        for (const std::size_t k : it->second)
+          if (keep(k)) out.push_back(k);
+      }
+    return out;
+  }
+
+ private:
+  long key(double v) const { return static_cast<long>(std::floor(v / cell_)); }
+  static std::uint64_t pack(long x, long y) {
+    return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(x)) << 32) | static_cast<std::uint32_t>(y);
+  }
+  const std::vector<std::pair<double, ContourPoint>>& open_;
+  double cell_;
+  std::unordered_map<std::uint64_t, std::vector<std::size_t>> bins_;
+};
 
 }  // namespace
 
@@ -79,27 +131,40 @@ std::vector<std::pair<double, ContourPoint>> uncovered_points(const RefinedOffse
 std::size_t add_coverage_spurs(std::vector<ContourRow>& rows, CutStepBins& bins,
                                const std::vector<std::pair<double, ContourPoint>>& open, double limit,
                                const TipProbe& probe) {
+  const OpenPointBins nearby(open, bins.cell_mm());
+  std::vector<char> covered(open.size(), 0);
   std::size_t spurs = 0;
-  for (const auto& entry : open) {
-    ContourPoint u = entry.second;
+  for (std::size_t k = 0; k < open.size(); ++k) {
+    if (covered[k]) continue;
+    ContourPoint u = open[k].second;
     if (bins.any_within(u, limit, 1)) continue;  // covered by a spur added since
     redrop(u, probe);                            // the interpolated contact is an estimate: judge by the exact one
-    const auto [r, seg] = bins.nearest(u, 4);
-    if (r <= limit || seg == nullptr) continue;
-    ContourRow& row = rows[seg->row];
-    std::uint32_t anchor = seg->anchor;
-    const std::uint32_t next = (anchor + 1) % static_cast<std::uint32_t>(row.points.size());
-    if (!seg->spur && distance(u.cl, row.points[next].cl) < distance(u.cl, row.points[anchor].cl)) anchor = next;
-    const ContourPoint& from = row.points[anchor];
-    const double gap = distance(from.contact, u.contact) / u.interval_mm;
-    if (gap > kSpurAim * limit) {
-      const double t = 1 - kSpurAim * limit / gap;
-      u = ContourPoint{from.cl + (u.cl - from.cl) * t, from.contact + (u.contact - from.contact) * t,
-                       std::min(from.interval_mm, u.interval_mm), u.vertex};
-      redrop(u, probe);
-    }
-    row.spurs[anchor].push_back(u);
-    bins.add({from, u, seg->row, anchor, true});
+    const double r = bins.nearest(u, 4).first;
+    if (r <= limit || !std::isfinite(r)) continue;
+    // The open points around u, and of the row points near it the one whose spur covers most of them (the
+    // corner of the inner level, for a corner gap), then the shortest.
+    const std::vector<std::size_t> around = nearby.around(u, [&](std::size_t q) { return !covered[q]; });
+    SpurChoice best;
+    bins.for_each_near(u, 4, [&](const CutStepBins::Step& s) {
+      if (s.spur) return true;
+      const ContourPoint& from = s.a;
+      if (distance(from.contact, u.contact) / u.interval_mm > r + kAnchorSlackIntervals) return true;
+      const ContourPoint tip = spur_tip(from, u, limit);
+      std::size_t covers = 0;
+      for (const std::size_t q : around) covers += reach(open[q].second, from, tip) <= limit;
+      const double length = distance(from.cl, tip.cl);
+      if (covers > best.covers || (covers == best.covers && length < best.length))
+        best = {s.row, s.anchor, tip, covers, length};
+      return true;
+    });
+    if (!std::isfinite(best.length)) continue;
+    redrop(best.tip, probe);
+    ContourRow& row = rows[best.row];
+    const ContourPoint& from = row.points[best.anchor];
+    row.spurs[best.anchor].push_back(best.tip);
+    bins.add({from, best.tip, best.row, best.anchor, true});
+    for (const std::size_t q : around)
+      if (reach(open[q].second, from, best.tip) <= limit) covered[q] = 1;
     ++spurs;
   }
   return spurs;

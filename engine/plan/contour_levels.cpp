@@ -48,10 +48,45 @@ std::vector<double> distance_from_level(const RefinedOffset& refined, const std:
   return field;
 }
 
+// Ridge levels: a part of the inner side of the last level whose farthest point lies beyond `limit` but
+// within `spacing` gets no next level, only the strip along the ridge where two fronts met. Spurs would cover
+// it along its length (about 8 x its length on the two-areas strips); one loop at half its farthest distance
+// costs about twice its length and leaves every point of it within `limit`.
+std::vector<LevelLoop> ridge_loops(const RefinedOffset& refined, const std::vector<double>& field,
+                                   const std::vector<char>& inner, double spacing, double limit) {
+  const TriMesh& mesh = refined.offset_mesh;
+  std::vector<LevelLoop> loops;
+  std::vector<char> seen(mesh.n_vertices(), 0);
+  auto inside = [&](TriMesh::VertexHandle v) { return inner[v.idx()] && field[v.idx()] > 0; };
+  for (const auto seed : mesh.vertices()) {
+    if (seen[seed.idx()] || !inside(seed)) continue;
+    // One part: the inner vertices joined to `seed`, and the farthest distance in it.
+    std::vector<TriMesh::VertexHandle> part{seed};
+    seen[seed.idx()] = 1;
+    double farthest = 0;
+    for (std::size_t q = 0; q < part.size(); ++q) {
+      farthest = std::max(farthest, field[part[q].idx()]);
+      for (const auto w : mesh.vv_range(part[q]))
+        if (!seen[w.idx()] && inside(w)) seen[w.idx()] = 1, part.push_back(w);
+    }
+    if (!(farthest > limit && farthest < spacing)) continue;
+    // The field of this part alone (its outer neighbours keep their negative values).
+    std::vector<double> own(mesh.n_vertices(), -kFar);
+    for (const auto v : part) {
+      own[v.idx()] = field[v.idx()];
+      for (const auto w : mesh.vv_range(v))
+        if (!inside(w)) own[w.idx()] = field[w.idx()];
+    }
+    for (LevelLoop& loop : extract_level_loops(mesh, refined.vertex_data, own, farthest / 2, 1))
+      loops.push_back(std::move(loop));
+  }
+  return loops;
+}
+
 }  // namespace
 
-std::vector<ContourRow> level_rows(const RefinedOffset& refined, double spacing, const TipProbe& probe, double cell_mm,
-                                   unsigned threads, std::size_t* areas) {
+std::vector<ContourRow> level_rows(const RefinedOffset& refined, double spacing, double limit, const TipProbe& probe,
+                                   double cell_mm, unsigned threads, std::size_t* areas) {
   const TriMesh& mesh = refined.offset_mesh;
   const CLGraph graph(mesh);
   *areas = graph.area_count();
@@ -71,11 +106,13 @@ std::vector<ContourRow> level_rows(const RefinedOffset& refined, double spacing,
   std::size_t first = 0;
   for (std::uint32_t level = 1; first < rows.size(); ++level) {
     const std::vector<double> field = distance_from_level(refined, rows, first, inner, cell_mm);
+    const std::vector<LevelLoop> ridges = ridge_loops(refined, field, inner, spacing, limit);
     for (const auto v : mesh.vertices())
       if (field[v.idx()] < spacing) inner[v.idx()] = 0;
     first = rows.size();
     for (const LevelLoop& loop : extract_level_loops(mesh, refined.vertex_data, field, spacing, 1))
       rows.push_back(row_of_level_loop(loop, level, probe, threads));
+    for (const LevelLoop& loop : ridges) rows.push_back(row_of_level_loop(loop, level, probe, threads));
   }
   for (ContourRow& row : rows) row.spurs.resize(row.points.size());
   return rows;

@@ -28,10 +28,10 @@ ContourToolPath plan_contour(const RefinedOffset& refined, const TipProbe& probe
   ContourToolPath out;
   double max_interval = 0;
   for (const OffsetVertexData& d : refined.vertex_data) max_interval = std::max(max_interval, d.interval_mm);
-  std::vector<ContourRow> rows =
-      level_rows(refined, options.level_spacing, probe, max_interval, settings.threads, &out.areas);
-  for (const ContourRow& r : rows) out.levels = std::max<std::size_t>(out.levels, r.level + 1);
   const double limit = options.coverage_ratio * 0.5;
+  std::vector<ContourRow> rows =
+      level_rows(refined, options.level_spacing, limit, probe, max_interval, settings.threads, &out.areas);
+  for (const ContourRow& r : rows) out.levels = std::max<std::size_t>(out.levels, r.level + 1);
   CutStepBins bins = row_step_bins(rows, max_interval);
   const auto open = uncovered_points(refined, bins, limit, settings.threads);
   add_coverage_spurs(rows, bins, open, limit, probe);

@@ -6,10 +6,6 @@
 namespace engine {
 namespace {
 
-std::uint64_t pack(long x, long y) {
-  return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(x)) << 32) | static_cast<std::uint32_t>(y);
-}
-
 double point_segment(const Vec3& p, const Vec3& a, const Vec3& b) {
   const Vec3 ab = b - a;
   const double len2 = ab.dot(ab);
@@ -45,19 +41,6 @@ void CutStepBins::add(const Step& s) {
   const long y0 = key(std::min(s.a.cl.y, s.b.cl.y)), y1 = key(std::max(s.a.cl.y, s.b.cl.y));
   for (long x = x0; x <= x1; ++x)
     for (long y = y0; y <= y1; ++y) bins_[pack(x, y)].push_back(id);
-}
-
-// Calls visit(step) for the steps binned within `rings` cells of p until it returns false.
-template <class Visit>
-void CutStepBins::for_each_near(const ContourPoint& p, long rings, Visit&& visit) const {
-  const long cx = key(p.cl.x), cy = key(p.cl.y);
-  for (long x = cx - rings; x <= cx + rings; ++x)
-    for (long y = cy - rings; y <= cy + rings; ++y) {
-      const auto it = bins_.find(pack(x, y));
-      if (it == bins_.end()) continue;
-      for (const std::uint32_t id : it->second)
-        if (!visit(steps_[id])) return;
-    }
 }
 
 bool CutStepBins::any_within(const ContourPoint& p, double limit, long rings) const {

@@ -70,10 +70,25 @@ class CutStepBins {
   bool any_within(const ContourPoint& p, double limit, long rings) const;
   /// The nearest step within `rings` cells of `p` and its reach; {inf, nullptr} when none.
   std::pair<double, const Step*> nearest(const ContourPoint& p, long rings) const;
+  /// Calls visit(step) for the steps binned within `rings` cells of `p` until it returns false (a step
+  /// crossing several cells may come more than once).
+  template <class Visit>
+  void for_each_near(const ContourPoint& p, long rings, Visit&& visit) const {
+    const long cx = key(p.cl.x), cy = key(p.cl.y);
+    for (long x = cx - rings; x <= cx + rings; ++x)
+      for (long y = cy - rings; y <= cy + rings; ++y) {
+        const auto it = bins_.find(pack(x, y));
+        if (it == bins_.end()) continue;
+        for (const std::uint32_t id : it->second)
+          if (!visit(steps_[id])) return;
+      }
+  }
+  double cell_mm() const { return cell_; }
 
  private:
-  template <class Visit>
-  void for_each_near(const ContourPoint& p, long rings, Visit&& visit) const;
+  static std::uint64_t pack(long x, long y) {
+    return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(x)) << 32) | static_cast<std::uint32_t>(y);
+  }
   long key(double v) const;
   double cell_;
   std::vector<Step> steps_;

@@ -23,7 +23,7 @@ std::size_t nearest_point(const ContourRow& row, const Vec3& from) {
 class ContourWriter {
  public:
   ContourWriter(const PathSettings& settings, const TipProbe& probe, ContourToolPath& out)
-      : writer_(settings), probe_(probe), out_(out) {}
+      : writer_(settings), settings_(settings), probe_(probe), out_(out) {}
 
   void walk(const ContourRow& row, std::size_t start) {
     const std::size_t n = row.points.size();
@@ -43,7 +43,8 @@ class ContourWriter {
     std::size_t start = 0;    // the point of the next row entered
   };
   /// How `next` is reached by one feed step: from the tool, or after cutting on along the row just cut for at
-  /// most kOverrunIntervals; none when neither reaches it.
+  /// most kOverrunIntervals, or as far as the plunge a retract would need (no longer path, and faster at
+  /// the plunge feed); none when neither reaches it.
   std::optional<Entry> feed_entry(const ContourRow& next) const {
     const std::size_t s = nearest_point(next, at_.cl);
     if (within_step(at_, next.points[s])) return Entry{0, s};
@@ -51,7 +52,9 @@ class ContourWriter {
     const std::size_t n = last_row_->points.size();
     double run = 0;
     ContourPoint from = at_;
-    for (std::size_t k = 1; k < n && run <= kOverrunIntervals * at_.interval_mm; ++k) {
+    const double plunge_mm = settings_.approach_z_mm().value_or(settings_.safe_z_mm) - (at_.cl.z - settings_.radius_mm);
+    const double longest = std::max(kOverrunIntervals * at_.interval_mm, plunge_mm);
+    for (std::size_t k = 1; k < n && run <= longest; ++k) {
       const ContourPoint& q = last_row_->points[(last_index_ + k) % n];
       run += distance(from.cl, q.cl);
       from = q;
@@ -121,6 +124,7 @@ class ContourWriter {
     ++out_.cl_points;
   }
   PathWriter writer_;
+  PathSettings settings_;
   const TipProbe& probe_;
   ContourToolPath& out_;
   ContourPoint at_;

@@ -147,3 +147,29 @@ TEST(ContourPlanner, PaperModeAndSpacingsOutOfRangeAreInputErrors) {
 }
 
 }  // namespace
+
+namespace {
+
+// A flat strip 3.43 intervals (L = 1.261 mm) either side of its middle line: three levels 0.91 L apart from
+// each long side leave 0.7 L to the middle, beyond the coverage limit (0.475 L) and short of a fourth level.
+// The strip left gets one ridge loop at half that distance, not spurs along its length. The mesh is kept as
+// fine as it is (0.1 mm), so its vertices see the ridge's height: a coarse mesh's vertices see less of it
+// and leave the strip to the spurs (a known limit).
+TEST(ContourPlanner, AStripNarrowerThanALevelGetsARidgeLoopNotSpursAlongIt) {
+  constexpr double kFineScallopMm = 0.05, kIntervalMm = 1.2610;
+  engine::GridSpec spec;
+  spec.x_min_mm = -15, spec.x_max_mm = 15;
+  spec.y_min_mm = -3.43 * kIntervalMm, spec.y_max_mm = 3.43 * kIntervalMm;
+  spec.cells_x = 300, spec.cells_y = 86;
+  const auto design = engine::make_height_field_mesh([](double, double) { return 0.0; }, spec);
+  auto req = contour_request(kFineScallopMm);
+  req.coarsen = false;
+  const auto r = engine::run_plan_pipeline(design, req);
+  EXPECT_EQ(r.summary.levels, 5u) << "outline, three levels, the ridge loop";
+  EXPECT_LT(r.summary.coverage_spurs, 20u) << "only at the corners";
+  const engine::ErrorStats cut = cut_on_a_zmap(design, r.path, kFineScallopMm);
+  EXPECT_LE(cut.max_undercut_normal_mm, kFineScallopMm * 1.03);
+  EXPECT_LE(cut.max_overcut_mm, 0.002 + 1e-4);
+}
+
+}  // namespace
