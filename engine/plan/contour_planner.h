@@ -8,19 +8,21 @@
 //   STEP 2  level k + 1 = where the contact distance from level k (in intervals, signed: + on its inner side,
 //           measured at the vertices within a band around it) reaches the spacing, by marching triangles
 //           (level_loops.h); every point re-dropped onto the design (exact CL point and contact). Each level
-//           is measured from the one before as cut, so the spacing does not drift across the part.
+//           is measured from the one before as cut, so the spacing does not drift across the part. A strip
+//           narrower than a level left where two fronts meet gets one ridge loop (contour_levels.h).
 //   STEP 3  coverage: every point of the surface (faces sampled, finely where near the limit) must lie within
 //           coverage_ratio x L / 2 of a row in contact distance, the farthest a point between two cuts may be
 //           for the scallop to stay within h. Where a level turns a corner the next is sqrt 2 spacings away:
 //
-//              level k    *-----*-----*            a spur from the row point nearest the uncovered point u
-//                                     |  u         out towards it (ending short of it by 0.7 x the limit)
-//              level k+1  *-----*  \  |            and back; farthest points first, each spur covering
-//                               |   \ |            its neighbours
+//              level k    *-----*-----*            a spur out towards the uncovered point u and back, from
+//                                     |  u         the row point whose spur covers most of the gap (here the
+//              level k+1  *-----*     |            inner level's corner, along the diagonal), ending short
+//                               |  .  |            of u by 0.7 x the limit; farthest points first
+//                               *-----*
 //
-//   STEP 4  order: levels outside in; each loop entered at its point nearest the tool by one feed step (within
-//           an interval in CL and contact distance), cutting on along the last loop (up to 4 intervals) where
-//           that brings the next in reach; else a retract and re-entry (PathWriter).
+//   STEP 4  order (contour_walk.h): of the loops one feed step away (within an interval in CL and contact
+//           distance), after cutting on along the last loop for up to 4 intervals or the plunge a retract would
+//           need, the lowest level; when none is, the nearest loop of the lowest level left, by a retract.
 //
 // Every step is within an interval: points along a loop lie on the edges of one face; spurs are split.
 // Exact mode only (every point comes from the drop-cutter). Moves carry the offset vertex nearest each point
