@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <unordered_map>
 
 namespace engine {
 namespace {
@@ -47,38 +46,6 @@ struct SpurChoice {
   ContourPoint tip;
   std::size_t covers = 0;
   double length = std::numeric_limits<double>::infinity();
-};
-
-// The open points binned by XY, to find those around a spur.
-class OpenPointBins {
- public:
-  OpenPointBins(const std::vector<std::pair<double, ContourPoint>>& open, double cell_mm)
-      : open_(open), cell_(cell_mm) {
-    for (std::size_t k = 0; k < open.size(); ++k)
-      bins_[pack(key(open[k].second.cl.x), key(open[k].second.cl.y))].push_back(k);
-  }
-  // The indices within one cell around `p` that `keep` accepts.
-  template <class Keep>
-  std::vector<std::size_t> around(const ContourPoint& p, Keep&& keep) const {
-    std::vector<std::size_t> out;
-    for (long x = key(p.cl.x) - 1; x <= key(p.cl.x) + 1; ++x)
-      for (long y = key(p.cl.y) - 1; y <= key(p.cl.y) + 1; ++y) {
-        const auto it = bins_.find(pack(x, y));
-        if (it == bins_.end()) continue;
-        for (const std::size_t k : it->second)
-          if (keep(k)) out.push_back(k);
-      }
-    return out;
-  }
-
- private:
-  long key(double v) const { return static_cast<long>(std::floor(v / cell_)); }
-  static std::uint64_t pack(long x, long y) {
-    return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(x)) << 32) | static_cast<std::uint32_t>(y);
-  }
-  const std::vector<std::pair<double, ContourPoint>>& open_;
-  double cell_;
-  std::unordered_map<std::uint64_t, std::vector<std::size_t>> bins_;
 };
 
 }  // namespace
@@ -131,7 +98,11 @@ std::vector<std::pair<double, ContourPoint>> uncovered_points(const RefinedOffse
 std::size_t add_coverage_spurs(std::vector<ContourRow>& rows, CutStepBins& bins,
                                const std::vector<std::pair<double, ContourPoint>>& open, double limit,
                                const TipProbe& probe) {
-  const OpenPointBins nearby(open, bins.cell_mm());
+  XyCellIndex nearby(bins.cell_mm());  // the open points, to find those around a spur
+  for (std::size_t q = 0; q < open.size(); ++q) {
+    const Vec3& at = open[q].second.cl;
+    nearby.add(static_cast<std::uint32_t>(q), at.x, at.x, at.y, at.y);
+  }
   std::vector<char> covered(open.size(), 0);
   std::size_t spurs = 0;
   for (std::size_t k = 0; k < open.size(); ++k) {
@@ -143,7 +114,11 @@ std::size_t add_coverage_spurs(std::vector<ContourRow>& rows, CutStepBins& bins,
     if (r <= limit || !std::isfinite(r)) continue;
     // The open points around u, and of the row points near it the one whose spur covers most of them (the
     // corner of the inner level, for a corner gap), then the shortest.
-    const std::vector<std::size_t> around = nearby.around(u, [&](std::size_t q) { return !covered[q]; });
+    std::vector<std::size_t> around;
+    nearby.for_each_near(u.cl.x, u.cl.y, 1, [&](std::uint32_t q) {
+      if (!covered[q]) around.push_back(q);
+      return true;
+    });
     SpurChoice best;
     bins.for_each_near(u, 4, [&](const CutStepBins::Step& s) {
       if (s.spur) return true;

@@ -32,15 +32,16 @@ double reach(const ContourPoint& s, const ContourPoint& a, const ContourPoint& b
   return point_segment(s.contact, a.contact, b.contact) / s.interval_mm;
 }
 
-long CutStepBins::key(double v) const { return static_cast<long>(std::floor(v / cell_)); }
+long XyCellIndex::key(double v) const { return static_cast<long>(std::floor(v / cell_)); }
+
+void XyCellIndex::add(std::uint32_t id, double x0_mm, double x1_mm, double y0_mm, double y1_mm) {
+  for (long x = key(std::min(x0_mm, x1_mm)); x <= key(std::max(x0_mm, x1_mm)); ++x)
+    for (long y = key(std::min(y0_mm, y1_mm)); y <= key(std::max(y0_mm, y1_mm)); ++y) bins_[pack(x, y)].push_back(id);
+}
 
 void CutStepBins::add(const Step& s) {
-  const auto id = static_cast<std::uint32_t>(steps_.size());
+  index_.add(static_cast<std::uint32_t>(steps_.size()), s.a.cl.x, s.b.cl.x, s.a.cl.y, s.b.cl.y);
   steps_.push_back(s);
-  const long x0 = key(std::min(s.a.cl.x, s.b.cl.x)), x1 = key(std::max(s.a.cl.x, s.b.cl.x));
-  const long y0 = key(std::min(s.a.cl.y, s.b.cl.y)), y1 = key(std::max(s.a.cl.y, s.b.cl.y));
-  for (long x = x0; x <= x1; ++x)
-    for (long y = y0; y <= y1; ++y) bins_[pack(x, y)].push_back(id);
 }
 
 bool CutStepBins::any_within(const ContourPoint& p, double limit, long rings) const {

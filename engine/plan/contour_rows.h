@@ -54,33 +54,23 @@ void parallel_for(std::size_t n, unsigned threads, Body&& body) {
   for (auto& t : pool) t.join();
 }
 
-/// Cut steps (row steps and spurs) binned by the XY of their CL points, cells of `cell_mm`: a query `rings`
-/// cells around a point sees every step within rings x cell_mm of it in XY.
-class CutStepBins {
+/// Indices binned by XY cells of `cell_mm`; an entry spans the cells of its box. A query `rings` cells around
+/// a point sees every entry within rings x cell_mm of it in XY.
+class XyCellIndex {
  public:
-  struct Step {
-    ContourPoint a, b;
-    std::uint32_t row;
-    std::uint32_t anchor;  // row step: its first point; spur: the row point it starts at
-    bool spur = false;
-  };
-  explicit CutStepBins(double cell_mm) : cell_(cell_mm) {}
-  void add(const Step& s);
-  /// True when a step within `rings` cells of `p` has a reach up to `limit` (stops at the first).
-  bool any_within(const ContourPoint& p, double limit, long rings) const;
-  /// The nearest step within `rings` cells of `p` and its reach; {inf, nullptr} when none.
-  std::pair<double, const Step*> nearest(const ContourPoint& p, long rings) const;
-  /// Calls visit(step) for the steps binned within `rings` cells of `p` until it returns false (a step
-  /// crossing several cells may come more than once).
+  explicit XyCellIndex(double cell_mm) : cell_(cell_mm) {}
+  void add(std::uint32_t id, double x0_mm, double x1_mm, double y0_mm, double y1_mm);
+  /// Calls visit(id) for the entries within `rings` cells of (x, y) until it returns false (an entry spanning
+  /// several cells may come more than once).
   template <class Visit>
-  void for_each_near(const ContourPoint& p, long rings, Visit&& visit) const {
-    const long cx = key(p.cl.x), cy = key(p.cl.y);
+  void for_each_near(double x_mm, double y_mm, long rings, Visit&& visit) const {
+    const long cx = key(x_mm), cy = key(y_mm);
     for (long x = cx - rings; x <= cx + rings; ++x)
       for (long y = cy - rings; y <= cy + rings; ++y) {
         const auto it = bins_.find(pack(x, y));
         if (it == bins_.end()) continue;
         for (const std::uint32_t id : it->second)
-          if (!visit(steps_[id])) return;
+          if (!visit(id)) return;
       }
   }
   double cell_mm() const { return cell_; }
@@ -91,8 +81,34 @@ class CutStepBins {
   }
   long key(double v) const;
   double cell_;
-  std::vector<Step> steps_;
   std::unordered_map<std::uint64_t, std::vector<std::uint32_t>> bins_;
+};
+
+/// Cut steps (row steps and spurs) binned by the XY of their CL points (XyCellIndex).
+class CutStepBins {
+ public:
+  struct Step {
+    ContourPoint a, b;
+    std::uint32_t row;
+    std::uint32_t anchor;  // row step: its first point; spur: the row point it starts at
+    bool spur = false;
+  };
+  explicit CutStepBins(double cell_mm) : index_(cell_mm) {}
+  void add(const Step& s);
+  /// True when a step within `rings` cells of `p` has a reach up to `limit` (stops at the first).
+  bool any_within(const ContourPoint& p, double limit, long rings) const;
+  /// The nearest step within `rings` cells of `p` and its reach; {inf, nullptr} when none.
+  std::pair<double, const Step*> nearest(const ContourPoint& p, long rings) const;
+  /// Calls visit(step) for the steps binned within `rings` cells of `p` until it returns false.
+  template <class Visit>
+  void for_each_near(const ContourPoint& p, long rings, Visit&& visit) const {
+    index_.for_each_near(p.cl.x, p.cl.y, rings, [&](std::uint32_t id) { return visit(steps_[id]); });
+  }
+  double cell_mm() const { return index_.cell_mm(); }
+
+ private:
+  XyCellIndex index_;
+  std::vector<Step> steps_;
 };
 
 }  // namespace engine
