@@ -1,5 +1,7 @@
 #include "engine/plan/contour_levels.h"
 
+#include <cmath>
+
 #include "common/error.h"
 #include "engine/plan/cl_graph.h"
 #include "engine/plan/level_loops.h"
@@ -10,31 +12,65 @@ namespace {
 constexpr double kFar = 1e3;            // field value of vertices outside the band measured
 constexpr double kBandIntervals = 2.2;  // vertices within this of the last level are measured
 
-ContourRow row_of_level_loop(const LevelLoop& loop, std::uint32_t level, const TipProbe& probe, unsigned threads) {
+// Linear interpolation of the distance field across a crease of it (where two parts of the level before are
+// equally near: the diagonal of a corner) places a point farther than the spacing, by up to a quarter of it:
+// such a point is moved back towards its nearest step (in XY, by its excess) and re-dropped, at most
+// kSettleRounds times, until it lies within kSettleTolerance of the spacing.
+constexpr int kSettleRounds = 3;
+constexpr double kSettleTolerance = 0.01;  // of the spacing
+
+void settle_on_spacing(ContourPoint& p, const CutStepBins& level_before, double spacing, const TipProbe& probe) {
+  for (int round = 0; round < kSettleRounds; ++round) {
+    const auto [d, step] = level_before.nearest(p, 2);
+    if (!step || !(d > spacing * (1 + kSettleTolerance))) return;
+    Vec3 away = p.contact - closest_on_segment(p.contact, step->a.contact, step->b.contact);
+    away.z = 0;
+    const double n = away.norm();
+    if (!(n > 0)) return;
+    const double move_mm = (d - spacing) * p.interval_mm / n;
+    p.cl.x -= away.x * move_mm;
+    p.cl.y -= away.y * move_mm;
+    redrop(p, probe);
+  }
+}
+
+ContourRow row_of_level_loop(const LevelLoop& loop, std::uint32_t level, const CutStepBins& level_before,
+                             double spacing, const TipProbe& probe, unsigned threads) {
   ContourRow row;
   row.level = level;
   for (const LevelPoint& p : loop.points)
     row.points.push_back({p.cl_mm, p.contact_mm, p.interval_mm, static_cast<std::int64_t>(p.near_vertex)});
-  parallel_for(row.points.size(), threads, [&](std::size_t i, unsigned) { redrop(row.points[i], probe); });
+  parallel_for(row.points.size(), threads, [&](std::size_t i, unsigned) {
+    redrop(row.points[i], probe);
+    settle_on_spacing(row.points[i], level_before, spacing, probe);
+  });
   return row;
 }
 
-// The signed distance (in intervals, + on the inner side) from the rows [first, end) over the vertices
-// within the band around them, found by growing from the vertices their points lie nearest to.
-std::vector<double> distance_from_level(const RefinedOffset& refined, const std::vector<ContourRow>& rows,
-                                        std::size_t first, const std::vector<char>& inner, double cell_mm) {
-  const TriMesh& mesh = refined.offset_mesh;
+// The steps of rows [first, end) (one level), binned.
+CutStepBins level_steps(const std::vector<ContourRow>& rows, std::size_t first, double cell_mm) {
   CutStepBins bins(cell_mm);
-  std::vector<TriMesh::VertexHandle> queue;
-  std::vector<char> seen(mesh.n_vertices(), 0);
   for (std::size_t r = first; r < rows.size(); ++r) {
     const auto& pts = rows[r].points;
-    for (std::uint32_t i = 0; i < pts.size(); ++i) {
+    for (std::uint32_t i = 0; i < pts.size(); ++i)
       bins.add({pts[i], pts[(i + 1) % pts.size()], static_cast<std::uint32_t>(r), i, false});
-      const auto v = TriMesh::VertexHandle(static_cast<int>(pts[i].vertex));
+  }
+  return bins;
+}
+
+// The signed distance (in intervals, + on the inner side) from the rows [first, end), whose steps are in
+// `bins`, over the vertices within the band around them, found by growing from the vertices their points lie
+// nearest to.
+std::vector<double> distance_from_level(const RefinedOffset& refined, const std::vector<ContourRow>& rows,
+                                        std::size_t first, const CutStepBins& bins, const std::vector<char>& inner) {
+  const TriMesh& mesh = refined.offset_mesh;
+  std::vector<TriMesh::VertexHandle> queue;
+  std::vector<char> seen(mesh.n_vertices(), 0);
+  for (std::size_t r = first; r < rows.size(); ++r)
+    for (const ContourPoint& p : rows[r].points) {
+      const auto v = TriMesh::VertexHandle(static_cast<int>(p.vertex));
       if (!seen[v.idx()]) seen[v.idx()] = 1, queue.push_back(v);
     }
-  }
   std::vector<double> field(mesh.n_vertices());
   for (const auto v : mesh.vertices()) field[v.idx()] = inner[v.idx()] ? kFar : -kFar;
   for (std::size_t q = 0; q < queue.size(); ++q) {
@@ -105,14 +141,17 @@ std::vector<ContourRow> level_rows(const RefinedOffset& refined, double spacing,
   std::vector<char> inner(mesh.n_vertices(), 1);
   std::size_t first = 0;
   for (std::uint32_t level = 1; first < rows.size(); ++level) {
-    const std::vector<double> field = distance_from_level(refined, rows, first, inner, cell_mm);
+    const CutStepBins level_before = level_steps(rows, first, cell_mm);
+    const std::vector<double> field = distance_from_level(refined, rows, first, level_before, inner);
     const std::vector<LevelLoop> ridges = ridge_loops(refined, field, inner, spacing, limit);
     for (const auto v : mesh.vertices())
       if (field[v.idx()] < spacing) inner[v.idx()] = 0;
     first = rows.size();
     for (const LevelLoop& loop : extract_level_loops(mesh, refined.vertex_data, field, spacing, 1))
-      rows.push_back(row_of_level_loop(loop, level, probe, threads));
-    for (const LevelLoop& loop : ridges) rows.push_back(row_of_level_loop(loop, level, probe, threads));
+      rows.push_back(row_of_level_loop(loop, level, level_before, spacing, probe, threads));
+    // A ridge loop lies at half the farthest distance, not at the spacing: nothing to settle it to.
+    for (const LevelLoop& loop : ridges)
+      rows.push_back(row_of_level_loop(loop, level, level_before, INFINITY, probe, threads));
   }
   for (ContourRow& row : rows) row.spurs.resize(row.points.size());
   return rows;

@@ -2,13 +2,15 @@
 // Contour strategy (beyond the paper; `plan --strategy contour`): rows along levels offset from the outline
 // over the refined CL mesh, a fixed fraction of the interval apart, instead of through the mesh's vertices.
 // The paper's rows are as far apart as the mesh's triangles are high (about 0.6 L on an isotropic mesh);
-// levels stand 0.91 L apart, so the path is about area / (0.91 L) long.
+// levels stand 0.92 L apart, so the path is about area / (0.92 L) long.
 //
 //   STEP 1  level 0 = the boundary loops (the paper's first row)
 //   STEP 2  level k + 1 = where the contact distance from level k (in intervals, signed: + on its inner side,
 //           measured at the vertices within a band around it) reaches the spacing, by marching triangles
-//           (level_loops.h); every point re-dropped onto the design (exact CL point and contact). Each level
-//           is measured from the one before as cut, so the spacing does not drift across the part. A strip
+//           (level_loops.h); every point re-dropped onto the design (exact CL point and contact), and moved
+//           back onto the spacing where the interpolated field put it farther (across the field's creases, as
+//           at a corner's diagonal). Each level is measured from the one before as cut, so the spacing does not
+//           drift across the part. A strip
 //           narrower than a level left where two fronts meet gets one ridge loop (contour_levels.h).
 //   STEP 3  coverage: every point of the surface (faces sampled, finely where near the limit) must lie within
 //           coverage_ratio x L / 2 of a row in contact distance, the farthest a point between two cuts may be
@@ -39,7 +41,7 @@
 namespace engine {
 
 struct ContourOptions {
-  double level_spacing = 0.91;   // intervals between consecutive levels
+  double level_spacing = 0.92;   // intervals between consecutive levels
   double coverage_ratio = 0.95;  // of L / 2: the farthest a point of the surface may lie from the rows
 };
 

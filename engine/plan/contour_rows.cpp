@@ -4,16 +4,13 @@
 #include <cmath>
 
 namespace engine {
-namespace {
 
-double point_segment(const Vec3& p, const Vec3& a, const Vec3& b) {
+Vec3 closest_on_segment(const Vec3& p, const Vec3& a, const Vec3& b) {
   const Vec3 ab = b - a;
   const double len2 = ab.dot(ab);
   const double t = len2 > 0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
-  return distance(p, a + ab * t);
+  return a + ab * t;
 }
-
-}  // namespace
 
 void redrop(ContourPoint& p, const TipProbe& probe) {
   const auto d = probe.drop_with_contact(p.cl.x, p.cl.y);
@@ -29,7 +26,7 @@ ContourPoint vertex_point(const RefinedOffset& refined, TriMesh::VertexHandle v)
 }
 
 double reach(const ContourPoint& s, const ContourPoint& a, const ContourPoint& b) {
-  return point_segment(s.contact, a.contact, b.contact) / s.interval_mm;
+  return distance(s.contact, closest_on_segment(s.contact, a.contact, b.contact)) / s.interval_mm;
 }
 
 long XyCellIndex::key(double v) const { return static_cast<long>(std::floor(v / cell_)); }

@@ -36,6 +36,9 @@ void redrop(ContourPoint& p, const TipProbe& probe);
 /// The offset vertex `v` as a point (its CL point, contact and interval).
 ContourPoint vertex_point(const RefinedOffset& refined, TriMesh::VertexHandle v);
 
+/// The point of segment a-b nearest `p`.
+Vec3 closest_on_segment(const Vec3& p, const Vec3& a, const Vec3& b);
+
 /// Contact distance of `s` from the step a-b, in s's intervals.
 double reach(const ContourPoint& s, const ContourPoint& a, const ContourPoint& b);
 

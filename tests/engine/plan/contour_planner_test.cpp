@@ -117,7 +117,7 @@ TEST(ContourPlanner, SaddleTwoAreasAndHoledSurfacesAreCutWithinTheScallop) {
 }
 
 // The levels are measured from the level before them, so their spacing holds across the whole part: the dome
-// (half-width 52.5 mm) needs about its contact-space half-width / (0.91 L) levels, not more.
+// (half-width 52.5 mm) needs about its contact-space half-width / (spacing x L) levels, not more.
 TEST(ContourPlanner, LevelsAreOneSpacingApartAcrossThePart) {
   const auto design = engine::make_named_surface("dome", 100);
   auto req = contour_request();
@@ -125,7 +125,7 @@ TEST(ContourPlanner, LevelsAreOneSpacingApartAcrossThePart) {
   req.contour.level_spacing = 0.6;
   const auto close = engine::run_plan_pipeline(design, req);
   const double ratio = static_cast<double>(close.summary.levels) / static_cast<double>(standard.summary.levels);
-  EXPECT_NEAR(ratio, 0.91 / 0.6, 0.15);
+  EXPECT_NEAR(ratio, engine::ContourOptions{}.level_spacing / 0.6, 0.15);
   EXPECT_GT(close.summary.feed_length_mm, 1.3 * standard.summary.feed_length_mm);
 }
 
@@ -150,8 +150,8 @@ TEST(ContourPlanner, PaperModeAndSpacingsOutOfRangeAreInputErrors) {
 
 namespace {
 
-// A flat strip 3.43 intervals (L = 1.261 mm) either side of its middle line: three levels 0.91 L apart from
-// each long side leave 0.7 L to the middle, beyond the coverage limit (0.475 L) and short of a fourth level.
+// A flat strip 3.43 intervals (L = 1.261 mm) either side of its middle line: three levels 0.92 L apart from
+// each long side leave 0.67 L to the middle, beyond the coverage limit (0.475 L) and short of a fourth level.
 // The strip left gets one ridge loop at half that distance, not spurs along its length. The mesh is kept as
 // fine as it is (0.1 mm), so its vertices see the ridge's height: a coarse mesh's vertices see less of it
 // and leave the strip to the spurs (a known limit).
