@@ -1,5 +1,7 @@
 #include "engine/geometry/drop_cutter.h"
 
+#include "engine/geometry/xy_barycentric.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -82,6 +84,7 @@ DropCutter::DropCutter(const TriMesh& design_mesh, double radius_mm)
       b.plane_gy = t.plane_gy;
     }
     bounds_.push_back(b);
+    for (int k = 0; k < 3; ++k) longest_edge_mm_ = std::max(longest_edge_mm_, distance(t.v[k], t.v[(k + 1) % 3]));
   }
   const auto items = bins_.all_items();
   packed_.resize(items.size());
@@ -90,6 +93,25 @@ DropCutter::DropCutter(const TriMesh& design_mesh, double radius_mm)
     packed_[k] = {float_down(t.x_min), float_up(t.x_max), float_down(t.y_min), float_up(t.y_max), float_up(t.z_max)};
   }
   release_cached_large_buffers();  // the temporary boxes' buffer is not kept for later stages
+}
+
+std::optional<double> DropCutter::surface_z_mm(double x_mm, double y_mm) const {
+  constexpr double kInside = -1e-9;  // weights this far below 0 still count (a point on a shared edge)
+  std::optional<double> best;
+  const std::span<const std::uint32_t> below = bins_.candidates(x_mm, y_mm);
+  if (below.empty()) return best;
+  const PackedBox* packed = packed_.data() + bins_.offset_of(below);  // the boxes first, as drop_above does
+  for (std::size_t k = 0; k < below.size(); ++k) {
+    const PackedBox& b = packed[k];
+    if (best && b.z_max <= *best) break;  // highest z_max first: no later facet can be higher here
+    if (x_mm < b.x_min || x_mm > b.x_max || y_mm < b.y_min || y_mm > b.y_max) continue;
+    const DropTriangle& t = triangles_[below[k]];
+    const auto w = xy_barycentric(t.v[0], t.v[1], t.v[2], x_mm, y_mm);
+    if (!w || w->l1 < kInside || w->l2 < kInside || 1 - w->l1 - w->l2 < kInside) continue;
+    const double z = t.v[0].z * (1 - w->l1 - w->l2) + t.v[1].z * w->l1 + t.v[2].z * w->l2;
+    if (!best || z > *best) best = z;
+  }
+  return best;
 }
 
 DropResult DropCutter::drop(double x_mm, double y_mm) const {

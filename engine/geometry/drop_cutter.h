@@ -12,6 +12,7 @@
 // height), is skipped once its top lifted by the ball's reach at that distance, sqrt(r^2 - d^2), cannot rise
 // above the best contact. Of a 1M-triangle mesh under a 4 mm ball only a few dozen triangles are solved.
 #include <cstdint>
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -42,10 +43,15 @@ class DropCutter {
   /// caller already knows a lower bound (the search stops earlier). hit=false when nothing is above it.
   DropResult drop_above(double x_mm, double y_mm, double floor_tip_z_mm) const;
 
+  /// Height of the mesh itself at (x, y): of the highest facet whose XY projection holds the point; nothing
+  /// off the mesh. const and thread-safe.
+  std::optional<double> surface_z_mm(double x_mm, double y_mm) const;
+
   double radius_mm() const { return radius_mm_; }
   Vec3 bounds_min_mm() const { return bins_.bounds_min_mm(); }  // of the mesh (not expanded by r)
   Vec3 bounds_max_mm() const { return bins_.bounds_max_mm(); }
   std::size_t triangle_count() const { return triangles_.size(); }
+  double longest_edge_mm() const { return longest_edge_mm_; }  // of all the mesh's facets
 
  private:
   // The first rejection, in bin order beside the bins' entries (no indirection, 20 bytes a read): the XY box
@@ -65,6 +71,7 @@ class DropCutter {
   /// Upper bound of the centre height touching `tri` from its tangent plane at the centroid (see the .cpp).
   static double tangent_bound(const Bound& tri, double x_mm, double y_mm, double r2);
   double radius_mm_;
+  double longest_edge_mm_ = 0;
   LargeArray<DropTriangle> triangles_;
   LargeArray<Bound> bounds_;
   TriangleBins bins_;

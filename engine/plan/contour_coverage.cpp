@@ -9,14 +9,35 @@ namespace {
 
 constexpr int kCoarseSamplesPerEdge = 6;
 constexpr int kFineSamplesPerEdge = 16;
-constexpr double kFineMargin = 0.04;           // intervals below the limit at which a face is sampled finely
+constexpr double kFineShare = 0.8;             // of the allowance: a face with a coarse sample left more is
+                                               // sampled finely
 constexpr double kSpurAim = 0.7;               // a spur ends this fraction of the limit short of its point
 constexpr double kAnchorSlackIntervals = 0.3;  // row points this much farther than the nearest may start a spur
+
+constexpr double kLeastNormalZ = 0.2;          // steeper corners are taken as this steep (the slack's bound)
 
 struct FaceCorners {
   ContourPoint corner[3];
   double interval_mm = 0;  // the smallest of the three
 };
+
+// How far, vertically, the design may lie from the chord of the face's contacts: the smooth surface's departure
+// from it, (n_j - n_i).(c_j - c_i) / 8 over the edges, from the corner normals n = (CL - contact) / r (exact),
+// and the design facets' own sag bound; over steep corners taken as kLeastNormalZ.
+double chord_slack_mm(const FaceCorners& f, double radius_mm, double facet_sag_mm) {
+  Vec3 n[3];
+  double least_z = 1;
+  for (int k = 0; k < 3; ++k) {
+    n[k] = (f.corner[k].cl - f.corner[k].contact) * (1 / radius_mm);
+    least_z = std::min(least_z, n[k].z);
+  }
+  double smooth = 0;
+  for (int k = 0; k < 3; ++k) {
+    const int j = (k + 1) % 3;
+    smooth = std::max(smooth, std::abs((n[j] - n[k]).dot(f.corner[j].contact - f.corner[k].contact)) / 8);
+  }
+  return (smooth + facet_sag_mm) / std::max(kLeastNormalZ, least_z);
+}
 
 template <class Visit>
 void for_face_samples(const FaceCorners& f, int n, Visit&& visit) {
@@ -32,13 +53,16 @@ void for_face_samples(const FaceCorners& f, int n, Visit&& visit) {
     }
 }
 
-// The end of a spur from `from` towards `u`: kSpurAim x limit short of u, or u itself when nearer.
-ContourPoint spur_tip(const ContourPoint& from, const ContourPoint& u, double limit) {
+// The end of a spur from `from` towards `u`: kSpurAim x limit short of u, or u itself when nearer; on the
+// design (re-dropped), as the coverage it gives is judged from the ball there.
+ContourPoint spur_tip(const ContourPoint& from, const ContourPoint& u, double limit, const TipProbe& probe) {
   const double gap = distance(from.contact, u.contact) / u.interval_mm;
   if (!(gap > kSpurAim * limit)) return u;
   const double t = 1 - kSpurAim * limit / gap;
-  return {from.cl + (u.cl - from.cl) * t, from.contact + (u.contact - from.contact) * t,
-          std::min(from.interval_mm, u.interval_mm), u.vertex};
+  ContourPoint tip{from.cl + (u.cl - from.cl) * t, from.contact + (u.contact - from.contact) * t,
+                   std::min(from.interval_mm, u.interval_mm), u.vertex};
+  redrop(tip, probe);
+  return tip;
 }
 
 struct SpurChoice {
@@ -60,8 +84,23 @@ CutStepBins row_step_bins(const std::vector<ContourRow>& rows, double max_interv
 }
 
 std::vector<std::pair<double, ContourPoint>> uncovered_points(const RefinedOffset& refined, const CutStepBins& bins,
-                                                              double limit, unsigned threads) {
+                                                              const CoverageLimits& limits, const TipProbe& probe,
+                                                              unsigned threads) {
   const TriMesh& mesh = refined.offset_mesh;
+  const double r = limits.radius_mm;
+  // The interpolated contact lies on the chord of the contacts; the design's own height there is the point.
+  const auto on_design = [&](ContourPoint p) {
+    if (const auto z = probe.surface_z_mm(p.contact.x, p.contact.y)) p.contact.z = *z;
+    return p;
+  };
+  // A facet of edge e under curvature k sags at most k e^2 / 8; k at most the sharpest convex curvature of
+  // the vertices, or 1 / r (a hollow any tighter is refused).
+  double curvature = 1 / r;
+  for (const OffsetVertexData& d : refined.vertex_data)
+    if (std::isfinite(d.curvature_radius_mm) && d.curvature_radius_mm != 0)
+      curvature = std::max(curvature, 1 / std::abs(d.curvature_radius_mm));
+  const double facet_sag_mm = curvature * std::pow(probe.longest_facet_edge_mm(), 2) / 8;
+  const double coarse_mm = kFineShare * limits.allowed_mm;
   std::vector<std::vector<std::pair<double, ContourPoint>>> found(std::max(1u, threads));
   parallel_for(mesh.n_faces(), threads, [&](std::size_t face, unsigned worker) {
     const TriMesh::FaceHandle f(static_cast<int>(face));
@@ -73,20 +112,28 @@ std::vector<std::pair<double, ContourPoint>> uncovered_points(const RefinedOffse
     if (k != 3) return;
     corners.interval_mm =
         std::min({corners.corner[0].interval_mm, corners.corner[1].interval_mm, corners.corner[2].interval_mm});
+    // Coarse: material is 1-Lipschitz in the point, so a chord point left at most the threshold less the
+    // slack needs no look-up of the design.
+    const double sure_mm = coarse_mm - chord_slack_mm(corners, r, facet_sag_mm);
     bool near_limit = false;
-    for_face_samples(corners, kCoarseSamplesPerEdge, [&](const ContourPoint& p) {
-      near_limit = !bins.any_within(p, limit - kFineMargin, 1);
+    for_face_samples(corners, kCoarseSamplesPerEdge, [&](const ContourPoint& sample) {
+      near_limit = !bins.any_leaving_at_most(sample, r, sure_mm, 1) &&
+                   !bins.any_leaving_at_most(on_design(sample), r, coarse_mm, 1);
       return !near_limit;
     });
     if (!near_limit) return;
-    for_face_samples(corners, kFineSamplesPerEdge, [&](const ContourPoint& p) {
-      if (!bins.any_within(p, limit, 1)) found[worker].push_back({bins.nearest(p, 4).first, p});
+    const double sure_fine_mm = limits.allowed_mm - (coarse_mm - sure_mm);
+    for_face_samples(corners, kFineSamplesPerEdge, [&](const ContourPoint& sample) {
+      if (bins.any_leaving_at_most(sample, r, sure_fine_mm, 1)) return true;
+      const ContourPoint p = on_design(sample);
+      if (!bins.any_leaving_at_most(p, r, limits.allowed_mm, 1))
+        found[worker].push_back({bins.least_residue_mm(p, r, 4), p});
       return true;
     });
   });
   std::vector<std::pair<double, ContourPoint>> open;
   for (auto& part : found) open.insert(open.end(), part.begin(), part.end());
-  // Farthest first; ties by position, so the plan does not depend on how the faces were shared out.
+  // Most material first; ties by position, so the plan does not depend on how the faces were shared out.
   std::sort(open.begin(), open.end(), [](const auto& a, const auto& b) {
     if (a.first != b.first) return a.first > b.first;
     if (a.second.cl.x != b.second.cl.x) return a.second.cl.x < b.second.cl.x;
@@ -96,22 +143,33 @@ std::vector<std::pair<double, ContourPoint>> uncovered_points(const RefinedOffse
 }
 
 std::size_t add_coverage_spurs(std::vector<ContourRow>& rows, CutStepBins& bins,
-                               const std::vector<std::pair<double, ContourPoint>>& open, double limit,
+                               const std::vector<std::pair<double, ContourPoint>>& open, const CoverageLimits& limits,
                                const TipProbe& probe) {
+  const double r = limits.radius_mm, allowed = limits.allowed_mm, limit = limits.spur_limit;
   XyCellIndex nearby(bins.cell_mm());  // the open points, to find those around a spur
   for (std::size_t q = 0; q < open.size(); ++q) {
     const Vec3& at = open[q].second.cl;
     nearby.add(static_cast<std::uint32_t>(q), at.x, at.x, at.y, at.y);
   }
+  const auto leaves = [&](const ContourPoint& p, const ContourPoint& from, const ContourPoint& tip) {
+    return residue_mm(p.contact, from, tip, r) <= allowed;
+  };
   std::vector<char> covered(open.size(), 0);
   std::size_t spurs = 0;
   for (std::size_t k = 0; k < open.size(); ++k) {
     if (covered[k]) continue;
-    ContourPoint u = open[k].second;
-    if (bins.any_within(u, limit, 1)) continue;  // covered by a spur added since
-    redrop(u, probe);                            // the interpolated contact is an estimate: judge by the exact one
-    const double r = bins.nearest(u, 4).first;
-    if (r <= limit || !std::isfinite(r)) continue;
+    const ContourPoint& u = open[k].second;
+    if (bins.any_leaving_at_most(u, r, allowed, 1)) continue;  // covered by a spur added since
+    // Where the ball touches when its centre stands at u's CL point (x, y): the spur's aim; and how far the
+    // nearest row point is from it (spurs cannot start a spur).
+    ContourPoint aim = u;
+    redrop(aim, probe);
+    double nearest_row = std::numeric_limits<double>::infinity();
+    bins.for_each_near(aim, 4, [&](const CutStepBins::Step& s) {
+      if (!s.spur) nearest_row = std::min(nearest_row, distance(s.a.contact, aim.contact) / aim.interval_mm);
+      return true;
+    });
+    if (!std::isfinite(nearest_row)) continue;
     // The open points around u, and of the row points near it the one whose spur covers most of them (the
     // corner of the inner level, for a corner gap), then the shortest.
     std::vector<std::size_t> around;
@@ -120,26 +178,26 @@ std::size_t add_coverage_spurs(std::vector<ContourRow>& rows, CutStepBins& bins,
       return true;
     });
     SpurChoice best;
-    bins.for_each_near(u, 4, [&](const CutStepBins::Step& s) {
+    bins.for_each_near(aim, 4, [&](const CutStepBins::Step& s) {
       if (s.spur) return true;
       const ContourPoint& from = s.a;
-      if (distance(from.contact, u.contact) / u.interval_mm > r + kAnchorSlackIntervals) return true;
-      const ContourPoint tip = spur_tip(from, u, limit);
+      if (distance(from.contact, aim.contact) / aim.interval_mm > nearest_row + kAnchorSlackIntervals) return true;
+      ContourPoint tip = spur_tip(from, aim, limit, probe);
+      if (!leaves(u, from, tip)) tip = aim;  // short of it the spur leaves u uncut: all the way
       std::size_t covers = 0;
-      for (const std::size_t q : around) covers += reach(open[q].second, from, tip) <= limit;
+      for (const std::size_t q : around) covers += leaves(open[q].second, from, tip);
       const double length = distance(from.cl, tip.cl);
       if (covers > best.covers || (covers == best.covers && length < best.length))
         best = {s.row, s.anchor, tip, covers, length};
       return true;
     });
     if (!std::isfinite(best.length)) continue;
-    redrop(best.tip, probe);
     ContourRow& row = rows[best.row];
     const ContourPoint& from = row.points[best.anchor];
     row.spurs[best.anchor].push_back(best.tip);
     bins.add({from, best.tip, best.row, best.anchor, true});
     for (const std::size_t q : around)
-      if (reach(open[q].second, from, best.tip) <= limit) covered[q] = 1;
+      if (leaves(open[q].second, from, best.tip)) covered[q] = 1;
     ++spurs;
   }
   return spurs;

@@ -1,10 +1,14 @@
 #pragma once
 // Contour strategy STEP 3 (contour_planner.h): coverage. Every face of the offset mesh is sampled on a coarse
-// barycentric grid, and again finely where a sample comes near the limit (the patches left where the levels
-// turn a corner are about a tenth of an interval across). A point farther than the limit from every cut step
-// (contact distance, in intervals) gets a spur: from the nearest row point out towards it, ending
-// kSpurAim x limit short of it (judged by its exact, re-dropped contact); farthest points first, each spur
-// covering its neighbours.
+// barycentric grid, and again finely where a sample's material comes near the allowance (the patches left
+// where the levels turn a corner are about a tenth of an interval across). A sample is a point of the design
+// itself (its contact, interpolated over the face, set onto the design's facets) with the CL point
+// interpolated there. The material a cut step leaves at it is measured exactly, as the distance from the
+// ball's swept capsule (residue_mm): no scallop model, so it holds where the curvature between vertices
+// exceeds their estimate and over a coarse design's flat facets, which lie below the smooth surface the
+// interval (Eq. 2-4) is judged by. A sample left with more than the allowance gets a spur: from a row point
+// out towards the sample's CL point, ending short of it by kSpurAim x the placement limit in contact distance
+// (or reaching it, where that does not cover it); most material first, each spur covering its neighbours.
 #include <cstddef>
 #include <utility>
 #include <vector>
@@ -19,15 +23,24 @@ namespace engine {
 /// within half an interval of it.
 CutStepBins row_step_bins(const std::vector<ContourRow>& rows, double max_interval_mm);
 
-/// The sample points of `refined`'s faces farther than `limit` (intervals) from every step in `bins`, with
-/// that distance, farthest first (ties by position: the result does not depend on `threads`).
+/// What the coverage test allows and how spurs are placed.
+struct CoverageLimits {
+  double allowed_mm = 0;      // the most material a point may keep
+  double radius_mm = 0;       // of the ball
+  double spur_limit = 0;      // intervals of contact distance: where a spur's end is placed (kSpurAim)
+};
+
+/// The samples of `refined`'s faces (contact on the design by `probe` where it knows the surface) left with
+/// more than limits.allowed_mm by every step in `bins`, with that material, most first (ties by position:
+/// the result does not depend on `threads`).
 std::vector<std::pair<double, ContourPoint>> uncovered_points(const RefinedOffset& refined, const CutStepBins& bins,
-                                                              double limit, unsigned threads);
+                                                              const CoverageLimits& limits, const TipProbe& probe,
+                                                              unsigned threads);
 
 /// Adds a spur for every point of `open` still uncovered when its turn comes (to rows and bins); returns
 /// how many.
 std::size_t add_coverage_spurs(std::vector<ContourRow>& rows, CutStepBins& bins,
-                               const std::vector<std::pair<double, ContourPoint>>& open, double limit,
+                               const std::vector<std::pair<double, ContourPoint>>& open, const CoverageLimits& limits,
                                const TipProbe& probe);
 
 }  // namespace engine

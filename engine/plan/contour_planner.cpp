@@ -12,13 +12,16 @@
 namespace engine {
 
 ContourToolPath plan_contour(const RefinedOffset& refined, const TipProbe& probe, const ContourOptions& options,
-                             const PathSettings& settings) {
+                             const PathSettings& settings, double scallop_mm) {
   if (!(options.level_spacing > 0 && options.level_spacing <= 1))
     throw common::InputError(
         fmt::format("contour level spacing {:g}: must lie in (0, 1] intervals", options.level_spacing));
   if (!(options.coverage_ratio > 0 && options.coverage_ratio <= 1))
     throw common::InputError(fmt::format("contour coverage ratio {:g}: must lie in (0, 1]", options.coverage_ratio));
-  // Coverage is judged by contact distance, which stops measuring the scallop where the contact jumps: a
+  if (!(options.residue_share > 0 && options.residue_share <= 1))
+    throw common::InputError(fmt::format("contour residue share {:g}: must lie in (0, 1]", options.residue_share));
+  if (!(scallop_mm > 0)) throw common::InputError(fmt::format("contour scallop {:g} mm: must be > 0", scallop_mm));
+  // The levels are spaced by contact distance, which stops measuring the cut where the contact jumps: a
   // hollow narrower than the ball, or edges the refinement left whole for that reason.
   if (refined.stats.concave_flags > 0 || refined.stats.contact_jump_edges > 0)
     throw common::InputError(fmt::format(
@@ -33,8 +36,9 @@ ContourToolPath plan_contour(const RefinedOffset& refined, const TipProbe& probe
       level_rows(refined, options.level_spacing, limit, probe, max_interval, settings.threads, &out.areas);
   for (const ContourRow& r : rows) out.levels = std::max<std::size_t>(out.levels, r.level + 1);
   CutStepBins bins = row_step_bins(rows, max_interval);
-  const auto open = uncovered_points(refined, bins, limit, settings.threads);
-  add_coverage_spurs(rows, bins, open, limit, probe);
+  const CoverageLimits limits{options.residue_share * scallop_mm, settings.radius_mm, limit};
+  const auto open = uncovered_points(refined, bins, limits, probe, settings.threads);
+  add_coverage_spurs(rows, bins, open, limits, probe);
   walk_contour_rows(rows, settings, probe, out);
   return out;
 }

@@ -10,16 +10,16 @@
 //           (level_loops.h); every point re-dropped onto the design (exact CL point and contact), and moved
 //           back onto the spacing where the interpolated field put it farther (across the field's creases, as
 //           at a corner's diagonal). Each level is measured from the one before as cut, so the spacing does not
-//           drift across the part. A strip
-//           narrower than a level left where two fronts meet gets one ridge loop (contour_levels.h).
-//   STEP 3  coverage: every point of the surface (faces sampled, finely where near the limit) must lie within
-//           coverage_ratio x L / 2 of a row in contact distance, the farthest a point between two cuts may be
-//           for the scallop to stay within h. Where a level turns a corner the next is sqrt 2 spacings away:
-//
+//           drift across the part. A strip narrower than a level left where two fronts meet gets one ridge
+//           loop (contour_levels.h).
+//   STEP 3  coverage (contour_coverage.h): every point of the design (faces sampled, finely where near the
+//           allowance) may keep at most residue_share x h of material, measured exactly from the balls swept
+//           along the steps, not by a scallop model. Where a level turns a corner the next is sqrt 2
+//           spacings away:
 //              level k    *-----*-----*            a spur out towards the uncovered point u and back, from
 //                                     |  u         the row point whose spur covers most of the gap (here the
 //              level k+1  *-----*     |            inner level's corner, along the diagonal), ending short
-//                               |  .  |            of u by 0.7 x the limit; farthest points first
+//                               |  .  |            of u by 0.7 x coverage_ratio x L / 2; most material first
 //                               *-----*
 //
 //   STEP 4  order (contour_walk.h): of the loops one feed step away (within an interval in CL and contact
@@ -28,10 +28,10 @@
 //
 // Every step is within an interval: points along a loop lie on the edges of one face; spurs are split.
 // Exact mode only (every point comes from the drop-cutter). Moves carry the offset vertex nearest each point
-// as cl_index (resume bookkeeping), not a vertex the point lies at. Known limits: the margin is that of the
-// coverage ratio (5 %), so where the curvature between vertices exceeds the vertices' estimate the scallop can
-// exceed h by a few percent (docs/reference/plan.md); a surface the ball cannot follow (concave flags, contact
-// jumps) is refused, as contact distance does not measure the scallop there.
+// as cl_index (resume bookkeeping), not a vertex the point lies at. Known limits: the coverage is judged at
+// samples about 0.05 mm apart and on the steps as straight segments (the gouge guard lifts convex chords a few
+// um), hence the 10 % margin of residue_share; a surface the ball cannot follow (concave flags, contact jumps)
+// is refused, as the levels' contact distance does not measure the cut there.
 #include <cstddef>
 
 #include "engine/offset/refine_offset.h"
@@ -42,7 +42,8 @@ namespace engine {
 
 struct ContourOptions {
   double level_spacing = 0.92;   // intervals between consecutive levels
-  double coverage_ratio = 0.95;  // of L / 2: the farthest a point of the surface may lie from the rows
+  double coverage_ratio = 0.95;  // of L / 2: where ridge loops and spur ends are placed (contact distance)
+  double residue_share = 0.9;    // of the scallop: the most material the coverage test lets a point keep
 };
 
 struct ContourToolPath {
@@ -61,6 +62,6 @@ struct ContourToolPath {
 /// (concave flags or contact jumps in refined.stats: coverage by contact distance does not hold there), or
 /// PathWriter's own checks (a safe height that does not clear the part).
 ContourToolPath plan_contour(const RefinedOffset& refined, const TipProbe& probe, const ContourOptions& options,
-                             const PathSettings& settings);
+                             const PathSettings& settings, double scallop_mm);
 
 }  // namespace engine

@@ -29,6 +29,10 @@ double reach(const ContourPoint& s, const ContourPoint& a, const ContourPoint& b
   return distance(s.contact, closest_on_segment(s.contact, a.contact, b.contact)) / s.interval_mm;
 }
 
+double residue_mm(const Vec3& on_design, const ContourPoint& a, const ContourPoint& b, double radius_mm) {
+  return distance(on_design, closest_on_segment(on_design, a.cl, b.cl)) - radius_mm;
+}
+
 long XyCellIndex::key(double v) const { return static_cast<long>(std::floor(v / cell_)); }
 
 void XyCellIndex::add(std::uint32_t id, double x0_mm, double x1_mm, double y0_mm, double y1_mm) {
@@ -58,6 +62,24 @@ std::pair<double, const CutStepBins::Step*> CutStepBins::nearest(const ContourPo
     return true;
   });
   return best;
+}
+
+bool CutStepBins::any_leaving_at_most(const ContourPoint& p, double radius_mm, double allowed_mm, long rings) const {
+  bool found = false;
+  for_each_near(p, rings, [&](const Step& s) {
+    found = residue_mm(p.contact, s.a, s.b, radius_mm) <= allowed_mm;
+    return !found;
+  });
+  return found;
+}
+
+double CutStepBins::least_residue_mm(const ContourPoint& p, double radius_mm, long rings) const {
+  double least = std::numeric_limits<double>::infinity();
+  for_each_near(p, rings, [&](const Step& s) {
+    least = std::min(least, residue_mm(p.contact, s.a, s.b, radius_mm));
+    return true;
+  });
+  return least;
 }
 
 }  // namespace engine

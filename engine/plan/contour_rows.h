@@ -42,6 +42,10 @@ Vec3 closest_on_segment(const Vec3& p, const Vec3& a, const Vec3& b);
 /// Contact distance of `s` from the step a-b, in s's intervals.
 double reach(const ContourPoint& s, const ContourPoint& a, const ContourPoint& b);
 
+/// Material a ball of `radius_mm` whose centre runs from a to b leaves at the surface point `on_design`: its
+/// distance from the segment less the radius (the swept ball is a capsule; < 0 inside it).
+double residue_mm(const Vec3& on_design, const ContourPoint& a, const ContourPoint& b, double radius_mm);
+
 /// Runs body(i, worker) for i in [0, n) on `threads` workers (interleaved chunks); body must be thread-safe.
 template <class Body>
 void parallel_for(std::size_t n, unsigned threads, Body&& body) {
@@ -102,6 +106,11 @@ class CutStepBins {
   bool any_within(const ContourPoint& p, double limit, long rings) const;
   /// The nearest step within `rings` cells of `p` and its reach; {inf, nullptr} when none.
   std::pair<double, const Step*> nearest(const ContourPoint& p, long rings) const;
+  /// True when a step within `rings` cells of `p` leaves at most `allowed_mm` at p.contact (a point on the
+  /// design, residue_mm) for a ball of `radius_mm` (stops at the first).
+  bool any_leaving_at_most(const ContourPoint& p, double radius_mm, double allowed_mm, long rings) const;
+  /// The least residue_mm at p.contact over the steps within `rings` cells of `p`; inf when none.
+  double least_residue_mm(const ContourPoint& p, double radius_mm, long rings) const;
   /// Calls visit(step) for the steps binned within `rings` cells of `p` until it returns false.
   template <class Visit>
   void for_each_near(const ContourPoint& p, long rings, Visit&& visit) const {

@@ -24,6 +24,10 @@ class DropCutterProbe : public TipProbe {
     if (!d.hit) return std::nullopt;
     return TipDrop{d.tip_z_mm, d.contact.position_mm};
   }
+  std::optional<double> surface_z_mm(double x_mm, double y_mm) const override {
+    return drop_cutter_.surface_z_mm(x_mm, y_mm);
+  }
+  double longest_facet_edge_mm() const override { return drop_cutter_.longest_edge_mm(); }
   double radius_mm() const override { return drop_cutter_.radius_mm(); }
 
  private:

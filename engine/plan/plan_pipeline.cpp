@@ -124,7 +124,7 @@ PlanResult run_plan_pipeline(const TriMesh& design_mesh, const PlanRequest& requ
   clock.lap("refine");
   if (request.stop_after_subdivide) return result;
   if (request.strategy == PlanStrategy::contour) {
-    ContourToolPath planned = plan_contour(*result.refined, probe, request.contour, settings);
+    ContourToolPath planned = plan_contour(*result.refined, probe, request.contour, settings, request.scallop_mm);
     clock.lap("moves");
     s.cl_points = planned.cl_points;
     s.rows = planned.rows;

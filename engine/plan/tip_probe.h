@@ -33,6 +33,10 @@ class TipProbe {
     if (!z) return std::nullopt;
     return TipDrop{*z, std::nullopt};
   }
+  /// Height of the design surface itself at (x, y) (not of a ball on it); nothing where unknown or off it.
+  virtual std::optional<double> surface_z_mm(double, double) const { return std::nullopt; }
+  /// The longest edge of the design's facets (0: a smooth surface), which bounds how far they sag.
+  virtual double longest_facet_edge_mm() const { return 0; }
   /// Ball radius (mm) the heights are for.
   virtual double radius_mm() const = 0;
 };

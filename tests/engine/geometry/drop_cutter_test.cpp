@@ -93,6 +93,30 @@ TEST(DropCutter, InclinedPlaneRestsOnOffsetPlane) {
     }
 }
 
+// The mesh's own height: linear over each facet (a coarse paraboloid, whose facets lie below the curve between
+// its vertices), the highest of two facets stacked over one point, nothing off the mesh.
+TEST(DropCutter, SurfaceHeightIsTheFacetsOwnNotTheCurveTheyApproximate) {
+  GridSpec grid;
+  grid.x_min_mm = grid.y_min_mm = 0;
+  grid.x_max_mm = grid.y_max_mm = 4;
+  grid.cells_x = grid.cells_y = 2;
+  TriMesh mesh = make_height_field_mesh([](double x, double y) { return (x * x + y * y) / 4; }, grid);
+  const DropCutter cutter(mesh, 1);
+  EXPECT_NEAR(*cutter.surface_z_mm(2, 2), 2.0, 1e-12);  // a vertex
+  EXPECT_NEAR(*cutter.surface_z_mm(1, 0), 0.5, 1e-12);  // mid-edge of (0,0)-(2,0): chord 0.5, curve 0.25
+  for (const double y : {0.3, 1.1, 1.7}) {
+    const double z = *cutter.surface_z_mm(0.5, y);
+    EXPECT_GT(z, (0.25 + y * y) / 4) << y;  // the chord lies above a convex curve
+  }
+  EXPECT_FALSE(cutter.surface_z_mm(-0.1, 1).has_value());
+  EXPECT_FALSE(cutter.surface_z_mm(1, 4.5).has_value());
+  // A facet lifted over the corner (0..1, 0..1): it is the higher one there.
+  mesh.add_face(mesh.add_vertex({0, 0, 9}), mesh.add_vertex({1, 0, 9}), mesh.add_vertex({0, 1, 9}));
+  const DropCutter stacked(mesh, 1);
+  EXPECT_NEAR(*stacked.surface_z_mm(0.2, 0.2), 9.0, 1e-12);
+  EXPECT_LT(*stacked.surface_z_mm(0.9, 0.9), 9.0);
+}
+
 TEST(DropCutter, VertexAndEdgeContactsInClosedForm) {
   const double r = 2;
   // A horizontal ridge edge from (0,0,1) to (10,0,1) with faces falling away on both sides.

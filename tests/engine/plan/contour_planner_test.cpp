@@ -101,6 +101,25 @@ TEST(ContourPlanner, DomeIsCutWithinTheScallopOnAPathWithin1Point3AreaOverInterv
   EXPECT_EQ(cut.rapid_cut_cells, 0u);
 }
 
+// A boss of curvature radius 4.5 mm at its top, on 0.5 mm cells: between the vertices its flat facets lie up
+// to 0.014 mm (a quarter of h) below the curved surface the interval is judged by, so a coverage measured in
+// contact distance against L left 0.054 mm (exactly) over their middles. The coverage measures the material
+// each swept ball leaves at points of the facets themselves.
+TEST(ContourPlanner, ACoarseMeshOfATightBossIsCutWithinTheScallopOverItsFacets) {
+  constexpr double kFineScallopMm = 0.05;
+  engine::GridSpec spec;
+  spec.x_min_mm = spec.y_min_mm = -15;
+  spec.x_max_mm = spec.y_max_mm = 15;
+  spec.cells_x = spec.cells_y = 60;
+  const auto design = engine::make_height_field_mesh(
+      [](double x, double y) { return 18 * std::exp(-(x * x + y * y) / (2 * 9.0 * 9.0)); }, spec);
+  const auto r = engine::run_plan_pipeline(design, contour_request(kFineScallopMm));
+  const engine::ErrorStats cut = cut_on_a_zmap(design, r.path, kFineScallopMm);
+  EXPECT_LE(cut.max_undercut_normal_mm, kFineScallopMm);
+  EXPECT_LE(cut.max_overcut_mm, 0.002 + 1e-4);
+  EXPECT_EQ(cut.rapid_cut_cells, 0u);
+}
+
 TEST(ContourPlanner, SaddleTwoAreasAndHoledSurfacesAreCutWithinTheScallop) {
   for (const char* name : {"saddle", "two-areas", "holed"}) {
     const auto design = engine::make_named_surface(name, 80);
