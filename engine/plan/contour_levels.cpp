@@ -60,7 +60,8 @@ CutStepBins level_steps(const std::vector<ContourRow>& rows, std::size_t first, 
 
 // The signed distance (in intervals, + on the inner side) from the rows [first, end), whose steps are in
 // `bins`, over the vertices within the band around them, found by growing from the vertices their points lie
-// nearest to.
+// nearest to. The outer side is measured one ring deep only (what marching triangles and the ridge loops read
+// of it): the levels beyond it are cut already.
 std::vector<double> distance_from_level(const RefinedOffset& refined, const std::vector<ContourRow>& rows,
                                         std::size_t first, const CutStepBins& bins, const std::vector<char>& inner) {
   const TriMesh& mesh = refined.offset_mesh;
@@ -79,7 +80,7 @@ std::vector<double> distance_from_level(const RefinedOffset& refined, const std:
     if (!(d <= kBandIntervals)) continue;
     field[v.idx()] = inner[v.idx()] ? d : -d;
     for (const auto w : mesh.vv_range(v))
-      if (!seen[w.idx()]) seen[w.idx()] = 1, queue.push_back(w);
+      if (!seen[w.idx()] && (inner[v.idx()] || inner[w.idx()])) seen[w.idx()] = 1, queue.push_back(w);
   }
   return field;
 }
