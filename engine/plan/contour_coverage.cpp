@@ -115,18 +115,25 @@ std::vector<std::pair<double, ContourPoint>> uncovered_points(const RefinedOffse
     // Coarse: material is 1-Lipschitz in the point, so a chord point left at most the threshold less the
     // slack needs no look-up of the design.
     const double sure_mm = coarse_mm - chord_slack_mm(corners, r, facet_sag_mm);
+    // The step that covered the face's last sample usually covers the next: asked first.
+    const CutStepBins::Step* hint = nullptr;
+    const auto covered = [&](const ContourPoint& p, double allowed_mm) {
+      if (hint && residue_mm(p.contact, hint->a, hint->b, r) <= allowed_mm) return true;
+      const CutStepBins::Step* s = bins.first_leaving_at_most(p, r, allowed_mm, 1);
+      if (s) hint = s;
+      return s != nullptr;
+    };
     bool near_limit = false;
     for_face_samples(corners, kCoarseSamplesPerEdge, [&](const ContourPoint& sample) {
-      near_limit = !bins.any_leaving_at_most(sample, r, sure_mm, 1) &&
-                   !bins.any_leaving_at_most(on_design(sample), r, coarse_mm, 1);
+      near_limit = !covered(sample, sure_mm) && !covered(on_design(sample), coarse_mm);
       return !near_limit;
     });
     if (!near_limit) return;
     const double sure_fine_mm = limits.allowed_mm - (coarse_mm - sure_mm);
     for_face_samples(corners, kFineSamplesPerEdge, [&](const ContourPoint& sample) {
-      if (bins.any_leaving_at_most(sample, r, sure_fine_mm, 1)) return true;
+      if (covered(sample, sure_fine_mm)) return true;
       const ContourPoint p = on_design(sample);
-      if (!bins.any_leaving_at_most(p, r, limits.allowed_mm, 1))
+      if (!covered(p, limits.allowed_mm))
         found[worker].push_back({bins.least_residue_mm(p, r, 4), p});
       return true;
     });

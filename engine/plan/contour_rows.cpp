@@ -64,11 +64,12 @@ std::pair<double, const CutStepBins::Step*> CutStepBins::nearest(const ContourPo
   return best;
 }
 
-bool CutStepBins::any_leaving_at_most(const ContourPoint& p, double radius_mm, double allowed_mm, long rings) const {
-  bool found = false;
+const CutStepBins::Step* CutStepBins::first_leaving_at_most(const ContourPoint& p, double radius_mm,
+                                                             double allowed_mm, long rings) const {
+  const Step* found = nullptr;
   for_each_near(p, rings, [&](const Step& s) {
-    found = residue_mm(p.contact, s.a, s.b, radius_mm) <= allowed_mm;
-    return !found;
+    if (residue_mm(p.contact, s.a, s.b, radius_mm) <= allowed_mm) found = &s;
+    return found == nullptr;
   });
   return found;
 }

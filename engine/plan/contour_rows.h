@@ -108,7 +108,11 @@ class CutStepBins {
   std::pair<double, const Step*> nearest(const ContourPoint& p, long rings) const;
   /// True when a step within `rings` cells of `p` leaves at most `allowed_mm` at p.contact (a point on the
   /// design, residue_mm) for a ball of `radius_mm` (stops at the first).
-  bool any_leaving_at_most(const ContourPoint& p, double radius_mm, double allowed_mm, long rings) const;
+  bool any_leaving_at_most(const ContourPoint& p, double radius_mm, double allowed_mm, long rings) const {
+    return first_leaving_at_most(p, radius_mm, allowed_mm, rings) != nullptr;
+  }
+  /// The first such step found; nullptr when none.
+  const Step* first_leaving_at_most(const ContourPoint& p, double radius_mm, double allowed_mm, long rings) const;
   /// The least residue_mm at p.contact over the steps within `rings` cells of `p`; inf when none.
   double least_residue_mm(const ContourPoint& p, double radius_mm, long rings) const;
   /// Calls visit(step) for the steps binned within `rings` cells of `p` until it returns false.
