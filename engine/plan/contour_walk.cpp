@@ -52,8 +52,7 @@ class ContourWriter {
     const std::size_t n = last_row_->points.size();
     double run = 0;
     ContourPoint from = at_;
-    const double plunge_mm = settings_.approach_z_mm().value_or(settings_.safe_z_mm) - (at_.cl.z - settings_.radius_mm);
-    const double longest = std::max(kOverrunIntervals * at_.interval_mm, plunge_mm);
+    const double longest = longest_overrun_mm();
     for (std::size_t k = 1; k < n && run <= longest; ++k) {
       const ContourPoint& q = last_row_->points[(last_index_ + k) % n];
       run += distance(from.cl, q.cl);
@@ -62,6 +61,11 @@ class ContourWriter {
       if (within_step(q, next.points[t])) return Entry{k, t};
     }
     return std::nullopt;
+  }
+  /// No entry feed_entry() finds lies farther from the tool than this (the overrun, its last step and the
+  /// entry step, none longer than `largest_interval_mm`).
+  double entry_reach_mm(double largest_interval_mm) const {
+    return longest_overrun_mm() + 2 * largest_interval_mm;
   }
   /// Cuts on along the last row as `e` says.
   void overrun(const Entry& e) {
@@ -77,6 +81,11 @@ class ContourWriter {
   }
 
  private:
+  double longest_overrun_mm() const {
+    const double plunge_mm =
+        settings_.approach_z_mm().value_or(settings_.safe_z_mm) - (at_.cl.z - settings_.radius_mm);
+    return std::max(kOverrunIntervals * at_.interval_mm, plunge_mm);
+  }
   void enter(const ContourPoint& p) {
     if (!writer_.started()) {
       writer_.enter_from_safe_height(p.cl, p.vertex);
@@ -136,13 +145,31 @@ class ContourWriter {
 // then the shortest overrun; when none is, the nearest row of the lowest level left, by a retract. So an area
 // is finished before the next is entered, and a second loop of a level (around a hole) waits until the
 // first's levels run out instead of costing a retract each level.
+// The XY box of a row's CL points, and how far a point lies outside it.
+struct XyBox {
+  double x0 = INFINITY, x1 = -INFINITY, y0 = INFINITY, y1 = -INFINITY;
+  double distance_mm(const Vec3& p) const {
+    return std::hypot(std::max({0.0, x0 - p.x, p.x - x1}), std::max({0.0, y0 - p.y, p.y - y1}));
+  }
+};
+
 void walk_rows(const std::vector<ContourRow>& rows, ContourWriter& w) {
   std::vector<char> done(rows.size(), 0);
+  std::vector<XyBox> boxes(rows.size());
+  double largest_interval_mm = 0;
+  for (std::size_t r = 0; r < rows.size(); ++r)
+    for (const ContourPoint& p : rows[r].points) {
+      boxes[r] = {std::min(boxes[r].x0, p.cl.x), std::max(boxes[r].x1, p.cl.x), std::min(boxes[r].y0, p.cl.y),
+                  std::max(boxes[r].y1, p.cl.y)};
+      largest_interval_mm = std::max(largest_interval_mm, p.interval_mm);
+    }
   for (std::size_t left = rows.size(); left > 0; --left) {
     std::size_t pick = rows.size(), start = 0;
     std::optional<ContourWriter::Entry> entry;
+    // Rows whose box lies beyond any entry are not asked (feed_entry walks every point of every row).
+    const double reach_mm = w.started() ? w.entry_reach_mm(largest_interval_mm) : 0;
     for (std::size_t r = 0; r < rows.size() && w.started(); ++r) {
-      if (done[r]) continue;
+      if (done[r] || boxes[r].distance_mm(w.at().cl) > reach_mm) continue;
       const auto e = w.feed_entry(rows[r]);
       if (e && (!entry || rows[r].level < rows[pick].level ||
                 (rows[r].level == rows[pick].level && e->overrun < entry->overrun)))
