@@ -226,6 +226,9 @@ std::string plan_summary_line(const engine::PlanSummary& s) {
       << (s.strategy == "contour" ? ", " + std::to_string(s.levels) + " levels, " +
                                         std::to_string(s.coverage_spurs) + " coverage spurs"
                                   : std::string())
+      << (s.coverage_left ? ", " + std::to_string(s.coverage_left) +
+                                " points of the part left over the allowance (no row point near them: verify the cut)"
+                          : std::string())
       << ", feed " << s.feed_length_mm << " mm, "
       << s.machining_time_s << " s machining, area left out " << s.area_left_out_mm2 << " mm2, " << s.seconds
       << " s";

@@ -162,7 +162,6 @@ std::size_t add_coverage_spurs(std::vector<ContourRow>& rows, CutStepBins& bins,
     return residue_mm(p.contact, from, tip, r) <= allowed;
   };
   std::vector<char> covered(open.size(), 0);
-  std::size_t spurs = 0;
   for (std::size_t k = 0; k < open.size(); ++k) {
     if (covered[k]) continue;
     const ContourPoint& u = open[k].second;
@@ -205,9 +204,10 @@ std::size_t add_coverage_spurs(std::vector<ContourRow>& rows, CutStepBins& bins,
     bins.add({from, best.tip, best.row, best.anchor, true});
     for (const std::size_t q : around)
       if (leaves(open[q].second, from, best.tip)) covered[q] = 1;
-    ++spurs;
   }
-  return spurs;
+  std::size_t left = 0;
+  for (const auto& [material, u] : open) left += !bins.any_leaving_at_most(u, r, allowed, 4);
+  return left;
 }
 
 }  // namespace engine

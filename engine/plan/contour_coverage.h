@@ -38,7 +38,8 @@ std::vector<std::pair<double, ContourPoint>> uncovered_points(const RefinedOffse
                                                               unsigned threads);
 
 /// Adds a spur for every point of `open` still uncovered when its turn comes (to rows and bins); returns
-/// how many.
+/// how many points of `open` are left over the allowance after all of them (0 unless no row point lies near
+/// one: the planner reports it, never drops it silently).
 std::size_t add_coverage_spurs(std::vector<ContourRow>& rows, CutStepBins& bins,
                                const std::vector<std::pair<double, ContourPoint>>& open, const CoverageLimits& limits,
                                const TipProbe& probe);

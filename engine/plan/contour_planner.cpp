@@ -38,7 +38,7 @@ ContourToolPath plan_contour(const RefinedOffset& refined, const TipProbe& probe
   CutStepBins bins = row_step_bins(rows, max_interval);
   const CoverageLimits limits{options.residue_share * scallop_mm, settings.radius_mm, limit};
   const auto open = uncovered_points(refined, bins, limits, probe, settings.threads);
-  add_coverage_spurs(rows, bins, open, limits, probe);
+  out.coverage_left = add_coverage_spurs(rows, bins, open, limits, probe);
   walk_contour_rows(rows, settings, probe, out);
   return out;
 }

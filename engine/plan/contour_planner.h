@@ -52,6 +52,7 @@ struct ContourToolPath {
   std::size_t rows = 0;               // loops walked (boundary loops included)
   std::size_t levels = 0;             // highest level + 1
   std::size_t spurs = 0;              // coverage spurs inserted
+  std::size_t coverage_left = 0;      // samples the spurs could not bring within the allowance (expected 0)
   std::size_t areas = 0;              // connected areas of the CL mesh
   std::size_t cl_points = 0;          // row and spur points
   double max_step_over_interval = 0;  // contact distance of a feed step / smaller interval of its ends

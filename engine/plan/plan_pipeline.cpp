@@ -130,6 +130,7 @@ PlanResult run_plan_pipeline(const TriMesh& design_mesh, const PlanRequest& requ
     s.rows = planned.rows;
     s.levels = planned.levels;
     s.coverage_spurs = planned.spurs;
+    s.coverage_left = planned.coverage_left;
     s.areas = planned.areas;
     s.max_step_over_interval = planned.max_step_over_interval;
     add_totals(s, planned.path, planned.stats, request.rapid_mm_per_min);

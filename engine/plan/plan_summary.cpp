@@ -28,6 +28,7 @@ std::string plan_summary_json(const PlanSummary& s) {
   if (s.strategy == "contour") {
     j["levels"] = s.levels;
     j["coverage_spurs"] = s.coverage_spurs;
+    j["coverage_left"] = s.coverage_left;
   }
   j["areas"] = s.areas;
   j["resume_points"] = s.resume_points;

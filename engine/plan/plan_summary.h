@@ -27,6 +27,7 @@ struct PlanSummary {
   double surface_link_mm = 0;           // their feed length (part of feed_length_mm)
   std::size_t levels = 0;               // contour: levels offset from the boundary (the boundary is level 0)
   std::size_t coverage_spurs = 0;       // contour: spurs into the gaps at the levels' corners
+  std::size_t coverage_left = 0;        // contour: samples of the design left over the allowance (expected 0)
   double max_step_over_interval = 0;    // spiral, contour: contact distance of a step / smaller interval of its ends
   std::size_t contact_jump_steps = 0;   // steps left out of that maximum: CL step below the floor of
                                         // triangle_list.h (the ball bridges a concave corner; flagged there)

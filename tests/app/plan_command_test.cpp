@@ -77,6 +77,7 @@ TEST_F(PlanCommand, ContourStrategyReportsItsLevelsAndSpurs) {
   EXPECT_EQ(j["strategy"], "contour");
   EXPECT_GT(j["levels"].get<int>(), 3);
   EXPECT_TRUE(j.contains("coverage_spurs"));
+  EXPECT_EQ(j["coverage_left"].get<int>(), 0);
   EXPECT_EQ(j["rows"].get<int>(), j["levels"].get<int>());  // one loop a level on the dome
   EXPECT_LE(j["max_step_over_interval"].get<double>(), 1.0 + 1e-9);
   EXPECT_NE(slurp(program).find("M30"), std::string::npos);

@@ -107,6 +107,7 @@ int run_plan_bench(const PlanBenchArgs& a) {
   if (s.strategy == "contour") {
     j["levels"] = s.levels;
     j["coverage_spurs"] = s.coverage_spurs;
+    j["coverage_left"] = s.coverage_left;
   }
   j["feed_length_mm"] = s.feed_length_mm;
   j["area_over_interval_mm"] = area_over_l;

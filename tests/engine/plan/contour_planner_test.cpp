@@ -91,6 +91,7 @@ TEST(ContourPlanner, DomeIsCutWithinTheScallopOnAPathWithin1Point3AreaOverInterv
   EXPECT_EQ(s.strategy, "contour");
   EXPECT_GT(s.levels, 10u);
   EXPECT_GT(s.coverage_spurs, 4u);  // at least one per corner of the square
+  EXPECT_EQ(s.coverage_left, 0u);
   EXPECT_EQ(s.retracts, 0u);        // every level is entered by one feed step from the last
   EXPECT_LE(s.max_step_over_interval, 1.0 + 1e-9);
   EXPECT_LE(feed_over_area_per_interval(s), 1.3);
@@ -125,6 +126,7 @@ TEST(ContourPlanner, SaddleTwoAreasAndHoledSurfacesAreCutWithinTheScallop) {
     const auto design = engine::make_named_surface(name, 80);
     const auto r = engine::run_plan_pipeline(design, contour_request());
     EXPECT_LE(r.summary.max_step_over_interval, 1.0 + 1e-9) << name;
+    EXPECT_EQ(r.summary.coverage_left, 0u) << name;
     const engine::ErrorStats cut = cut_on_a_zmap(design, r.path);
     EXPECT_LE(cut.max_undercut_normal_mm, kScallopMm * 1.03) << name;
     EXPECT_LE(cut.max_overcut_mm, 0.002 + 1e-4) << name;
