@@ -13,6 +13,7 @@ constexpr double kFineShare = 0.8;             // of the allowance: a face with 
                                                // sampled finely
 constexpr double kSpurAim = 0.7;               // a spur ends this fraction of the limit short of its point
 constexpr double kAnchorSlackIntervals = 0.3;  // row points this much farther than the nearest may start a spur
+constexpr double kSpurStepIntervals = 0.9;     // the longest step of a spur
 
 constexpr double kLeastNormalZ = 0.2;          // steeper corners are taken as this steep (the slack's bound)
 
@@ -198,12 +199,28 @@ std::size_t add_coverage_spurs(std::vector<ContourRow>& rows, CutStepBins& bins,
       return true;
     });
     if (!std::isfinite(best.length)) continue;
+    // The spur as it will be cut: split into steps under 0.9 of an interval, and where its chord would sag
+    // (the gouge guard lifts a convex chord onto the surface), each piece re-dropped. Where that leaves u
+    // uncut, it goes all the way to the aim.
     ContourRow& row = rows[best.row];
-    const ContourPoint& from = row.points[best.anchor];
-    row.spurs[best.anchor].push_back(best.tip);
-    bins.add({from, best.tip, best.row, best.anchor, true});
+    const ContourPoint from = row.points[best.anchor];
+    const auto path_to = [&](const ContourPoint& tip) {
+      SpurPath path;
+      append_split(path, from, tip, r, limits.chord_sag_mm, kSpurStepIntervals, probe);
+      path.push_back(tip);
+      return path;
+    };
+    const auto path_leaves = [&](const ContourPoint& p, const SpurPath& path) {
+      for (std::size_t j = 0; j < path.size(); ++j)
+        if (leaves(p, j == 0 ? from : path[j - 1], path[j])) return true;
+      return false;
+    };
+    SpurPath path = path_to(best.tip);
+    if (!path_leaves(u, path) && (path.back().cl.x != aim.cl.x || path.back().cl.y != aim.cl.y)) path = path_to(aim);
+    for (std::size_t j = 0; j < path.size(); ++j) bins.add({j == 0 ? from : path[j - 1], path[j], best.row, best.anchor, true});
     for (const std::size_t q : around)
-      if (leaves(open[q].second, from, best.tip)) covered[q] = 1;
+      if (path_leaves(open[q].second, path)) covered[q] = 1;
+    row.spurs[best.anchor].push_back(std::move(path));
   }
   std::size_t left = 0;
   for (const auto& [material, u] : open) left += !bins.any_leaving_at_most(u, r, allowed, 4);

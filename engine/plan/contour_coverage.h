@@ -28,6 +28,7 @@ struct CoverageLimits {
   double allowed_mm = 0;      // the most material a point may keep
   double radius_mm = 0;       // of the ball
   double spur_limit = 0;      // intervals of contact distance: where a spur's end is placed (kSpurAim)
+  double chord_sag_mm = 0;    // a spur is split until no piece's chord sags more (the gouge guard lifts it)
 };
 
 /// The samples of `refined`'s faces (contact on the design by `probe` where it knows the surface) left with

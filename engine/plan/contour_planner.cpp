@@ -34,12 +34,16 @@ ContourToolPath plan_contour(const RefinedOffset& refined, const TipProbe& probe
   const double limit = options.coverage_ratio * 0.5;
   std::vector<ContourRow> rows =
       level_rows(refined, options.level_spacing, limit, probe, max_interval, settings.threads, &out.areas);
-  for (const ContourRow& r : rows) out.levels = std::max<std::size_t>(out.levels, r.level + 1);
+  for (ContourRow& r : rows) {
+    out.levels = std::max<std::size_t>(out.levels, r.level + 1);
+    split_bent_steps(r, settings.radius_mm, settings.gouge.tolerance_mm, probe);
+  }
   CutStepBins bins = row_step_bins(rows, max_interval);
-  const CoverageLimits limits{options.residue_share * scallop_mm, settings.radius_mm, limit};
+  const CoverageLimits limits{options.residue_share * scallop_mm, settings.radius_mm, limit,
+                              settings.gouge.tolerance_mm};
   const auto open = uncovered_points(refined, bins, limits, probe, settings.threads);
   out.coverage_left = add_coverage_spurs(rows, bins, open, limits, probe);
-  walk_contour_rows(rows, settings, probe, out);
+  walk_contour_rows(rows, settings, out);
   return out;
 }
 

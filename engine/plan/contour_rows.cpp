@@ -19,6 +19,51 @@ void redrop(ContourPoint& p, const TipProbe& probe) {
   if (d->contact_mm) p.contact = *d->contact_mm;
 }
 
+double chord_sag_mm(const ContourPoint& a, const ContourPoint& b, double radius_mm) {
+  const Vec3 na = (a.cl - a.contact) * (1 / radius_mm), nb = (b.cl - b.contact) * (1 / radius_mm);
+  const double angle = std::acos(std::clamp(na.dot(nb) / (na.norm() * nb.norm()), -1.0, 1.0));
+  return distance(a.cl, b.cl) * angle / 8;
+}
+
+void append_split(std::vector<ContourPoint>& out, const ContourPoint& from, const ContourPoint& to, double radius_mm,
+                  double sag_mm, double max_step_intervals, const TipProbe& probe) {
+  constexpr int kMaxHalvings = 6;  // a step over a crease needs 2-3; the gouge guard catches whatever is left
+  const auto too_long = [&](const ContourPoint& a, const ContourPoint& b) {
+    const double step = std::max(distance(a.contact, b.contact), distance(a.cl, b.cl));
+    return step > max_step_intervals * std::min(a.interval_mm, b.interval_mm) || chord_sag_mm(a, b, radius_mm) > sag_mm;
+  };
+  // Depth-first halving, emitting the points in order; each entry is the end of a piece still to check from
+  // `a`, with its halving depth.
+  std::vector<std::pair<ContourPoint, int>> stack{{to, 0}};
+  ContourPoint a = from;
+  while (!stack.empty()) {
+    const auto [b, depth] = stack.back();
+    if (depth >= kMaxHalvings || !too_long(a, b)) {
+      stack.pop_back();
+      if (stack.empty()) break;  // b is `to`
+      out.push_back(b);
+      a = b;
+      continue;
+    }
+    ContourPoint m{(a.cl + b.cl) * 0.5, (a.contact + b.contact) * 0.5, std::min(a.interval_mm, b.interval_mm),
+                   a.vertex};
+    redrop(m, probe);
+    stack.back().second = depth + 1;
+    stack.push_back({m, depth + 1});
+  }
+}
+
+void split_bent_steps(ContourRow& row, double radius_mm, double sag_mm, const TipProbe& probe) {
+  std::vector<ContourPoint> out;
+  const std::size_t n = row.points.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    out.push_back(row.points[i]);
+    append_split(out, row.points[i], row.points[(i + 1) % n], radius_mm, sag_mm, INFINITY, probe);
+  }
+  row.points = std::move(out);
+  row.spurs.assign(row.points.size(), {});
+}
+
 ContourPoint vertex_point(const RefinedOffset& refined, TriMesh::VertexHandle v) {
   const OffsetVertexData& d = refined.vertex_data[v.idx()];
   const auto& p = refined.offset_mesh.point(v);

@@ -23,15 +23,34 @@ struct ContourPoint {
   std::int64_t vertex = -1;  // offset vertex it lies at or nearest to (resume bookkeeping)
 };
 
+/// A coverage spur: the points from its row point (excluded) out to its tip, cut out and back.
+using SpurPath = std::vector<ContourPoint>;
+
 /// One closed loop of a level, and the coverage spurs visited out and back after each of its points.
 struct ContourRow {
   std::uint32_t level = 0;
   std::vector<ContourPoint> points;
-  std::vector<std::vector<ContourPoint>> spurs;  // parallel to points
+  std::vector<std::vector<SpurPath>> spurs;  // parallel to points
 };
 
 /// Moves `p` onto the exact CL surface at its (x, y), with its exact contact where the probe knows it.
 void redrop(ContourPoint& p, const TipProbe& probe);
+
+/// How far the straight step a-b may run below the CL surface between them: an arc turning the angle between
+/// the surface normals at its ends (exact: (CL - contact) / r) over the step's length sags length x angle / 8.
+/// The gouge guard lifts a convex chord that far onto the surface, so coverage judged on the chord would be
+/// short by it where the surface bends tightly (the ball rolling over a crease: radius r).
+double chord_sag_mm(const ContourPoint& a, const ContourPoint& b, double radius_mm);
+
+/// Appends to `out` the points between `from` and `to` (neither included) that halve the step, re-dropped,
+/// until no piece is longer than `max_step_intervals` (contact and CL distance, of the smaller interval) or
+/// sags more than `sag_mm` (at most 6 halvings).
+void append_split(std::vector<ContourPoint>& out, const ContourPoint& from, const ContourPoint& to, double radius_mm,
+                  double sag_mm, double max_step_intervals, const TipProbe& probe);
+
+/// Splits the steps of the loop `row` (its closing step too) at re-dropped midpoints until no chord sags more
+/// than `sag_mm` (at most 6 halvings a step); spurs are cleared (rows are split before any is added).
+void split_bent_steps(ContourRow& row, double radius_mm, double sag_mm, const TipProbe& probe);
 
 /// The offset vertex `v` as a point (its CL point, contact and interval).
 ContourPoint vertex_point(const RefinedOffset& refined, TriMesh::VertexHandle v);

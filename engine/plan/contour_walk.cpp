@@ -22,8 +22,7 @@ std::size_t nearest_point(const ContourRow& row, const Vec3& from) {
 
 class ContourWriter {
  public:
-  ContourWriter(const PathSettings& settings, const TipProbe& probe, ContourToolPath& out)
-      : writer_(settings), settings_(settings), probe_(probe), out_(out) {}
+  ContourWriter(const PathSettings& settings, ContourToolPath& out) : writer_(settings), settings_(settings), out_(out) {}
 
   void walk(const ContourRow& row, std::size_t start) {
     const std::size_t n = row.points.size();
@@ -98,24 +97,14 @@ class ContourWriter {
     at_ = p;
     ++out_.cl_points;
   }
+  // Out along the spur's points (split when it was planned) and back the same way.
   void visit_spurs(const ContourRow& row, std::size_t i) {
-    for (const ContourPoint& target : row.spurs[i]) {
-      const ContourPoint home = row.points[i];
-      // Split so that no step exceeds 0.9 of the smaller interval.
-      const double len = std::max(step_over_interval(home, target), step_cl_over_interval(home, target));
-      const int parts = std::max(1, static_cast<int>(std::ceil(len / 0.9)));
-      for (int k = 1; k <= parts; ++k) feed(blend(home, target, static_cast<double>(k) / parts), false);
-      for (int k = parts - 1; k >= 0; --k) feed(blend(home, target, static_cast<double>(k) / parts), false);
+    for (const SpurPath& spur : row.spurs[i]) {
+      for (const ContourPoint& p : spur) feed(p, false);
+      for (std::size_t k = spur.size() - 1; k-- > 0;) feed(spur[k], false);
+      feed(row.points[i], false);
       ++out_.spurs;
     }
-  }
-  ContourPoint blend(const ContourPoint& a, const ContourPoint& b, double t) const {
-    if (t <= 0) return a;
-    if (t >= 1) return b;
-    ContourPoint p{a.cl + (b.cl - a.cl) * t, a.contact + (b.contact - a.contact) * t,
-                   std::min(a.interval_mm, b.interval_mm), t < 0.5 ? a.vertex : b.vertex};
-    redrop(p, probe_);
-    return p;
   }
   static bool within_step(const ContourPoint& a, const ContourPoint& b) {
     return step_over_interval(a, b) <= 1 && step_cl_over_interval(a, b) <= 1;
@@ -134,7 +123,6 @@ class ContourWriter {
   }
   PathWriter writer_;
   PathSettings settings_;
-  const TipProbe& probe_;
   ContourToolPath& out_;
   ContourPoint at_;
   const ContourRow* last_row_ = nullptr;
@@ -197,9 +185,8 @@ void walk_rows(const std::vector<ContourRow>& rows, ContourWriter& w) {
 
 }  // namespace
 
-void walk_contour_rows(const std::vector<ContourRow>& rows, const PathSettings& settings, const TipProbe& probe,
-                       ContourToolPath& out) {
-  ContourWriter writer(settings, probe, out);
+void walk_contour_rows(const std::vector<ContourRow>& rows, const PathSettings& settings, ContourToolPath& out) {
+  ContourWriter writer(settings, out);
   walk_rows(rows, writer);
   out.path = writer.finish();
 }

@@ -11,8 +11,7 @@
 namespace engine {
 
 /// Writes `rows` as moves with `settings` into out.path / out.stats and counts rows, spurs, CL points and the
-/// largest step in `out`. `probe` re-drops the points of split spurs.
-void walk_contour_rows(const std::vector<ContourRow>& rows, const PathSettings& settings, const TipProbe& probe,
-                       ContourToolPath& out);
+/// largest step in `out`.
+void walk_contour_rows(const std::vector<ContourRow>& rows, const PathSettings& settings, ContourToolPath& out);
 
 }  // namespace engine
