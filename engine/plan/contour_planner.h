@@ -26,7 +26,9 @@
 //           distance), after cutting on along the last loop for up to 4 intervals or the plunge a retract would
 //           need, the lowest level; when none is, the nearest loop of the lowest level left, by a retract.
 //
-// Every step is within an interval: points along a loop lie on the edges of one face; spurs are split.
+// Every step is within an interval: points along a loop lie on the edges of one face; spurs are split. Steps
+// whose chord would sag below the CL surface by more than the gouge tolerance are split first (contour_rows.h),
+// so that coverage is judged on the path as the gouge guard leaves it.
 // Exact mode only (every point comes from the drop-cutter). Moves carry the offset vertex nearest each point
 // as cl_index (resume bookkeeping), not a vertex the point lies at. Known limits: the coverage is judged at
 // samples about 0.05 mm apart and on the steps as straight segments (the gouge guard lifts convex chords a few
