@@ -217,7 +217,8 @@ std::size_t add_coverage_spurs(std::vector<ContourRow>& rows, CutStepBins& bins,
     };
     SpurPath path = path_to(best.tip);
     if (!path_leaves(u, path) && (path.back().cl.x != aim.cl.x || path.back().cl.y != aim.cl.y)) path = path_to(aim);
-    for (std::size_t j = 0; j < path.size(); ++j) bins.add({j == 0 ? from : path[j - 1], path[j], best.row, best.anchor, true});
+    for (std::size_t j = 0; j < path.size(); ++j)
+      bins.add({j == 0 ? from : path[j - 1], path[j], best.row, best.anchor, true});
     for (const std::size_t q : around)
       if (path_leaves(open[q].second, path)) covered[q] = 1;
     row.spurs[best.anchor].push_back(std::move(path));

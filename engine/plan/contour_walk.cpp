@@ -22,7 +22,8 @@ std::size_t nearest_point(const ContourRow& row, const Vec3& from) {
 
 class ContourWriter {
  public:
-  ContourWriter(const PathSettings& settings, ContourToolPath& out) : writer_(settings), settings_(settings), out_(out) {}
+  ContourWriter(const PathSettings& settings, ContourToolPath& out)
+      : writer_(settings), settings_(settings), out_(out) {}
 
   void walk(const ContourRow& row, std::size_t start) {
     const std::size_t n = row.points.size();
