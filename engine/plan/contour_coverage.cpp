@@ -77,10 +77,7 @@ struct SpurChoice {
 
 CutStepBins row_step_bins(const std::vector<ContourRow>& rows, double max_interval_mm) {
   CutStepBins bins(max_interval_mm / 2);
-  for (std::uint32_t r = 0; r < rows.size(); ++r) {
-    const auto& pts = rows[r].points;
-    for (std::uint32_t i = 0; i < pts.size(); ++i) bins.add({pts[i], pts[(i + 1) % pts.size()], r, i, false});
-  }
+  add_loop_steps(bins, rows);
   return bins;
 }
 

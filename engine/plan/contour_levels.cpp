@@ -47,17 +47,6 @@ ContourRow row_of_level_loop(const LevelLoop& loop, std::uint32_t level, const C
   return row;
 }
 
-// The steps of rows [first, end) (one level), binned.
-CutStepBins level_steps(const std::vector<ContourRow>& rows, std::size_t first, double cell_mm) {
-  CutStepBins bins(cell_mm);
-  for (std::size_t r = first; r < rows.size(); ++r) {
-    const auto& pts = rows[r].points;
-    for (std::uint32_t i = 0; i < pts.size(); ++i)
-      bins.add({pts[i], pts[(i + 1) % pts.size()], static_cast<std::uint32_t>(r), i, false});
-  }
-  return bins;
-}
-
 // The signed distance (in intervals, + on the inner side) from the rows [first, end), whose steps are in
 // `bins`, over the vertices within the band around them, found by growing from the vertices their points lie
 // nearest to. The outer side is measured one ring deep only (what marching triangles and the ridge loops read
@@ -142,7 +131,8 @@ std::vector<ContourRow> level_rows(const RefinedOffset& refined, double spacing,
   std::vector<char> inner(mesh.n_vertices(), 1);
   std::size_t first = 0;
   for (std::uint32_t level = 1; first < rows.size(); ++level) {
-    const CutStepBins level_before = level_steps(rows, first, cell_mm);
+    CutStepBins level_before(cell_mm);
+    add_loop_steps(level_before, rows, first);
     const std::vector<double> field = distance_from_level(refined, rows, first, level_before, inner);
     const std::vector<LevelLoop> ridges = ridge_loops(refined, field, inner, spacing, limit);
     for (const auto v : mesh.vertices())

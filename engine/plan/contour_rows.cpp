@@ -78,6 +78,14 @@ double residue_mm(const Vec3& on_design, const ContourPoint& a, const ContourPoi
   return distance(on_design, closest_on_segment(on_design, a.cl, b.cl)) - radius_mm;
 }
 
+void add_loop_steps(CutStepBins& bins, const std::vector<ContourRow>& rows, std::size_t first) {
+  for (std::size_t r = first; r < rows.size(); ++r) {
+    const auto& pts = rows[r].points;
+    for (std::uint32_t i = 0; i < pts.size(); ++i)
+      bins.add({pts[i], pts[(i + 1) % pts.size()], static_cast<std::uint32_t>(r), i, false});
+  }
+}
+
 long XyCellIndex::key(double v) const { return static_cast<long>(std::floor(v / cell_)); }
 
 void XyCellIndex::add(std::uint32_t id, double x0_mm, double x1_mm, double y0_mm, double y1_mm) {

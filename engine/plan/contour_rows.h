@@ -110,6 +110,11 @@ class XyCellIndex {
   std::unordered_map<std::uint64_t, std::vector<std::uint32_t>> bins_;
 };
 
+class CutStepBins;
+
+/// Adds the steps of the loops rows[first, end) (their closing steps too) to `bins`.
+void add_loop_steps(CutStepBins& bins, const std::vector<ContourRow>& rows, std::size_t first = 0);
+
 /// Cut steps (row steps and spurs) binned by the XY of their CL points (XyCellIndex).
 class CutStepBins {
  public:
