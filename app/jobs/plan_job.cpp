@@ -53,12 +53,14 @@ void check_arguments(const PlanJobArgs& a, double radius_mm) {
   if (!a.export_offset.empty() && a.strategy == "parallel")
     throw common::InputError("--export-offset needs --strategy spiral or contour (the parallel strategy has no "
                              "offset mesh)");
-  if (a.rings && (a.strategy != "spiral" || a.mode != "exact" || a.no_coarsen))
-    throw common::InputError("--rings needs --strategy spiral, --mode exact and coarsening (not --no-coarsen)");
+  if (a.rings && (a.strategy != "vertex-spiral" || a.mode != "exact" || a.no_coarsen))
+    throw common::InputError(
+        "--rings needs --strategy vertex-spiral, --mode exact and coarsening (not --no-coarsen)");
   if (a.links != "retract" && a.links != "surface")
     throw common::InputError("--links '" + a.links + "': expected retract or surface");
-  if (a.links == "surface" && a.strategy != "spiral")
-    throw common::InputError("--links surface needs --strategy spiral (only its rows end in corner escapes)");
+  if (a.links == "surface" && a.strategy != "vertex-spiral")
+    throw common::InputError("--links surface needs --strategy vertex-spiral (only its rows end in corner escapes; "
+                             "the spiral joins its pieces over the surface anyway)");
   if (a.link_max_mm && !(*a.link_max_mm > 0 && *a.link_max_mm <= kLongestLinkMm))
     throw common::InputError("--link-max " + number(*a.link_max_mm) + ": must be > 0 and at most " +
                              number(kLongestLinkMm) + " mm");
@@ -184,8 +186,9 @@ void add_plan_options(CLI::App& c, PlanJobArgs& a, bool plan_command) {
   auto* scallop = c.add_option("--scallop", args->scallop_mm, "Scallop height h in mm (0 < h < r)");
   if (plan_command) scallop->required();
   c.add_option("--strategy", args->strategy,
-               "spiral (paper Sec. 3), parallel (drive planes, zig-zag) or contour (rows along levels offset from "
-               "the boundary; exact mode)");
+               "spiral (one continuous spiral per area along levels of the CL surface), vertex-spiral (paper Sec. "
+               "3: through the offset mesh's vertices), parallel (drive planes, zig-zag) or contour (closed loops "
+               "along the same levels)");
   c.add_option("--mode", args->mode, "exact (no gouge, drop-cutter checked) or paper (the seed's positions)");
   c.add_option("--interval", args->interval_model, "Path interval model: eq2 (exact), eq3 (flat), eq4");
   c.add_option("--curvature", args->curvature,

@@ -119,8 +119,8 @@ std::vector<ContourRow> level_rows(const RefinedOffset& refined, double spacing,
   for (const auto& loops : graph.loops_of_area())
     if (loops.empty())
       throw common::InputError(
-          "the contour strategy needs a boundary on every connected area (a closed surface "
-          "has none): use --strategy spiral");
+          "planning along levels needs a boundary on every connected area (a closed surface "
+          "has none): use --strategy vertex-spiral");
   std::vector<ContourRow> rows;
   for (const auto& loop : graph.boundary_loops()) {
     ContourRow row;

@@ -11,8 +11,7 @@
 
 namespace engine {
 
-ContourToolPath plan_contour(const RefinedOffset& refined, const TipProbe& probe, const ContourOptions& options,
-                             const PathSettings& settings, double scallop_mm) {
+void check_contour_options(const ContourOptions& options, double scallop_mm) {
   if (!(options.level_spacing > 0 && options.level_spacing <= 1))
     throw common::InputError(
         fmt::format("contour level spacing {:g}: must lie in (0, 1] intervals", options.level_spacing));
@@ -21,6 +20,11 @@ ContourToolPath plan_contour(const RefinedOffset& refined, const TipProbe& probe
   if (!(options.residue_share > 0 && options.residue_share <= 1))
     throw common::InputError(fmt::format("contour residue share {:g}: must lie in (0, 1]", options.residue_share));
   if (!(scallop_mm > 0)) throw common::InputError(fmt::format("contour scallop {:g} mm: must be > 0", scallop_mm));
+}
+
+ContourToolPath plan_contour(const RefinedOffset& refined, const TipProbe& probe, const ContourOptions& options,
+                             const PathSettings& settings, double scallop_mm) {
+  check_contour_options(options, scallop_mm);
   // The levels are spaced by contact distance, which stops measuring the cut where the contact jumps: a
   // hollow narrower than the ball, or edges the refinement left whole for that reason.
   if (refined.stats.concave_flags > 0 || refined.stats.contact_jump_edges > 0)

@@ -57,8 +57,12 @@ struct ContourToolPath {
   std::size_t coverage_left = 0;      // samples the spurs could not bring within the allowance (expected 0)
   std::size_t areas = 0;              // connected areas of the CL mesh
   std::size_t cl_points = 0;          // row and spur points
+  std::size_t chains = 0;             // spiral: continuous spirals (a chain of levels each)
   double max_step_over_interval = 0;  // contact distance of a feed step / smaller interval of its ends
 };
+
+/// InputError for a level spacing, coverage ratio or residue share outside (0, 1], or a scallop <= 0.
+void check_contour_options(const ContourOptions& options, double scallop_mm);
 
 /// Plans `refined` (exact CL mesh with its vertex data) along levels; `probe` re-drops the points (required).
 /// Throws InputError for options out of range, an area without boundary, a surface the ball cannot follow

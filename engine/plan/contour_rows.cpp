@@ -58,7 +58,8 @@ void split_bent_steps(ContourRow& row, double radius_mm, double sag_mm, const Ti
   const std::size_t n = row.points.size();
   for (std::size_t i = 0; i < n; ++i) {
     out.push_back(row.points[i]);
-    append_split(out, row.points[i], row.points[(i + 1) % n], radius_mm, sag_mm, INFINITY, probe);
+    if (row.closed || i + 1 < n)
+      append_split(out, row.points[i], row.points[(i + 1) % n], radius_mm, sag_mm, INFINITY, probe);
   }
   row.points = std::move(out);
   row.spurs.assign(row.points.size(), {});
@@ -81,7 +82,8 @@ double residue_mm(const Vec3& on_design, const ContourPoint& a, const ContourPoi
 void add_loop_steps(CutStepBins& bins, const std::vector<ContourRow>& rows, std::size_t first) {
   for (std::size_t r = first; r < rows.size(); ++r) {
     const auto& pts = rows[r].points;
-    for (std::uint32_t i = 0; i < pts.size(); ++i)
+    const std::size_t steps = rows[r].closed ? pts.size() : pts.size() - std::min<std::size_t>(pts.size(), 1);
+    for (std::uint32_t i = 0; i < steps; ++i)
       bins.add({pts[i], pts[(i + 1) % pts.size()], static_cast<std::uint32_t>(r), i, false});
   }
 }

@@ -26,11 +26,13 @@ struct ContourPoint {
 /// A coverage spur: the points from its row point (excluded) out to its tip, cut out and back.
 using SpurPath = std::vector<ContourPoint>;
 
-/// One closed loop of a level, and the coverage spurs visited out and back after each of its points.
+/// One closed loop of a level (or, with closed false, an open path through its points, as a spiral is cut),
+/// and the coverage spurs visited out and back after each of its points.
 struct ContourRow {
   std::uint32_t level = 0;
   std::vector<ContourPoint> points;
   std::vector<std::vector<SpurPath>> spurs;  // parallel to points
+  bool closed = true;                        // the last point joins the first by a cut step
 };
 
 /// Moves `p` onto the exact CL surface at its (x, y), with its exact contact where the probe knows it.
@@ -48,7 +50,7 @@ double chord_sag_mm(const ContourPoint& a, const ContourPoint& b, double radius_
 void append_split(std::vector<ContourPoint>& out, const ContourPoint& from, const ContourPoint& to, double radius_mm,
                   double sag_mm, double max_step_intervals, const TipProbe& probe);
 
-/// Splits the steps of the loop `row` (its closing step too) at re-dropped midpoints until no chord sags more
+/// Splits the steps of `row` (a loop's closing step too) at re-dropped midpoints until no chord sags more
 /// than `sag_mm` (at most 6 halvings a step); spurs are cleared (rows are split before any is added).
 void split_bent_steps(ContourRow& row, double radius_mm, double sag_mm, const TipProbe& probe);
 
@@ -112,7 +114,7 @@ class XyCellIndex {
 
 class CutStepBins;
 
-/// Adds the steps of the loops rows[first, end) (their closing steps too) to `bins`.
+/// Adds the steps of rows[first, end) (a loop's closing step too) to `bins`.
 void add_loop_steps(CutStepBins& bins, const std::vector<ContourRow>& rows, std::size_t first = 0);
 
 /// Cut steps (row steps and spurs) binned by the XY of their CL points (XyCellIndex).

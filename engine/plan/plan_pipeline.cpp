@@ -7,6 +7,7 @@
 #include "common/error.h"
 #include "engine/geometry/drop_cutter.h"
 #include "engine/plan/contour_planner.h"
+#include "engine/plan/level_spiral_planner.h"
 #include "engine/plan/drop_cutter_probe.h"
 #include "engine/plan/parallel_planner.h"
 #include "engine/plan/spiral_path.h"
@@ -45,21 +46,31 @@ void add_totals(PlanSummary& s, const ToolPath& path, const PathStats& stats, do
 }  // namespace
 
 PlanStrategy parse_plan_strategy(const std::string& name) {
-  if (name == "spiral") return PlanStrategy::spiral;
-  if (name == "parallel") return PlanStrategy::parallel;
-  if (name == "contour") return PlanStrategy::contour;
-  throw common::InputError("--strategy '" + name + "': expected spiral, parallel or contour");
+  for (const PlanStrategy s :
+       {PlanStrategy::spiral, PlanStrategy::vertex_spiral, PlanStrategy::parallel, PlanStrategy::contour})
+    if (name == plan_strategy_name(s)) return s;
+  throw common::InputError("--strategy '" + name + "': expected spiral, vertex-spiral, parallel or contour");
+}
+
+const char* plan_strategy_name(PlanStrategy strategy) {
+  switch (strategy) {
+    case PlanStrategy::spiral: return "spiral";
+    case PlanStrategy::vertex_spiral: return "vertex-spiral";
+    case PlanStrategy::parallel: return "parallel";
+    case PlanStrategy::contour: return "contour";
+  }
+  return "spiral";
 }
 
 PlanResult run_plan_pipeline(const TriMesh& design_mesh, const PlanRequest& request) {
   validate_interval_inputs(request.radius_mm, request.scallop_mm);
   PlanResult result;
   PlanSummary& s = result.summary;
-  s.strategy = request.strategy == PlanStrategy::spiral     ? "spiral"
-               : request.strategy == PlanStrategy::parallel ? "parallel"
-                                                            : "contour";
-  if (request.strategy == PlanStrategy::contour && request.mode != RefineMode::exact)
-    throw common::InputError("--strategy contour needs --mode exact (its rows are re-dropped onto the part)");
+  s.strategy = plan_strategy_name(request.strategy);
+  if (plans_along_levels(request.strategy) && request.mode != RefineMode::exact)
+    throw common::InputError(fmt::format("--strategy {} needs --mode exact (its rows are re-dropped onto the part); "
+                                         "the paper's positions are --strategy vertex-spiral --mode paper",
+                                         s.strategy));
   s.mode = request.mode == RefineMode::exact ? "exact" : "paper";
   s.radius_mm = request.radius_mm;
   s.scallop_mm = request.scallop_mm;
@@ -105,6 +116,7 @@ PlanResult run_plan_pipeline(const TriMesh& design_mesh, const PlanRequest& requ
     s.max_step_over_interval = o.spacing_mm / s.interval_flat_mm;
     add_totals(s, planned.path, planned.stats, request.rapid_mm_per_min);
     result.path = std::move(planned.path);
+    s.sharp_turns = count_sharp_turns(result.path, kSharpTurnDegrees);
     return result;
   }
 
@@ -123,9 +135,13 @@ PlanResult run_plan_pipeline(const TriMesh& design_mesh, const PlanRequest& requ
   s.refine_json = refine_stats_json(result.refined->stats);
   clock.lap("refine");
   if (request.stop_after_subdivide) return result;
-  if (request.strategy == PlanStrategy::contour) {
-    ContourToolPath planned = plan_contour(*result.refined, probe, request.contour, settings, request.scallop_mm);
+  if (plans_along_levels(request.strategy)) {
+    ContourToolPath planned =
+        request.strategy == PlanStrategy::spiral
+            ? plan_level_spiral(*result.refined, probe, request.contour, settings, request.scallop_mm)
+            : plan_contour(*result.refined, probe, request.contour, settings, request.scallop_mm);
     clock.lap("moves");
+    s.chains = planned.chains;
     s.cl_points = planned.cl_points;
     s.rows = planned.rows;
     s.levels = planned.levels;
@@ -135,6 +151,7 @@ PlanResult run_plan_pipeline(const TriMesh& design_mesh, const PlanRequest& requ
     s.max_step_over_interval = planned.max_step_over_interval;
     add_totals(s, planned.path, planned.stats, request.rapid_mm_per_min);
     result.path = std::move(planned.path);
+    s.sharp_turns = count_sharp_turns(result.path, kSharpTurnDegrees);
     return result;
   }
 
@@ -151,6 +168,7 @@ PlanResult run_plan_pipeline(const TriMesh& design_mesh, const PlanRequest& requ
       max_step_over_interval(planned.path, result.refined->vertex_data, &s.contact_jump_steps);
   add_totals(s, planned.path, planned.stats, request.rapid_mm_per_min);
   result.path = std::move(planned.path);
+  s.sharp_turns = count_sharp_turns(result.path, kSharpTurnDegrees);
   return result;
 }
 

@@ -1,6 +1,8 @@
 #pragma once
 // The one place the planning chain is spelled out:
-//   design mesh -> visible from +Z -> drop-cutter -> [spiral] offset + local subdivision -> spiral rows -> moves
+//   design mesh -> visible from +Z -> drop-cutter -> offset + local subdivision -> [spiral] levels -> spirals
+//                                                                               -> [contour] levels -> loops
+//                                                                               -> [vertex-spiral] vertex rows
 //                                                 -> [parallel] drive planes, drop-cutter samples -> moves
 #include <memory>
 #include <optional>
@@ -14,10 +16,16 @@ namespace engine {
 
 class DropCutter;
 
-enum class PlanStrategy { spiral, parallel, contour };
+enum class PlanStrategy { spiral, vertex_spiral, parallel, contour };
 
-/// Parses "spiral" | "parallel" | "contour"; InputError naming the value otherwise.
+/// Parses "spiral" | "vertex-spiral" | "parallel" | "contour"; InputError naming the value otherwise.
 PlanStrategy parse_plan_strategy(const std::string& name);
+
+/// The name parse_plan_strategy reads for `strategy`.
+const char* plan_strategy_name(PlanStrategy strategy);
+
+/// The strategies that plan along levels of the CL surface (their rows are re-dropped: exact mode only).
+inline bool plans_along_levels(PlanStrategy s) { return s == PlanStrategy::spiral || s == PlanStrategy::contour; }
 
 /// The parallel strategy's default overrun of the outline, as a fraction of the ball radius.
 inline constexpr double kDefaultOverrunOfRadius = 0.9;
@@ -31,21 +39,21 @@ struct PlanRequest {
   CurvatureMeasure curvature = CurvatureMeasure::principal;  // the radius the spiral's interval is judged by
   std::size_t vertex_limit = 5000000;
   bool coarsen = true;
-  bool ring_align = false;                     // exact mode: rows along rings from the boundary (ring_align.h)
+  bool ring_align = false;                     // vertex spiral: rows along rings from the boundary (ring_align.h)
   PathSettings path;                           // feeds, safe Z, resume interval, gouge tolerance
   double rapid_mm_per_min = 10000;             // for the machining time estimate
   double parallel_spacing_mm = 0;              // 0: Eq. 3 flat interval
   double parallel_sampling_mm = 0;             // 0: a quarter of the spacing
   std::optional<double> parallel_overrun_mm;   // ball centre beyond the outline, 0 to kDefaultOverrunOfRadius r
                                                // (InputError otherwise); none: kDefaultOverrunOfRadius r
-  ContourOptions contour;                      // contour strategy: level spacing and coverage
+  ContourOptions contour;                      // spiral and contour strategies: level spacing and coverage
   bool stop_after_subdivide = false;           // refined offset mesh only, no tool path
 };
 
 struct PlanResult {
   ToolPath path;                               // empty when stopped after subdivision
   PlanSummary summary;                         // triangles_in, seconds and memory filled by the caller too
-  std::optional<RefinedOffset> refined;        // spiral strategy: the offset mesh the spiral walked
+  std::optional<RefinedOffset> refined;        // all but parallel: the refined offset mesh planned on
   std::shared_ptr<const DropCutter> drop_cutter;  // over the visible design region, for the post's gouge guard
 };
 

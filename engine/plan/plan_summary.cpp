@@ -25,11 +25,13 @@ std::string plan_summary_json(const PlanSummary& s) {
   j["corner_escapes"] = s.corner_escapes;
   j["surface_links"] = s.surface_links;
   j["surface_link_mm"] = s.surface_link_mm;
-  if (s.strategy == "contour") {
+  if (s.strategy == "spiral" || s.strategy == "contour") {
     j["levels"] = s.levels;
+    if (s.strategy == "spiral") j["chains"] = s.chains;
     j["coverage_spurs"] = s.coverage_spurs;
     j["coverage_left"] = s.coverage_left;
   }
+  j["sharp_turns"] = s.sharp_turns;
   j["areas"] = s.areas;
   j["resume_points"] = s.resume_points;
   j["max_step_over_interval"] = s.max_step_over_interval;

@@ -12,8 +12,11 @@
 
 namespace engine {
 
+/// A feed joint turning more than this is a sharp turn (the report's sharp_turns).
+inline constexpr double kSharpTurnDegrees = 45;
+
 struct PlanSummary {
-  std::string strategy;                 // "spiral" | "parallel" | "contour"
+  std::string strategy;                 // "spiral" | "vertex-spiral" | "parallel" | "contour"
   std::string mode;                     // "exact" | "paper"
   std::string curvature;                // the interval's curvature: "principal" | "mean" (spiral)
   double radius_mm = 0, scallop_mm = 0;
@@ -25,9 +28,11 @@ struct PlanSummary {
   std::size_t rows = 0, retracts = 0, corner_escapes = 0, areas = 0, resume_points = 0;
   std::size_t surface_links = 0;        // spiral with surface links: corner escapes fed over the cut surface
   double surface_link_mm = 0;           // their feed length (part of feed_length_mm)
-  std::size_t levels = 0;               // contour: levels offset from the boundary (the boundary is level 0)
-  std::size_t coverage_spurs = 0;       // contour: spurs into the gaps at the levels' corners
-  std::size_t coverage_left = 0;        // contour: samples of the design left over the allowance (expected 0)
+  std::size_t levels = 0;               // spiral, contour: levels from the boundary (the boundary is level 0)
+  std::size_t chains = 0;               // spiral: continuous spirals (one per chain of levels)
+  std::size_t coverage_spurs = 0;       // spiral, contour: spurs into the gaps at the levels' corners
+  std::size_t coverage_left = 0;        // spiral, contour: samples of the design left over the allowance
+  std::size_t sharp_turns = 0;          // feed joints turning more than kSharpTurnDegrees
   double max_step_over_interval = 0;    // spiral, contour: contact distance of a step / smaller interval of its ends
   std::size_t contact_jump_steps = 0;   // steps left out of that maximum: CL step below the floor of
                                         // triangle_list.h (the ball bridges a concave corner; flagged there)

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <vector>
 
 namespace engine {
 
@@ -42,6 +43,36 @@ ToolPathTotals ToolPath::totals(double rapid_mm_per_min) const {
     at = m.end_tip_mm;
   }
   return t;
+}
+
+std::size_t count_sharp_turns(const ToolPath& path, double degrees, double min_chord_mm) {
+  const double cos_limit = std::cos(degrees * std::numbers::pi / 180);
+  std::size_t turns = 0;
+  std::vector<Vec3> run;  // the points of one cutting run, each at least min_chord_mm from the one before
+  const auto judge = [&] {
+    for (std::size_t i = 1; i + 1 < run.size(); ++i) {
+      const Vec3 a = run[i] - run[i - 1], b = run[i + 1] - run[i];
+      if (a.dot(b) < cos_limit * a.norm() * b.norm()) ++turns;
+    }
+    run.clear();
+  };
+  Vec3 at = path.start_tip_mm();
+  bool plunge_next = true;  // the first feed after a rapid is the plunge: no joint of the cut
+  for (const Move& m : path.moves()) {
+    if (m.kind == MoveKind::Rapid) {
+      judge();
+      plunge_next = true;
+    } else if (plunge_next) {
+      plunge_next = false;
+      run.push_back(m.end_tip_mm);
+    } else {
+      if (run.empty()) run.push_back(at);
+      if (distance(run.back(), m.end_tip_mm) >= min_chord_mm) run.push_back(m.end_tip_mm);
+    }
+    at = m.end_tip_mm;
+  }
+  judge();
+  return turns;
 }
 
 }  // namespace engine

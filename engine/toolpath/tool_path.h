@@ -42,6 +42,11 @@ class ToolPath : public MoveSink {
   std::vector<Move> moves_;
 };
 
+/// Joints between cutting moves (feeds and arcs after the plunge that follows each rapid) where the path turns
+/// by more than `degrees`, each direction taken over at least `min_chord_mm` of path so that the short steps
+/// a gouge guard inserts do not count as turns. Arcs are judged by their chords.
+std::size_t count_sharp_turns(const ToolPath& path, double degrees, double min_chord_mm = 0.02);
+
 /// Length of one move from `from` (arc length for G2/G3, helical when Z changes).
 double move_length_mm(const Vec3& from, const Move& m);
 

@@ -60,8 +60,9 @@ int run_plan_bench(const PlanBenchArgs& a) {
   request.strategy = engine::parse_plan_strategy(a.strategy);
   request.mode = engine::parse_refine_mode(a.mode);
   request.curvature = engine::parse_curvature_measure(a.curvature);
-  if (a.rings && (request.strategy != engine::PlanStrategy::spiral || request.mode != engine::RefineMode::exact))
-    throw common::InputError("--rings needs --strategy spiral and --mode exact");
+  if (a.rings &&
+      (request.strategy != engine::PlanStrategy::vertex_spiral || request.mode != engine::RefineMode::exact))
+    throw common::InputError("--rings needs --strategy vertex-spiral and --mode exact");
   request.ring_align = a.rings;
   request.vertex_limit = machine.vertex_limit;
   request.path.safe_z_mm = loaded.report.bbox_max_mm.z + 10;
@@ -104,11 +105,14 @@ int run_plan_bench(const PlanBenchArgs& a) {
   j["corner_escapes"] = s.corner_escapes;
   j["surface_links"] = s.surface_links;
   j["surface_link_mm"] = s.surface_link_mm;
-  if (s.strategy == "contour") {
+  if (s.strategy == "spiral" || s.strategy == "contour") {
     j["levels"] = s.levels;
+    if (s.strategy == "spiral") j["chains"] = s.chains;
     j["coverage_spurs"] = s.coverage_spurs;
     j["coverage_left"] = s.coverage_left;
   }
+  j["sharp_turns"] = s.sharp_turns;
+  j["areas"] = s.areas;
   j["feed_length_mm"] = s.feed_length_mm;
   j["area_over_interval_mm"] = area_over_l;
   j["feed_over_area_per_interval"] = s.feed_length_mm / area_over_l;
@@ -137,7 +141,7 @@ void add_plan_bench(CLI::App& bench, CommandTable& table) {
   c->add_option("--cells", args->cells, "Grid cells per side (triangles = 2 cells^2; 707 -> 1 million)");
   c->add_option("--radius", args->radius_mm, "Ball radius in mm");
   c->add_option("--scallop", args->scallop_mm, "Scallop height in mm");
-  c->add_option("--strategy", args->strategy, "spiral, parallel or contour");
+  c->add_option("--strategy", args->strategy, "spiral, vertex-spiral, parallel or contour");
   c->add_option("--mode", args->mode, "exact or paper");
   c->add_option("--curvature", args->curvature, "principal or mean (plan --curvature)");
   c->add_flag("--rings", args->rings, "Rows on rings from the boundary (plan --rings)");

@@ -1,0 +1,158 @@
+#include "engine/plan/level_spiral_planner.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <optional>
+#include <unordered_map>
+
+#include "engine/plan/cl_graph.h"
+#include "engine/plan/contour_coverage.h"
+#include "engine/plan/contour_levels.h"
+#include "engine/plan/contour_writer.h"
+#include "engine/plan/level_tree.h"
+#include "engine/plan/spiral_morph.h"
+#include "engine/plan/surface_link.h"
+
+namespace engine {
+namespace {
+
+constexpr double kSamePointMm = 1e-6;
+
+void append(ContourRow& path, const ContourPoint& p) {
+  if (!path.points.empty() && distance(path.points.back().cl, p.cl) < kSamePointMm) return;
+  path.points.push_back(p);
+}
+
+// STEP 3 for one chain: its first loop once round from `start`, the revolutions, its last loop once round.
+ContourRow chain_path(const std::vector<ContourRow>& rows, const std::vector<std::uint32_t>& chain, std::size_t start,
+                      double cell_mm, const TipProbe& probe, unsigned threads) {
+  ContourRow path;
+  path.closed = false;
+  path.level = rows[chain.front()].level;
+  SpiralRing ring = ring_from_start(rows[chain.front()].points, start);
+  for (const ContourPoint& p : ring.points) append(path, p);
+  append(path, ring.points.front());
+  for (std::size_t k = 1; k < chain.size(); ++k) {
+    std::vector<ContourPoint> feet;
+    SpiralRing inner = inherit_ring(ring, rows[chain[k]].points, cell_mm, &feet);
+    std::vector<ContourPoint> revolution = morph_revolution(inner, feet);
+    parallel_for(revolution.size(), threads, [&](std::size_t i, unsigned) { redrop(revolution[i], probe); });
+    for (const ContourPoint& p : revolution) append(path, p);
+    ring = std::move(inner);
+  }
+  if (chain.size() > 1) {
+    for (const ContourPoint& p : ring.points) append(path, p);
+    append(path, ring.points.front());
+  }
+  return path;
+}
+
+// The chains' paths in cutting order: depth first from each root (the nearest root left next), each child
+// chain of a loop with several children started at its point nearest the tool, the nearest child first.
+class ChainOrder {
+ public:
+  ChainOrder(const std::vector<ContourRow>& rows, const LevelTree& tree,
+             const std::vector<std::vector<std::uint32_t>>& chains, double cell_mm, const TipProbe& probe,
+             unsigned threads)
+      : rows_(rows), tree_(tree), chains_(chains), cell_mm_(cell_mm), probe_(probe), threads_(threads) {
+    for (std::uint32_t c = 0; c < chains.size(); ++c) chain_of_row_[chains[c].front()] = c;
+  }
+
+  std::vector<ContourRow> paths() {
+    std::vector<std::uint32_t> roots;
+    for (const auto& chain : chains_)
+      if (tree_.parent[chain.front()] < 0) roots.push_back(chain.front());
+    visit_nearest_first(roots);
+    return std::move(paths_);
+  }
+
+ private:
+  void visit_nearest_first(std::vector<std::uint32_t> first_rows) {
+    while (!first_rows.empty()) {
+      std::size_t pick = 0, start = 0;
+      double best = std::numeric_limits<double>::infinity();
+      for (std::size_t k = 0; k < first_rows.size(); ++k) {
+        const ContourRow& row = rows_[first_rows[k]];
+        const std::size_t s = paths_.empty() ? 0 : nearest_point(row, tool_);
+        const double d = paths_.empty() ? static_cast<double>(k) : distance(row.points[s].cl, tool_);
+        if (d < best) best = d, pick = k, start = s;
+      }
+      const std::uint32_t first = first_rows[pick];
+      first_rows.erase(first_rows.begin() + static_cast<std::ptrdiff_t>(pick));
+      const std::vector<std::uint32_t>& chain = chains_[chain_of_row_.at(first)];
+      paths_.push_back(chain_path(rows_, chain, start, cell_mm_, probe_, threads_));
+      tool_ = paths_.back().points.back().cl;
+      visit_nearest_first(tree_.children[chain.back()]);
+    }
+  }
+
+  const std::vector<ContourRow>& rows_;
+  const LevelTree& tree_;
+  const std::vector<std::vector<std::uint32_t>>& chains_;
+  double cell_mm_;
+  const TipProbe& probe_;
+  unsigned threads_;
+  std::unordered_map<std::uint32_t, std::uint32_t> chain_of_row_;
+  std::vector<ContourRow> paths_;
+  Vec3 tool_;
+};
+
+// STEP 5: the paths one after another; within an area the tool feeds from one to the next over the CL
+// surface along the shortest chain of offset edges (every vertex of the area may be passed: the ball stays
+// on the exact CL surface, and the gouge guard checks every step).
+void walk_paths(const RefinedOffset& refined, const std::vector<ContourRow>& paths, const PathSettings& settings,
+                ContourToolPath& out) {
+  ContourWriter writer(settings, out);
+  std::optional<CLGraph> graph;
+  std::vector<std::uint8_t> passable;
+  for (const ContourRow& path : paths) {
+    if (path.points.empty()) continue;
+    const ContourPoint& start = path.points.front();
+    if (writer.started() && !ContourWriter::within_step(writer.at(), start) && writer.at().vertex >= 0 &&
+        start.vertex >= 0) {
+      if (!graph) {
+        graph.emplace(refined.offset_mesh);
+        passable.assign(graph->vertex_count(), 1);
+      }
+      const auto from = static_cast<VertexId>(writer.at().vertex), to = static_cast<VertexId>(start.vertex);
+      if (graph->area_of(from) == graph->area_of(to)) {
+        const std::vector<VertexId> chain =
+            find_surface_link(*graph, passable, from, to, std::numeric_limits<double>::infinity());
+        std::vector<ContourPoint> points;
+        for (const VertexId v : chain) points.push_back(vertex_point(refined, TriMesh::VertexHandle(v)));
+        writer.link(points);
+      }
+    }
+    writer.walk_open(path);
+  }
+  out.path = writer.finish();
+}
+
+}  // namespace
+
+ContourToolPath plan_level_spiral(const RefinedOffset& refined, const TipProbe& probe, const ContourOptions& options,
+                                  const PathSettings& settings, double scallop_mm) {
+  check_contour_options(options, scallop_mm);
+  ContourToolPath out;
+  double max_interval = 0;
+  for (const OffsetVertexData& d : refined.vertex_data) max_interval = std::max(max_interval, d.interval_mm);
+  const double limit = options.coverage_ratio * 0.5;
+  const std::vector<ContourRow> levels =
+      level_rows(refined, options.level_spacing, limit, probe, max_interval, settings.threads, &out.areas);
+  for (const ContourRow& r : levels) out.levels = std::max<std::size_t>(out.levels, r.level + 1);
+  const LevelTree tree = level_tree(levels, max_interval);
+  const auto chains = level_chains(tree);
+  out.chains = chains.size();
+  std::vector<ContourRow> paths = ChainOrder(levels, tree, chains, max_interval, probe, settings.threads).paths();
+  for (ContourRow& p : paths) split_bent_steps(p, settings.radius_mm, settings.gouge.tolerance_mm, probe);
+  CutStepBins bins = row_step_bins(paths, max_interval);
+  const CoverageLimits limits{options.residue_share * scallop_mm, settings.radius_mm, limit,
+                              settings.gouge.tolerance_mm};
+  const auto open = uncovered_points(refined, bins, limits, probe, settings.threads);
+  out.coverage_left = add_coverage_spurs(paths, bins, open, limits, probe);
+  walk_paths(refined, paths, settings, out);
+  return out;
+}
+
+}  // namespace engine
