@@ -85,6 +85,20 @@ void check_part_fits_machine(const std::string& mesh, const engine::MeshReport& 
   }
 }
 
+// Rapids and retracts go to the part's top (the stock's, when given) plus the profile's clearance, so a part
+// of any height plans with default options; --safe-z overrides. A height beyond the Z travel is refused.
+double safe_height_mm(const PlanJobArgs& a, double part_top_z_mm, const common::MachineProfile& machine) {
+  if (a.safe_z_mm) return *a.safe_z_mm;
+  const double top_mm = part_top_z_mm + a.stock_mm.value_or(0);
+  const double safe_mm = top_mm + machine.safe_z_mm;
+  if (!(safe_mm <= machine.z.max_mm))
+    throw common::InputError("the safe height Z" + number(safe_mm) + " (the " + (a.stock_mm ? "stock" : "part") +
+                             "'s top Z" + number(top_mm) + " + the profile's safe_z_mm clearance " +
+                             number(machine.safe_z_mm) + ") is above the machine's Z travel (z_max_mm " +
+                             number(machine.z.max_mm) + "): lower the part in its frame or give --safe-z");
+  return safe_mm;
+}
+
 }  // namespace
 
 PlanJobResult run_plan_job(const PlanJobArgs& a) {
@@ -108,7 +122,6 @@ PlanJobResult run_plan_job(const PlanJobArgs& a) {
   request.vertex_limit = machine.vertex_limit;
   request.coarsen = !a.no_coarsen;
   request.ring_align = a.rings;
-  request.path.safe_z_mm = a.safe_z_mm.value_or(machine.safe_z_mm);
   request.path.feed_mm_per_min = a.feed_mm_per_min.value_or(machine.feed_mm_per_min);
   request.path.plunge_feed_mm_per_min = std::min(machine.plunge_feed_mm_per_min, request.path.feed_mm_per_min);
   request.path.resume_interval_s = a.resume_interval_s;
@@ -133,6 +146,7 @@ PlanJobResult run_plan_job(const PlanJobArgs& a) {
   if (a.stock_mm) {
     request.path.set_stock(loaded.report.bbox_max_mm.z, *a.stock_mm, machine.approach_clearance_mm);
   }
+  request.path.safe_z_mm = safe_height_mm(a, loaded.report.bbox_max_mm.z, machine);
   engine::PlanResult result = engine::run_plan_pipeline(loaded.mesh, request);
   engine::PlanSummary& s = result.summary;
   s.triangles_in = static_cast<std::size_t>(loaded.report.triangles_in);
@@ -195,7 +209,7 @@ void add_plan_options(CLI::App& c, PlanJobArgs& a, bool plan_command) {
                "Curvature the interval is judged by: principal (the most convex direction) or mean (Eq. 1)");
   c.add_option("--feed", args->feed_mm_per_min, "Cutting feed in mm/min (default: profile [job])");
   c.add_option("--spindle", args->spindle_rpm, "Spindle speed in rpm (default: profile [job])");
-  c.add_option("--safe-z", args->safe_z_mm, "Tip Z of retracts and rapids (default: profile safe_z_mm)");
+  c.add_option("--safe-z", args->safe_z_mm, "Tip Z of retracts and rapids (default: the part's or stock's top + the profile's safe_z_mm)");
   c.add_option("--profile", args->profile, "Machine profile NAME or PATH");
   c.add_option("--tool", args->tool, "Tool profile NAME or PATH (default: the machine profile's)");
   c.add_option("--spacing", args->spacing_mm, "Parallel: drive plane spacing in mm (default: Eq. 3)");

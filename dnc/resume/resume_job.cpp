@@ -2,6 +2,8 @@
 
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
+#include <cmath>
 #include <fstream>
 
 #include "common/error.h"
@@ -9,6 +11,7 @@
 #include "dnc/resume/reentry_preamble.h"
 #include "dnc/stream/gcode_block_checker.h"
 #include "engine/gcode/parser.h"
+#include "engine/gcode/scan.h"
 
 namespace dnc {
 namespace {
@@ -48,9 +51,24 @@ void check_preamble(const std::vector<std::string>& lines, const common::Machine
   }
 }
 
+// The program's own safe height: the highest tip Z it moves to (planned programs rapid there between areas
+// and at their ends; the safe height is the part's top plus a clearance, not a fixed Z). Re-entry retracts
+// there, or to the profile's safe_z_mm when that is higher.
+common::MachineProfile with_program_safe_height(const common::MachineProfile& machine,
+                                                const std::filesystem::path& program) {
+  engine::ScanOptions options;
+  options.limits = engine::dialect_limits_for(machine);
+  options.safe_z_mm = machine.safe_z_mm;
+  const engine::ScanResult whole = engine::scan_file_to_block(program, engine::BlockTarget::line(-1), options);
+  common::MachineProfile out = machine;
+  if (std::isfinite(whole.highest_tip_z_mm)) out.safe_z_mm = std::max(machine.safe_z_mm, whole.highest_tip_z_mm);
+  return out;
+}
+
 }  // namespace
 
-ResumePlan plan_resume(const ResumeRequest& request) {
+ResumePlan plan_resume(const ResumeRequest& request_in) {
+  ResumeRequest request = request_in;
   ResumePlan plan;
   plan.journal = read_journal(request.journal);
   const JobRecord& job = plan.journal.job;
@@ -66,6 +84,7 @@ ResumePlan plan_resume(const ResumeRequest& request) {
                              now.sha256_hex.substr(0, 12) + " is not the journal's " + job.sha256_hex.substr(0, 12) +
                              "): refusing to resume");
   }
+  request.machine = with_program_safe_height(request_in.machine, job.program);
   plan.restart = choose_restart(plan.journal, job.program, request.machine, request.target);
   spdlog::info("resume: first line that may not have executed: {}; restart at line {} ({})",
                plan.restart.first_unsure_line, plan.restart.restart_line, plan.restart.why);

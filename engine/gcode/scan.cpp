@@ -1,5 +1,7 @@
 #include "engine/gcode/scan.h"
 
+#include <algorithm>
+
 #include <fstream>
 
 #include "engine/gcode/line_splitter.h"
@@ -48,6 +50,7 @@ class ScanLoop {
     ModalState::Effect effect = state_.apply(block, options_.limits);
     if (!effect.ok()) throw GcodeInputError("", *effect.error);
     if (block.z) z_known_ = true;
+    if (z_known_) result_.highest_tip_z_mm = std::max(result_.highest_tip_z_mm, state_.position_tip_mm.z);
     ++result_.blocks_scanned;
     return false;
   }

@@ -7,6 +7,7 @@
 //     positioning there) is a resume point: re-entering it needs no move through material.
 // The streamer resends the header, the resume point's modal_words(), a retract to safe Z, an XY positioning
 // above state_before.position_tip_mm, and then the program from the resume point's line.
+#include <cmath>
 #include <cstddef>
 #include <filesystem>
 #include <istream>
@@ -40,6 +41,7 @@ struct ScanResult {
   ModalState state_before;       // state in force just before the target block
   std::optional<ResumePoint> resume_point;  // last resume point at or before the target
   std::size_t blocks_scanned = 0;
+  double highest_tip_z_mm = -INFINITY;      // highest absolute tip Z a scanned block moved to (-inf: none)
 };
 
 struct ScanOptions {

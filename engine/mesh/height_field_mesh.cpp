@@ -1,5 +1,8 @@
 #include "engine/mesh/height_field_mesh.h"
 
+#include "engine/mesh/shop_parts.h"
+
+#include <algorithm>
 #include <cmath>
 #include <random>
 #include <stdexcept>
@@ -71,8 +74,10 @@ TriMesh make_height_field_mesh(const HeightFunction& height, const GridSpec& gri
 }
 
 const std::vector<std::string>& named_surfaces() {
-  static const std::vector<std::string> names = {"dome", "bowl", "saddle", "two-areas",
-                                                 "holed", "face", "jittered", "long-thin"};
+  static const std::vector<std::string> names = {"dome",     "bowl",       "saddle",   "two-areas",
+                                                 "holed",    "face",       "jittered", "long-thin",
+                                                 "steep-bowl", "dumbbell", "scan",     "cad-boss",
+                                                 "closed-figure"};
   return names;
 }
 
@@ -94,6 +99,31 @@ TriMesh make_named_surface(const std::string& name, int cells) {
     grid.jitter = 0.3;
     return make_height_field_mesh(dome, grid);
   }
+  if (name == "steep-bowl") {
+    // A sphere's inside, radius 45 mm, cut at 44 mm from its axis: walls up to 78 degrees steep.
+    constexpr double kBowlMm = 45, kRimMm = 44;
+    return make_height_field_mesh([](double x, double y) { return -sphere_cap(x, y, kBowlMm) - kBowlMm; }, grid,
+                                  [](double x, double y) { return x * x + y * y < kRimMm * kRimMm; });
+  }
+  if (name == "dumbbell") {
+    // Two round islands 44 mm across joined by a neck 10 mm wide: the levels from the outline split in two.
+    return make_height_field_mesh(dome, grid, [](double x, double y) {
+      return (x + 25) * (x + 25) + y * y < 22.0 * 22.0 || (x - 25) * (x - 25) + y * y < 22.0 * 22.0 ||
+             (std::abs(y) < 5 && std::abs(x) < 25);
+    });
+  }
+  if (name == "scan") {
+    // The dome as a scanner gives it: irregular triangles and 0.01 mm of noise on every height.
+    grid.jitter = 0.3;
+    return make_height_field_mesh(
+        [dome](double x, double y) {
+          const double noise = std::sin(x * 12.9898 + y * 78.233) * 43758.5453;
+          return dome(x, y) + 0.01 * (2 * (noise - std::floor(noise)) - 1);
+        },
+        grid);
+  }
+  if (name == "cad-boss") return make_cad_boss_mesh(std::max(8, cells / 4 * 4));
+  if (name == "closed-figure") return make_closed_figure_mesh(std::max(8, cells));
   if (name == "long-thin") {
     grid.cells_x = 4;
     grid.cells_y = cells * 8;

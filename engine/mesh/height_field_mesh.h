@@ -34,7 +34,9 @@ TriMesh make_height_field_mesh(const HeightFunction& height, const GridSpec& gri
 /// dome: sphere R 80 (convex); bowl: sphere R -80 (concave); saddle: z = (x^2 - y^2) / 160;
 /// two-areas: two separate dome patches; holed: a dome with a round hole; face: a free-form part with steep
 /// and flat areas; jittered: the dome with jitter 0.3; long-thin: the dome on a 4 x (cells*8) grid of
-/// long thin triangles (as a CAD export makes).
+/// long thin triangles (as a CAD export makes); steep-bowl: a sphere's inside, R 45, walls to 78 degrees;
+/// dumbbell: two round islands joined by a narrow neck (the levels split); scan: the dome jittered with
+/// 0.01 mm of height noise; cad-boss and closed-figure: shop_parts.h (`cells` sets their segments).
 TriMesh make_named_surface(const std::string& name, int cells);
 
 /// The names make_named_surface accepts, for loops in tests.

@@ -168,6 +168,9 @@ std::size_t add_coverage_spurs(std::vector<ContourRow>& rows, CutStepBins& bins,
     // nearest row point is from it (spurs cannot start a spur).
     ContourPoint aim = u;
     redrop(aim, probe);
+    // A point the ball standing at its own CL point leaves over the allowance lies where the ball cannot
+    // reach (a hollow narrower than the ball): no spur brings it closer. It stays in the count of what is left.
+    if (residue_mm(u.contact, aim, aim, r) > allowed) continue;
     double nearest_row = std::numeric_limits<double>::infinity();
     bins.for_each_near(aim, 4, [&](const CutStepBins::Step& s) {
       if (!s.spur) nearest_row = std::min(nearest_row, distance(s.a.contact, aim.contact) / aim.interval_mm);

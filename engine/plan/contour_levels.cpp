@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include <spdlog/fmt/fmt.h>
+
 #include "common/error.h"
 #include "engine/plan/cl_graph.h"
 #include "engine/plan/level_loops.h"
@@ -130,7 +132,23 @@ std::vector<ContourRow> level_rows(const RefinedOffset& refined, double spacing,
   }
   std::vector<char> inner(mesh.n_vertices(), 1);
   std::size_t first = 0;
+  // No part needs more levels than its CL extent over the smallest spacing, four times over: beyond that the
+  // levels stopped advancing (a field that does not measure the surface), which must end, not hang.
+  Vec3 lo{INFINITY, INFINITY, INFINITY}, hi{-INFINITY, -INFINITY, -INFINITY};
+  double least_interval_mm = INFINITY;
+  for (const auto v : mesh.vertices()) {
+    const Vec3 p = to_vec3(mesh.point(v));
+    lo = {std::min(lo.x, p.x), std::min(lo.y, p.y), std::min(lo.z, p.z)};
+    hi = {std::max(hi.x, p.x), std::max(hi.y, p.y), std::max(hi.z, p.z)};
+    if (refined.vertex_data[v.idx()].interval_mm > 0)
+      least_interval_mm = std::min(least_interval_mm, refined.vertex_data[v.idx()].interval_mm);
+  }
+  const double most_levels = 4 * distance(lo, hi) / (spacing * least_interval_mm) + 16;
   for (std::uint32_t level = 1; first < rows.size(); ++level) {
+    if (level > most_levels)
+      throw common::RuntimeError(fmt::format("the levels stopped advancing after {} levels (a surface whose contact "
+                                             "distance does not measure it): plan it with --strategy vertex-spiral",
+                                             level - 1));
     CutStepBins level_before(cell_mm);
     add_loop_steps(level_before, rows, first);
     const std::vector<double> field = distance_from_level(refined, rows, first, level_before, inner);

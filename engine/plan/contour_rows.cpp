@@ -72,7 +72,9 @@ ContourPoint vertex_point(const RefinedOffset& refined, TriMesh::VertexHandle v)
 }
 
 double reach(const ContourPoint& s, const ContourPoint& a, const ContourPoint& b) {
-  return distance(s.contact, closest_on_segment(s.contact, a.contact, b.contact)) / s.interval_mm;
+  const double contact_mm = distance(s.contact, closest_on_segment(s.contact, a.contact, b.contact));
+  const double cl_mm = distance(s.cl, closest_on_segment(s.cl, a.cl, b.cl));
+  return std::min(contact_mm, kContactJumpRatio * cl_mm) / s.interval_mm;
 }
 
 double residue_mm(const Vec3& on_design, const ContourPoint& a, const ContourPoint& b, double radius_mm) {

@@ -60,8 +60,15 @@ ContourPoint vertex_point(const RefinedOffset& refined, TriMesh::VertexHandle v)
 /// The point of segment a-b nearest `p`.
 Vec3 closest_on_segment(const Vec3& p, const Vec3& a, const Vec3& b);
 
-/// Contact distance of `s` from the step a-b, in s's intervals.
+/// Contact distance of `s` from the step a-b, in s's intervals, at most kContactJumpRatio x its CL distance:
+/// where the contact jumps (the ball wedged in a hollow narrower than itself, or at the foot of a wall) the
+/// contacts lie far apart while the ball hardly moves, and the material there is the hollow's, which no
+/// spacing of the rows changes. A smooth concave surface of radius R spreads the contacts R / (R - r) times
+/// the CL distance, so the cap reaches only hollows tighter than 1.5 r.
 double reach(const ContourPoint& s, const ContourPoint& a, const ContourPoint& b);
+
+/// The cap of reach(): contact distance / CL distance beyond which the contact is taken to jump.
+inline constexpr double kContactJumpRatio = 3;
 
 /// Material a ball of `radius_mm` whose centre runs from a to b leaves at the surface point `on_design`: its
 /// distance from the segment less the radius (the swept ball is a capsule; < 0 inside it).

@@ -113,10 +113,20 @@ SpiralRing inherit_ring(const SpiralRing& outer, const std::vector<ContourPoint>
     ring.param.push_back(std::min(w, std::nextafter(1.0, 0.0)));
     feet->push_back(foot);
   };
+  // The wrap, before the first foot: the outer loop's start and corners up to that foot (w from 0).
+  if (found[start].param < 0.5)
+    for (std::uint32_t i = 0; i <= found[start].step && i < n; ++i)
+      if (outer.param[i] < found[start].param) add(loop[start], outer.points[i], outer.param[i]);
   for (std::size_t k = 0; k < m; ++k) {
     const std::size_t j = (start + k) % m;
     add(loop[j], found[j].point, found[j].param);
-    if (k + 1 == m) break;
+    if (k + 1 == m) {
+      // The wrap: the outer loop's corners after the last foot, up to its start (where w reaches 1).
+      const Foot& last = found[j];
+      for (std::uint32_t i = last.step + 1; i < n; ++i)
+        if (outer.param[i] > last.param) add(loop[j], outer.points[i], outer.param[i]);
+      break;
+    }
     // Where the feet of two neighbours skip over corners of the outer loop (the inner loop's corner is as
     // near two sides of the outer one), those corners are paired with the nearer neighbour: the morph then
     // turns the corner as both loops do, instead of cutting across it.
@@ -153,6 +163,8 @@ std::vector<ContourPoint> morph_revolution(const SpiralRing& inner, const std::v
     out.push_back({f.cl + (q.cl - f.cl) * w, f.contact + (q.contact - f.contact) * w,
                    std::min(f.interval_mm, q.interval_mm), w < 0.5 ? f.vertex : q.vertex});
   }
+  // w reaches 1 at the inner loop's start: the revolution ends on it, where the next begins.
+  if (!inner.points.empty()) out.push_back(inner.points.front());
   return out;
 }
 

@@ -38,7 +38,7 @@ SpiralRing inherit_ring(const SpiralRing& outer, const std::vector<ContourPoint>
                         std::vector<ContourPoint>* feet);
 
 /// The revolution onto `inner` from its feet: at each point q (in order) foot + w (q - foot), contact and
-/// interval alike (the smaller interval of the two), w its parameter.
+/// interval alike (the smaller interval of the two), w its parameter; it ends on inner's first point (w = 1).
 std::vector<ContourPoint> morph_revolution(const SpiralRing& inner, const std::vector<ContourPoint>& feet);
 
 }  // namespace engine

@@ -58,6 +58,25 @@ TEST_F(PlanCommand, WritesAnMpfProgramAndAJsonReport) {
   EXPECT_EQ(j["curvature"], "principal");
 }
 
+// A part 60 mm tall plans with default options: the safe height is its top plus the profile's clearance
+// (10 mm), not the profile's Z; a machine whose Z travel cannot hold that is a clear exit 2.
+TEST_F(PlanCommand, ATallPartPlansWithDefaultOptionsAndItsSafeHeightClearsItsTop) {
+  const auto tall = dir_.path() / "figure.stl", program = dir_.path() / "figure.mpf";
+  engine::write_mesh(engine::make_named_surface("closed-figure", 24), tall);
+  const std::string base = spiraldnc_binary() + " -q plan " + tall.string() + " --scallop 0.5 -o " + program.string();
+  const auto r = run_command(base);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string text = slurp(program);
+  EXPECT_NE(text.find("Z70.000"), std::string::npos) << "top 60 + clearance 10";
+  std::string profile = slurp(std::filesystem::path(SPIRALDNC_SOURCE_DIR) / "config/machines/siemens-802d.toml");
+  profile.replace(profile.find("z_max_mm = 150.0"), 16, "z_max_mm = 65.0");
+  const auto short_z = dir_.path() / "short-z.toml";
+  std::ofstream(short_z) << profile;
+  const auto refused = run_command(base + " --profile " + short_z.string());
+  EXPECT_EQ(refused.exit_code, 2);
+  EXPECT_NE(refused.err.find("Z travel"), std::string::npos) << refused.err;
+}
+
 TEST_F(PlanCommand, ParallelStrategy) {
   const auto program = dir_.path() / "p.mpf", report = dir_.path() / "p.json";
   const auto r = run_command(plan("-o " + program.string() + " --radius 4 --scallop 0.3 --strategy parallel --report " +

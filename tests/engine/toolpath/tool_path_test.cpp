@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <numbers>
 
 namespace {
@@ -46,6 +47,32 @@ TEST(ToolPath, ReplayForwardsEveryMoveInOrder) {
   ASSERT_EQ(rec.got.size(), 2u);
   EXPECT_EQ(rec.got[1].end_tip_mm, (Vec3{2, 2, 0}));
   EXPECT_EQ(rec.ended, 1);
+}
+
+}  // namespace
+
+namespace {
+
+engine::ToolPath path_through(const std::vector<engine::Vec3>& points) {
+  engine::ToolPath path({points.front().x, points.front().y, 10});
+  path.move(engine::rapid_to({points.front().x, points.front().y, 10}));
+  for (const auto& p : points) path.move(engine::feed_to(p, 1000));  // the first feed is the plunge
+  return path;
+}
+
+TEST(SharpTurns, CornersOfASquareCountAndACircleAndTinyStepsDoNot) {
+  EXPECT_EQ(engine::count_sharp_turns(path_through({{0, 0, 0}, {10, 0, 0}, {10, 10, 0}, {0, 10, 0}, {0, 0, 0}}), 45),
+            3u);
+  std::vector<engine::Vec3> circle;
+  for (int i = 0; i <= 72; ++i) circle.push_back({10 * std::cos(i * std::numbers::pi / 36), 10 * std::sin(i * std::numbers::pi / 36), 0});
+  EXPECT_EQ(engine::count_sharp_turns(path_through(circle), 45), 0u);
+  // A 5 um zigzag inside a straight cut is below the chord the directions are judged over.
+  EXPECT_EQ(engine::count_sharp_turns(
+                path_through({{0, 0, 0}, {5, 0, 0}, {5.005, 0.005, 0}, {5.01, 0, 0}, {10, 0, 0}}), 45),
+            0u);
+  // A spur out and back is a reversal.
+  EXPECT_EQ(engine::count_sharp_turns(path_through({{0, 0, 0}, {5, 0, 0}, {5, 2, 0}, {5, 0, 0}, {10, 0, 0}}), 45),
+            3u);
 }
 
 }  // namespace

@@ -1,0 +1,126 @@
+#include "engine/plan/level_spiral_planner.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "common/error.h"
+#include "engine/mesh/height_field_mesh.h"
+#include "engine/mesh/shop_parts.h"
+#include "engine/plan/plan_pipeline.h"
+#include "engine/verify/verify_run.h"
+
+namespace {
+
+constexpr double kRadiusMm = 4, kScallopMm = 0.2;  // L (Eq. 3) = 2.5 mm: quick tests
+constexpr double kGougeToleranceMm = 0.002;
+
+engine::PlanRequest spiral_request(double scallop_mm = kScallopMm) {
+  engine::PlanRequest r;
+  r.radius_mm = kRadiusMm;
+  r.scallop_mm = scallop_mm;
+  r.path.safe_z_mm = 60;
+  return r;
+}
+
+engine::ErrorStats cut_on_a_zmap(const engine::TriMesh& design, const engine::ToolPath& path,
+                                 double scallop_mm = kScallopMm) {
+  engine::VerifyRequest v;
+  v.radius_mm = kRadiusMm;
+  v.allowance_mm = scallop_mm;
+  v.grid_mm = scallop_mm;
+  return engine::verify_moves(design, v, [&path](engine::MoveSink& sink) { path.replay(sink); }).stats;
+}
+
+double feed_over_area_per_interval(const engine::PlanSummary& s) {
+  return s.feed_length_mm / ((s.area_in_mm2 - s.area_left_out_mm2) / s.interval_flat_mm);
+}
+
+TEST(LevelSpiral, IsTheDefaultStrategy) {
+  EXPECT_EQ(engine::PlanRequest{}.strategy, engine::PlanStrategy::spiral);
+  EXPECT_EQ(engine::parse_plan_strategy("spiral"), engine::PlanStrategy::spiral);
+  EXPECT_EQ(engine::parse_plan_strategy("vertex-spiral"), engine::PlanStrategy::vertex_spiral);
+  EXPECT_THROW(engine::parse_plan_strategy("spirals"), common::InputError);
+}
+
+// One area, one spiral: no retract at all, every point of the dome within h on the Z-map, the path within
+// 1.3 x area / L at the benchmark's scallop.
+TEST(LevelSpiral, TheDomeIsOneContinuousSpiralWithinTheScallop) {
+  constexpr double kFineScallopMm = 0.05;
+  const auto design = engine::make_named_surface("dome", 100);
+  const auto r = engine::run_plan_pipeline(design, spiral_request(kFineScallopMm));
+  const engine::PlanSummary& s = r.summary;
+  EXPECT_EQ(s.strategy, "spiral");
+  EXPECT_EQ(s.chains, 1u);
+  EXPECT_EQ(s.retracts, 0u);
+  EXPECT_EQ(s.coverage_left, 0u);
+  EXPECT_GT(s.levels, 10u);
+  EXPECT_LE(s.max_step_over_interval, 1.0 + 1e-9);
+  EXPECT_LE(feed_over_area_per_interval(s), 1.3);
+  const engine::ErrorStats cut = cut_on_a_zmap(design, r.path, kFineScallopMm);
+  EXPECT_LE(cut.max_undercut_normal_mm, kFineScallopMm * 1.03);
+  EXPECT_LE(cut.max_overcut_mm, kGougeToleranceMm + 1e-4);
+  EXPECT_EQ(cut.rapid_cut_cells, 0u);
+  EXPECT_GE(cut.coverage_pct, 99.9);
+}
+
+// A CAD export: fans of needle triangles 50 mm long round a drafted boss. The spiral does not follow them:
+// one area, no retract, within h.
+TEST(LevelSpiral, ACadExportOfNeedleFansIsOneSpiralWithinTheScallop) {
+  const auto design = engine::make_cad_boss_mesh(64);
+  const auto r = engine::run_plan_pipeline(design, spiral_request());
+  EXPECT_EQ(r.summary.areas, 1u);
+  EXPECT_EQ(r.summary.retracts, 0u);
+  EXPECT_EQ(r.summary.coverage_left, 0u);
+  const engine::ErrorStats cut = cut_on_a_zmap(design, r.path);
+  EXPECT_LE(cut.max_undercut_normal_mm, kScallopMm * 1.05);
+  EXPECT_LE(cut.max_overcut_mm, kGougeToleranceMm + 1e-4);
+  EXPECT_EQ(cut.rapid_cut_cells, 0u);
+  EXPECT_LE(feed_over_area_per_interval(r.summary), 1.3);
+}
+
+// A groove 3 mm wide and 2 mm deep, narrower than the ball: the CL surface bridges it. The part plans (the
+// contour strategy refuses it), with no gouge, and what the ball cannot reach is reported, not spurred.
+TEST(LevelSpiral, AHollowNarrowerThanTheBallIsBridgedNotRefused) {
+  engine::GridSpec grid;
+  grid.x_min_mm = grid.y_min_mm = -20;
+  grid.x_max_mm = grid.y_max_mm = 20;
+  grid.cells_x = grid.cells_y = 80;
+  const auto design = engine::make_height_field_mesh(
+      [](double x, double) { return -2 * std::max(0.0, 1 - std::abs(x) / 1.5); }, grid);
+  auto contour = spiral_request();
+  contour.strategy = engine::PlanStrategy::contour;
+  EXPECT_THROW(engine::run_plan_pipeline(design, contour), common::InputError);
+  const auto r = engine::run_plan_pipeline(design, spiral_request());
+  EXPECT_EQ(r.summary.retracts, 0u);
+  EXPECT_GT(r.summary.coverage_left, 0u) << "the groove's floor is out of the ball's reach";
+  EXPECT_LT(r.summary.coverage_spurs, 40u) << "no spurs into the groove";
+  const engine::ErrorStats cut = cut_on_a_zmap(design, r.path);
+  EXPECT_LE(cut.max_overcut_mm, kGougeToleranceMm + 1e-4);
+  EXPECT_EQ(cut.rapid_cut_cells, 0u);
+}
+
+// Two separate areas: one spiral each, one retract between them. A hole: the outer and the inner fronts are
+// two chains of one area, joined over the surface.
+TEST(LevelSpiral, TwoAreasRetractOnceAndAHoleNotAtAll) {
+  for (const char* name : {"two-areas", "holed", "dumbbell"}) {
+    const auto design = engine::make_named_surface(name, 80);
+    const auto r = engine::run_plan_pipeline(design, spiral_request());
+    EXPECT_LE(r.summary.retracts + 1, r.summary.areas) << name;
+    EXPECT_EQ(r.summary.coverage_left, 0u) << name;
+    EXPECT_LE(r.summary.max_step_over_interval, 1.0 + 1e-9) << name;
+    const engine::ErrorStats cut = cut_on_a_zmap(design, r.path);
+    EXPECT_LE(cut.max_undercut_normal_mm, kScallopMm * 1.03) << name;
+    EXPECT_LE(cut.max_overcut_mm, kGougeToleranceMm + 1e-4) << name;
+    EXPECT_EQ(cut.rapid_cut_cells, 0u) << name;
+    if (std::string(name) == "two-areas") {
+      EXPECT_EQ(r.summary.areas, 2u);
+    } else if (std::string(name) == "holed") {
+      EXPECT_GE(r.summary.surface_links, 1u);
+    } else {
+      EXPECT_GE(r.summary.chains, 3u) << "the levels split round the islands";
+    }
+  }
+}
+
+}  // namespace
