@@ -122,7 +122,7 @@ TriMesh make_named_surface(const std::string& name, int cells) {
         },
         grid);
   }
-  if (name == "cad-boss") return make_cad_boss_mesh(std::max(8, cells / 4 * 4));
+  if (name == "cad-boss") return make_cad_boss_mesh(std::max(16, cells / 4 * 4));
   if (name == "closed-figure") return make_closed_figure_mesh(std::max(8, cells));
   if (name == "long-thin") {
     grid.cells_x = 4;

@@ -83,7 +83,7 @@ CutStepBins row_step_bins(const std::vector<ContourRow>& rows, double max_interv
 
 std::vector<std::pair<double, ContourPoint>> uncovered_points(const RefinedOffset& refined, const CutStepBins& bins,
                                                               const CoverageLimits& limits, const TipProbe& probe,
-                                                              unsigned threads) {
+                                                              unsigned threads, std::size_t* unreachable) {
   const TriMesh& mesh = refined.offset_mesh;
   const double r = limits.radius_mm;
   // The interpolated contact lies on the chord of the contacts; the design's own height there is the point.
@@ -100,6 +100,14 @@ std::vector<std::pair<double, ContourPoint>> uncovered_points(const RefinedOffse
   const double facet_sag_mm = curvature * std::pow(probe.longest_facet_edge_mm(), 2) / 8;
   const double coarse_mm = kFineShare * limits.allowed_mm;
   std::vector<std::vector<std::pair<double, ContourPoint>>> found(std::max(1u, threads));
+  std::vector<std::size_t> unreachable_of(std::max(1u, threads), 0);
+  // A point that a ball standing at its own CL point leaves over the allowance lies where the ball cannot
+  // reach (a hollow narrower than the ball): no spur brings it closer; it is counted, not spurred.
+  const auto unreachable_at = [&](const ContourPoint& p) {
+    ContourPoint aim = p;
+    redrop(aim, probe);
+    return residue_mm(p.contact, aim, aim, r) > limits.allowed_mm;
+  };
   parallel_for(mesh.n_faces(), threads, [&](std::size_t face, unsigned worker) {
     const TriMesh::FaceHandle f(static_cast<int>(face));
     if (mesh.status(f).deleted()) return;
@@ -121,23 +129,43 @@ std::vector<std::pair<double, ContourPoint>> uncovered_points(const RefinedOffse
       if (s) hint = s;
       return s != nullptr;
     };
+    // A coarse sample left near the allowance sends the face to the fine pass, unless the ball cannot reach
+    // it at all (then it is only counted): a face wholly in a hollow narrower than the ball is not sampled
+    // finely for nothing.
     bool near_limit = false;
     for_face_samples(corners, kCoarseSamplesPerEdge, [&](const ContourPoint& sample) {
-      near_limit = !covered(sample, sure_mm) && !covered(on_design(sample), coarse_mm);
-      return !near_limit;
+      if (covered(sample, sure_mm)) return true;
+      const ContourPoint p = on_design(sample);
+      if (covered(p, coarse_mm)) return true;
+      if (unreachable_at(p)) {
+        ++unreachable_of[worker];
+        return true;
+      }
+      near_limit = true;
+      return false;
     });
     if (!near_limit) return;
     const double sure_fine_mm = limits.allowed_mm - (coarse_mm - sure_mm);
     for_face_samples(corners, kFineSamplesPerEdge, [&](const ContourPoint& sample) {
       if (covered(sample, sure_fine_mm)) return true;
       const ContourPoint p = on_design(sample);
-      if (!covered(p, limits.allowed_mm))
-        found[worker].push_back({bins.least_residue_mm(p, r, 4), p});
+      if (covered(p, limits.allowed_mm)) return true;
+      // A point that a ball standing at its own CL point leaves over the allowance lies where the ball cannot
+      // reach (a hollow narrower than the ball): no spur brings it closer; it is counted, not spurred.
+      if (unreachable_at(p)) {
+        ++unreachable_of[worker];
+        return true;
+      }
+      found[worker].push_back({bins.least_residue_mm(p, r, 4), p});
       return true;
     });
   });
   std::vector<std::pair<double, ContourPoint>> open;
   for (auto& part : found) open.insert(open.end(), part.begin(), part.end());
+  if (unreachable) {
+    *unreachable = 0;
+    for (const std::size_t n : unreachable_of) *unreachable += n;
+  }
   // Most material first; ties by position, so the plan does not depend on how the faces were shared out.
   std::sort(open.begin(), open.end(), [](const auto& a, const auto& b) {
     if (a.first != b.first) return a.first > b.first;
@@ -168,9 +196,6 @@ std::size_t add_coverage_spurs(std::vector<ContourRow>& rows, CutStepBins& bins,
     // nearest row point is from it (spurs cannot start a spur).
     ContourPoint aim = u;
     redrop(aim, probe);
-    // A point the ball standing at its own CL point leaves over the allowance lies where the ball cannot
-    // reach (a hollow narrower than the ball): no spur brings it closer. It stays in the count of what is left.
-    if (residue_mm(u.contact, aim, aim, r) > allowed) continue;
     double nearest_row = std::numeric_limits<double>::infinity();
     bins.for_each_near(aim, 4, [&](const CutStepBins::Step& s) {
       if (!s.spur) nearest_row = std::min(nearest_row, distance(s.a.contact, aim.contact) / aim.interval_mm);

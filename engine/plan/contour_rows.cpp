@@ -28,9 +28,21 @@ double chord_sag_mm(const ContourPoint& a, const ContourPoint& b, double radius_
 void append_split(std::vector<ContourPoint>& out, const ContourPoint& from, const ContourPoint& to, double radius_mm,
                   double sag_mm, double max_step_intervals, const TipProbe& probe) {
   constexpr int kMaxHalvings = 6;  // a step over a crease needs 2-3; the gouge guard catches whatever is left
-  const auto too_long = [&](const ContourPoint& a, const ContourPoint& b) {
+  const auto halve = [&](const ContourPoint& a, const ContourPoint& b) {
+    ContourPoint m{(a.cl + b.cl) * 0.5, (a.contact + b.contact) * 0.5, std::min(a.interval_mm, b.interval_mm),
+                   a.vertex};
+    redrop(m, probe);
+    return m;
+  };
+  // A piece is split where it is too long, or where its chord may sag below the CL surface by more than
+  // sag_mm and the surface at its middle does stand that far above it (a convex bend the gouge guard would
+  // lift the chord onto; across a concave one the chord runs above the surface and stays as it is).
+  const auto needs_split = [&](const ContourPoint& a, const ContourPoint& b, ContourPoint* middle) {
     const double step = std::max(distance(a.contact, b.contact), distance(a.cl, b.cl));
-    return step > max_step_intervals * std::min(a.interval_mm, b.interval_mm) || chord_sag_mm(a, b, radius_mm) > sag_mm;
+    if (step > max_step_intervals * std::min(a.interval_mm, b.interval_mm)) return *middle = halve(a, b), true;
+    if (!(chord_sag_mm(a, b, radius_mm) > sag_mm)) return false;
+    *middle = halve(a, b);
+    return middle->cl.z - (a.cl.z + b.cl.z) / 2 > sag_mm;
   };
   // Depth-first halving, emitting the points in order; each entry is the end of a piece still to check from
   // `a`, with its halving depth.
@@ -38,16 +50,14 @@ void append_split(std::vector<ContourPoint>& out, const ContourPoint& from, cons
   ContourPoint a = from;
   while (!stack.empty()) {
     const auto [b, depth] = stack.back();
-    if (depth >= kMaxHalvings || !too_long(a, b)) {
+    ContourPoint m;
+    if (depth >= kMaxHalvings || !needs_split(a, b, &m)) {
       stack.pop_back();
       if (stack.empty()) break;  // b is `to`
       out.push_back(b);
       a = b;
       continue;
     }
-    ContourPoint m{(a.cl + b.cl) * 0.5, (a.contact + b.contact) * 0.5, std::min(a.interval_mm, b.interval_mm),
-                   a.vertex};
-    redrop(m, probe);
     stack.back().second = depth + 1;
     stack.push_back({m, depth + 1});
   }

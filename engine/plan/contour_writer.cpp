@@ -9,8 +9,10 @@ namespace {
 
 constexpr double kOverrunIntervals = 4;  // the longest re-cut along a row to reach the next one
 
+// Contact distance as reach() measures it: capped where the contact jumps (contour_rows.h).
 double step_over_interval(const ContourPoint& a, const ContourPoint& b) {
-  return distance(a.contact, b.contact) / std::min(a.interval_mm, b.interval_mm);
+  return std::min(distance(a.contact, b.contact), kContactJumpRatio * distance(a.cl, b.cl)) /
+         std::min(a.interval_mm, b.interval_mm);
 }
 
 double step_cl_over_interval(const ContourPoint& a, const ContourPoint& b) {

@@ -121,6 +121,9 @@ void walk_paths(const RefinedOffset& refined, const std::vector<ContourRow>& pat
             find_surface_link(*graph, passable, from, to, std::numeric_limits<double>::infinity());
         std::vector<ContourPoint> points;
         for (const VertexId v : chain) points.push_back(vertex_point(refined, TriMesh::VertexHandle(v)));
+        // Both ends nearest the same vertex: the start is a short step over the surface away (the gouge
+        // guard checks it as any feed).
+        if (from == to) points.push_back(start);
         writer.link(points);
       }
     }
@@ -149,8 +152,9 @@ ContourToolPath plan_level_spiral(const RefinedOffset& refined, const TipProbe& 
   CutStepBins bins = row_step_bins(paths, max_interval);
   const CoverageLimits limits{options.residue_share * scallop_mm, settings.radius_mm, limit,
                               settings.gouge.tolerance_mm};
-  const auto open = uncovered_points(refined, bins, limits, probe, settings.threads);
-  out.coverage_left = add_coverage_spurs(paths, bins, open, limits, probe);
+  std::size_t unreachable = 0;
+  const auto open = uncovered_points(refined, bins, limits, probe, settings.threads, &unreachable);
+  out.coverage_left = unreachable + add_coverage_spurs(paths, bins, open, limits, probe);
   walk_paths(refined, paths, settings, out);
   return out;
 }

@@ -67,7 +67,7 @@ TEST_F(PlanCommand, ATallPartPlansWithDefaultOptionsAndItsSafeHeightClearsItsTop
   const auto r = run_command(base);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const std::string text = slurp(program);
-  EXPECT_NE(text.find("Z70.000"), std::string::npos) << "top 60 + clearance 10";
+  EXPECT_NE(text.find(" G0 Z70\n"), std::string::npos) << "top 60 + clearance 10";
   std::string profile = slurp(std::filesystem::path(SPIRALDNC_SOURCE_DIR) / "config/machines/siemens-802d.toml");
   profile.replace(profile.find("z_max_mm = 150.0"), 16, "z_max_mm = 65.0");
   const auto short_z = dir_.path() / "short-z.toml";

@@ -84,8 +84,11 @@ TEST(PlanJob, RingsOverrunAndLinksOutsideTheirStrategyOrRangeAreInputErrors) {
     const char* says;
   };
   const Case cases[] = {
-      {"rings with paper mode", [](app::PlanJobArgs& a) { a.rings = true, a.mode = "paper"; }, "--rings needs"},
-      {"rings without coarsening", [](app::PlanJobArgs& a) { a.rings = true, a.no_coarsen = true; }, "--rings needs"},
+      {"rings with paper mode",
+       [](app::PlanJobArgs& a) { a.strategy = "vertex-spiral", a.rings = true, a.mode = "paper"; }, "--rings needs"},
+      {"rings without coarsening",
+       [](app::PlanJobArgs& a) { a.strategy = "vertex-spiral", a.rings = true, a.no_coarsen = true; },
+       "--rings needs"},
       {"rings with parallel", [](app::PlanJobArgs& a) { a.rings = true, a.strategy = "parallel"; }, "--rings needs"},
       {"overrun with spiral", [](app::PlanJobArgs& a) { a.overrun_mm = 1.0; }, "--overrun needs"},
       {"negative overrun", [](app::PlanJobArgs& a) { a.strategy = "parallel", a.overrun_mm = -1.0; }, "--overrun -1 mm"},
@@ -98,7 +101,11 @@ TEST(PlanJob, RingsOverrunAndLinksOutsideTheirStrategyOrRangeAreInputErrors) {
       {"rings with contour", [](app::PlanJobArgs& a) { a.rings = true, a.strategy = "contour"; }, "--rings needs"},
       {"contour in paper mode", [](app::PlanJobArgs& a) { a.strategy = "contour", a.mode = "paper"; },
        "--strategy contour needs --mode exact"},
-      {"zero link length", [](app::PlanJobArgs& a) { a.links = "surface", a.link_max_mm = 0.0; }, "--link-max 0"},
+      {"zero link length",
+       [](app::PlanJobArgs& a) { a.strategy = "vertex-spiral", a.links = "surface", a.link_max_mm = 0.0; },
+       "--link-max 0"},
+      {"surface links with the spiral", [](app::PlanJobArgs& a) { a.links = "surface"; }, "--links surface needs"},
+      {"rings with the spiral", [](app::PlanJobArgs& a) { a.rings = true; }, "--rings needs"},
       {"link length without links", [](app::PlanJobArgs& a) { a.link_max_mm = 8.0; }, "--link-max needs"},
       {"NaN overrun",
        [](app::PlanJobArgs& a) { a.strategy = "parallel", a.overrun_mm = std::numeric_limits<double>::quiet_NaN(); },
@@ -181,6 +188,7 @@ TEST(PlanJob, SurfaceLinksReplaceMostRetractsOfTheSampleWithoutChangingTheCut) {
     a.radius_mm = 4;
     a.scallop_mm = 0.05;
     a.port = "802d-115200";
+    a.strategy = "vertex-spiral";
     a.links = links;
     return a;
   };
@@ -208,11 +216,12 @@ TEST(PlanJob, BadStockIsAnInputErrorNamingTheFlag) {
   const std::pair<double, const char*> cases[] = {
       {-0.5, "--stock -0.5"},
       {std::numeric_limits<double>::quiet_NaN(), "--stock nan"},
-      {9.5, "is not below --safe-z"},  // 0 + 9.5 + 1 >= 10
+      {9.5, "is not below --safe-z"},  // with --safe-z 10: 0 + 9.5 + 1 >= 10
   };
   for (const auto& [stock, says] : cases) {
     app::PlanJobArgs args = cap_job(dir);
     args.stock_mm = stock;
+    args.safe_z_mm = 10;  // without it the safe height stands above the stock top
     try {
       app::run_plan_job(args);
       ADD_FAILURE() << "no error for --stock " << stock;

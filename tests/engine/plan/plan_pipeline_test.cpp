@@ -12,8 +12,11 @@ namespace {
 
 using engine::MoveKind;
 
+// The paper's spiral through the offset vertices (--strategy vertex-spiral): these tests pin its behaviour;
+// the default spiral along levels has its own (level_spiral_planner_test.cpp).
 engine::PlanRequest request(double scallop = 0.2) {
   engine::PlanRequest r;
+  r.strategy = engine::PlanStrategy::vertex_spiral;
   r.radius_mm = 4;
   r.scallop_mm = scallop;  // L (Eq. 3) = 2.5 mm: small offset meshes, quick tests
   r.path.safe_z_mm = 60;  // the bowl's corners stand about 43 mm high
