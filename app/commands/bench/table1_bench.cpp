@@ -1,6 +1,6 @@
 // `spiraldnc bench table1`: the paper's Table 1, regenerated. For each shipped surface (data/concave.stl,
 // data/convex.stl, data/face.stl) with the paper's cutter radius / scallop / allowance:
-//   spiral exact | spiral paper mode | parallel at the spiral's path length | parallel at the same scallop
+//   spiral | vertex spiral (rings, paper mode) | parallel at the spiral's path length | parallel at the same scallop
 // planned by the plan pipeline, cut into a Z-map (verify_moves) and compared with the design. Writes the
 // table to --out (docs/table1.md) and one error map per row beside it (docs/table1/<surface>-<method>.png);
 // prints one JSON line per row. `--write-data DIR` regenerates the shipped STL files (and the dry-run
@@ -226,17 +226,20 @@ Row widest_spiral_meeting_allowance(const engine::TriMesh& design, const Case& c
 
 std::vector<Row> run_case(const engine::TriMesh& design, const Case& c, const Table1Options& o) {
   std::vector<Row> rows;
+  // The default spiral (along levels of the CL surface), then the paper's vertex spiral with rings and in
+  // the paper's own positions.
   engine::PlanRequest spiral = base_request(design, c);
-  rows.push_back(plan_and_verify(design, c, "spiral exact", spiral, o));
-  spiral.ring_align = true;
-  rows.push_back(plan_and_verify(design, c, "spiral exact, rings", spiral, o));
-  spiral.ring_align = false;
-  rows.push_back(widest_spiral_meeting_allowance(design, c, o, spiral, rows[0], "spiral exact"));
-  spiral.ring_align = true;
-  rows.push_back(widest_spiral_meeting_allowance(design, c, o, spiral, rows[1], "spiral exact, rings"));
-  spiral.ring_align = false;
-  spiral.mode = engine::RefineMode::paper;
-  rows.push_back(plan_and_verify(design, c, "spiral paper mode", spiral, o));
+  rows.push_back(plan_and_verify(design, c, "spiral", spiral, o));
+  engine::PlanRequest rings = spiral;
+  rings.strategy = engine::PlanStrategy::vertex_spiral;
+  rings.ring_align = true;
+  rows.push_back(plan_and_verify(design, c, "vertex spiral exact, rings", rings, o));
+  rows.push_back(widest_spiral_meeting_allowance(design, c, o, spiral, rows[0], "spiral"));
+  rows.push_back(widest_spiral_meeting_allowance(design, c, o, rings, rows[1], "vertex spiral exact, rings"));
+  engine::PlanRequest paper = spiral;
+  paper.strategy = engine::PlanStrategy::vertex_spiral;
+  paper.mode = engine::RefineMode::paper;
+  rows.push_back(plan_and_verify(design, c, "vertex spiral paper mode", paper, o));
   // Parallel at the spiral's length: path length is close to area / spacing, so scale the spacing by the
   // length ratio until within 1 % (a few plans).
   engine::PlanRequest parallel = base_request(design, c);

@@ -11,6 +11,7 @@
 #include "engine/plan/drop_cutter_probe.h"
 #include "engine/plan/plan_pipeline.h"
 #include "engine/verify/verify_run.h"
+#include "plan_checks.h"
 
 namespace {
 
@@ -29,11 +30,7 @@ engine::PlanRequest contour_request(double scallop_mm = kScallopMm) {
 
 engine::ErrorStats cut_on_a_zmap(const engine::TriMesh& design, const engine::ToolPath& path,
                                  double scallop_mm = kScallopMm) {
-  engine::VerifyRequest v;
-  v.radius_mm = kRadiusMm;
-  v.allowance_mm = scallop_mm;
-  v.grid_mm = scallop_mm;
-  return engine::verify_moves(design, v, [&path](engine::MoveSink& sink) { path.replay(sink); }).stats;
+  return plan_test::cut_on_a_zmap(design, path, kRadiusMm, scallop_mm);
 }
 
 // Material left along the normal, exactly, on the dome's sphere (R 80 about (0, 0, -80)): at points of the
@@ -76,9 +73,7 @@ double worst_left_on_dome_mm(const engine::ToolPath& path, double step_mm) {
   return worst;
 }
 
-double feed_over_area_per_interval(const engine::PlanSummary& s) {
-  return s.feed_length_mm / ((s.area_in_mm2 - s.area_left_out_mm2) / s.interval_flat_mm);
-}
+using plan_test::feed_over_area_per_interval;
 
 // The square dome at the benchmark's h = 0.05 mm (L = 1.26 mm, about 40 levels): its levels turn a corner on
 // each diagonal, where the next level lies sqrt 2 spacings away, and the spurs fill those gaps. Without them

@@ -9,6 +9,7 @@
 #include "engine/mesh/shop_parts.h"
 #include "engine/plan/plan_pipeline.h"
 #include "engine/verify/verify_run.h"
+#include "plan_checks.h"
 
 namespace {
 
@@ -25,16 +26,10 @@ engine::PlanRequest spiral_request(double scallop_mm = kScallopMm) {
 
 engine::ErrorStats cut_on_a_zmap(const engine::TriMesh& design, const engine::ToolPath& path,
                                  double scallop_mm = kScallopMm) {
-  engine::VerifyRequest v;
-  v.radius_mm = kRadiusMm;
-  v.allowance_mm = scallop_mm;
-  v.grid_mm = scallop_mm;
-  return engine::verify_moves(design, v, [&path](engine::MoveSink& sink) { path.replay(sink); }).stats;
+  return plan_test::cut_on_a_zmap(design, path, kRadiusMm, scallop_mm);
 }
 
-double feed_over_area_per_interval(const engine::PlanSummary& s) {
-  return s.feed_length_mm / ((s.area_in_mm2 - s.area_left_out_mm2) / s.interval_flat_mm);
-}
+using plan_test::feed_over_area_per_interval;
 
 TEST(LevelSpiral, IsTheDefaultStrategy) {
   EXPECT_EQ(engine::PlanRequest{}.strategy, engine::PlanStrategy::spiral);
