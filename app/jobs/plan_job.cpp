@@ -240,11 +240,13 @@ std::string plan_summary_line(const engine::PlanSummary& s) {
   out << s.strategy << " " << s.mode << ": " << s.cl_points << " CL points, " << s.rows << " rows, " << s.retracts
       << " retracts, " << s.corner_escapes << " corner escapes"
       << (s.surface_links ? " (" + std::to_string(s.surface_links) + " linked over the surface)" : std::string())
-      << (s.strategy == "contour" ? ", " + std::to_string(s.levels) + " levels, " +
-                                        std::to_string(s.coverage_spurs) + " coverage spurs"
-                                  : std::string())
+      << (s.strategy == "spiral" ? ", " + std::to_string(s.chains) + " spirals" : std::string())
+      << (s.strategy == "spiral" || s.strategy == "contour"
+              ? ", " + std::to_string(s.levels) + " levels, " + std::to_string(s.coverage_spurs) + " coverage spurs"
+              : std::string())
       << (s.coverage_left ? ", " + std::to_string(s.coverage_left) +
-                                " points of the part left over the allowance (no row point near them: verify the cut)"
+                                " sampled points of the part left over the allowance (where the ball cannot reach, "
+                                "or no row point lies near: verify the cut)"
                           : std::string())
       << ", feed " << s.feed_length_mm << " mm, "
       << s.machining_time_s << " s machining, area left out " << s.area_left_out_mm2 << " mm2, " << s.seconds

@@ -7,8 +7,8 @@
 namespace engine {
 namespace {
 
-constexpr int kCoarseSamplesPerEdge = 6;
-constexpr int kFineSamplesPerEdge = 16;
+constexpr int kCoarseSamplesPerEdge = 6;  // on an edge half an interval long or longer; shorter edges get
+constexpr int kFineSamplesPerEdge = 16;   // fewer, as far apart (a finely refined face needs no more)
 constexpr double kFineShare = 0.8;             // of the allowance: a face with a coarse sample left more is
                                                // sampled finely
 constexpr double kSpurAim = 0.7;               // a spur ends this fraction of the limit short of its point
@@ -129,11 +129,29 @@ std::vector<std::pair<double, ContourPoint>> uncovered_points(const RefinedOffse
       if (s) hint = s;
       return s != nullptr;
     };
+    // A face across which the contact jumps (its contacts spread more than kContactJumpRatio x its CL
+    // points: the CL surface bridging a hollow narrower than the ball) holds no point the ball touches; the
+    // design under it is the hollow's, counted as out of reach, not sampled.
+    double contact_span = 0, cl_span = 0;
+    for (int k = 0; k < 3; ++k) {
+      const ContourPoint& a = corners.corner[k];
+      const ContourPoint& b = corners.corner[(k + 1) % 3];
+      contact_span = std::max(contact_span, distance(a.contact, b.contact));
+      cl_span = std::max(cl_span, distance(a.cl, b.cl));
+    }
+    const auto samples_per_edge = [&](int per_interval) {
+      const double span = std::max(contact_span, cl_span) / corners.interval_mm;
+      return std::clamp(static_cast<int>(std::ceil(2 * per_interval * span)), 1, per_interval);
+    };
+    const int coarse_n = samples_per_edge(kCoarseSamplesPerEdge), fine_n = samples_per_edge(kFineSamplesPerEdge);
+    if (contact_span > kContactJumpRatio * cl_span) {
+      unreachable_of[worker] += static_cast<std::size_t>((coarse_n + 1) * (coarse_n + 2) / 2);
+      return;
+    }
     // A coarse sample left near the allowance sends the face to the fine pass, unless the ball cannot reach
-    // it at all (then it is only counted): a face wholly in a hollow narrower than the ball is not sampled
-    // finely for nothing.
+    // it at all (then it is only counted).
     bool near_limit = false;
-    for_face_samples(corners, kCoarseSamplesPerEdge, [&](const ContourPoint& sample) {
+    for_face_samples(corners, coarse_n, [&](const ContourPoint& sample) {
       if (covered(sample, sure_mm)) return true;
       const ContourPoint p = on_design(sample);
       if (covered(p, coarse_mm)) return true;
@@ -146,7 +164,7 @@ std::vector<std::pair<double, ContourPoint>> uncovered_points(const RefinedOffse
     });
     if (!near_limit) return;
     const double sure_fine_mm = limits.allowed_mm - (coarse_mm - sure_mm);
-    for_face_samples(corners, kFineSamplesPerEdge, [&](const ContourPoint& sample) {
+    for_face_samples(corners, fine_n, [&](const ContourPoint& sample) {
       if (covered(sample, sure_fine_mm)) return true;
       const ContourPoint p = on_design(sample);
       if (covered(p, limits.allowed_mm)) return true;

@@ -121,9 +121,10 @@ void walk_paths(const RefinedOffset& refined, const std::vector<ContourRow>& pat
             find_surface_link(*graph, passable, from, to, std::numeric_limits<double>::infinity());
         std::vector<ContourPoint> points;
         for (const VertexId v : chain) points.push_back(vertex_point(refined, TriMesh::VertexHandle(v)));
-        // Both ends nearest the same vertex: the start is a short step over the surface away (the gouge
-        // guard checks it as any feed).
-        if (from == to) points.push_back(start);
+        // The link ends on the path's start, a step over the surface from its nearest vertex (the gouge guard
+        // checks it as any feed): where the contact jumps the step is short in CL yet long in contact distance,
+        // and would otherwise be taken for a gap.
+        points.push_back(start);
         writer.link(points);
       }
     }

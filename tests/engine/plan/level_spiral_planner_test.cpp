@@ -95,20 +95,18 @@ TEST(LevelSpiral, ACadExportOfNeedleFansIsOneSpiralWithinTheScallopWhereTheBallR
 // contour strategy refuses it), with no gouge, and what the ball cannot reach is reported, not spurred.
 TEST(LevelSpiral, AHollowNarrowerThanTheBallIsBridgedNotRefused) {
   engine::GridSpec grid;
-  grid.x_min_mm = grid.y_min_mm = -20;
-  grid.x_max_mm = grid.y_max_mm = 20;
-  grid.cells_x = grid.cells_y = 80;
+  grid.x_min_mm = grid.y_min_mm = -10;
+  grid.x_max_mm = grid.y_max_mm = 10;
+  grid.cells_x = grid.cells_y = 40;
   const auto design = engine::make_height_field_mesh(
       [](double x, double) { return -2 * std::max(0.0, 1 - std::abs(x) / 1.5); }, grid);
   auto contour = spiral_request();
   contour.strategy = engine::PlanStrategy::contour;
   EXPECT_THROW(engine::run_plan_pipeline(design, contour), common::InputError);
   const auto r = engine::run_plan_pipeline(design, spiral_request());
-  // Known limit: the levels split along the groove's two sides and a few of their chains are still entered by
-  // a retract (4 here) where the link's ends lie across the bridge.
-  EXPECT_LE(r.summary.retracts, 4u);
+  EXPECT_EQ(r.summary.retracts, 0u) << "the chains along the groove's sides are joined over the bridge";
   EXPECT_GT(r.summary.coverage_left, 0u) << "the groove's floor is out of the ball's reach";
-  EXPECT_LT(r.summary.coverage_spurs, 40u) << "no spurs into the groove";
+  EXPECT_LT(r.summary.coverage_spurs, 20u) << "no spurs into the groove";
   const engine::ErrorStats cut = cut_on_a_zmap(design, r.path);
   EXPECT_LE(cut.max_overcut_mm, kGougeToleranceMm + 1e-4);
   EXPECT_EQ(cut.rapid_cut_cells, 0u);
