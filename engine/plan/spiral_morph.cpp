@@ -133,10 +133,11 @@ SpiralRing inherit_ring(const SpiralRing& outer, const std::vector<ContourPoint>
     const std::size_t next = (start + k + 1) % m;
     const Foot& a = found[j];
     const Foot& b = found[next];
+    if (!(b.param > a.param)) continue;  // feet standing still or going back (noise) skip no corner
     const double step_mm = distance(loop[j].cl, loop[next].cl);
     double skipped_mm = 0;
     std::vector<std::uint32_t> corners;
-    for (std::uint32_t i = (a.step + 1) % n; i != (b.step + 1) % n && corners.size() < n; i = (i + 1) % n) {
+    for (std::uint32_t i = (a.step + 1) % n; i != (b.step + 1) % n && corners.size() < n / 2; i = (i + 1) % n) {
       corners.push_back(i);
       if (corners.size() == 1) skipped_mm += distance(a.point.cl, outer.points[i].cl);
       else skipped_mm += distance(outer.points[corners[corners.size() - 2]].cl, outer.points[i].cl);

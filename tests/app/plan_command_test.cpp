@@ -156,16 +156,18 @@ TEST_F(PlanCommand, VertexLimitOfTheProfileIsAnInputError) {
 }
 
 // The bundled sample's bumps have saddle-shaped flanks (one direction convex, the other concave) where Eq. 1's
-// mean radius is concave or near flat: the interval it gives leaves 0.062 mm of a 0.05 mm scallop across rows
-// that run along the concave direction. Judged by the most convex direction, the cut stays within h (up to
-// 5 %: the normal-distance measure is the vertical error times the cosine of the slope of one triangle).
+// mean radius is concave or near flat: the interval it gives leaves 0.062 mm of a 0.05 mm scallop across the
+// vertex spiral's rows that run along the concave direction. Judged by the most convex direction, the cut
+// stays within h (up to 5 %: the normal-distance measure is the vertical error times the cosine of the slope
+// of one triangle). The vertex spiral's rows stand where the interval puts the mesh's vertices, so it shows
+// the measure bare; the default spiral measures its coverage from the swept balls.
 TEST(PlanAccuracy, SampleFlanksStayWithinTheScallopWhenJudgedByTheConvexDirection) {
   test_support::TempDir dir;
   const std::string sample = std::string(SPIRALDNC_SOURCE_DIR) + "/data/sample-part.stl";
   auto max_undercut_normal_mm = [&](const std::string& curvature) {
     const auto program = dir.path() / (curvature + ".mpf"), report = dir.path() / (curvature + ".json");
     const auto p = run_command(spiraldnc_binary() + " -q plan " + sample + " -o " + program.string() +
-                               " --radius 4 --scallop 0.05 --curvature " + curvature);
+                               " --radius 4 --scallop 0.05 --strategy vertex-spiral --curvature " + curvature);
     EXPECT_EQ(p.exit_code, 0) << p.err;
     const auto v = run_command(spiraldnc_binary() + " -q verify " + sample + " " + program.string() +
                                " --radius 4 --scallop 0.05 --grid 0.04 --report " + report.string());
