@@ -1,7 +1,7 @@
 #pragma once
 // LargeArray<T>: a std::vector whose large buffers (>= 4 MiB) are 2 MiB aligned and advised for transparent
 // huge pages (madvise MADV_HUGEPAGE; this machine's THP setting is "madvise"). A million-triangle mesh fills
-// arrays of hundreds of MB once each; with 4 KiB pages every first touch is a page fault, and in this VM the
+// arrays of hundreds of MB once each; with 4 KiB pages every first touch is a page fault, and on a virtual machine the
 // faults cost more than the work (perf: a third of the load time in exc_page_fault). Where the kernel has no
 // huge page to give, the buffer behaves like any other. Small buffers use the ordinary allocator.
 // Freed large buffers are kept (up to 512 MiB in all, until release_cached_large_buffers) and handed out again for a request of about their size:

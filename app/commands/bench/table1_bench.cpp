@@ -290,7 +290,7 @@ std::string table_markdown(const std::vector<std::pair<const Case*, std::vector<
          << " | " << fixed(r.verify.stats.coverage_pct, 2) << " | " << r.plan.retracts << " | "
          << fixed(r.plan_seconds, 2) << " | [png](" << r.png << ") |\n";
     }
-    // The goal (issue 6), judged from the rows above: spiral exact meets the allowance with zero gouge and is
+    // The goal, judged from the rows above: spiral exact meets the allowance with zero gouge and is
     // no longer than the widest parallel path that meets it. Also said of the ring-aligned spiral (row 2) and
     // of both spirals at the widest scallop meeting the allowance (rows 3 and 4, the parallel yardstick's
     // counterparts).

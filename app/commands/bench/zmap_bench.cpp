@@ -1,7 +1,7 @@
 // `spiraldnc bench zmap`: the Z-map cut rate. A generated zig-zag finishing program (tips on the dome
 // z = sqrt(80^2 - x^2 - y^2) - 80, the dome of make_named_surface) of --moves short moves over a 100 x 100 mm
 // part is cut into a --cells x --cells grid with a ball of --radius on --threads threads; one JSON line.
-// Target (issue 6): 1000 x 1000 cells, 1,000,000 moves, under 10 s on 2 cores.
+// Target: 1000 x 1000 cells, 1,000,000 moves, under 10 s on 2 cores.
 #include <cmath>
 
 #include "app/commands/bench/bench_report.h"

@@ -1,5 +1,5 @@
 // The simulator as a separate process on a real pty, driven by senders in the test: the acceptance tests of
-// issue 7 (program executed whole, trace, overflow, starvation, alarms, syntax error block, coreutils sender).
+// The session: program executed whole, trace, overflow, starvation, alarms, syntax error block, coreutils sender.
 #include "simulator/session/sim_session.h"
 
 #include <gtest/gtest.h>
