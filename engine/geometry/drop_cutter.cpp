@@ -76,13 +76,15 @@ DropCutter::DropCutter(const TriMesh& design_mesh, double radius_mm)
   bounds_.reserve(triangles_.size());
   const double r = radius_mm_;
   for (const DropTriangle& t : triangles_) {
-    Bound b{std::numeric_limits<double>::infinity(), 0, 0, (t.v[0].x + t.v[1].x + t.v[2].x) / 3,
+    Bound b{std::numeric_limits<double>::infinity(), 0, 0, 0, (t.v[0].x + t.v[1].x + t.v[2].x) / 3,
             (t.v[0].y + t.v[1].y + t.v[2].y) / 3, {t.v[0], t.v[1], t.v[2]}};
     if (t.has_plane) {
       b.plane_centre_z0 = t.plane_z0 + r * t.inv_normal_z;
       b.plane_gx = t.plane_gx;
       b.plane_gy = t.plane_gy;
+      b.plane_z0 = t.plane_z0;
     }
+    b.cells = bins_.cells_of(box_of(t.v[0], t.v[1], t.v[2]));
     bounds_.push_back(b);
     for (int k = 0; k < 3; ++k) longest_edge_mm_ = std::max(longest_edge_mm_, distance(t.v[k], t.v[(k + 1) % 3]));
   }
@@ -133,17 +135,21 @@ DropResult DropCutter::drop_above(double x_mm, double y_mm, double floor_tip_z_m
     if (x_mm < b.x_min || x_mm > b.x_max || y_mm < b.y_min || y_mm > b.y_max) continue;
     drop_on_triangle(triangles_[below[k]], x_mm, y_mm, r, best_centre_z, contact);
   }
-  bins_.for_each_bin_near(x_mm, y_mm, r, [&](std::span<const std::uint32_t> items, double d2, double top_z) {
-    solve_bin(items, d2, top_z, x_mm, y_mm, best_centre_z, contact);
-  });
+  const Query query{x_mm, y_mm, bins_.cell_at(x_mm, y_mm)};
+  bins_.for_each_bin_near(x_mm, y_mm, r,
+                          [&](std::span<const std::uint32_t> items, double d2, double top_z, std::size_t bin) {
+                            solve_bin(items, d2, top_z, bin, query, best_centre_z, contact);
+                          });
   return finish(best_centre_z, contact, r);
 }
 
 // A point at XY distance d from (x, y) and height z can lift the ball's centre to at most z + sqrt(r^2 - d^2):
 // the bound for a bin (its top, its distance) and for a triangle (its top, its box's distance). Compared
 // squared, so the common rejection needs no square root.
-void DropCutter::solve_bin(std::span<const std::uint32_t> items, double distance2, double top_z_mm, double x_mm,
-                           double y_mm, double& best_centre_z, CCPoint& contact) const {
+void DropCutter::solve_bin(std::span<const std::uint32_t> items, double distance2, double top_z_mm, std::size_t bin,
+                           const Query& query, double& best_centre_z, CCPoint& contact) const {
+  const double x_mm = query.x_mm, y_mm = query.y_mm;
+  const BinCell here = bins_.cell_of(bin);
   const double r2 = radius_mm_ * radius_mm_;
   const double bin_reach2 = r2 - distance2;
   if (bin_reach2 < 0) return;
@@ -162,8 +168,18 @@ void DropCutter::solve_bin(std::span<const std::uint32_t> items, double distance
     if (reach2 < 0 || below(p.z_max, reach2)) continue;
     const std::uint32_t index = items[k];
     const Bound& b = bounds_[index];
+    // A triangle spanning several bins (a needle crosses a dozen) is filed in each: it is solved only in its
+    // home, the bin of its box's point nearest (x, y), which for_each_bin_near always visits. On a needle mesh
+    // this took a drop from 431 solves to 126 (of 256 triangles within reach).
+    if (std::clamp(query.cell.column, b.cells.x0, b.cells.x1) != here.column ||
+        std::clamp(query.cell.row, b.cells.y0, b.cells.y1) != here.row)
+      continue;
     if (b.plane_centre_z0 + b.plane_gx * x_mm + b.plane_gy * y_mm <= best_centre_z) continue;
-    if (std::isfinite(b.plane_centre_z0) && tangent_bound(b, x_mm, y_mm, r2) <= best_centre_z) continue;
+    if (std::isfinite(b.plane_centre_z0)) {
+      const double tangent = tangent_bound(b, x_mm, y_mm, r2);
+      if (tangent <= best_centre_z) continue;
+      if (std::isinf(tangent) && window_bound(b, p, x_mm, y_mm, reach2) <= best_centre_z) continue;
+    }
     drop_on_triangle(triangles_[index], x_mm, y_mm, radius_mm_, best_centre_z, contact);
   }
 }
@@ -186,6 +202,20 @@ double DropCutter::tangent_bound(const Bound& tri, double x_mm, double y_mm, dou
   double best = -std::numeric_limits<double>::infinity();
   for (const Vec3& v : tri.v) best = std::max(best, v.z - (qx * (v.x - cx) + qy * (v.y - cy)) * inv_s);
   return best + s + kTangentBoundMargin;
+}
+
+// A facet with a corner out of reach (a needle, a large flat facet) touches the ball only at points within r of
+// (x, y) in XY, so inside its box clipped to the square of side 2r round (x, y). Its plane's highest value over
+// that clipped box (at one of its corners), lifted by the reach at the box's distance, bounds the contact. The
+// top of the whole box can lie far along a 25 mm needle; this one lies within r.
+double DropCutter::window_bound(const Bound& tri, const PackedBox& box, double x_mm, double y_mm,
+                                double reach2) const {
+  const double r = radius_mm_;
+  const double x0 = std::max<double>(box.x_min, x_mm - r), x1 = std::min<double>(box.x_max, x_mm + r);
+  const double y0 = std::max<double>(box.y_min, y_mm - r), y1 = std::min<double>(box.y_max, y_mm + r);
+  const double gx = tri.plane_gx, gy = tri.plane_gy;
+  const double top = tri.plane_z0 + std::max(gx * x0, gx * x1) + std::max(gy * y0, gy * y1);
+  return std::min<double>(top, box.z_max) + std::sqrt(reach2) + kTangentBoundMargin;
 }
 
 std::vector<DropResult> drop_grid(const DropCutter& cutter, const std::vector<double>& xs_mm,

@@ -59,17 +59,26 @@ class DropCutter {
   struct PackedBox {
     float x_min, x_max, y_min, y_max, z_max;
   };
-  // The next two rejections of one triangle, read before the triangle itself (112 bytes against its 304: near
+  // The next rejections of one triangle, read before the triangle itself (136 bytes against its 304: near
   // a smooth contact on a dense mesh most reads stop here, and each is a miss in a large mesh's array).
   struct Bound {
     double plane_centre_z0, plane_gx, plane_gy;  // centre z on the plane <= z0 + gx x + gy y (+inf if vertical)
+    double plane_z0;                             // the facet's own plane: z = plane_z0 + gx x + gy y
     double centroid_x, centroid_y;               // for the tangent-plane bound
     Vec3 v[3];                                   // the corners
+    BinRange cells{};                            // the bins it is filed in (its home: TriangleBins::cells_of)
   };
-  void solve_bin(std::span<const std::uint32_t> items, double distance2, double top_z_mm, double x_mm, double y_mm,
-                 double& best_centre_z, CCPoint& contact) const;
+  // The query of one drop: where, and the bin it falls in (for the triangles' home bins).
+  struct Query {
+    double x_mm, y_mm;
+    BinCell cell;
+  };
+  void solve_bin(std::span<const std::uint32_t> items, double distance2, double top_z_mm, std::size_t bin,
+                 const Query& query, double& best_centre_z, CCPoint& contact) const;
   /// Upper bound of the centre height touching `tri` from its tangent plane at the centroid (see the .cpp).
   static double tangent_bound(const Bound& tri, double x_mm, double y_mm, double r2);
+  /// Upper bound of the centre height touching a facet too long for the tangent bound (see the .cpp).
+  double window_bound(const Bound& tri, const PackedBox& box, double x_mm, double y_mm, double reach2) const;
   double radius_mm_;
   double longest_edge_mm_ = 0;
   LargeArray<DropTriangle> triangles_;

@@ -11,10 +11,7 @@ namespace {
 
 // Upper bound on bins, so a mesh with one huge triangle among tiny ones cannot exhaust memory.
 constexpr double kMaxBins = 4.0e6;
-
-struct BinRange {
-  int x0, x1, y0, y1;
-};
+constexpr double kNeedleSideRatio = 16;  // a box counts at least 1/16 of its long side
 
 }  // namespace
 
@@ -52,12 +49,15 @@ void TriangleBins::fill(std::span<const TriangleBox> triangles, double query_rad
                       std::min(bounds_min_mm_.z, t.z_min)};
     bounds_max_mm_ = {std::max(bounds_max_mm_.x, t.x_max), std::max(bounds_max_mm_.y, t.y_max),
                       std::max(bounds_max_mm_.z, t.z_max)};
-    extent_sum += std::max(t.x_max - t.x_min, t.y_max - t.y_min);
+    // A needle (a CAD export's 25 x 0.06 mm facet) counts by its box's geometric mean side: by its long side,
+    // a mesh of needles got bins holding thousands of them, and every drop and look-up read them all.
+    const double dx = t.x_max - t.x_min, dy = t.y_max - t.y_min;
+    extent_sum += std::max(std::sqrt(dx * dy), std::max(dx, dy) / kNeedleSideRatio);
   }
   if (triangles.empty()) return;
 
   // Bin size: a fifth of the query radius (a drop then visits at most 11 x 11 bins, most of them pruned by
-  // their top), never below 1.5 typical triangle extents (else a triangle is listed in many bins).
+  // their top), never below 1.5 typical triangle sizes (else a triangle is listed in many bins).
   const double width = bounds_max_mm_.x - bounds_min_mm_.x;
   const double height = bounds_max_mm_.y - bounds_min_mm_.y;
   const double mean_extent = extent_sum / static_cast<double>(triangles.size());
@@ -67,9 +67,7 @@ void TriangleBins::fill(std::span<const TriangleBox> triangles, double query_rad
   bins_x_ = std::max(1, static_cast<int>(std::ceil(width / size)));
   bins_y_ = std::max(1, static_cast<int>(std::ceil(height / size)));
 
-  auto range_of = [&](const TriangleBox& t) {
-    return BinRange{cell_x(t.x_min), cell_x(t.x_max), cell_y(t.y_min), cell_y(t.y_max)};
-  };
+  auto range_of = [&](const TriangleBox& t) { return cells_of(t); };
 
   // Counting pass, then fill (CSR), then sort each bin by falling top height.
   const std::size_t bin_count = static_cast<std::size_t>(bins_x_) * static_cast<std::size_t>(bins_y_);
@@ -106,6 +104,10 @@ void TriangleBins::fill(std::span<const TriangleBox> triangles, double query_rad
     sort_bins(0, bin_count / 2);
     helper.join();
   }
+}
+
+BinRange TriangleBins::cells_of(const TriangleBox& box) const {
+  return BinRange{cell_x(box.x_min), cell_x(box.x_max), cell_y(box.y_min), cell_y(box.y_max)};
 }
 
 int TriangleBins::cell_x(double x_mm) const {

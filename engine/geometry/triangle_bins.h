@@ -33,6 +33,13 @@ TriangleBox box_of(Vec3 a, Vec3 b, Vec3 c);
 /// The boxes of prepared triangles, in their order.
 LargeArray<TriangleBox> boxes_of(std::span<const DropTriangle> triangles);
 
+struct BinCell {
+  int column, row;
+};
+struct BinRange {
+  int x0, x1, y0, y1;
+};
+
 class TriangleBins {
  public:
   TriangleBins() = default;
@@ -45,12 +52,22 @@ class TriangleBins {
   /// is among them. Empty outside the grid (and for NaN).
   std::span<const std::uint32_t> candidates(double x_mm, double y_mm) const;
 
-  /// Calls visit(items, distance2_mm2, top_z_mm) for every non-empty bin that meets the disc of `radius_mm`
+  /// Calls visit(items, distance2_mm2, top_z_mm, bin) for every non-empty bin that meets the disc of `radius_mm`
   /// about (x, y), the bin holding (x, y) first. items: highest z_max first; distance2: squared XY distance from
-  /// (x, y) to the bin's square; top_z: the highest z_max in the bin. Every triangle whose XY box comes within
-  /// radius_mm of (x, y) is in the visited bin that holds the box's point nearest (x, y).
+  /// (x, y) to the bin's square; top_z: the highest z_max in the bin; bin: its number (bin_at). Every triangle
+  /// whose XY box comes within radius_mm of (x, y) is in the visited bin that holds the box's point nearest
+  /// (x, y) (cells_of): a caller that solves a triangle only there solves it once, however many bins it spans.
   template <class Visit>
   void for_each_bin_near(double x_mm, double y_mm, double radius_mm, Visit&& visit) const;
+
+  /// The column and row of the bin holding (x, y), clamped to the grid; of bin number k.
+  BinCell cell_at(double x_mm, double y_mm) const { return {cell_x(x_mm), cell_y(y_mm)}; }
+  BinCell cell_of(std::size_t bin) const {
+    return {static_cast<int>(bin % static_cast<std::size_t>(bins_x_)), static_cast<int>(bin / static_cast<std::size_t>(bins_x_))};
+  }
+  /// The bins a box is filed in: columns x0..x1, rows y0..y1. The box's point nearest a query q lies in the
+  /// bin (clamp(q.column, x0, x1), clamp(q.row, y0, y1)) (the bin of a point is monotone in it): its home.
+  BinRange cells_of(const TriangleBox& box) const;
 
   Vec3 bounds_min_mm() const { return bounds_min_mm_; }  // of the triangles' corners
   Vec3 bounds_max_mm() const { return bounds_max_mm_; }
@@ -73,7 +90,7 @@ class TriangleBins {
   void visit_bin(std::size_t k, double distance2, auto& visit) const {
     if (starts_[k] == starts_[k + 1]) return;
     visit(std::span<const std::uint32_t>(items_.data() + starts_[k], items_.data() + starts_[k + 1]), distance2,
-          top_z_mm_[k]);
+          top_z_mm_[k], k);
   }
 
   Vec3 bounds_min_mm_, bounds_max_mm_;

@@ -38,9 +38,13 @@ bool EdgeCollapser::try_collapse(HalfedgeHandle h) {
 
 bool EdgeCollapser::ring_edges_ok(VertexHandle v, VertexHandle u, double new_interval) const {
   const auto iu = static_cast<std::uint32_t>(u.idx());
+  const auto iv = static_cast<std::uint32_t>(v.idx());
   for (const auto w : mesh_.vv_range(v)) {
     if (w == u) continue;
-    if (edge_measure(list_, iu, static_cast<std::uint32_t>(w.idx()), new_interval) > rules_.target_ratio) return false;
+    const auto iw = static_cast<std::uint32_t>(w.idx());
+    const double before = edge_measure(list_, iv, iw, list_.interval_mm[iv]);
+    const double allowed = before > rules_.target_ratio ? kLongEdgeSlack * before : rules_.target_ratio;
+    if (edge_measure(list_, iu, iw, new_interval) > allowed) return false;
   }
   if (new_interval < list_.interval_mm[iu]) {  // u's own edges are measured against a smaller interval now
     for (const auto w : mesh_.vv_range(u)) {

@@ -3,7 +3,8 @@
 // try_collapse(h) moves v = from(h) into u = to(h) (u keeps its position, so exact CL points stay exact) when
 //   - the edge is short: edge_over_interval(u, v) < short_edge_ratio;
 //   - every edge the collapse leaves at u stays <= target_ratio of its interval, by contact distance AND by CL
-//     length (the CL bound keeps the chord sag round convex ridges, where contacts coincide, near h);
+//     length (the CL bound keeps the chord sag round convex ridges, where contacts coincide, near h); an edge
+//     that was already longer (a needle's long side, which later splits shorten) may grow by kLongEdgeSlack;
 //   - no face turns by more than max_normal_change_deg or degenerates (no fold-overs);
 //   - OpenMesh's link condition holds; a boundary vertex moves only along its boundary and only when it lies
 //     within boundary_tolerance_mm of the new boundary segment (the outline is kept).
@@ -14,6 +15,11 @@
 #include "engine/subdivide/triangle_list.h"
 
 namespace engine {
+
+/// How much a ring edge already over the bound may grow in a collapse. Refusing every collapse next to a needle
+/// (a CAD export's long thin facet) leaves its short sides to the splits, which turn each needle into more
+/// needles (the vertex count triples a pass); merged first, the short sides reach the interval in a few passes.
+inline constexpr double kLongEdgeSlack = 1.02;
 
 struct CollapseRules {
   double short_edge_ratio = 0.5;

@@ -205,8 +205,11 @@ class Remesher {
         if (w == a || w == b) continue;
         const std::uint32_t iw = index(w);
         const double reach = limit * std::min(interval, list_.interval_mm[iw]);
-        if ((mid_cl - list_.cl_points[iw]).sqrnorm() > reach * reach ||
-            (mid_contact - list_.contacts[iw]).sqrnorm() > reach * reach)
+        const double was = kClearlyOver * std::max((list_.cl_points[index(end)] - list_.cl_points[iw]).norm(),
+                                                   (list_.contacts[index(end)] - list_.contacts[iw]).norm());
+        const double allowed = std::max(reach, kLongEdgeSlack * was);
+        if ((mid_cl - list_.cl_points[iw]).sqrnorm() > allowed * allowed ||
+            (mid_contact - list_.contacts[iw]).sqrnorm() > allowed * allowed)
           return true;
       }
     }
@@ -226,13 +229,23 @@ class Remesher {
     const VertexHandle v = mesh_.from_vertex_handle(h), u = mesh_.to_vertex_handle(h);
     if (!mesh_.is_collapse_ok(h)) return false;
     const std::uint32_t iu = index(u);
-    const SurfaceSample old = sample_of(iu);
-    assign(u, s);
-    bool ok = true;
+    // A ring edge already over the bound (a needle's long side) may stay about as long (edge_collapse.h).
+    std::vector<double> allowed_before;
     for (const VertexHandle end : {u, v}) {
       for (const auto w : mesh_.vv_range(end)) {
         if (w == u || w == v) continue;
-        if (edge_measure(list_, iu, index(w), s.interval_mm) > options_.max_ratio) ok = false;
+        const double was = edge_measure(list_, index(end), index(w), list_.interval_mm[index(end)]);
+        allowed_before.push_back(was > options_.max_ratio ? kLongEdgeSlack * was : options_.max_ratio);
+      }
+    }
+    const SurfaceSample old = sample_of(iu);
+    assign(u, s);
+    bool ok = true;
+    std::size_t ring = 0;
+    for (const VertexHandle end : {u, v}) {
+      for (const auto w : mesh_.vv_range(end)) {
+        if (w == u || w == v) continue;
+        if (edge_measure(list_, iu, index(w), s.interval_mm) > allowed_before[ring++]) ok = false;
       }
       for (const auto face : mesh_.vf_range(end)) {
         if (!ok) break;
@@ -310,8 +323,8 @@ RemeshResult remesh_towards_interval(TriangleList& list, const SurfaceSampler& s
   result.vertices_before = list.vertex_count();
   Remesher remesher(mesh, list, sampler, options);
   for (int pass = 0; pass < options.max_passes; ++pass) {
-    const std::size_t splits = remesher.split_long_edges();
     const std::size_t collapses = remesher.collapse_short_edges();
+    const std::size_t splits = remesher.split_long_edges();
     result.flips += remesher.flip_towards_valence();
     result.moves += remesher.relax_vertices();
     result.splits += splits;

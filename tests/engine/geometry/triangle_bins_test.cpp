@@ -55,7 +55,7 @@ TEST(TriangleBins, CandidatesHoldEveryTriangleAboveThePointHighestFirst) {
 
 // The drop-cutter's pruning is sound only if every triangle within reach sits in a visited bin no farther from
 // the query than the triangle's own box, and the bin's reported top is at least the triangle's top.
-TEST(TriangleBins, BinsNearAQueryHoldEveryTriangleWithinReachAtNoGreaterDistance) {
+TEST(TriangleBins, BinsNearAQueryHoldEveryTriangleWithinReachAtNoGreaterDistanceAndInItsHomeBin) {
   const std::vector<DropTriangle> triangles = random_triangles(400, 5);
   const double reach = 2.5;
   const TriangleBins bins(triangles, reach);
@@ -65,8 +65,9 @@ TEST(TriangleBins, BinsNearAQueryHoldEveryTriangleWithinReachAtNoGreaterDistance
   for (int q = 0; q < 500; ++q) {
     const double x = xy(rng), y = xy(rng);
     std::vector<double> nearest_bin(triangles.size(), std::numeric_limits<double>::infinity());
+    std::vector<std::vector<std::size_t>> bins_listing(triangles.size());
     int visits = 0;
-    bins.for_each_bin_near(x, y, reach, [&](std::span<const std::uint32_t> items, double d2, double top) {
+    bins.for_each_bin_near(x, y, reach, [&](std::span<const std::uint32_t> items, double d2, double top, std::size_t bin) {
       ++visits;
       EXPECT_LE(d2, reach * reach);
       EXPECT_TRUE(std::is_sorted(items.begin(), items.end(), [&](std::uint32_t a, std::uint32_t b) {
@@ -75,6 +76,7 @@ TEST(TriangleBins, BinsNearAQueryHoldEveryTriangleWithinReachAtNoGreaterDistance
       for (const std::uint32_t i : items) {
         EXPECT_LE(triangles[i].z_max, top);
         nearest_bin[i] = std::min(nearest_bin[i], d2);
+        bins_listing[i].push_back(bin);
       }
     });
     EXPECT_LE(visits, 49);
@@ -83,6 +85,16 @@ TEST(TriangleBins, BinsNearAQueryHoldEveryTriangleWithinReachAtNoGreaterDistance
       if (d2 > reach * reach) continue;
       EXPECT_LE(nearest_bin[i], d2 + 1e-12) << "triangle " << i << " not in a bin as near as its box, query " << x
                                             << ", " << y;
+      // Its home, the bin of its box's point nearest the query, is visited and lists it (solved once there).
+      const double px = std::clamp(x, triangles[i].x_min, triangles[i].x_max);
+      const double py = std::clamp(y, triangles[i].y_min, triangles[i].y_max);
+      const BinCell home = bins.cell_at(px, py), query = bins.cell_at(x, y);
+      const BinRange filed = bins.cells_of(box_of(triangles[i].v[0], triangles[i].v[1], triangles[i].v[2]));
+      EXPECT_EQ(std::clamp(query.column, filed.x0, filed.x1), home.column);
+      EXPECT_EQ(std::clamp(query.row, filed.y0, filed.y1), home.row);
+      const std::size_t home_bin = static_cast<std::size_t>(home.row) * bins.bins_x() + home.column;
+      EXPECT_EQ(std::count(bins_listing[i].begin(), bins_listing[i].end(), home_bin), 1)
+          << "triangle " << i << " not visited in its home bin, query " << x << ", " << y;
     }
   }
 }
