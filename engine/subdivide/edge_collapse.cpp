@@ -43,8 +43,7 @@ bool EdgeCollapser::ring_edges_ok(VertexHandle v, VertexHandle u, double new_int
     if (w == u) continue;
     const auto iw = static_cast<std::uint32_t>(w.idx());
     const double before = edge_measure(list_, iv, iw, list_.interval_mm[iv]);
-    const double allowed = before > rules_.target_ratio ? kLongEdgeSlack * before : rules_.target_ratio;
-    if (edge_measure(list_, iu, iw, new_interval) > allowed) return false;
+    if (edge_measure(list_, iu, iw, new_interval) > allowed_after_collapse(before, rules_.target_ratio)) return false;
   }
   if (new_interval < list_.interval_mm[iu]) {  // u's own edges are measured against a smaller interval now
     for (const auto w : mesh_.vv_range(u)) {

@@ -4,7 +4,7 @@
 //   - the edge is short: edge_over_interval(u, v) < short_edge_ratio;
 //   - every edge the collapse leaves at u stays <= target_ratio of its interval, by contact distance AND by CL
 //     length (the CL bound keeps the chord sag round convex ridges, where contacts coincide, near h); an edge
-//     that was already longer (a needle's long side, which later splits shorten) may grow by kLongEdgeSlack;
+//     that was already far longer (a needle's long side, which later splits shorten) may grow by kLongEdgeSlack;
 //   - no face turns by more than max_normal_change_deg or degenerates (no fold-overs);
 //   - OpenMesh's link condition holds; a boundary vertex moves only along its boundary and only when it lies
 //     within boundary_tolerance_mm of the new boundary segment (the outline is kept).
@@ -20,6 +20,14 @@ namespace engine {
 /// (a CAD export's long thin facet) leaves its short sides to the splits, which turn each needle into more
 /// needles (the vertex count triples a pass); merged first, the short sides reach the interval in a few passes.
 inline constexpr double kLongEdgeSlack = 1.02;
+/// An edge counts as a needle's long side when it is this many times over its bound; an edge just over it
+/// (an interval that dropped on a noisy scan) keeps the strict rule.
+inline constexpr double kNeedleEdgeOverBound = 2;
+
+/// The measure an edge next to a collapse may have after it: `bound`, or a needle's side as long as before.
+inline double allowed_after_collapse(double before, double bound) {
+  return before > kNeedleEdgeOverBound * bound ? kLongEdgeSlack * before : bound;
+}
 
 struct CollapseRules {
   double short_edge_ratio = 0.5;

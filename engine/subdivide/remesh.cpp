@@ -205,9 +205,9 @@ class Remesher {
         if (w == a || w == b) continue;
         const std::uint32_t iw = index(w);
         const double reach = limit * std::min(interval, list_.interval_mm[iw]);
-        const double was = kClearlyOver * std::max((list_.cl_points[index(end)] - list_.cl_points[iw]).norm(),
-                                                   (list_.contacts[index(end)] - list_.contacts[iw]).norm());
-        const double allowed = std::max(reach, kLongEdgeSlack * was);
+        const double was = std::max((list_.cl_points[index(end)] - list_.cl_points[iw]).norm(),
+                                    (list_.contacts[index(end)] - list_.contacts[iw]).norm());
+        const double allowed = allowed_after_collapse(was, reach);
         if ((mid_cl - list_.cl_points[iw]).sqrnorm() > allowed * allowed ||
             (mid_contact - list_.contacts[iw]).sqrnorm() > allowed * allowed)
           return true;
@@ -235,7 +235,7 @@ class Remesher {
       for (const auto w : mesh_.vv_range(end)) {
         if (w == u || w == v) continue;
         const double was = edge_measure(list_, index(end), index(w), list_.interval_mm[index(end)]);
-        allowed_before.push_back(was > options_.max_ratio ? kLongEdgeSlack * was : options_.max_ratio);
+        allowed_before.push_back(allowed_after_collapse(was, options_.max_ratio));
       }
     }
     const SurfaceSample old = sample_of(iu);
@@ -323,8 +323,8 @@ RemeshResult remesh_towards_interval(TriangleList& list, const SurfaceSampler& s
   result.vertices_before = list.vertex_count();
   Remesher remesher(mesh, list, sampler, options);
   for (int pass = 0; pass < options.max_passes; ++pass) {
-    const std::size_t collapses = remesher.collapse_short_edges();
     const std::size_t splits = remesher.split_long_edges();
+    const std::size_t collapses = remesher.collapse_short_edges();
     result.flips += remesher.flip_towards_valence();
     result.moves += remesher.relax_vertices();
     result.splits += splits;
