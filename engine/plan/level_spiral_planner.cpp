@@ -1,10 +1,13 @@
 #include "engine/plan/level_spiral_planner.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <limits>
 #include <optional>
 #include <unordered_map>
+
+#include <spdlog/spdlog.h>
 
 #include "engine/plan/cl_graph.h"
 #include "engine/plan/contour_coverage.h"
@@ -18,6 +21,19 @@ namespace engine {
 namespace {
 
 constexpr double kSamePointMm = 1e-6;
+
+// Logs (at debug) the seconds since the last phase ended, so `plan -v` shows where a slow plan spends its time.
+class PhaseClock {
+ public:
+  void done(const char* phase) {
+    const auto now = std::chrono::steady_clock::now();
+    spdlog::debug("spiral: {} {:.3f} s", phase, std::chrono::duration<double>(now - last_).count());
+    last_ = now;
+  }
+
+ private:
+  std::chrono::steady_clock::time_point last_ = std::chrono::steady_clock::now();
+};
 
 void append(ContourRow& path, const ContourPoint& p) {
   if (!path.points.empty() && distance(path.points.back().cl, p.cl) < kSamePointMm) return;
@@ -138,6 +154,7 @@ void walk_paths(const RefinedOffset& refined, const std::vector<ContourRow>& pat
 ContourToolPath plan_level_spiral(const RefinedOffset& refined, const TipProbe& probe, const ContourOptions& options,
                                   const PathSettings& settings, double scallop_mm) {
   check_contour_options(options, scallop_mm);
+  PhaseClock clock;
   ContourToolPath out;
   double max_interval = 0;
   for (const OffsetVertexData& d : refined.vertex_data) max_interval = std::max(max_interval, d.interval_mm);
@@ -145,18 +162,24 @@ ContourToolPath plan_level_spiral(const RefinedOffset& refined, const TipProbe& 
   const std::vector<ContourRow> levels =
       level_rows(refined, options.level_spacing, limit, probe, max_interval, settings.threads, &out.areas);
   for (const ContourRow& r : levels) out.levels = std::max<std::size_t>(out.levels, r.level + 1);
+  clock.done("levels");
   const LevelTree tree = level_tree(levels, max_interval);
   const auto chains = level_chains(tree);
   out.chains = chains.size();
   std::vector<ContourRow> paths = ChainOrder(levels, tree, chains, max_interval, probe, settings.threads).paths();
+  clock.done("revolutions");
   for (ContourRow& p : paths) split_bent_steps(p, settings.radius_mm, settings.gouge.tolerance_mm, probe);
+  clock.done("bent steps");
   CutStepBins bins = row_step_bins(paths, max_interval);
   const CoverageLimits limits{options.residue_share * scallop_mm, settings.radius_mm, limit,
                               settings.gouge.tolerance_mm};
   std::size_t unreachable = 0;
   const auto open = uncovered_points(refined, bins, limits, probe, settings.threads, &unreachable);
+  clock.done("coverage");
   out.coverage_left = unreachable + add_coverage_spurs(paths, bins, open, limits, probe);
+  clock.done("spurs");
   walk_paths(refined, paths, settings, out);
+  clock.done("walk and gouge guard");
   return out;
 }
 

@@ -198,6 +198,30 @@ TEST(DropCutter, MatchesBruteForceOnGridLikeFreeForm) {
   }
 }
 
+// Needles (25 x 0.25 mm, as a CAD export writes a flat or cylindrical region) are filed in many bins each and
+// solved in one: the drops must still find every contact, on bin lines too.
+TEST(DropCutter, MatchesBruteForceOnANeedleMesh) {
+  const TriMesh mesh = make_named_surface("long-thin", 50);
+  const DropCutter cutter(mesh, 4);
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> xy(-55, 55);
+  for (int i = 0; i < 400; ++i) {
+    const double x = xy(rng), y = xy(rng);
+    const DropResult got = cutter.drop(x, y), want = drop_brute_force(mesh, 4, x, y);
+    ASSERT_EQ(got.hit, want.hit) << x << ", " << y;
+    if (got.hit) {
+      EXPECT_NEAR(got.tip_z_mm, want.tip_z_mm, 1e-12) << x << ", " << y;
+    }
+  }
+  for (double x = -50; x <= 50; x += 6.25) {
+    for (double y : {-25.0, 0.0, 12.5, 49.75}) {
+      const DropResult got = cutter.drop(x, y), want = drop_brute_force(mesh, 4, x, y);
+      ASSERT_TRUE(got.hit);
+      EXPECT_NEAR(got.tip_z_mm, want.tip_z_mm, 1e-12) << x << ", " << y;
+    }
+  }
+}
+
 TEST(DropCutter, DropAboveFloorReportsOnlyHigherContacts) {
   const TriMesh mesh = make_named_surface("dome", 30);
   const DropCutter cutter(mesh, 2);

@@ -9,6 +9,7 @@
 
 #include "engine/geometry/path_interval.h"
 #include "engine/mesh/height_field_mesh.h"
+#include "engine/subdivide/coarsen.h"
 #include "engine/subdivide/list_of_mesh.h"
 
 namespace {
@@ -95,6 +96,33 @@ TEST(Remesh, SplitsEdgesOverTheIntervalOnTheSurface) {
   const auto result = engine::remesh_towards_interval(list, dome_sample, engine::RemeshOptions{});
   EXPECT_GT(result.splits, 0u);
   EXPECT_LE(edge_ratios(list).back(), 1.0 + 1e-12);
+}
+
+// A CAD export's needles (here 15 x 0.1 mm): splitting them first would turn each into more needles (the
+// count tripled a pass); their short sides are merged as they go, so the result is about as fine as the
+// interval asks, not ten times finer.
+TEST(Remesh, NeedlesEndNearTheIntervalNotManyTimesFiner) {
+  engine::GridSpec grid;
+  grid.x_min_mm = grid.y_min_mm = -30;
+  grid.x_max_mm = grid.y_max_mm = 30;
+  grid.cells_x = 4;
+  grid.cells_y = 600;
+  const engine::TriMesh mesh = engine::make_height_field_mesh([](double, double) { return 0.0; }, grid);
+  engine::TriangleList list = engine_test::list_of_mesh(mesh, [](engine::TriangleList& l, const OpenMesh::Vec3d& p) {
+    const auto s = dome_sample(p[0], p[1]);
+    l.add_vertex(s->cl_point, s->contact, s->interval_mm, s->curvature_radius_mm, false);
+  });
+  // As the offset stage does: coarsening first (it merges the short sides of needles too), then remeshing.
+  const std::size_t removed = engine::coarsen_offset(list, engine::CoarsenOptions{}).vertices_removed;
+  EXPECT_GT(removed, list.vertex_count());
+  engine::remesh_towards_interval(list, dome_sample, engine::RemeshOptions{});
+  const auto after = edge_ratios(list);
+  EXPECT_LE(after.back(), 1.0 + 1e-12);
+  EXPECT_GT(after[after.size() / 2], 0.5) << "median edge / interval";
+  // An isotropic mesh at 0.7 L over the 60 x 60 mm square has about 3,600 / (0.87 (0.7 L)^2) vertices.
+  const double interval = dome_sample(0, 0)->interval_mm;
+  const double isotropic = 3600 / (0.87 * std::pow(0.7 * interval, 2));
+  EXPECT_LT(static_cast<double>(list.vertex_count()), 2 * isotropic);
 }
 
 TEST(Remesh, ASamplerThatFindsNothingMovesNoVertex) {
