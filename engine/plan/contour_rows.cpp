@@ -12,8 +12,16 @@ Vec3 closest_on_segment(const Vec3& p, const Vec3& a, const Vec3& b) {
   return a + ab * t;
 }
 
+// Below a guessed CL height the exact one rarely lies by more than this (a chord of a concave CL surface sags
+// e^2 / 8 R above it).
+constexpr double kRedropGuessMarginMm = 0.05;
+
 void redrop(ContourPoint& p, const TipProbe& probe) {
-  const auto d = probe.drop_with_contact(p.cl.x, p.cl.y);
+  // p's own height is a guess (a point between exact ones): searched above it less a margin first, the drop
+  // skips most triangles; where the answer is lower still, the full drop. Exact either way.
+  auto d = probe.drop_with_contact_above(p.cl.x, p.cl.y, p.cl.z - probe.radius_mm() - kRedropGuessMarginMm);
+  if (!d) d = probe.drop_with_contact(p.cl.x, p.cl.y);
+  p.dropped = d.has_value();
   if (!d) return;
   p.cl.z = d->tip_z_mm + probe.radius_mm();
   if (d->contact_mm) p.contact = *d->contact_mm;

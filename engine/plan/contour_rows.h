@@ -21,6 +21,7 @@ struct ContourPoint {
   Vec3 contact;
   double interval_mm = 0;
   std::int64_t vertex = -1;  // offset vertex it lies at or nearest to (resume bookkeeping)
+  bool dropped = false;      // cl is the drop-cutter's own (redrop hit it): the writer does not drop it again
 };
 
 /// A coverage spur: the points from its row point (excluded) out to its tip, cut out and back.

@@ -141,7 +141,7 @@ bool ContourWriter::within_step(const ContourPoint& a, const ContourPoint& b) {
 
 void ContourWriter::feed(const ContourPoint& p, bool row_start) {
   out_.max_step_over_interval = std::max(out_.max_step_over_interval, step_over_interval(at_, p));
-  writer_.feed_to_cl(p.cl, p.vertex, row_start);
+  writer_.feed_to_cl(p.cl, p.vertex, row_start, p.dropped ? TipSource::dropped : TipSource::to_drop);
   at_ = p;
   ++out_.cl_points;
 }

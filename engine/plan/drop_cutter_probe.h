@@ -24,6 +24,11 @@ class DropCutterProbe : public TipProbe {
     if (!d.hit) return std::nullopt;
     return TipDrop{d.tip_z_mm, d.contact.position_mm};
   }
+  std::optional<TipDrop> drop_with_contact_above(double x_mm, double y_mm, double floor_tip_z_mm) const override {
+    const DropResult d = drop_cutter_.drop_above(x_mm, y_mm, floor_tip_z_mm);
+    if (!d.hit || !(d.tip_z_mm > floor_tip_z_mm)) return std::nullopt;
+    return TipDrop{d.tip_z_mm, d.contact.position_mm};
+  }
   std::optional<double> surface_z_mm(double x_mm, double y_mm) const override {
     return drop_cutter_.surface_z_mm(x_mm, y_mm);
   }

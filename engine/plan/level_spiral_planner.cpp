@@ -146,6 +146,7 @@ void walk_paths(const RefinedOffset& refined, const std::vector<ContourRow>& pat
     }
     writer.walk_open(path);
   }
+  spdlog::debug("spiral: walked, the gouge guard next");
   out.path = writer.finish();
 }
 

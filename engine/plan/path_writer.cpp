@@ -36,9 +36,9 @@ PathWriter::PathWriter(const PathSettings& settings) : settings_(settings) {
   }
 }
 
-Vec3 PathWriter::tip_of(const Vec3& cl_mm) {
+Vec3 PathWriter::tip_of(const Vec3& cl_mm, TipSource source) {
   Vec3 tip{cl_mm.x, cl_mm.y, cl_mm.z - settings_.radius_mm};
-  if (settings_.exact) {
+  if (settings_.exact && source == TipSource::to_drop) {
     if (const auto z = settings_.probe->tip_z_above_mm(tip.x, tip.y, tip.z)) {
       if (*z - tip.z > settings_.gouge.tolerance_mm) ++stats_.lifted_points;
       tip.z = *z;
@@ -116,8 +116,8 @@ void PathWriter::retract_and_reenter(const Vec3& cl_mm, std::int64_t cl_index) {
   enter_from_safe_height(cl_mm, cl_index);
 }
 
-void PathWriter::feed_to_cl(const Vec3& cl_mm, std::int64_t cl_index, bool row_start) {
-  const Vec3 tip = tip_of(cl_mm);
+void PathWriter::feed_to_cl(const Vec3& cl_mm, std::int64_t cl_index, bool row_start, TipSource source) {
+  const Vec3 tip = tip_of(cl_mm, source);
   Move m = feed_to(tip, settings_.feed_mm_per_min);
   m.cl_index = cl_index;
   push(m, row_start);

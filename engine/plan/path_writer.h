@@ -66,6 +66,10 @@ struct PathStats {
   double max_gouge_found_mm = 0;        // deepest chord dip found before refinement
 };
 
+/// Where a CL point handed to the writer comes from: a drop-cutter result (its tip is exact as it is) or
+/// anything else (a mesh vertex, an interpolation: dropped again in exact mode).
+enum class TipSource { to_drop, dropped };
+
 class PathWriter {
  public:
   /// Throws InputError when exact mode has no probe, the settings are not positive, or the approach height
@@ -76,8 +80,9 @@ class PathWriter {
   void enter_from_safe_height(const Vec3& cl_mm, std::int64_t cl_index);
   /// Retract above the current point, rapid above `cl_mm`, re-enter (counts one retract).
   void retract_and_reenter(const Vec3& cl_mm, std::int64_t cl_index);
-  /// One cutting step to `cl_mm`; `row_start` marks a resume point.
-  void feed_to_cl(const Vec3& cl_mm, std::int64_t cl_index, bool row_start);
+  /// One cutting step to `cl_mm`; `row_start` marks a resume point. In exact mode the tip is dropped onto the
+  /// design (lifted where it would gouge) unless `source` says the drop-cutter already put `cl_mm` there.
+  void feed_to_cl(const Vec3& cl_mm, std::int64_t cl_index, bool row_start, TipSource source = TipSource::to_drop);
   /// Feeds along `link_cl_mm` (CL points of cut vertices, `indices` parallel; the last is the new row's start,
   /// marked for resume) instead of a retract: counts one surface link.
   void link_over_surface(const std::vector<Vec3>& link_cl_mm, const std::vector<std::int64_t>& indices);
@@ -91,7 +96,7 @@ class PathWriter {
   bool started() const { return started_; }
 
  private:
-  Vec3 tip_of(const Vec3& cl_mm);
+  Vec3 tip_of(const Vec3& cl_mm, TipSource source = TipSource::to_drop);
   void push(Move m, bool resume_here);
   void rapid_at_safe_height_to(const Vec3& tip);
   void check_rapid(const Vec3& from, const Vec3& to, const std::string& blame) const;

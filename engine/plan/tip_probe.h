@@ -33,6 +33,13 @@ class TipProbe {
     if (!z) return std::nullopt;
     return TipDrop{*z, std::nullopt};
   }
+  /// The drop at (x, y) with its contact, only when its tip is above `floor_tip_z_mm` (a guess just below the
+  /// answer lets an indexed drop-cutter skip most triangles); nothing otherwise.
+  virtual std::optional<TipDrop> drop_with_contact_above(double x_mm, double y_mm, double floor_tip_z_mm) const {
+    auto d = drop_with_contact(x_mm, y_mm);
+    if (d && d->tip_z_mm > floor_tip_z_mm) return d;
+    return std::nullopt;
+  }
   /// Height of the design surface itself at (x, y) (not of a ball on it); nothing where unknown or off it.
   virtual std::optional<double> surface_z_mm(double, double) const { return std::nullopt; }
   /// The longest edge of the design's facets (0: a smooth surface), which bounds how far they sag.
