@@ -176,50 +176,41 @@ TEST(DropCutter, MatchesBruteForceAndOracleOnRandomSoups) {
   }
 }
 
-TEST(DropCutter, MatchesBruteForceOnGridLikeFreeForm) {
-  const TriMesh mesh = make_named_surface("face", 40);
-  const DropCutter cutter(mesh, 3);
-  std::mt19937 rng(7);
+// The indexed drop against every triangle solved, at `random` points over the mesh and at each of `exact`
+// (points on grid lines and corners, where bins and triangles tie).
+void expect_matches_brute_force(const TriMesh& mesh, double radius_mm, int random, unsigned seed,
+                                const std::vector<std::pair<double, double>>& exact) {
+  const DropCutter cutter(mesh, radius_mm);
+  std::mt19937 rng(seed);
   std::uniform_real_distribution<double> xy(-55, 55);
-  for (int i = 0; i < 300; ++i) {
-    const double x = xy(rng), y = xy(rng);
-    const DropResult got = cutter.drop(x, y);
-    const DropResult want = drop_brute_force(mesh, 3, x, y);
-    ASSERT_EQ(got.hit, want.hit);
+  std::vector<std::pair<double, double>> points = exact;
+  for (int i = 0; i < random; ++i) points.emplace_back(xy(rng), xy(rng));
+  for (std::size_t k = 0; k < points.size(); ++k) {
+    const auto [x, y] = points[k];
+    const DropResult got = cutter.drop(x, y), want = drop_brute_force(mesh, radius_mm, x, y);
+    ASSERT_EQ(got.hit, want.hit) << x << ", " << y;
+    if (k < exact.size()) {
+      ASSERT_TRUE(got.hit) << x << ", " << y;
+    }
     if (got.hit) {
-      EXPECT_NEAR(got.tip_z_mm, want.tip_z_mm, 1e-12);
+      EXPECT_NEAR(got.tip_z_mm, want.tip_z_mm, 1e-12) << x << ", " << y;
     }
   }
-  // Exactly on grid lines and corners (ties between bins and triangles).
-  for (double x = -50; x <= 50; x += 2.5) {
-    const DropResult got = cutter.drop(x, 0), want = drop_brute_force(mesh, 3, x, 0);
-    ASSERT_TRUE(got.hit);
-    EXPECT_NEAR(got.tip_z_mm, want.tip_z_mm, 1e-12);
-  }
+}
+
+TEST(DropCutter, MatchesBruteForceOnGridLikeFreeForm) {
+  std::vector<std::pair<double, double>> on_lines;
+  for (double x = -50; x <= 50; x += 2.5) on_lines.emplace_back(x, 0);
+  expect_matches_brute_force(make_named_surface("face", 40), 3, 300, 7, on_lines);
 }
 
 // Needles (25 x 0.25 mm, as a CAD export writes a flat or cylindrical region) are filed in many bins each and
 // solved in one: the drops must still find every contact, on bin lines too.
 TEST(DropCutter, MatchesBruteForceOnANeedleMesh) {
-  const TriMesh mesh = make_named_surface("long-thin", 50);
-  const DropCutter cutter(mesh, 4);
-  std::mt19937 rng(3);
-  std::uniform_real_distribution<double> xy(-55, 55);
-  for (int i = 0; i < 400; ++i) {
-    const double x = xy(rng), y = xy(rng);
-    const DropResult got = cutter.drop(x, y), want = drop_brute_force(mesh, 4, x, y);
-    ASSERT_EQ(got.hit, want.hit) << x << ", " << y;
-    if (got.hit) {
-      EXPECT_NEAR(got.tip_z_mm, want.tip_z_mm, 1e-12) << x << ", " << y;
-    }
-  }
-  for (double x = -50; x <= 50; x += 6.25) {
-    for (double y : {-25.0, 0.0, 12.5, 49.75}) {
-      const DropResult got = cutter.drop(x, y), want = drop_brute_force(mesh, 4, x, y);
-      ASSERT_TRUE(got.hit);
-      EXPECT_NEAR(got.tip_z_mm, want.tip_z_mm, 1e-12) << x << ", " << y;
-    }
-  }
+  std::vector<std::pair<double, double>> on_lines;
+  for (double x = -50; x <= 50; x += 6.25)
+    for (double y : {-25.0, 0.0, 12.5, 49.75}) on_lines.emplace_back(x, y);
+  expect_matches_brute_force(make_named_surface("long-thin", 50), 4, 400, 3, on_lines);
 }
 
 TEST(DropCutter, DropAboveFloorReportsOnlyHigherContacts) {
