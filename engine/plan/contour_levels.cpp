@@ -20,6 +20,7 @@ constexpr double kBandIntervals = 2.2;  // vertices within this of the last leve
 // kSettleRounds times, until it lies within kSettleTolerance of the spacing.
 constexpr int kSettleRounds = 3;
 constexpr double kSettleTolerance = 0.01;  // of the spacing
+constexpr int kEdgeSearchRounds = 3;
 
 void settle_on_spacing(ContourPoint& p, const CutStepBins& level_before, double spacing, const TipProbe& probe) {
   for (int round = 0; round < kSettleRounds; ++round) {
@@ -36,6 +37,33 @@ void settle_on_spacing(ContourPoint& p, const CutStepBins& level_before, double 
   }
 }
 
+// The field is linear along an edge only between its ends' values; on the exact surface (a cylinder across its
+// axis) the point where it reaches the spacing lies up to 8 % of a spacing away, always on the near side, and
+// the levels would come 2 % closer each. So the edge is searched again (regula falsi between its ends, each
+// try re-dropped and measured as the vertices were) until the point is within kSettleTolerance of the spacing,
+// at most kEdgeSearchRounds times. The point stays on its edge, between a vertex nearer and one farther.
+void search_edge(ContourPoint& p, const LevelPoint& on_edge, const CutStepBins& level_before, double spacing,
+                 const TipProbe& probe) {
+  if (!std::isfinite(spacing)) return;  // a ridge loop: no spacing to reach
+  double t_below = 0, t_above = 1, g_below = on_edge.below_value - spacing, g_above = on_edge.above_value - spacing;
+  double t = on_edge.along;
+  for (int round = 0; round < kEdgeSearchRounds; ++round) {
+    const auto [d, step] = level_before.nearest(p, 2);
+    if (!step) return;
+    const double g = d - spacing;
+    if (std::abs(g) <= spacing * kSettleTolerance) return;
+    if (g < 0) t_below = t, g_below = g;
+    else t_above = t, g_above = g;
+    if (!(g_above > 0 && g_below < 0)) return;
+    t = t_below + (t_above - t_below) * (-g_below / (g_above - g_below));
+    ContourPoint tried = p;
+    tried.cl = on_edge.below_cl_mm + (on_edge.above_cl_mm - on_edge.below_cl_mm) * t;
+    redrop(tried, probe);
+    if (!tried.dropped) return;
+    p = tried;
+  }
+}
+
 ContourRow row_of_level_loop(const LevelLoop& loop, std::uint32_t level, const CutStepBins& level_before,
                              double spacing, const TipProbe& probe, unsigned threads) {
   ContourRow row;
@@ -44,6 +72,7 @@ ContourRow row_of_level_loop(const LevelLoop& loop, std::uint32_t level, const C
     row.points.push_back({p.cl_mm, p.contact_mm, p.interval_mm, static_cast<std::int64_t>(p.near_vertex)});
   parallel_for(row.points.size(), threads, [&](std::size_t i, unsigned) {
     redrop(row.points[i], probe);
+    search_edge(row.points[i], loop.points[i], level_before, spacing, probe);
     settle_on_spacing(row.points[i], level_before, spacing, probe);
   });
   return row;

@@ -1,0 +1,96 @@
+#include "engine/plan/contour_levels.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+
+#include "engine/geometry/drop_cutter.h"
+#include "engine/geometry/path_interval.h"
+#include "engine/mesh/height_field_mesh.h"
+#include "engine/offset/refine_offset.h"
+#include "engine/plan/contour_planner.h"
+#include "engine/plan/drop_cutter_probe.h"
+
+namespace {
+
+// The levels are the distance field from the outline measured on the part (contact distance, level by level
+// as cut), so on a developable part each level point must lie level x spacing x L from the outline along the
+// surface, at every level: an error that grew level by level (a drift) would fail by level 20. Checked on a
+// plane (distance to the square's nearest side) and on a cylinder (arc length across its axis, straight
+// length along it), away from the centre where the fronts meet and ridge loops lie. Before points were
+// settled from both sides the cylinder's levels came 2 % closer each, 0.48 of a spacing by level 24.
+constexpr double kRadiusMm = 4, kScallopMm = 0.05, kHalfSideMm = 30;
+
+struct LevelCheck {
+  double worst_error_over_spacing = 0;  // |distance - level x spacing| / spacing, worst point
+  std::size_t points = 0;
+  std::uint32_t levels = 0;
+};
+
+// Plans the levels of `design` and compares every point of levels 0..levels-4 with `geodesic` (mm from the
+// outline at a contact point) against level x spacing x interval_mm.
+LevelCheck check_levels(const engine::TriMesh& design, double interval_mm,
+                        const std::function<double(const engine::Vec3&)>& geodesic) {
+  const engine::DropCutter drop_cutter(design, kRadiusMm);
+  engine::RefineOptions options;
+  options.radius_mm = kRadiusMm;
+  options.scallop_mm = kScallopMm;
+  const engine::RefinedOffset refined = engine::refine_offset_mesh(design, options, &drop_cutter);
+  const engine::DropCutterProbe probe(drop_cutter);
+  const engine::ContourOptions contour;
+  std::size_t areas = 0;
+  const auto rows = engine::level_rows(refined, contour.level_spacing, contour.coverage_ratio * 0.5, probe,
+                                       1.1 * interval_mm, 1, &areas);
+  EXPECT_EQ(areas, 1u);
+  LevelCheck check;
+  for (const auto& row : rows) check.levels = std::max(check.levels, row.level + 1);
+  const double spacing_mm = contour.level_spacing * interval_mm;
+  for (const auto& row : rows) {
+    if (row.level + 4 > check.levels) continue;  // the centre: fronts meet, ridge loops
+    for (const auto& p : row.points) {
+      const double error = std::abs(geodesic(p.contact) - row.level * spacing_mm) / spacing_mm;
+      check.worst_error_over_spacing = std::max(check.worst_error_over_spacing, error);
+      ++check.points;
+    }
+  }
+  return check;
+}
+
+engine::GridSpec square(int cells) {
+  engine::GridSpec grid;
+  grid.x_min_mm = grid.y_min_mm = -kHalfSideMm;
+  grid.x_max_mm = grid.y_max_mm = kHalfSideMm;
+  grid.cells_x = grid.cells_y = cells;
+  return grid;
+}
+
+TEST(ContourLevels, OnAPlaneEveryLevelIsItsSpacingsFromTheOutline) {
+  const auto design = engine::make_height_field_mesh([](double, double) { return 0.0; }, square(30));
+  const double interval = engine::path_interval_mm(kRadiusMm, kScallopMm, INFINITY, engine::IntervalModel::exact_eq2);
+  const LevelCheck check = check_levels(design, interval, [](const engine::Vec3& c) {
+    return std::min(kHalfSideMm - std::abs(c.x), kHalfSideMm - std::abs(c.y));
+  });
+  EXPECT_GT(check.levels, 20u);
+  EXPECT_GT(check.points, 1000u);
+  EXPECT_LT(check.worst_error_over_spacing, 0.03) << check.worst_error_over_spacing;  // 0.011 measured
+}
+
+TEST(ContourLevels, OnACylinderEveryLevelIsItsSpacingsFromTheOutlineAlongTheSurface) {
+  constexpr double kCylinderMm = 40;  // axis along Y, 10 mm below the top
+  const auto design = engine::make_height_field_mesh(
+      [](double x, double) { return std::sqrt(kCylinderMm * kCylinderMm - x * x) - kCylinderMm; }, square(60));
+  // The interval across the axis (k_max = 1 / 40) holds everywhere: principal curvature, Eq. 2.
+  const double interval = engine::path_interval_mm(kRadiusMm, kScallopMm, kCylinderMm, engine::IntervalModel::exact_eq2);
+  const double rim_angle = std::asin(kHalfSideMm / kCylinderMm);
+  const LevelCheck check = check_levels(design, interval, [&](const engine::Vec3& c) {
+    const double across = kCylinderMm * (rim_angle - std::asin(std::min(1.0, std::abs(c.x) / kCylinderMm)));
+    return std::min(across, kHalfSideMm - std::abs(c.y));
+  });
+  EXPECT_GT(check.levels, 20u);
+  EXPECT_GT(check.points, 1000u);
+  EXPECT_LT(check.worst_error_over_spacing, 0.05) << check.worst_error_over_spacing;  // 0.040 measured
+}
+
+}  // namespace
