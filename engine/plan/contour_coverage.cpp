@@ -24,7 +24,10 @@ struct FaceCorners {
 
 // How far, vertically, the design may lie from the chord of the face's contacts: the smooth surface's departure
 // from it, (n_j - n_i).(c_j - c_i) / 8 over the edges, from the corner normals n = (CL - contact) / r (exact),
-// and the design facets' own sag bound; over steep corners taken as kLeastNormalZ.
+// and the design facets' own sag bound; over steep corners taken as kLeastNormalZ. The facets' part is at most
+// the smooth part again (over cos(theta / 2)): between its two tangent planes a surface departs from a chord of
+// length d whose normals turn by theta at most d tan(theta / 2) / 2, about twice the arc's d theta / 8, however
+// long its facets (a needle mesh's 25 mm facets made the k e^2 / 8 bound 20 mm, and every sample a look-up).
 double chord_slack_mm(const FaceCorners& f, double radius_mm, double facet_sag_mm) {
   Vec3 n[3];
   double least_z = 1;
@@ -32,12 +35,15 @@ double chord_slack_mm(const FaceCorners& f, double radius_mm, double facet_sag_m
     n[k] = (f.corner[k].cl - f.corner[k].contact) * (1 / radius_mm);
     least_z = std::min(least_z, n[k].z);
   }
-  double smooth = 0;
+  double smooth = 0, least_cos_half = 1;
   for (int k = 0; k < 3; ++k) {
     const int j = (k + 1) % 3;
     smooth = std::max(smooth, std::abs((n[j] - n[k]).dot(f.corner[j].contact - f.corner[k].contact)) / 8);
+    least_cos_half = std::min(least_cos_half, std::sqrt(std::max(0.0, (1 + n[j].dot(n[k])) / 2)));
   }
-  return (smooth + facet_sag_mm) / std::max(kLeastNormalZ, least_z);
+  // smooth ~ d sin(theta / 2) / 4: over cos(theta / 2) it is the tangent planes' d tan(theta / 2) / 4.
+  const double kinked = smooth / std::max(kLeastNormalZ, least_cos_half);
+  return (smooth + std::min(kinked, facet_sag_mm)) / std::max(kLeastNormalZ, least_z);
 }
 
 template <class Visit>
