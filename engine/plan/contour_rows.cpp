@@ -83,6 +83,43 @@ void split_bent_steps(ContourRow& row, double radius_mm, double sag_mm, const Ti
   row.spurs.assign(row.points.size(), {});
 }
 
+namespace {
+
+// Whether every point strictly between a and b lies within the tolerances of the chord a-b.
+bool chord_holds(const std::vector<ContourPoint>& points, std::size_t a, std::size_t b, double rise_mm,
+                 double side_mm) {
+  const Vec3 pa = points[a].cl, pb = points[b].cl;
+  for (std::size_t k = a + 1; k < b; ++k) {
+    const Vec3 q = points[k].cl;
+    const Vec3 off = q - closest_on_segment(q, pa, pb);
+    if (std::abs(off.z) > rise_mm || std::hypot(off.x, off.y) > side_mm) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+void thin_open_path(ContourRow& row, double rise_mm, double side_mm, double max_step_intervals) {
+  std::vector<ContourPoint>& points = row.points;
+  if (points.size() < 3) return;
+  std::vector<ContourPoint> out{points.front()};
+  std::size_t kept = 0;
+  for (std::size_t next = 2; next <= points.size(); ++next) {
+    const bool last = next == points.size();
+    const ContourPoint& a = points[kept];
+    const bool fits = !last && distance(a.cl, points[next].cl) <= max_step_intervals *
+                                                                    std::min(a.interval_mm, points[next].interval_mm) &&
+                      distance(a.contact, points[next].contact) <=
+                          max_step_intervals * std::min(a.interval_mm, points[next].interval_mm) &&
+                      chord_holds(points, kept, next, rise_mm, side_mm);
+    if (fits) continue;
+    kept = next - 1;  // the farthest point the chord from `kept` could still reach
+    out.push_back(points[kept]);
+  }
+  points = std::move(out);
+  row.spurs.assign(points.size(), {});
+}
+
 ContourPoint vertex_point(const RefinedOffset& refined, TriMesh::VertexHandle v) {
   const OffsetVertexData& d = refined.vertex_data[v.idx()];
   const auto& p = refined.offset_mesh.point(v);

@@ -55,6 +55,13 @@ void append_split(std::vector<ContourPoint>& out, const ContourPoint& from, cons
 /// than `sag_mm` (at most 6 halvings a step); spurs are cleared (rows are split before any is added).
 void split_bent_steps(ContourRow& row, double radius_mm, double sag_mm, const TipProbe& probe);
 
+/// Drops the points of an open `row` that the chord between their neighbours passes within `rise_mm` of
+/// vertically and within `side_mm` of sideways (both re-dropped exact points, so the chord's dip below the CL
+/// surface is what the gouge guard would refine anyway), keeping every step within `max_step_intervals` of
+/// the smaller interval of its ends. A level's points lie at every crossing of an offset edge, half an edge
+/// apart; thinned, the walk, the gouge guard and the post handle a third as many. Spurs must not be added yet.
+void thin_open_path(ContourRow& row, double rise_mm, double side_mm, double max_step_intervals);
+
 /// The offset vertex `v` as a point (its CL point, contact and interval).
 ContourPoint vertex_point(const RefinedOffset& refined, TriMesh::VertexHandle v);
 

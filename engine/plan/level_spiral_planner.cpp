@@ -21,6 +21,12 @@ namespace engine {
 namespace {
 
 constexpr double kSamePointMm = 1e-6;
+// Thinning (thin_open_path): a dropped point may sit this far off its neighbours' chord, vertically (of the
+// gouge tolerance: the guard refines past half of it) and sideways (of the largest interval); steps stay within
+// this many intervals.
+constexpr double kThinRise = 0.5;
+constexpr double kThinSideIntervals = 0.01;
+constexpr double kThinStepIntervals = 0.5;
 
 // Logs (at debug) the seconds since the last phase ended, so `plan -v` shows where a slow plan spends its time.
 class PhaseClock {
@@ -118,7 +124,7 @@ class ChainOrder {
 // surface along the shortest chain of offset edges (every vertex of the area may be passed: the ball stays
 // on the exact CL surface, and the gouge guard checks every step).
 void walk_paths(const RefinedOffset& refined, const std::vector<ContourRow>& paths, const PathSettings& settings,
-                ContourToolPath& out) {
+                ContourToolPath& out, PhaseClock& clock) {
   ContourWriter writer(settings, out);
   std::optional<CLGraph> graph;
   std::vector<std::uint8_t> passable;
@@ -146,7 +152,7 @@ void walk_paths(const RefinedOffset& refined, const std::vector<ContourRow>& pat
     }
     writer.walk_open(path);
   }
-  spdlog::debug("spiral: walked, the gouge guard next");
+  clock.done("walk");
   out.path = writer.finish();
 }
 
@@ -169,7 +175,10 @@ ContourToolPath plan_level_spiral(const RefinedOffset& refined, const TipProbe& 
   out.chains = chains.size();
   std::vector<ContourRow> paths = ChainOrder(levels, tree, chains, max_interval, probe, settings.threads).paths();
   clock.done("revolutions");
-  for (ContourRow& p : paths) split_bent_steps(p, settings.radius_mm, settings.gouge.tolerance_mm, probe);
+  for (ContourRow& p : paths) {
+    thin_open_path(p, kThinRise * settings.gouge.tolerance_mm, kThinSideIntervals * max_interval, kThinStepIntervals);
+    split_bent_steps(p, settings.radius_mm, settings.gouge.tolerance_mm, probe);
+  }
   clock.done("bent steps");
   CutStepBins bins = row_step_bins(paths, max_interval);
   const CoverageLimits limits{options.residue_share * scallop_mm, settings.radius_mm, limit,
@@ -179,8 +188,8 @@ ContourToolPath plan_level_spiral(const RefinedOffset& refined, const TipProbe& 
   clock.done("coverage");
   out.coverage_left = unreachable + add_coverage_spurs(paths, bins, open, limits, probe);
   clock.done("spurs");
-  walk_paths(refined, paths, settings, out);
-  clock.done("walk and gouge guard");
+  walk_paths(refined, paths, settings, out, clock);
+  clock.done("gouge guard");
   return out;
 }
 
