@@ -143,7 +143,7 @@ std::vector<LevelLoop> ridge_loops(const RefinedOffset& refined, const std::vect
 }  // namespace
 
 std::vector<ContourRow> level_rows(const RefinedOffset& refined, double spacing, double limit, const TipProbe& probe,
-                                   double cell_mm, unsigned threads, std::size_t* areas) {
+                                   double cell_mm, unsigned threads, std::size_t* areas, const PathThinning* thinning) {
   const TriMesh& mesh = refined.offset_mesh;
   const CLGraph graph(mesh);
   *areas = graph.area_count();
@@ -157,6 +157,7 @@ std::vector<ContourRow> level_rows(const RefinedOffset& refined, double spacing,
     ContourRow row;
     for (const VertexId v : loop)
       row.points.push_back(vertex_point(refined, TriMesh::VertexHandle(static_cast<int>(v))));
+    if (thinning) thin_path(row, *thinning);
     rows.push_back(std::move(row));
   }
   std::vector<char> inner(mesh.n_vertices(), 1);
@@ -190,6 +191,8 @@ std::vector<ContourRow> level_rows(const RefinedOffset& refined, double spacing,
     // A ridge loop lies at half the farthest distance, not at the spacing: nothing to settle it to.
     for (const LevelLoop& loop : ridges)
       rows.push_back(row_of_level_loop(loop, level, level_before, INFINITY, probe, threads));
+    if (thinning)
+      for (std::size_t r = first; r < rows.size(); ++r) thin_path(rows[r], *thinning);
   }
   for (ContourRow& row : rows) row.spurs.resize(row.points.size());
   return rows;

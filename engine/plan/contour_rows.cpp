@@ -99,25 +99,27 @@ bool chord_holds(const std::vector<ContourPoint>& points, std::size_t a, std::si
 
 }  // namespace
 
-void thin_open_path(ContourRow& row, double rise_mm, double side_mm, double max_step_intervals) {
-  std::vector<ContourPoint>& points = row.points;
+void thin_path(ContourRow& row, const PathThinning& thinning) {
+  std::vector<ContourPoint> points = row.points;
   if (points.size() < 3) return;
+  if (row.closed) points.push_back(points.front());  // thinned as an open path round to its start
   std::vector<ContourPoint> out{points.front()};
   std::size_t kept = 0;
   for (std::size_t next = 2; next <= points.size(); ++next) {
-    const bool last = next == points.size();
-    const ContourPoint& a = points[kept];
-    const bool fits = !last && distance(a.cl, points[next].cl) <= max_step_intervals *
-                                                                    std::min(a.interval_mm, points[next].interval_mm) &&
-                      distance(a.contact, points[next].contact) <=
-                          max_step_intervals * std::min(a.interval_mm, points[next].interval_mm) &&
-                      chord_holds(points, kept, next, rise_mm, side_mm);
-    if (fits) continue;
-    kept = next - 1;  // the farthest point the chord from `kept` could still reach
+    if (next < points.size()) {
+      const ContourPoint &a = points[kept], &b = points[next];
+      const double longest = thinning.max_step_intervals * std::min(a.interval_mm, b.interval_mm);
+      if (distance(a.cl, b.cl) <= longest && distance(a.contact, b.contact) <= longest &&
+          chord_holds(points, kept, next, thinning.rise_mm, thinning.side_mm))
+        continue;
+    }
+    kept = next - 1;  // the farthest point the chord from the last kept one reaches
     out.push_back(points[kept]);
   }
-  points = std::move(out);
-  row.spurs.assign(points.size(), {});
+  if (row.closed) out.pop_back();  // the start again
+  if (out.size() < 3 && row.closed) return;
+  row.points = std::move(out);
+  row.spurs.assign(row.points.size(), {});
 }
 
 ContourPoint vertex_point(const RefinedOffset& refined, TriMesh::VertexHandle v) {

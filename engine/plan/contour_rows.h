@@ -55,12 +55,18 @@ void append_split(std::vector<ContourPoint>& out, const ContourPoint& from, cons
 /// than `sag_mm` (at most 6 halvings a step); spurs are cleared (rows are split before any is added).
 void split_bent_steps(ContourRow& row, double radius_mm, double sag_mm, const TipProbe& probe);
 
-/// Drops the points of an open `row` that the chord between their neighbours passes within `rise_mm` of
-/// vertically and within `side_mm` of sideways (both re-dropped exact points, so the chord's dip below the CL
-/// surface is what the gouge guard would refine anyway), keeping every step within `max_step_intervals` of
-/// the smaller interval of its ends. A level's points lie at every crossing of an offset edge, half an edge
-/// apart; thinned, the walk, the gouge guard and the post handle a third as many. Spurs must not be added yet.
-void thin_open_path(ContourRow& row, double rise_mm, double side_mm, double max_step_intervals);
+/// How far a thinned path may stand off the points it drops (thin_path).
+struct PathThinning {
+  double rise_mm = 0;             // vertically: a chord between exact CL points dips below the surface
+  double side_mm = 0;             // sideways
+  double max_step_intervals = 0;  // no step longer than this many of the smaller interval of its ends
+};
+
+/// Drops the points of `row` (open or closed; a closed row keeps its first point) that the chord between
+/// their kept neighbours passes within the thinning's tolerances of, keeping every step within its length. A
+/// level's points lie at every crossing of an offset edge, half an edge apart; thinned, the morph, coverage,
+/// the gouge guard and the post handle a third as many. Spurs must not be added yet.
+void thin_path(ContourRow& row, const PathThinning& thinning);
 
 /// The offset vertex `v` as a point (its CL point, contact and interval).
 ContourPoint vertex_point(const RefinedOffset& refined, TriMesh::VertexHandle v);

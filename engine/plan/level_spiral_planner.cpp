@@ -21,9 +21,9 @@ namespace engine {
 namespace {
 
 constexpr double kSamePointMm = 1e-6;
-// Thinning (thin_open_path): a dropped point may sit this far off its neighbours' chord, vertically (of the
-// gouge tolerance: the guard refines past half of it) and sideways (of the largest interval); steps stay within
-// this many intervals.
+// Thinning (thin_path) of the levels and the revolutions: a dropped point may sit this far off its neighbours'
+// chord, vertically (of the gouge tolerance: the guard refines past half of it) and sideways (of the largest
+// interval); steps stay within this many intervals.
 constexpr double kThinRise = 0.5;
 constexpr double kThinSideIntervals = 0.01;
 constexpr double kThinStepIntervals = 0.5;
@@ -166,8 +166,10 @@ ContourToolPath plan_level_spiral(const RefinedOffset& refined, const TipProbe& 
   double max_interval = 0;
   for (const OffsetVertexData& d : refined.vertex_data) max_interval = std::max(max_interval, d.interval_mm);
   const double limit = options.coverage_ratio * 0.5;
-  const std::vector<ContourRow> levels =
-      level_rows(refined, options.level_spacing, limit, probe, max_interval, settings.threads, &out.areas);
+  const PathThinning thinning{kThinRise * settings.gouge.tolerance_mm, kThinSideIntervals * max_interval,
+                               kThinStepIntervals};
+  const std::vector<ContourRow> levels = level_rows(refined, options.level_spacing, limit, probe, max_interval,
+                                                    settings.threads, &out.areas, &thinning);
   for (const ContourRow& r : levels) out.levels = std::max<std::size_t>(out.levels, r.level + 1);
   clock.done("levels");
   const LevelTree tree = level_tree(levels, max_interval);
@@ -176,7 +178,7 @@ ContourToolPath plan_level_spiral(const RefinedOffset& refined, const TipProbe& 
   std::vector<ContourRow> paths = ChainOrder(levels, tree, chains, max_interval, probe, settings.threads).paths();
   clock.done("revolutions");
   for (ContourRow& p : paths) {
-    thin_open_path(p, kThinRise * settings.gouge.tolerance_mm, kThinSideIntervals * max_interval, kThinStepIntervals);
+    thin_path(p, thinning);
     split_bent_steps(p, settings.radius_mm, settings.gouge.tolerance_mm, probe);
   }
   clock.done("bent steps");
