@@ -64,17 +64,30 @@ void search_edge(ContourPoint& p, const LevelPoint& on_edge, const CutStepBins& 
   }
 }
 
+// With `thinning`, the loop's points (one at every crossing of an offset edge) are thinned on their
+// interpolated positions first and only those kept are dropped and placed; level_rows thins the placed row
+// again on its exact points.
 ContourRow row_of_level_loop(const LevelLoop& loop, std::uint32_t level, const CutStepBins& level_before,
-                             double spacing, const TipProbe& probe, unsigned threads) {
+                             double spacing, const TipProbe& probe, unsigned threads, const PathThinning* thinning) {
   ContourRow row;
   row.level = level;
   for (const LevelPoint& p : loop.points)
     row.points.push_back({p.cl_mm, p.contact_mm, p.interval_mm, static_cast<std::int64_t>(p.near_vertex)});
-  parallel_for(row.points.size(), threads, [&](std::size_t i, unsigned) {
-    redrop(row.points[i], probe);
-    search_edge(row.points[i], loop.points[i], level_before, spacing, probe);
-    settle_on_spacing(row.points[i], level_before, spacing, probe);
+  std::vector<std::size_t> kept;
+  if (thinning) {
+    kept = thinned_indices(row.points, true, *thinning);
+  } else {
+    for (std::size_t i = 0; i < row.points.size(); ++i) kept.push_back(i);
+  }
+  std::vector<ContourPoint> placed(kept.size());
+  parallel_for(kept.size(), threads, [&](std::size_t k, unsigned) {
+    ContourPoint p = row.points[kept[k]];
+    redrop(p, probe);
+    search_edge(p, loop.points[kept[k]], level_before, spacing, probe);
+    settle_on_spacing(p, level_before, spacing, probe);
+    placed[k] = p;
   });
+  row.points = std::move(placed);
   return row;
 }
 
@@ -187,10 +200,10 @@ std::vector<ContourRow> level_rows(const RefinedOffset& refined, double spacing,
       if (field[v.idx()] < spacing) inner[v.idx()] = 0;
     first = rows.size();
     for (const LevelLoop& loop : extract_level_loops(mesh, refined.vertex_data, field, spacing, 1))
-      rows.push_back(row_of_level_loop(loop, level, level_before, spacing, probe, threads));
+      rows.push_back(row_of_level_loop(loop, level, level_before, spacing, probe, threads, thinning));
     // A ridge loop lies at half the farthest distance, not at the spacing: nothing to settle it to.
     for (const LevelLoop& loop : ridges)
-      rows.push_back(row_of_level_loop(loop, level, level_before, INFINITY, probe, threads));
+      rows.push_back(row_of_level_loop(loop, level, level_before, INFINITY, probe, threads, thinning));
     if (thinning)
       for (std::size_t r = first; r < rows.size(); ++r) thin_path(rows[r], *thinning);
   }

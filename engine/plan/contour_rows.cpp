@@ -99,11 +99,14 @@ bool chord_holds(const std::vector<ContourPoint>& points, std::size_t a, std::si
 
 }  // namespace
 
-void thin_path(ContourRow& row, const PathThinning& thinning) {
-  std::vector<ContourPoint> points = row.points;
-  if (points.size() < 3) return;
-  if (row.closed) points.push_back(points.front());  // thinned as an open path round to its start
-  std::vector<ContourPoint> out{points.front()};
+std::vector<std::size_t> thinned_indices(const std::vector<ContourPoint>& row_points, bool closed,
+                                         const PathThinning& thinning) {
+  std::vector<std::size_t> out;
+  for (std::size_t i = 0; i < row_points.size(); ++i) out.push_back(i);
+  if (row_points.size() < 3) return out;
+  std::vector<ContourPoint> points = row_points;
+  if (closed) points.push_back(points.front());  // thinned as an open path round to its start
+  out.assign(1, 0);
   std::size_t kept = 0;
   for (std::size_t next = 2; next <= points.size(); ++next) {
     if (next < points.size()) {
@@ -114,10 +117,19 @@ void thin_path(ContourRow& row, const PathThinning& thinning) {
         continue;
     }
     kept = next - 1;  // the farthest point the chord from the last kept one reaches
-    out.push_back(points[kept]);
+    out.push_back(kept);
   }
-  if (row.closed) out.pop_back();  // the start again
-  if (out.size() < 3 && row.closed) return;
+  if (closed) out.pop_back();  // the start again
+  if (closed && out.size() < 3) {
+    out.clear();
+    for (std::size_t i = 0; i < row_points.size(); ++i) out.push_back(i);
+  }
+  return out;
+}
+
+void thin_path(ContourRow& row, const PathThinning& thinning) {
+  std::vector<ContourPoint> out;
+  for (const std::size_t i : thinned_indices(row.points, row.closed, thinning)) out.push_back(row.points[i]);
   row.points = std::move(out);
   row.spurs.assign(row.points.size(), {});
 }

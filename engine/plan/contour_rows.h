@@ -67,6 +67,9 @@ struct PathThinning {
 /// level's points lie at every crossing of an offset edge, half an edge apart; thinned, the morph, coverage,
 /// the gouge guard and the post handle a third as many. Spurs must not be added yet.
 void thin_path(ContourRow& row, const PathThinning& thinning);
+/// The indices of the points thin_path keeps, in order.
+std::vector<std::size_t> thinned_indices(const std::vector<ContourPoint>& points, bool closed,
+                                         const PathThinning& thinning);
 
 /// The offset vertex `v` as a point (its CL point, contact and interval).
 ContourPoint vertex_point(const RefinedOffset& refined, TriMesh::VertexHandle v);

@@ -48,7 +48,7 @@ void append(ContourRow& path, const ContourPoint& p) {
 
 // STEP 3 for one chain: its first loop once round from `start`, the revolutions, its last loop once round.
 ContourRow chain_path(const std::vector<ContourRow>& rows, const std::vector<std::uint32_t>& chain, std::size_t start,
-                      double cell_mm, const TipProbe& probe, unsigned threads) {
+                      double cell_mm, const PathThinning& thinning, const TipProbe& probe, unsigned threads) {
   ContourRow path;
   path.closed = false;
   path.level = rows[chain.front()].level;
@@ -58,9 +58,16 @@ ContourRow chain_path(const std::vector<ContourRow>& rows, const std::vector<std
   for (std::size_t k = 1; k < chain.size(); ++k) {
     std::vector<ContourPoint> feet;
     SpiralRing inner = inherit_ring(ring, rows[chain[k]].points, cell_mm, &feet);
-    std::vector<ContourPoint> revolution = morph_revolution(inner, feet);
-    parallel_for(revolution.size(), threads, [&](std::size_t i, unsigned) { redrop(revolution[i], probe); });
-    for (const ContourPoint& p : revolution) append(path, p);
+    // The morph blends the points of both rings (twice a level's points): thinned first, on their XY (exact
+    // already) and interpolated heights, only those kept are dropped. The dropped path is thinned again
+    // before coverage, and the gouge guard checks every step.
+    ContourRow revolution;
+    revolution.closed = false;
+    revolution.points = morph_revolution(inner, feet);
+    thin_path(revolution, thinning);
+    parallel_for(revolution.points.size(), threads,
+                 [&](std::size_t i, unsigned) { redrop(revolution.points[i], probe); });
+    for (const ContourPoint& p : revolution.points) append(path, p);
     ring = std::move(inner);
   }
   if (chain.size() > 1) {
@@ -75,9 +82,10 @@ ContourRow chain_path(const std::vector<ContourRow>& rows, const std::vector<std
 class ChainOrder {
  public:
   ChainOrder(const std::vector<ContourRow>& rows, const LevelTree& tree,
-             const std::vector<std::vector<std::uint32_t>>& chains, double cell_mm, const TipProbe& probe,
-             unsigned threads)
-      : rows_(rows), tree_(tree), chains_(chains), cell_mm_(cell_mm), probe_(probe), threads_(threads) {
+             const std::vector<std::vector<std::uint32_t>>& chains, double cell_mm, const PathThinning& thinning,
+             const TipProbe& probe, unsigned threads)
+      : rows_(rows), tree_(tree), chains_(chains), cell_mm_(cell_mm), thinning_(thinning), probe_(probe),
+        threads_(threads) {
     for (std::uint32_t c = 0; c < chains.size(); ++c) chain_of_row_[chains[c].front()] = c;
   }
 
@@ -103,7 +111,7 @@ class ChainOrder {
       const std::uint32_t first = first_rows[pick];
       first_rows.erase(first_rows.begin() + static_cast<std::ptrdiff_t>(pick));
       const std::vector<std::uint32_t>& chain = chains_[chain_of_row_.at(first)];
-      paths_.push_back(chain_path(rows_, chain, start, cell_mm_, probe_, threads_));
+      paths_.push_back(chain_path(rows_, chain, start, cell_mm_, thinning_, probe_, threads_));
       tool_ = paths_.back().points.back().cl;
       visit_nearest_first(tree_.children[chain.back()]);
     }
@@ -113,6 +121,7 @@ class ChainOrder {
   const LevelTree& tree_;
   const std::vector<std::vector<std::uint32_t>>& chains_;
   double cell_mm_;
+  const PathThinning& thinning_;
   const TipProbe& probe_;
   unsigned threads_;
   std::unordered_map<std::uint32_t, std::uint32_t> chain_of_row_;
@@ -175,7 +184,8 @@ ContourToolPath plan_level_spiral(const RefinedOffset& refined, const TipProbe& 
   const LevelTree tree = level_tree(levels, max_interval);
   const auto chains = level_chains(tree);
   out.chains = chains.size();
-  std::vector<ContourRow> paths = ChainOrder(levels, tree, chains, max_interval, probe, settings.threads).paths();
+  std::vector<ContourRow> paths =
+      ChainOrder(levels, tree, chains, max_interval, thinning, probe, settings.threads).paths();
   clock.done("revolutions");
   for (ContourRow& p : paths) {
     thin_path(p, thinning);

@@ -1,5 +1,9 @@
 #include "engine/plan/path_writer.h"
 
+#include <chrono>
+
+#include <spdlog/spdlog.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -145,7 +149,10 @@ double PathWriter::link_length_limit_mm(const Vec3& cl_mm) const {
 ToolPath PathWriter::finish() {
   if (started_ && at_tip_.z < settings_.safe_z_mm) push(rapid_to({at_tip_.x, at_tip_.y, settings_.safe_z_mm}), false);
   if (settings_.exact) {
+    const auto start = std::chrono::steady_clock::now();
     const GuardedMovesStats guarded = guard_feed_moves(path_, *settings_.probe, settings_.gouge, settings_.threads);
+    spdlog::debug("gouge guard: {} moves, {} points inserted, {:.3f} s", path_.moves().size(), guarded.inserted_points,
+                  std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
     stats_.inserted_points = guarded.inserted_points;
     stats_.max_gouge_found_mm = guarded.max_gouge_found_mm;
   }

@@ -32,7 +32,8 @@ struct LevelCheck {
 // Plans the levels of `design` and compares every point of levels 0..levels-4 with `geodesic` (mm from the
 // outline at a contact point) against level x spacing x interval_mm.
 LevelCheck check_levels(const engine::TriMesh& design, double interval_mm,
-                        const std::function<double(const engine::Vec3&)>& geodesic) {
+                        const std::function<double(const engine::Vec3&)>& geodesic,
+                        const engine::PathThinning* thinning = nullptr) {
   const engine::DropCutter drop_cutter(design, kRadiusMm);
   engine::RefineOptions options;
   options.radius_mm = kRadiusMm;
@@ -42,7 +43,7 @@ LevelCheck check_levels(const engine::TriMesh& design, double interval_mm,
   const engine::ContourOptions contour;
   std::size_t areas = 0;
   const auto rows = engine::level_rows(refined, contour.level_spacing, contour.coverage_ratio * 0.5, probe,
-                                       1.1 * interval_mm, 1, &areas);
+                                       1.1 * interval_mm, 1, &areas, thinning);
   EXPECT_EQ(areas, 1u);
   LevelCheck check;
   for (const auto& row : rows) check.levels = std::max(check.levels, row.level + 1);
@@ -84,13 +85,19 @@ TEST(ContourLevels, OnACylinderEveryLevelIsItsSpacingsFromTheOutlineAlongTheSurf
   // The interval across the axis (k_max = 1 / 40) holds everywhere: principal curvature, Eq. 2.
   const double interval = engine::path_interval_mm(kRadiusMm, kScallopMm, kCylinderMm, engine::IntervalModel::exact_eq2);
   const double rim_angle = std::asin(kHalfSideMm / kCylinderMm);
-  const LevelCheck check = check_levels(design, interval, [&](const engine::Vec3& c) {
+  const auto geodesic = [&](const engine::Vec3& c) {
     const double across = kCylinderMm * (rim_angle - std::asin(std::min(1.0, std::abs(c.x) / kCylinderMm)));
     return std::min(across, kHalfSideMm - std::abs(c.y));
-  });
+  };
+  const LevelCheck check = check_levels(design, interval, geodesic);
   EXPECT_GT(check.levels, 20u);
   EXPECT_GT(check.points, 1000u);
   EXPECT_LT(check.worst_error_over_spacing, 0.05) << check.worst_error_over_spacing;  // 0.040 measured
+  // Thinned as the spiral thins them (1 % of an interval sideways), the levels hold the same.
+  const engine::PathThinning thinning{0.001, 0.01 * interval, 0.5};
+  const LevelCheck thinned = check_levels(design, interval, geodesic, &thinning);
+  EXPECT_LT(thinned.points, check.points);
+  EXPECT_LT(thinned.worst_error_over_spacing, 0.05) << thinned.worst_error_over_spacing;
 }
 
 }  // namespace
