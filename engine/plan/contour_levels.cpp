@@ -17,10 +17,12 @@ constexpr double kBandIntervals = 2.2;  // vertices within this of the last leve
 // Linear interpolation of the distance field across a crease of it (where two parts of the level before are
 // equally near: the diagonal of a corner) places a point farther than the spacing, by up to a quarter of it:
 // such a point is moved back towards its nearest step (in XY, by its excess) and re-dropped, at most
-// kSettleRounds times, until it lies within kSettleTolerance of the spacing.
+// kSettleRounds times, until it lies within kSettleTolerance of the spacing. On a curved part (across a
+// cylinder's axis) it places points up to 8 % nearer, which are kept: rows closer, scallops lower, each level
+// up to 3 % closer than the spacing. (Moved out to the spacing, the bundled sample's rows left 0.0512 mm of
+// its 0.05 on a bump, and the holed plate needed more spurs.)
 constexpr int kSettleRounds = 3;
 constexpr double kSettleTolerance = 0.01;  // of the spacing
-constexpr int kEdgeSearchRounds = 3;
 
 void settle_on_spacing(ContourPoint& p, const CutStepBins& level_before, double spacing, const TipProbe& probe) {
   for (int round = 0; round < kSettleRounds; ++round) {
@@ -34,33 +36,6 @@ void settle_on_spacing(ContourPoint& p, const CutStepBins& level_before, double 
     p.cl.x -= away.x * move_mm;
     p.cl.y -= away.y * move_mm;
     redrop(p, probe);
-  }
-}
-
-// The field is linear along an edge only between its ends' values; on the exact surface (a cylinder across its
-// axis) the point where it reaches the spacing lies up to 8 % of a spacing away, always on the near side, and
-// the levels would come 2 % closer each. So the edge is searched again (regula falsi between its ends, each
-// try re-dropped and measured as the vertices were) until the point is within kSettleTolerance of the spacing,
-// at most kEdgeSearchRounds times. The point stays on its edge, between a vertex nearer and one farther.
-void search_edge(ContourPoint& p, const LevelPoint& on_edge, const CutStepBins& level_before, double spacing,
-                 const TipProbe& probe) {
-  if (!std::isfinite(spacing)) return;  // a ridge loop: no spacing to reach
-  double t_below = 0, t_above = 1, g_below = on_edge.below_value - spacing, g_above = on_edge.above_value - spacing;
-  double t = on_edge.along;
-  for (int round = 0; round < kEdgeSearchRounds; ++round) {
-    const auto [d, step] = level_before.nearest(p, 2);
-    if (!step) return;
-    const double g = d - spacing;
-    if (std::abs(g) <= spacing * kSettleTolerance) return;
-    if (g < 0) t_below = t, g_below = g;
-    else t_above = t, g_above = g;
-    if (!(g_above > 0 && g_below < 0)) return;
-    t = t_below + (t_above - t_below) * (-g_below / (g_above - g_below));
-    ContourPoint tried = p;
-    tried.cl = on_edge.below_cl_mm + (on_edge.above_cl_mm - on_edge.below_cl_mm) * t;
-    redrop(tried, probe);
-    if (!tried.dropped) return;
-    p = tried;
   }
 }
 
@@ -83,7 +58,6 @@ ContourRow row_of_level_loop(const LevelLoop& loop, std::uint32_t level, const C
   parallel_for(kept.size(), threads, [&](std::size_t k, unsigned) {
     ContourPoint p = row.points[kept[k]];
     redrop(p, probe);
-    search_edge(p, loop.points[kept[k]], level_before, spacing, probe);
     settle_on_spacing(p, level_before, spacing, probe);
     placed[k] = p;
   });

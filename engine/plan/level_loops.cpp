@@ -82,11 +82,6 @@ class LevelSlicer {
     p.contact_mm = lerp(db.contact, da.contact, t);
     p.interval_mm = std::min(db.interval_mm, da.interval_mm);
     p.near_vertex = static_cast<std::uint32_t>(t < 0.5 ? below.idx() : above.idx());
-    p.below_cl_mm = vec_of(mesh_.point(below));
-    p.above_cl_mm = vec_of(mesh_.point(above));
-    p.below_value = tb;
-    p.above_value = ta;
-    p.along = t;
     points_.push_back(p);
     level_.push_back(k);
     next_.push_back(-1);

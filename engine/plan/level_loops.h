@@ -30,10 +30,6 @@ struct LevelPoint {
   Vec3 contact_mm;            // contact point, linear along the edge
   double interval_mm = 0;     // the smaller interval of the edge's ends
   std::uint32_t near_vertex;  // the edge end nearer the point
-  // The edge it lies on, from the end below the level's value to the end above, with their field values and
-  // where along it (0..1) the point is: enough to search the edge again for the value on the exact surface.
-  Vec3 below_cl_mm, above_cl_mm;
-  double below_value = 0, above_value = 0, along = 0;
 };
 
 struct LevelLoop {

@@ -24,8 +24,8 @@ constexpr double kSamePointMm = 1e-6;
 // Thinning (thin_path) of the levels and the revolutions: a dropped point may sit this far off its neighbours'
 // chord, vertically (of the gouge tolerance: the guard refines past half of it) and sideways (of the largest
 // interval); steps stay within this many intervals.
-constexpr double kThinRise = 0.5;
-constexpr double kThinSideIntervals = 0.01;
+constexpr double kThinRise = 0.25;
+constexpr double kThinSideIntervals = 0.005;
 constexpr double kThinStepIntervals = 0.5;
 
 // Logs (at debug) the seconds since the last phase ended, so `plan -v` shows where a slow plan spends its time.
@@ -198,7 +198,9 @@ ContourToolPath plan_level_spiral(const RefinedOffset& refined, const TipProbe& 
   std::size_t unreachable = 0;
   const auto open = uncovered_points(refined, bins, limits, probe, settings.threads, &unreachable);
   clock.done("coverage");
-  out.coverage_left = unreachable + add_coverage_spurs(paths, bins, open, limits, probe);
+  const std::size_t unspurred = add_coverage_spurs(paths, bins, open, limits, probe);
+  spdlog::debug("spiral: {} open points, {} out of reach, {} left by the spurs", open.size(), unreachable, unspurred);
+  out.coverage_left = unreachable + unspurred;
   clock.done("spurs");
   walk_paths(refined, paths, settings, out, clock);
   clock.done("gouge guard");
