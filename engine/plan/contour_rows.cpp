@@ -93,6 +93,9 @@ bool chord_holds(const std::vector<ContourPoint>& points, std::size_t a, std::si
     const Vec3 q = points[k].cl;
     const Vec3 off = q - closest_on_segment(q, pa, pb);
     if (std::abs(off.z) > rise_mm || std::hypot(off.x, off.y) > side_mm) return false;
+    // The contacts too: the levels after are measured from the contacts' chords.
+    const Vec3 c = points[k].contact;
+    if (distance(c, closest_on_segment(c, points[a].contact, points[b].contact)) > side_mm) return false;
   }
   return true;
 }

@@ -21,7 +21,7 @@ namespace engine {
 namespace {
 
 constexpr double kSamePointMm = 1e-6;
-// Thinning (thin_path) of the levels and the revolutions: a dropped point may sit this far off its neighbours'
+// Thinning (thin_path) of the revolutions and the paths: a dropped point may sit this far off its neighbours'
 // chord, vertically (of the gouge tolerance: the guard refines past half of it) and sideways (of the largest
 // interval); steps stay within this many intervals.
 constexpr double kThinRise = 0.25;
@@ -177,8 +177,10 @@ ContourToolPath plan_level_spiral(const RefinedOffset& refined, const TipProbe& 
   const double limit = options.coverage_ratio * 0.5;
   const PathThinning thinning{kThinRise * settings.gouge.tolerance_mm, kThinSideIntervals * max_interval,
                                kThinStepIntervals};
-  const std::vector<ContourRow> levels = level_rows(refined, options.level_spacing, limit, probe, max_interval,
-                                                    settings.threads, &out.areas, &thinning);
+  // The levels themselves are not thinned: measured from thinned levels, the next ones left the bundled sample
+  // 0.0507 mm of its 0.05 (on its seam) where unthinned ones leave 0.0496.
+  const std::vector<ContourRow> levels =
+      level_rows(refined, options.level_spacing, limit, probe, max_interval, settings.threads, &out.areas);
   for (const ContourRow& r : levels) out.levels = std::max<std::size_t>(out.levels, r.level + 1);
   clock.done("levels");
   const LevelTree tree = level_tree(levels, max_interval);
