@@ -22,8 +22,8 @@ MachineProfile load_machine_profile(const std::filesystem::path& path) {
   ProfileReader r(path);
   MachineProfile m;
   m.name = r.string("name");
-  m.program_name_max_chars = r.integer_or("controller.program_name_max_chars", 24, 1, 255);
-  m.block_length_max_chars = r.integer_or("controller.block_length_max_chars", 512, 16, 65536);
+  m.program_name_max_chars = r.integer_or("controller.program_name_max_chars", 16, 2, 255);
+  m.block_length_max_chars = r.integer_or("controller.block_length_max_chars", 200, 16, 65536);
 
   m.x = read_axis(r, "x");
   m.y = read_axis(r, "y");
@@ -47,6 +47,11 @@ MachineProfile load_machine_profile(const std::filesystem::path& path) {
   m.decimals = static_cast<int>(r.integer_or("post.decimals", 3, 0, 6));
   m.safe_start_block = r.string_or("post.safe_start_block", m.safe_start_block);
   m.cancel_offsets_block = r.string_or("post.cancel_offsets_block", m.cancel_offsets_block);
+  m.path_mode = r.string_or("post.path_mode", m.path_mode);
+  if (m.path_mode != "G64" && m.path_mode != "G641" && m.path_mode != "off")
+    r.fail("post.path_mode", "must be \"G64\", \"G641\" or \"off\", not \"" + m.path_mode + "\"");
+  m.smoothing_mm = r.number_or("post.smoothing_mm", 0, 0, 10);
+  m.soft_acceleration = r.boolean_or("post.soft_acceleration", true);
 
   m.feed_mm_per_min = r.number_or("job.feed_mm_per_min", m.feed_mm_per_min, 1, 1e6);
   m.plunge_feed_mm_per_min = r.number_or("job.plunge_feed_mm_per_min", m.plunge_feed_mm_per_min, 1, 1e6);

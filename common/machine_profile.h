@@ -14,15 +14,15 @@ struct AxisLimits {
 struct MachineProfile {
   std::string name;                         // shown in reports
   // [controller]
-  std::size_t program_name_max_chars = 24;  // %_N_<NAME>_MPF
-  std::size_t block_length_max_chars = 512;
+  std::size_t program_name_max_chars = 16;  // %_N_<NAME>_MPF (802D: 16, the first two letters)
+  std::size_t block_length_max_chars = 200; // characters without the line end (802D: 200)
   // [axes] travel limits of the tool tip in machine coordinates
   AxisLimits x, y, z;
   double max_feed_mm_per_min = 10000;
   double rapid_mm_per_min = 10000;
   double safe_z_mm = 10;                    // program Z above which rapids clear the part and clamps
   // [receive_buffer] the control's reload buffer for "Execute from external"
-  std::size_t buffer_size_bytes = 4096;
+  std::size_t buffer_size_bytes = 30720;    // the largest the family documents (828D): safe for resume
   std::size_t xoff_free_below_bytes = 120;  // send XOFF when fewer bytes than this are free
   std::size_t xon_free_above_bytes = 1024;  // send XON when more bytes than this are free again
   double data_timeout_s = 60;               // running and starved this long: alarm "reloading aborted"
@@ -33,6 +33,9 @@ struct MachineProfile {
   int decimals = 3;
   std::string safe_start_block = "G90 G17 G71 G94";
   std::string cancel_offsets_block = "G500";  // empty: no cancel block
+  std::string path_mode = "G64";            // continuous-path mode of the start block: G64, G641 or off
+  double smoothing_mm = 0;                  // G641's ADIS= (0: the chord tolerance)
+  bool soft_acceleration = true;            // SOFT (jerk-limited) in the start block; false: the control's own
   // [job] defaults that flags override
   double feed_mm_per_min = 1500;
   double plunge_feed_mm_per_min = 300;

@@ -1,5 +1,6 @@
 #include "app/jobs/plan_job.h"
 
+#include <cctype>
 #include <chrono>
 #include <cmath>
 #include <sstream>
@@ -159,8 +160,14 @@ PlanJobResult run_plan_job(const PlanJobArgs& a) {
   if (!request.stop_after_subdivide) {
     const auto t_write = std::chrono::steady_clock::now();
     engine::PlanPostOptions post;
-    post.program_name =
-        engine::program_name_from_stem(std::filesystem::path(a.output).stem().string(), machine.program_name_max_chars);
+    const std::string stem = std::filesystem::path(a.output).stem().string();
+    post.program_name = engine::program_name_from_stem(stem, machine.program_name_max_chars);
+    std::string upper_stem;
+    for (const char c : stem) upper_stem += static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+    if (post.program_name != upper_stem)
+      spdlog::warn("program name {} made from the file name '{}' (the control takes [0-9A-Z_], {} characters at "
+                   "most, the first two letters)",
+                   post.program_name, stem, machine.program_name_max_chars);
     post.spindle_rpm = a.spindle_rpm.value_or(machine.spindle_rpm);
     post.safe_z_mm = request.path.safe_z_mm;
     post.fit_arcs = a.arcs;

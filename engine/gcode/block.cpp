@@ -12,7 +12,8 @@ bool Block::has_words() const {
   for (const auto& w : m) {
     if (w) return true;
   }
-  return n || non_modal || x || y || z || i || j || k || cr || f || s || t || d;
+  return n || non_modal || x || y || z || i || j || k || cr || f || s || t || d || adis || adispos || acceleration ||
+         exact_stop_once || message;
 }
 
 long resume_index_of_comment(const std::string& comment) {

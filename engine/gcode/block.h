@@ -23,11 +23,18 @@ enum class GGroup : std::uint8_t {
   Units,      // G70 G71 G700 G710
   FeedMode,   // G94 G95
   WorkOffset, // G500 G54 G55 G56 G57
+  PathMode,   // group 10: G60 exact stop, G64 continuous path, G641 with smoothing (ADIS= / ADISPOS=)
+  StopWindow, // group 12: G601 fine, G602 coarse exact-stop window
+  RadiusComp, // group 7: G40 G41 G42 (accepted; the path is not compensated)
+  CornerMode, // group 18: G450 arc, G451 intersection at outer corners under compensation
   Count
 };
 inline constexpr std::size_t kGGroupCount = static_cast<std::size_t>(GGroup::Count);
 
 enum class NonModal : std::uint8_t { None, Dwell /*G4*/, MachineCoords /*G53*/, Supa /*SUPA*/ };
+
+// Group 21: BRISK (the axes accelerate at their full rate, jerk unlimited) or SOFT (jerk-limited).
+enum class Acceleration : std::uint8_t { Brisk, Soft };
 
 // M words by group: spindle (M3 M4 M5), stop/end (M0 M1 M2 M17 M30), coolant (M7 M8 M9), tool change (M6).
 enum class MGroup : std::uint8_t { Spindle, Stop, Coolant, ToolChange, Count };
@@ -56,6 +63,12 @@ struct Block {
   Word<double> s;                      // spindle speed rpm (with G4: dwell in revolutions, refused)
   Word<long> t;                        // tool number
   Word<long> d;                        // tool offset number
+  Word<double> adis, adispos;          // ADIS= / ADISPOS=: G641's smoothing distance for feed / rapid moves
+  Word<Acceleration> acceleration;     // SOFT / BRISK
+  Word<bool> exact_stop_once;          // G9: this block ends at standstill whatever group 10 says
+  std::optional<std::string> message;  // MSG("text") shows text on the control; MSG() (empty) clears it
+  bool skippable = false;              // "/" before the block: left out when the operator's block skip is on
+  bool main_block = false;             // ":" instead of N: a main block number (value in n)
   std::string comment;                 // text after ';' (without it); for a Path line the whole line
   std::string program_name;            // Header lines: NAME of %_N_NAME_MPF
   std::string program_suffix;          // Header lines: "MPF" or "SPF"

@@ -9,8 +9,8 @@
 namespace engine {
 
 struct DialectLimits {
-  std::size_t block_length_max_chars = 512;  // characters of a block without its line end
-  std::size_t program_name_max_chars = 24;   // NAME of %_N_NAME_MPF
+  std::size_t block_length_max_chars = 200;  // characters of a block without its line end (802D: 200)
+  std::size_t program_name_max_chars = 16;   // NAME of %_N_NAME_MPF (802D: 16, the first two letters)
   double coordinate_max_abs_mm = 99999.999;  // X Y Z I J K CR= (8 digits, 3 decimals in mm)
   double feed_max = 999999.0;                // F in the unit of the feed mode (mm/min, mm/rev)
   double spindle_max_rpm = 999999.0;         // S

@@ -47,6 +47,17 @@ PostSettings post_settings_for(const common::MachineProfile& machine, const comm
   s.decimals = machine.decimals;
   s.safe_start_block = machine.safe_start_block;
   s.cancel_offsets_block = machine.cancel_offsets_block;
+  // Group 10 and 21 for the thousands of short blocks of a finishing path: under G60 (the usual reset value)
+  // each would end at standstill, marking the surface and multiplying the machining time.
+  std::vector<std::string> mode;
+  if (machine.path_mode == "G64") mode.push_back("G64");
+  if (machine.path_mode == "G641") {
+    const std::string adis = format_decimal(machine.smoothing_mm > 0 ? machine.smoothing_mm : machine.chord_tolerance_mm, 4);
+    mode.push_back("G641 ADIS=" + adis + " ADISPOS=" + adis);
+  }
+  if (machine.soft_acceleration) mode.push_back("SOFT");
+  s.path_mode_block.clear();
+  for (const std::string& w : mode) s.path_mode_block += (s.path_mode_block.empty() ? "" : " ") + w;
   s.tool_number = tool.tool_number;
   s.offset_number = tool.offset_number;
   s.spindle_rpm = machine.spindle_rpm;
@@ -85,6 +96,7 @@ GcodeWriter::GcodeWriter(PostSettings settings, std::ostream& out) : settings_(s
   if (!(settings_.plunge_feed_mm_per_min > 0)) throw common::InputError("plunge feed must be above 0 mm/min");
   require_ascii(settings_.safe_start_block, "safe start block");
   require_ascii(settings_.cancel_offsets_block, "cancel offsets block");
+  require_ascii(settings_.path_mode_block, "path mode block");
   for (const auto& c : settings_.header_comments) require_ascii(c, "header comment");
   limits_.block_length_max_chars = settings_.block_length_max_chars;
   limits_.program_name_max_chars = settings_.program_name_max_chars;
@@ -155,6 +167,7 @@ void GcodeWriter::begin(const Vec3& start_tip_mm) {
   const std::size_t start_bytes = report_.bytes;
   write_block(settings_.safe_start_block, "safe start block");
   if (!settings_.cancel_offsets_block.empty()) write_block(settings_.cancel_offsets_block, "cancel offsets block");
+  if (!settings_.path_mode_block.empty()) write_block(settings_.path_mode_block, "path mode block");
   write_block(join({"T", std::to_string(settings_.tool_number)}) + join({" D", std::to_string(settings_.offset_number)}), "tool call");
   write_block(join({"S", format_decimal(settings_.spindle_rpm, 0)}) + (settings_.spindle_cw ? " M3" : " M4"), "spindle");
   account(0, report_.bytes - start_bytes, false);

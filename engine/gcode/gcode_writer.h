@@ -6,11 +6,12 @@
 //   ;comments                        settings, tool, tolerance (optional)
 //   N10 G90 G17 G71 G94              safe start block (MachineProfile [post])
 //   N20 G500                         cancel offsets, when the profile has a block for it
-//   N30 T1 D1                        tool call
-//   N40 S12000 M3                    spindle
-//   N50 G0 Z10                       to safe height first, then XY, then the moves from the tool path
+//   N30 G64 SOFT                     continuous path (or G641 ADIS=..), jerk-limited: no stop at block ends
+//   N40 T1 D1                        tool call
+//   N50 S12000 M3                    spindle
+//   N60 G0 Z10                       to safe height first, then XY, then the moves from the tool path
 //   ;RESUME 0                        before every move flagged resume_point (also in the sidecar)
-//   N60 G1 X.. Y.. Z.. F1500 ...     moves: modal G and F omitted, unchanged coordinates omitted
+//   N70 G1 X.. Y.. Z.. F1500 ...     moves: modal G and F omitted, unchanged coordinates omitted
 //   N.. G0 Z10                       retract to safe height
 //   N.. M5 / N.. M30
 //
@@ -32,14 +33,15 @@ namespace engine {
 
 struct PostSettings {
   std::string program_name = "SPIRAL";       // checked by program_name_problem()
-  std::size_t program_name_max_chars = 24;
-  std::size_t block_length_max_chars = 512;
+  std::size_t program_name_max_chars = 16;
+  std::size_t block_length_max_chars = 200;
   bool block_numbers = true;
   long block_number_start = 10;
   long block_number_step = 10;
   int decimals = 3;                          // X Y Z I J K F (0..6, trailing zeros trimmed); S is whole rpm
   std::string safe_start_block = "G90 G17 G71 G94";
   std::string cancel_offsets_block;          // e.g. "G500"; empty: none
+  std::string path_mode_block = "G64 SOFT";  // continuous path and jerk-limited acceleration; empty: none
   long tool_number = 1;
   long offset_number = 1;
   double spindle_rpm = 12000;

@@ -27,6 +27,16 @@ void import_g_words(const Block& b, ModalState& s) {
   }
   if (const auto& w = b.g_word(GGroup::FeedMode)) s.feed_mode = *w == 94 ? FeedMode::PerMinute : FeedMode::PerRevolution;
   if (const auto& w = b.g_word(GGroup::WorkOffset)) s.work_offset = *w;
+  if (const auto& w = b.g_word(GGroup::PathMode))
+    s.path_mode = *w == 60 ? PathMode::ExactStop : *w == 64 ? PathMode::Continuous : PathMode::Smoothed;
+  if (const auto& w = b.g_word(GGroup::StopWindow)) s.fine_stop_window = *w == 601;
+  if (const auto& w = b.g_word(GGroup::RadiusComp))
+    s.radius_comp = *w == 40 ? RadiusComp::Off : *w == 41 ? RadiusComp::Left : RadiusComp::Right;
+  if (const auto& w = b.g_word(GGroup::CornerMode)) s.corner_arc = *w == 450;
+  if (b.acceleration) s.acceleration = *b.acceleration;
+  if (b.adis) s.adis_mm = *b.adis;
+  if (b.adispos) s.adispos_mm = *b.adispos;
+  if (b.message) s.message = *b.message;
 }
 
 void import_m_words(const Block& b, ModalState& s, Effect& effect) {
@@ -131,11 +141,25 @@ ModalState::Effect ModalState::apply(const Block& b, const DialectLimits& limits
     if (b.has_axis_words() || b.g_word(GGroup::Motion)) {
       return fail(line, b.non_modal.column, GcodeErrorKind::StateError, "G4 must be programmed in a block of its own");
     }
-    if (b.s) return fail(line, b.s.column, GcodeErrorKind::StateError, "G4 S (revolutions) is not supported: use G4 F<seconds>");
-    if (!b.f) return fail(line, b.non_modal.column, GcodeErrorKind::MissingValue, "G4 needs F<seconds>");
-    if (*b.f > limits.dwell_max_s) return fail(line, b.f.column, GcodeErrorKind::OutOfRange, "value out of range: dwell F" + format_decimal(*b.f, 3));
-    effect.dwell_s = *b.f;
+    if (b.s && b.f) return fail(line, b.s.column, GcodeErrorKind::StateError, "G4 with both F (seconds) and S (revolutions)");
+    if (!b.f && !b.s) return fail(line, b.non_modal.column, GcodeErrorKind::MissingValue, "G4 needs F<seconds> or S<revolutions>");
+    if (b.s) {
+      // G4 S: a dwell of that many revolutions of the running spindle (802D Programming, G4).
+      if (next.spindle == SpindleState::Off || next.spindle_rpm <= 0)
+        return fail(line, b.s.column, GcodeErrorKind::StateError, "G4 S (revolutions) with the spindle stopped");
+      effect.dwell_s = *b.s * 60 / next.spindle_rpm;
+    } else {
+      effect.dwell_s = *b.f;
+    }
+    if (effect.dwell_s > limits.dwell_max_s)
+      return fail(line, b.f ? b.f.column : b.s.column, GcodeErrorKind::OutOfRange,
+                  "value out of range: dwell of " + format_decimal(effect.dwell_s, 3) + " s");
   }
+  if (b.adis && *b.adis < 0) return fail(line, b.adis.column, GcodeErrorKind::OutOfRange, "value out of range: ADIS= below 0");
+  if (b.adispos && *b.adispos < 0)
+    return fail(line, b.adispos.column, GcodeErrorKind::OutOfRange, "value out of range: ADISPOS= below 0");
+  const auto& comp = b.g_word(GGroup::RadiusComp);
+  effect.compensation = comp && *comp != 40;
   const bool machine_frame = b.non_modal && (*b.non_modal == NonModal::MachineCoords || *b.non_modal == NonModal::Supa);
   if (machine_frame && b.has_axis_words() && next.work_offset != 500) {
     return fail(line, b.non_modal.column, GcodeErrorKind::StateError,
@@ -178,6 +202,7 @@ ModalState::Effect ModalState::apply(const Block& b, const DialectLimits& limits
       effect.move = feed_to(to, next.feed_mm_per_min());
     }
     next.position_tip_mm = to;
+    effect.exact_stop = next.path_mode == PathMode::ExactStop || b.exact_stop_once;
   }
   // STEP 4: commit.
   *this = next;
@@ -193,6 +218,10 @@ std::string ModalState::modal_words() const {
   out += std::string(" ") + kUnits[static_cast<int>(units)];
   out += feed_mode == FeedMode::PerMinute ? " G94" : " G95";
   out += " G" + std::to_string(work_offset);
+  out += path_mode == PathMode::ExactStop ? " G60" : path_mode == PathMode::Continuous ? " G64" : " G641";
+  if (path_mode == PathMode::Smoothed) out += " ADIS=" + format_decimal(adis_mm, 3) + " ADISPOS=" + format_decimal(adispos_mm, 3);
+  if (!fine_stop_window) out += " G602";
+  out += acceleration == Acceleration::Soft ? " SOFT" : " BRISK";
   if (tool > 0) out += " T" + std::to_string(tool);
   if (offset > 0) out += " D" + std::to_string(offset);
   out += " S" + format_decimal(spindle_rpm, 1);

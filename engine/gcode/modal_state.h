@@ -22,6 +22,9 @@ enum class DistanceMode : std::uint8_t { Absolute /*G90*/, Incremental /*G91*/ }
 enum class UnitsMode : std::uint8_t { Inch /*G70*/, Metric /*G71*/, InchAll /*G700*/, MetricAll /*G710*/ };
 enum class FeedMode : std::uint8_t { PerMinute /*G94*/, PerRevolution /*G95*/ };
 enum class SpindleState : std::uint8_t { Off /*M5*/, Cw /*M3*/, Ccw /*M4*/ };
+// Group 10: how a block ends. The reset value is a machine datum; G60 is the usual one (and the simulator's).
+enum class PathMode : std::uint8_t { ExactStop /*G60*/, Continuous /*G64*/, Smoothed /*G641*/ };
+enum class RadiusComp : std::uint8_t { Off /*G40*/, Left /*G41*/, Right /*G42*/ };
 
 struct ModalState {
   MotionMode motion = MotionMode::Rapid;          // {G0,G1,G2,G3}, power-on G0
@@ -30,6 +33,14 @@ struct ModalState {
   UnitsMode units = UnitsMode::Metric;            // {G70,G71,G700,G710}
   FeedMode feed_mode = FeedMode::PerMinute;       // {G94,G95}
   int work_offset = 500;                          // {G500,G54,G55,G56,G57}
+  PathMode path_mode = PathMode::ExactStop;       // {G60,G64,G641}, group 10
+  double adis_mm = 0;                             // ADIS=: G641's smoothing distance for feed moves
+  double adispos_mm = 0;                          // ADISPOS=: the same for rapids
+  bool fine_stop_window = true;                   // G601 (fine) / G602 (coarse), group 12
+  Acceleration acceleration = Acceleration::Brisk;  // BRISK / SOFT, group 21
+  RadiusComp radius_comp = RadiusComp::Off;       // {G40,G41,G42}: recorded, the path is not compensated
+  bool corner_arc = true;                         // G450 (arc) / G451 (intersection), group 18
+  std::string message;                            // the last MSG("...") text; MSG() clears it
   double feed = 0;                    // F as programmed, in the unit of feed_mode (and G700: inch)
   double spindle_rpm = 0;             // S
   SpindleState spindle = SpindleState::Off;
@@ -51,12 +62,14 @@ struct ModalState {
     double dwell_s = 0;
     bool program_end = false;
     bool stop = false;
+    bool exact_stop = false;    // the block's move ends at standstill (G60 in force, or G9)
+    bool compensation = false;  // the block selects G41/G42, which the path ignores (readers say so)
     bool ok() const { return !error.has_value(); }
   };
   Effect apply(const Block& block, const DialectLimits& limits = {});
 
-  /// G words that re-establish this state in a fresh control: e.g. "G90 G17 G71 G94 G500 G1 F1500 S12000 M3
-  /// T1 D1" (the preamble a resume sends before the first resent block). Position is not included.
+  /// Words that re-establish this state in a fresh control: e.g. "G90 G17 G71 G94 G500 G64 SOFT T1 D1 S12000
+  /// M3 G1 F1500" (the preamble a resume sends before the first resent block). Position is not included.
   std::string modal_words() const;
 
   friend bool operator==(const ModalState&, const ModalState&) = default;

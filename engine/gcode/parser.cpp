@@ -25,6 +25,7 @@ class WordLexer {
       : text_(text), block_(block), limits_(limits) {}
 
   bool run() {
+    if (!block_start()) return false;
     while (skip_blanks()) {
       if (text_[pos_] == ';') {
         block_.comment = printable(text_.substr(pos_ + 1));
@@ -72,9 +73,76 @@ class WordLexer {
     return false;
   }
 
+  // "/" (block skip) and ":" (a main block number in place of N) stand only at the start of a block.
+  bool block_start() {
+    if (!skip_blanks()) return true;
+    if (text_[pos_] == '/') {
+      block_.skippable = true;
+      advance(1);
+      if (!skip_blanks()) return true;
+    }
+    if (text_[pos_] == ':') {
+      const std::size_t start = pos_;
+      advance(1);
+      if (!int_word(block_.n, ":", start, limits_.block_number_max)) return false;
+      block_.main_block = true;
+    }
+    return true;
+  }
+  // True when the text at pos_ spells `name` (case-insensitive) not followed by a letter or digit (unless
+  // the name ends in '=' or '('); moves past it.
+  bool keyword(std::string_view name) {
+    for (std::size_t k = 0; k < name.size(); ++k)
+      if (upper(peek(k)) != name[k]) return false;
+    const char last = name.back();
+    if (last != '=' && last != '(' && std::isalnum(static_cast<unsigned char>(peek(name.size()))) != 0) return false;
+    advance(name.size());
+    return true;
+  }
+  bool keyword_word() {
+    const std::size_t start = pos_;
+    if (keyword("ADISPOS=")) return real_word(block_.adispos, "ADISPOS=", start);
+    if (keyword("ADIS=")) return real_word(block_.adis, "ADIS=", start);
+    if (keyword("SOFT")) return acceleration(Acceleration::Soft, start);
+    if (keyword("BRISK")) return acceleration(Acceleration::Brisk, start);
+    if (keyword("MSG(")) return message(start);
+    return fail(start + 1, GcodeErrorKind::UnknownWord, "unknown word '" + token_at(start) + "'");
+  }
+  bool acceleration(Acceleration mode, std::size_t start) {
+    if (block_.acceleration) {
+      return fail(start + 1, GcodeErrorKind::ModalGroupConflict,
+                  *block_.acceleration == mode ? "repeated word " + token_at(start)
+                                               : std::string("SOFT and BRISK are in one modal group"));
+    }
+    block_.acceleration.value = mode;
+    block_.acceleration.column = start + 1;
+    return true;
+  }
+  // MSG("text") or MSG(): the text between double quotes, then ')'.
+  bool message(std::size_t start) {
+    if (block_.message) return fail(start + 1, GcodeErrorKind::RepeatedWord, "repeated word MSG");
+    std::string text;
+    if (peek() == '"') {
+      advance(1);
+      while (pos_ < text_.size() && text_[pos_] != '"') {
+        if (!is_control(text_[pos_])) text.push_back(text_[pos_]);
+        ++pos_;
+      }
+      if (pos_ >= text_.size()) return fail(start + 1, GcodeErrorKind::BadNumber, "MSG text has no closing '\"'");
+      ++pos_;
+    }
+    if (peek() != ')') return fail(start + 1, GcodeErrorKind::MissingValue, "MSG needs (\"text\") or ()");
+    advance(1);
+    block_.message = std::move(text);
+    return true;
+  }
+
   bool word() {
     const std::size_t start = pos_;
     const char letter = upper(text_[pos_]);
+    if (std::isalpha(static_cast<unsigned char>(letter)) != 0 && std::isalpha(static_cast<unsigned char>(peek(1))) != 0 &&
+        !(letter == 'C' && upper(peek(1)) == 'R') && !(letter == 'S' && upper(peek(1)) == 'U'))
+      return keyword_word();
     if (letter == 'C' && upper(peek(1)) == 'R' && peek(2) == '=') {
       advance(3);
       return real_word(block_.cr, "CR=", start);
@@ -189,6 +257,12 @@ class WordLexer {
     long code = 0;
     if (!unsigned_int("G", start, 9999, code)) return false;
     if (code == 4) return non_modal(NonModal::Dwell, "G4", start);
+    if (code == 9) {
+      if (block_.exact_stop_once) return fail(start + 1, GcodeErrorKind::RepeatedWord, "repeated word G9");
+      block_.exact_stop_once.value = true;
+      block_.exact_stop_once.column = start + 1;
+      return true;
+    }
     if (code == 53) return non_modal(NonModal::MachineCoords, "G53", start);
     GGroup group;
     switch (code) {
@@ -198,6 +272,10 @@ class WordLexer {
       case 70: case 71: case 700: case 710: group = GGroup::Units; break;
       case 94: case 95: group = GGroup::FeedMode; break;
       case 500: case 54: case 55: case 56: case 57: group = GGroup::WorkOffset; break;
+      case 60: case 64: case 641: group = GGroup::PathMode; break;
+      case 601: case 602: group = GGroup::StopWindow; break;
+      case 40: case 41: case 42: group = GGroup::RadiusComp; break;
+      case 450: case 451: group = GGroup::CornerMode; break;
       default:
         return fail(start + 1, GcodeErrorKind::UnknownWord, "unknown word 'G" + std::to_string(code) + "'");
     }

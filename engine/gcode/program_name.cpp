@@ -19,6 +19,10 @@ std::string program_name_problem(std::string_view name, std::size_t max_chars) {
            " characters: at most " + std::to_string(max_chars) + " are allowed";
   }
   for (std::size_t i = 0; i < name.size(); ++i) {
+    if (i < 2 && std::isalpha(static_cast<unsigned char>(name[i])) == 0 && name_char(name[i])) {
+      return "program name '" + std::string(name) + "' has '" + std::string(1, name[i]) + "' at position " +
+             std::to_string(i + 1) + ": the first two characters must be letters";
+    }
     if (!name_char(name[i])) {
       const auto u = static_cast<unsigned char>(name[i]);
       const std::string shown = (u >= 0x20 && u < 0x7F) ? std::string(1, name[i]) : "byte " + std::to_string(u);
@@ -36,8 +40,10 @@ std::string program_name_from_stem(std::string_view stem, std::size_t max_chars)
     name += name_char(c) ? static_cast<char>(std::toupper(u)) : '_';
   }
   if (name.empty()) name = "PROGRAM";
-  if (std::isdigit(static_cast<unsigned char>(name[0])) != 0) name = "P" + name;
-  if (max_chars == 0) max_chars = 1;
+  // The first two characters must be letters: "3D_PART" -> "PR3D_PART", "A1" -> "PRA1".
+  const auto letter = [&](std::size_t i) { return i < name.size() && std::isalpha(static_cast<unsigned char>(name[i])) != 0; };
+  if (!letter(0) || !letter(1)) name = "PR" + name;
+  if (max_chars < 2) max_chars = 2;
   if (name.size() > max_chars) name.resize(max_chars);
   return name;
 }

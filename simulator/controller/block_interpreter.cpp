@@ -1,5 +1,7 @@
 #include "simulator/controller/block_interpreter.h"
 
+#include <spdlog/spdlog.h>
+
 #include "engine/gcode/parser.h"
 
 namespace simulator {
@@ -21,7 +23,13 @@ BlockOutcome BlockInterpreter::interpret(std::string_view line, std::size_t line
     out.error = effect.error->message();
     return out;
   }
+  if (effect.compensation && !compensation_told_) {
+    compensation_told_ = true;
+    spdlog::warn("line {}: tool radius compensation (G41/G42) is not modelled: the programmed path is executed",
+                 line_number);
+  }
   out.move = effect.move;
+  out.exact_stop = effect.exact_stop;
   out.dwell_s = effect.dwell_s;
   out.program_end = effect.program_end;
   return out;
@@ -35,6 +43,7 @@ void BlockInterpreter::reset_keep_position() {
   const engine::Vec3 tip = state_.position_tip_mm;
   state_ = engine::ModalState{};
   state_.position_tip_mm = tip;
+  compensation_told_ = false;
 }
 
 }  // namespace simulator

@@ -19,6 +19,7 @@ struct BlockOutcome {
   std::optional<engine::Move> move;  // when the block moves the tool (absolute tip, mm)
   double dwell_s = 0;                // G4
   bool program_end = false;          // M2 / M30
+  bool exact_stop = false;           // the move ends at standstill (G60 in force, or G9)
   std::optional<long> n_number;      // the block's N word
 };
 
@@ -41,6 +42,7 @@ class BlockInterpreter {
  private:
   engine::DialectLimits limits_;
   engine::ModalState state_;
+  bool compensation_told_ = false;  // the G41/G42 warning is logged once a program
 };
 
 }  // namespace simulator

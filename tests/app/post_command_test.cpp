@@ -33,7 +33,7 @@ TEST(PostCommand, CheckPrintsEveryErrorWithLineAndColumn) {
 TEST(PostCommand, CheckAcceptsAValidProgram) {
   const auto r = run_command(spiraldnc_binary() + " post --check " + kGolden);
   EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
-  EXPECT_NE(r.out.find(": ok: 22 lines, 16 blocks"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find(": ok: 23 lines, 17 blocks"), std::string::npos) << r.out;
 }
 
 TEST(PostCommand, RepostWithOtherSettingsKeepsTheMoves) {

@@ -38,7 +38,10 @@ std::string rejection(Load load, const std::string& text) {
 
 TEST(Profiles, BundledMachineProfileLoads) {
   const auto m = default_machine_profile();
-  EXPECT_EQ(m.program_name_max_chars, 24u);
+  EXPECT_EQ(m.program_name_max_chars, 16u);  // 802D Programming and Operating, 08/2005
+  EXPECT_EQ(m.block_length_max_chars, 200u);
+  EXPECT_EQ(m.buffer_size_bytes, 30720u);     // the family's largest documented (828D): safe for resume
+  EXPECT_EQ(m.path_mode, "G64");
   EXPECT_EQ(m.xoff_free_below_bytes, 120u);
   EXPECT_GT(m.x.max_mm, m.x.min_mm);
   EXPECT_EQ(m.tool, "ball-r4");

@@ -11,6 +11,7 @@
 
 #include "dnc/journal/journal_reader.h"
 #include "dnc/support/test_programs.h"
+#include "support/profile_files.h"
 #include "support/pty_sim.h"
 #include "support/temp_dir.h"
 
@@ -37,9 +38,18 @@ std::vector<Row> read_trace(const std::string& path) {
   return rows;
 }
 
-std::vector<std::string> sim_args(const std::string& trace, const std::string& fault = "") {
+// The bundled machine profile with a reload buffer of `buffer_bytes` (a control whose buffer its owner set),
+// so a short program is several buffers long and resumes restart inside it.
+std::string machine_profile_with_buffer(const test_support::TempDir& dir, std::size_t buffer_bytes) {
+  return test_support::bundled_profile_with(dir, "machines/siemens-802d.toml",
+                                            {{"size_bytes", std::to_string(buffer_bytes)}}, "machine.toml");
+}
+
+std::vector<std::string> sim_args(const std::string& trace, const std::string& fault = "",
+                                  const std::string& profile = "") {
   std::vector<std::string> args{"--once", "--baud", "115200", "--speed", "400", "--trace", trace};
   if (!fault.empty()) args.insert(args.end(), {"--fault", fault});
+  if (!profile.empty()) args.insert(args.end(), {"--profile", profile});
   return args;
 }
 
@@ -50,10 +60,10 @@ const std::string& bin() {
 
 // Runs the first send with the line dropped after `drop_at` bytes; returns the last executed line.
 std::size_t stream_and_drop(const std::string& program, const std::string& journal, std::size_t drop_at,
-                            const std::string& trace) {
-  SimProcess sim(sim_args(trace, "drop-at-byte=" + std::to_string(drop_at)));
+                            const std::string& trace, const std::string& profile = "") {
+  SimProcess sim(sim_args(trace, "drop-at-byte=" + std::to_string(drop_at), profile));
   const auto r = run_command(bin() + " stream " + program + " --journal " + journal + " --port " + sim.port() +
-                             " --baud 115200 --progress none");
+                             " --baud 115200 --progress none" + (profile.empty() ? "" : " --profile " + profile));
   EXPECT_EQ(r.exit_code, 1) << r.err;
   EXPECT_NE(r.err.find("resume with: spiraldnc resume --journal"), std::string::npos) << r.err;
   std::this_thread::sleep_for(std::chrono::milliseconds(300));  // let the control run its buffer dry
@@ -98,13 +108,14 @@ void expect_resumed_run_matches(const std::vector<Row>& reference, const std::ve
 
 TEST(ResumeAgainstSim, LineDroppedAt20SeededPositionsAndResumedEachTime) {
   test_support::TempDir dir;
-  const std::string text = dnc_test::finishing_program(520, 20);  // ~12 KB: 3x the control's 4 KB buffer
+  const std::string text = dnc_test::finishing_program(520, 20);  // ~12 KB: 3x this control's 4 KB buffer
   const std::string program = dir.write("PART.MPF", text).string();
+  const std::string profile = machine_profile_with_buffer(dir, 4096);
   const std::string reference_trace = (dir.path() / "reference.csv").string();
   {
-    SimProcess sim(sim_args(reference_trace));
+    SimProcess sim(sim_args(reference_trace, "", profile));
     const auto r = run_command(bin() + " stream " + program + " --journal " + (dir.path() / "ref.journal").string() +
-                               " --port " + sim.port() + " --baud 115200 --progress none");
+                               " --port " + sim.port() + " --baud 115200 --progress none --profile " + profile);
     ASSERT_EQ(r.exit_code, 0) << r.err;
     ASSERT_EQ(sim.wait(20), 0) << sim.stderr_text();
   }
@@ -120,10 +131,11 @@ TEST(ResumeAgainstSim, LineDroppedAt20SeededPositionsAndResumedEachTime) {
     const std::string journal = (dir.path() / ("job" + std::to_string(seed) + ".journal")).string();
     const std::string trace1 = (dir.path() / ("t1-" + std::to_string(seed) + ".csv")).string();
     const std::string trace2 = (dir.path() / ("t2-" + std::to_string(seed) + ".csv")).string();
-    const std::size_t last_executed = stream_and_drop(program, journal, drop_at, trace1);
+    const std::size_t last_executed = stream_and_drop(program, journal, drop_at, trace1, profile);
     {
-      SimProcess sim(sim_args(trace2));
-      const auto r = run_command(bin() + " resume --journal " + journal + " --port " + sim.port() + " --progress none");
+      SimProcess sim(sim_args(trace2, "", profile));
+      const auto r = run_command(bin() + " resume --journal " + journal + " --port " + sim.port() +
+                                 " --progress none --profile " + profile);
       ASSERT_EQ(r.exit_code, 0) << "drop at byte " << drop_at << ": " << r.err;
       ASSERT_EQ(sim.wait(20), 0) << sim.stderr_text();
     }
@@ -137,6 +149,39 @@ TEST(ResumeAgainstSim, LineDroppedAt20SeededPositionsAndResumedEachTime) {
     if (restart > 10) ++mid_program;
   }
   EXPECT_GE(mid_program, 10);
+}
+
+// The bundled profile assumes the family's largest reload buffer (30 KB): a line dropped 40 KB into a program
+// restarts at least that far back, so no block the control held but never ran is skipped.
+TEST(ResumeAgainstSim, WithTheDefaultBufferNoBlockIsSkipped) {
+  test_support::TempDir dir;
+  const std::string text = dnc_test::finishing_program(2200, 20);
+  ASSERT_GT(text.size(), 45000u);
+  const std::string program = dir.write("PART.MPF", text).string();
+  const std::string journal = (dir.path() / "job.journal").string();
+  const std::string trace1 = (dir.path() / "t1.csv").string(), trace2 = (dir.path() / "t2.csv").string();
+  const std::size_t last_executed = stream_and_drop(program, journal, 40000, trace1);
+  {
+    SimProcess sim(sim_args(trace2));
+    const auto r = run_command(bin() + " resume --journal " + journal + " --port " + sim.port() + " --progress none");
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    ASSERT_EQ(sim.wait(30), 0) << sim.stderr_text();
+  }
+  const JournalState state = read_journal(journal);
+  EXPECT_TRUE(state.completed());
+  const std::size_t restart = state.segment.restart_block;
+  EXPECT_LE(restart, last_executed + 1);
+  EXPECT_GT(restart, 10u);  // still inside the program, not from its start
+  // The resumed job ran every line from the restart on, as an uninterrupted run does.
+  const std::string reference_trace = (dir.path() / "reference.csv").string();
+  {
+    SimProcess sim(sim_args(reference_trace));
+    const auto r = run_command(bin() + " stream " + program + " --journal " + (dir.path() / "ref.journal").string() +
+                               " --port " + sim.port() + " --baud 115200 --progress none");
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    ASSERT_EQ(sim.wait(30), 0) << sim.stderr_text();
+  }
+  expect_resumed_run_matches(read_trace(reference_trace), read_trace(trace2), restart, 10.0, 300.0);
 }
 
 TEST(ResumeAgainstSim, AResumedJobCanBeResumedAgain) {

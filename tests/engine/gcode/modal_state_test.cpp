@@ -125,12 +125,20 @@ TEST(ModalState, ModalWordsReestablishTheState) {
   ASSERT_TRUE(run(s, "G90 G17 G71 G94 T2 D1 S9000 M3").ok());
   ASSERT_TRUE(run(s, "G1 X1 Y2 Z3 F1234.5").ok());
   const std::string words = s.modal_words();
-  EXPECT_EQ(words, "G90 G17 G71 G94 G500 T2 D1 S9000 M3 G1 F1234.5");
+  EXPECT_EQ(words, "G90 G17 G71 G94 G500 G60 BRISK T2 D1 S9000 M3 G1 F1234.5");
   ModalState fresh;
   fresh.position_tip_mm = s.position_tip_mm;
   ASSERT_TRUE(run(fresh, words).ok());
   fresh.last_block_number = s.last_block_number;
   EXPECT_EQ(fresh, s);
+  // Continuous path with smoothing, a coarse stop window and SOFT are restored too (resume's preamble).
+  ASSERT_TRUE(run(s, "G641 ADIS=0.05 ADISPOS=0.5 G602 SOFT").ok());
+  EXPECT_EQ(s.modal_words(), "G90 G17 G71 G94 G500 G641 ADIS=.05 ADISPOS=.5 G602 SOFT T2 D1 S9000 M3 G1 F1234.5");
+  ModalState again;
+  again.position_tip_mm = s.position_tip_mm;
+  ASSERT_TRUE(run(again, s.modal_words()).ok());
+  again.last_block_number = s.last_block_number;
+  EXPECT_EQ(again, s);
 }
 
 }  // namespace

@@ -128,7 +128,9 @@ TEST(ParserErrors, BadHeader) {
   expect_error("%_N_PART-1_MPF", GcodeErrorKind::BadHeader, 5, "'-'");
   expect_error("%PART", GcodeErrorKind::BadHeader, 1, "expected %_N_NAME_MPF");
   expect_error("%_N_PART_TXT", GcodeErrorKind::BadHeader, 9, "_MPF or _SPF");
-  expect_error("%_N_ABCDEFGHIJKLMNOPQRSTUVWXY_MPF", GcodeErrorKind::BadHeader, 5, "at most 24");
+  // 802D Programming and Operating (08/2005), program names: at most 16 characters, the first two letters.
+  expect_error("%_N_ABCDEFGHIJKLMNOPQ_MPF", GcodeErrorKind::BadHeader, 5, "at most 16");
+  expect_error("%_N_P1ART_MPF", GcodeErrorKind::BadHeader, 5, "first two characters must be letters");
   expect_error(";$PATH=MPF_DIR", GcodeErrorKind::BadHeader, 8, "/_N_");
 }
 

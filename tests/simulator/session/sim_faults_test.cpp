@@ -164,7 +164,7 @@ TEST(SimHmi, ControlSocketLinkStartXonAndSigtermWriteTheReport) {
   }
   const auto state = nlohmann::json::parse(reply);
   EXPECT_EQ(state["state"], "idle");
-  EXPECT_EQ(state["buffer"]["capacity_bytes"], 4096);
+  EXPECT_EQ(state["buffer"]["capacity_bytes"], 30720);  // the bundled profile's
   EXPECT_NE(ask(str(sock), "launch missiles").find("\"error\""), std::string::npos);
   sim.send_signal(SIGTERM);
   EXPECT_EQ(sim.wait(5), 0);

@@ -12,6 +12,7 @@
 
 #include "engine/gcode/program_reader.h"
 #include "engine/geometry/vec3.h"
+#include "support/profile_files.h"
 #include "support/pty_sim.h"
 #include "support/temp_dir.h"
 
@@ -23,31 +24,20 @@ struct TraceRow {
   double feed = 0;
 };
 
-namespace detail {
-
-inline void replace_value(std::string& toml, const std::string& key, const std::string& value) {
-  const auto at = toml.find("\n" + key + " = ");
-  ASSERT_NE(at, std::string::npos) << key;
-  const auto end = toml.find('\n', at + 1);
-  toml.replace(at + 1, end - at - 1, key + " = " + value);
-}
-
-}  // namespace detail
 
 inline std::string machine_profile(const test_support::TempDir& dir, std::size_t size_bytes, std::size_t xoff_below,
-                            std::size_t xon_above, double data_timeout_s) {
-  std::string toml = test_support::slurp(std::string(SPIRALDNC_SOURCE_DIR) + "/config/machines/siemens-802d.toml");
-  detail::replace_value(toml, "size_bytes", std::to_string(size_bytes));
-  detail::replace_value(toml, "xoff_free_below_bytes", std::to_string(xoff_below));
-  detail::replace_value(toml, "xon_free_above_bytes", std::to_string(xon_above));
-  detail::replace_value(toml, "data_timeout_s", std::to_string(data_timeout_s));
-  return dir.write("machine.toml", toml).string();
+                                   std::size_t xon_above, double data_timeout_s) {
+  return test_support::bundled_profile_with(dir, "machines/siemens-802d.toml",
+                                            {{"size_bytes", std::to_string(size_bytes)},
+                                             {"xoff_free_below_bytes", std::to_string(xoff_below)},
+                                             {"xon_free_above_bytes", std::to_string(xon_above)},
+                                             {"data_timeout_s", std::to_string(data_timeout_s)}},
+                                            "machine.toml");
 }
 
 inline std::string port_profile(const test_support::TempDir& dir, bool start_with_xon) {
-  std::string toml = test_support::slurp(std::string(SPIRALDNC_SOURCE_DIR) + "/config/ports/802d-default.toml");
-  detail::replace_value(toml, "start_with_xon", start_with_xon ? "true" : "false");
-  return dir.write("port.toml", toml).string();
+  return test_support::bundled_profile_with(dir, "ports/802d-default.toml",
+                                            {{"start_with_xon", start_with_xon ? "true" : "false"}}, "port.toml");
 }
 
 inline nlohmann::json read_report(const std::string& path) {
