@@ -37,6 +37,7 @@ std::vector<std::string> reentry_preamble(const ReentryInput& input, const commo
   std::vector<std::string> lines = input.header_lines;
   if (!machine.safe_start_block.empty()) lines.push_back(machine.safe_start_block);
   lines.push_back(modal_line_without_motion(s));
+  for (std::string& r : s.r_parameter_blocks(machine.block_length_max_chars)) lines.push_back(std::move(r));
   lines.push_back("G90 G71 G94 G0 Z" + engine::format_decimal(machine.safe_z_mm, d));
   if (input.position_known) {
     lines.push_back("G0 X" + engine::format_decimal(p.x, d) + " Y" + engine::format_decimal(p.y, d));

@@ -3,7 +3,8 @@
 //   1. the program's header lines (%_N_NAME_MPF, ;$PATH=...), as the original program has them
 //   2. the machine's safe start block (MachineProfile::safe_start_block, e.g. "G90 G17 G71 G94")
 //   3. the modal state in force at the restart line: G90/G91, plane, units, feed mode, work offset, T D,
-//      S and M3/M4/M5, coolant, F (engine::ModalState::modal_words() without its motion word)
+//      S and M3/M4/M5, coolant, F (engine::ModalState::modal_words() without its motion word), group 10
+//      (G60/G64/G641 ADIS=) and 21 (SOFT/BRISK), then the R parameters not 0 (R1=5 R2=.25 ...)
 //   4. G90 G71 G94 G0 Z<safe>                   retract FIRST: nothing moves in X/Y below the safe height
 //   5. G0 X<x> Y<y>                             above the re-entry point (the restart line's start point)
 //   6. G1 Z<z> F<plunge>                        plunge at the plunge feed

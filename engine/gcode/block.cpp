@@ -13,7 +13,34 @@ bool Block::has_words() const {
     if (w) return true;
   }
   return n || non_modal || x || y || z || i || j || k || cr || f || s || t || d || adis || adispos || acceleration ||
-         exact_stop_once || message;
+         exact_stop_once || message || !r_assignments.empty() || !expressions.empty();
+}
+
+bool Block::has_expression(RealAddress address) const {
+  for (const auto& [a, w] : expressions)
+    if (a == address) return true;
+  return false;
+}
+
+bool Block::has_axis_words() const {
+  return x || y || z || has_expression(RealAddress::X) || has_expression(RealAddress::Y) ||
+         has_expression(RealAddress::Z);
+}
+
+Word<double>& Block::real_word(RealAddress address) {
+  switch (address) {
+    case RealAddress::X: return x;
+    case RealAddress::Y: return y;
+    case RealAddress::Z: return z;
+    case RealAddress::I: return i;
+    case RealAddress::J: return j;
+    case RealAddress::K: return k;
+    case RealAddress::CR: return cr;
+    case RealAddress::F: return f;
+    case RealAddress::S: return s;
+    case RealAddress::ADIS: return adis;
+    default: return adispos;
+  }
 }
 
 long resume_index_of_comment(const std::string& comment) {

@@ -6,6 +6,8 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace engine {
 
@@ -48,6 +50,23 @@ struct Word {
   const T& operator*() const { return *value; }
 };
 
+// An address given by an R-parameter expression ("X=R1+2"): the text, evaluated by ModalState::apply with
+// the R values in force (r_expression.h). Until then the word has no value.
+struct ExpressionWord {
+  std::string expression;
+  std::size_t column = 0;
+};
+
+// "R<index>=<expression>": assigned in the order written, each seeing the ones before it.
+struct RAssignment {
+  std::size_t index = 0;
+  std::string expression;
+  std::size_t column = 0;
+};
+
+// The real-valued addresses a block may give by expression.
+enum class RealAddress : std::uint8_t { X, Y, Z, I, J, K, CR, F, S, ADIS, ADISPOS };
+
 struct Block {
   BlockKind kind = BlockKind::Normal;
   std::size_t line_number = 0;         // 1-based line in the program
@@ -69,6 +88,8 @@ struct Block {
   std::optional<std::string> message;  // MSG("text") shows text on the control; MSG() (empty) clears it
   bool skippable = false;              // "/" before the block: left out when the operator's block skip is on
   bool main_block = false;             // ":" instead of N: a main block number (value in n)
+  std::vector<RAssignment> r_assignments;  // R1=5 R2=R1*2
+  std::vector<std::pair<RealAddress, ExpressionWord>> expressions;  // addresses given as X=R1 (no value yet)
   std::string comment;                 // text after ';' (without it); for a Path line the whole line
   std::string program_name;            // Header lines: NAME of %_N_NAME_MPF
   std::string program_suffix;          // Header lines: "MPF" or "SPF"
@@ -76,8 +97,12 @@ struct Block {
 
   /// True when the block has any G/M/axis/technology word (not only a comment, header or nothing).
   bool has_words() const;
-  /// True when X, Y or Z is programmed.
-  bool has_axis_words() const { return x || y || z; }
+  /// True when X, Y or Z is programmed (as a number or an expression).
+  bool has_axis_words() const;
+  /// True when `address` is given by an expression.
+  bool has_expression(RealAddress address) const;
+  /// The word of a real address (X .. ADISPOS=).
+  Word<double>& real_word(RealAddress address);
   Word<int>& g_word(GGroup group) { return g[static_cast<std::size_t>(group)]; }
   const Word<int>& g_word(GGroup group) const { return g[static_cast<std::size_t>(group)]; }
   Word<int>& m_word(MGroup group) { return m[static_cast<std::size_t>(group)]; }

@@ -109,6 +109,43 @@ Effect arc_move(const Block& b, const ModalState& s, const Vec3& from, const Vec
   return e;
 }
 
+// STEP 2 for R parameters: the block's assignments in the order written (each sees those before it), then
+// the addresses given by expressions, into a copy of the block with plain values. Ranges as the parser's.
+std::optional<GcodeError> evaluate_r_words(const Block& b, ModalState& s, Block& resolved, const DialectLimits& limits) {
+  std::string why;
+  for (const RAssignment& a : b.r_assignments) {
+    const auto v = evaluate_r_expression(a.expression, s.r, &why);
+    if (!v) {
+      std::string reason(1, 'R');
+      reason += std::to_string(a.index);
+      reason += '=';
+      reason += a.expression;
+      reason += ": ";
+      reason += why;
+      return GcodeError{b.line_number, a.column, GcodeErrorKind::StateError, reason};
+    }
+    s.r[a.index] = *v;
+  }
+  if (b.expressions.empty()) return std::nullopt;
+  resolved = b;
+  resolved.expressions.clear();
+  for (const auto& [address, word] : b.expressions) {
+    const auto v = evaluate_r_expression(word.expression, s.r, &why);
+    if (!v) return GcodeError{b.line_number, word.column, GcodeErrorKind::StateError, word.expression + ": " + why};
+    const bool feed_like = address == RealAddress::F, speed = address == RealAddress::S;
+    const bool in_range = feed_like ? (*v >= 0 && *v <= std::max(limits.feed_max, limits.dwell_max_s))
+                          : speed   ? (*v >= 0 && *v <= limits.spindle_max_rpm)
+                                    : std::fabs(*v) <= limits.coordinate_max_abs_mm;
+    if (!in_range)
+      return GcodeError{b.line_number, word.column, GcodeErrorKind::OutOfRange,
+                        "value out of range: " + word.expression + " = " + format_decimal(*v, 4)};
+    Word<double>& w = resolved.real_word(address);
+    w.value = *v;
+    w.column = word.column;
+  }
+  return std::nullopt;
+}
+
 }  // namespace
 
 double ModalState::feed_mm_per_min() const {
@@ -117,13 +154,19 @@ double ModalState::feed_mm_per_min() const {
   return feed * unit * spindle_rpm;
 }
 
-ModalState::Effect ModalState::apply(const Block& b, const DialectLimits& limits) {
-  if (!b.has_words()) return {};
-  const std::size_t line = b.line_number;
+ModalState::Effect ModalState::apply(const Block& block, const DialectLimits& limits) {
+  if (!block.has_words()) return {};
+  const std::size_t line = block.line_number;
   if (program_ended) return fail(line, 1, GcodeErrorKind::StateError, "block after the end of the program (M2/M30)");
-  // STEP 1: work on a copy; STEP 2: import the words.
+  // STEP 1: work on a copy; STEP 2: R parameters, then the words.
   ModalState next = *this;
   Effect effect;
+  Block resolved;
+  if (auto error = evaluate_r_words(block, next, resolved, limits)) {
+    effect.error = std::move(error);
+    return effect;
+  }
+  const Block& b = block.expressions.empty() ? block : resolved;
   import_g_words(b, next);
   import_m_words(b, next, effect);
   const bool dwell = b.non_modal && *b.non_modal == NonModal::Dwell;
@@ -207,6 +250,24 @@ ModalState::Effect ModalState::apply(const Block& b, const DialectLimits& limits
   // STEP 4: commit.
   *this = next;
   return effect;
+}
+
+std::vector<std::string> ModalState::r_parameter_blocks(std::size_t max_chars) const {
+  std::vector<std::string> blocks;
+  std::string block;
+  for (std::size_t i = 0; i < r.size(); ++i) {
+    if (r[i] == 0) continue;
+    // Nine decimals: the assignment restores the value the program computed, not a rounding of it.
+    std::string word(1, 'R');
+    word += std::to_string(i);
+    word += '=';
+    word += format_decimal(r[i], 9);
+    if (!block.empty() && block.size() + 1 + word.size() > max_chars) blocks.push_back(std::move(block)), block.clear();
+    if (!block.empty()) block += ' ';
+    block += word;
+  }
+  if (!block.empty()) blocks.push_back(std::move(block));
+  return blocks;
 }
 
 std::string ModalState::modal_words() const {

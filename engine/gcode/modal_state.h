@@ -7,10 +7,12 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "engine/gcode/block.h"
 #include "engine/gcode/dialect.h"
 #include "engine/gcode/gcode_error.h"
+#include "engine/gcode/r_expression.h"
 #include "engine/toolpath/move.h"
 
 namespace engine {
@@ -41,6 +43,7 @@ struct ModalState {
   RadiusComp radius_comp = RadiusComp::Off;       // {G40,G41,G42}: recorded, the path is not compensated
   bool corner_arc = true;                         // G450 (arc) / G451 (intersection), group 18
   std::string message;                            // the last MSG("...") text; MSG() clears it
+  RParameters r{};                                // R0..R299 (the control keeps them through a reset)
   double feed = 0;                    // F as programmed, in the unit of feed_mode (and G700: inch)
   double spindle_rpm = 0;             // S
   SpindleState spindle = SpindleState::Off;
@@ -71,6 +74,10 @@ struct ModalState {
   /// Words that re-establish this state in a fresh control: e.g. "G90 G17 G71 G94 G500 G64 SOFT T1 D1 S12000
   /// M3 G1 F1500" (the preamble a resume sends before the first resent block). Position is not included.
   std::string modal_words() const;
+
+  /// Blocks that set the R parameters in force ("R1=5 R7=-2.5", each within `max_chars`), none when all
+  /// are 0: a resume sends them with the modal words, so X=R1 after the restart means what it meant.
+  std::vector<std::string> r_parameter_blocks(std::size_t max_chars) const;
 
   friend bool operator==(const ModalState&, const ModalState&) = default;
 };

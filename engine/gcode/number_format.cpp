@@ -7,15 +7,15 @@
 namespace engine {
 
 double round_to_decimals(double value, int decimals) {
-  const double scale = std::pow(10.0, std::clamp(decimals, 0, 6));
+  const double scale = std::pow(10.0, std::clamp(decimals, 0, 9));
   return std::round(value * scale) / scale;
 }
 
 std::string format_decimal(double value, int decimals) {
-  decimals = std::clamp(decimals, 0, 6);
+  decimals = std::clamp(decimals, 0, 9);
   const double rounded = round_to_decimals(value, decimals);
   if (rounded == 0 || !std::isfinite(rounded)) return "0";
-  char buffer[400];  // %.6f of the largest double fits
+  char buffer[400];  // %.9f of the largest double fits
   const int n = std::snprintf(buffer, sizeof buffer, "%.*f", decimals, rounded);
   if (n <= 0 || n >= static_cast<int>(sizeof buffer)) return "0";
   std::string_view text(buffer, static_cast<std::size_t>(n));

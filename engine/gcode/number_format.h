@@ -7,7 +7,7 @@
 
 namespace engine {
 
-/// `value` rounded half away from zero to `decimals` (0..6) places, in the compact form above.
+/// `value` rounded half away from zero to `decimals` (0..9) places, in the compact form above.
 std::string format_decimal(double value, int decimals);
 
 /// `value` rounded to `decimals` places as a double (what a reader of format_decimal() gets back).

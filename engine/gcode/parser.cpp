@@ -6,6 +6,7 @@
 #include <string>
 
 #include "engine/gcode/header_lines.h"
+#include "engine/gcode/r_expression.h"
 
 namespace engine {
 namespace {
@@ -101,8 +102,8 @@ class WordLexer {
   }
   bool keyword_word() {
     const std::size_t start = pos_;
-    if (keyword("ADISPOS=")) return real_word(block_.adispos, "ADISPOS=", start);
-    if (keyword("ADIS=")) return real_word(block_.adis, "ADIS=", start);
+    if (keyword("ADISPOS=")) return real_word(RealAddress::ADISPOS, "ADISPOS=", start, true);
+    if (keyword("ADIS=")) return real_word(RealAddress::ADIS, "ADIS=", start, true);
     if (keyword("SOFT")) return acceleration(Acceleration::Soft, start);
     if (keyword("BRISK")) return acceleration(Acceleration::Brisk, start);
     if (keyword("MSG(")) return message(start);
@@ -145,27 +146,28 @@ class WordLexer {
       return keyword_word();
     if (letter == 'C' && upper(peek(1)) == 'R' && peek(2) == '=') {
       advance(3);
-      return real_word(block_.cr, "CR=", start);
+      return real_word(RealAddress::CR, "CR=", start, true);
     }
     if (letter == 'S' && upper(peek(1)) == 'U' && upper(peek(2)) == 'P' && upper(peek(3)) == 'A' &&
         !std::isalnum(static_cast<unsigned char>(peek(4)))) {
       advance(4);
       return non_modal(NonModal::Supa, "SUPA", start);
     }
+    if (letter == 'R' && is_digit(peek(1))) return r_assignment(start);
     const bool letter_ok = std::string_view("NGMXYZIJKFSTD").find(letter) != std::string_view::npos;
     if (!letter_ok || std::isalpha(static_cast<unsigned char>(peek(1))) != 0) {
       return fail(start + 1, GcodeErrorKind::UnknownWord, "unknown word '" + token_at(start) + "'");
     }
     advance(1);
     switch (letter) {
-      case 'X': return real_word(block_.x, "X", start);
-      case 'Y': return real_word(block_.y, "Y", start);
-      case 'Z': return real_word(block_.z, "Z", start);
-      case 'I': return real_word(block_.i, "I", start);
-      case 'J': return real_word(block_.j, "J", start);
-      case 'K': return real_word(block_.k, "K", start);
-      case 'F': return real_word(block_.f, "F", start);
-      case 'S': return real_word(block_.s, "S", start);
+      case 'X': return real_word(RealAddress::X, "X", start);
+      case 'Y': return real_word(RealAddress::Y, "Y", start);
+      case 'Z': return real_word(RealAddress::Z, "Z", start);
+      case 'I': return real_word(RealAddress::I, "I", start);
+      case 'J': return real_word(RealAddress::J, "J", start);
+      case 'K': return real_word(RealAddress::K, "K", start);
+      case 'F': return real_word(RealAddress::F, "F", start);
+      case 'S': return real_word(RealAddress::S, "S", start);
       case 'N': return int_word(block_.n, "N", start, limits_.block_number_max);
       case 'T': return int_word(block_.t, "T", start, limits_.tool_number_max);
       case 'D': return int_word(block_.d, "D", start, limits_.offset_number_max);
@@ -194,9 +196,16 @@ class WordLexer {
     }
     return s;
   }
-  bool real_word(Word<double>& w, const char* name, std::size_t start) {
-    if (w) return fail(start + 1, GcodeErrorKind::RepeatedWord, std::string("repeated word ") + name);
-    if (peek() == '=' && name[1] == '\0') advance(1);  // "X=10" is accepted as "X10"
+  // A number, or after "=" an R-parameter expression ("X=R1+2": kept for the modal state to evaluate).
+  bool real_word(RealAddress address, const char* name, std::size_t start, bool after_equals = false) {
+    Word<double>& w = block_.real_word(address);
+    if (w || block_.has_expression(address))
+      return fail(start + 1, GcodeErrorKind::RepeatedWord, std::string("repeated word ") + name);
+    if (!after_equals && peek() == '=') {  // "X=10" is read as "X10"
+      advance(1);
+      after_equals = true;
+    }
+    if (after_equals && !plain_number_follows()) return expression_word(address, name, start);
     const std::string s = number_text();
     if (s.empty() || s == "+" || s == "-") {
       return fail(start + 1, GcodeErrorKind::MissingValue, std::string("missing value after ") + name);
@@ -213,6 +222,44 @@ class WordLexer {
     }
     w.value = v;
     w.column = start + 1;
+    return true;
+  }
+  // True when the characters up to the next blank, ';' or end are a signed decimal number.
+  bool plain_number_follows() const {
+    std::size_t p = pos_;
+    if (p < text_.size() && (text_[p] == '+' || text_[p] == '-')) ++p;
+    const std::size_t digits = p;
+    while (p < text_.size() && (is_digit(text_[p]) || text_[p] == '.')) ++p;
+    return p > digits && (p >= text_.size() || text_[p] == ' ' || text_[p] == '\t' || text_[p] == ';' ||
+                          is_control(text_[p]) || std::isalpha(static_cast<unsigned char>(text_[p])) != 0);
+  }
+  bool expression_word(RealAddress address, const char* name, std::size_t start) {
+    if (pos_ >= text_.size() || text_[pos_] == ' ' || text_[pos_] == '\t' || text_[pos_] == ';')
+      return fail(start + 1, GcodeErrorKind::MissingValue, std::string("missing value after ") + name);
+    const RExpressionScan scan = parse_r_expression(text_, pos_);
+    if (!scan.error.empty())
+      return fail(scan.error_at + 1, GcodeErrorKind::BadNumber, std::string(name) + (name[1] ? "" : "=") + ": " + scan.error);
+    block_.expressions.push_back({address, ExpressionWord{std::string(text_.substr(pos_, scan.end - pos_)), start + 1}});
+    pos_ = scan.end;
+    return true;
+  }
+  // "R<n>=<expression>" (R0..R299).
+  bool r_assignment(std::size_t start) {
+    advance(1);
+    long index = 0;
+    if (!unsigned_int("R", start, 999999, index)) return false;
+    std::string name(1, 'R');
+    name += std::to_string(index);
+    if (index >= static_cast<long>(kRParameterCount))
+      return fail(start + 1, GcodeErrorKind::OutOfRange, name + " is beyond R299");
+    if (peek() != '=') return fail(start + 1, GcodeErrorKind::MissingValue, name + " needs =<value>");
+    advance(1);
+    const RExpressionScan scan = parse_r_expression(text_, pos_);
+    if (!scan.error.empty()) return fail(scan.error_at + 1, GcodeErrorKind::BadNumber, scan.error);
+    if (scan.end == pos_) return fail(start + 1, GcodeErrorKind::MissingValue, "missing value after " + name + "=");
+    block_.r_assignments.push_back(
+        {static_cast<std::size_t>(index), std::string(text_.substr(pos_, scan.end - pos_)), start + 1});
+    pos_ = scan.end;
     return true;
   }
   bool in_range(const char* name, double v) const {

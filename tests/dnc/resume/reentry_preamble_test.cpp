@@ -45,6 +45,30 @@ TEST(ReentryPreamble, RetractFirstThenXyThenPlungeThenProgramFeed) {
   EXPECT_NEAR(checker.state().position_tip_mm.z, -0.75, 1e-9);
 }
 
+// A program that moves by X=R1 after the restart needs the R values and the continuous-path mode it had.
+TEST(ReentryPreamble, RestoresRParametersAndThePathMode) {
+  const common::MachineProfile machine = common::default_machine_profile();
+  ReentryInput in;
+  in.state_before = cutting_state();
+  in.state_before.path_mode = engine::PathMode::Smoothed;
+  in.state_before.adis_mm = 0.02;
+  in.state_before.acceleration = engine::Acceleration::Soft;
+  in.state_before.r[1] = 2.5;
+  in.state_before.r[20] = -0.125;
+  const auto lines = reentry_preamble(in, machine);
+  ASSERT_GE(lines.size(), 3u);
+  EXPECT_NE(lines[1].find("G641 ADIS=.02"), std::string::npos) << lines[1];
+  EXPECT_NE(lines[1].find("SOFT"), std::string::npos) << lines[1];
+  EXPECT_EQ(lines[2], "R1=2.5 R20=-.125");
+  GcodeBlockChecker checker(machine, engine::ModalState{}, false);
+  for (std::size_t i = 0; i < lines.size(); ++i) EXPECT_FALSE(checker.check(lines[i], i + 1).error) << lines[i];
+  EXPECT_EQ(checker.state().r, in.state_before.r);
+  EXPECT_EQ(checker.state().path_mode, engine::PathMode::Smoothed);
+  EXPECT_FALSE(checker.check("G1 X=R1*2 Y=R20", lines.size() + 1).error);
+  EXPECT_DOUBLE_EQ(checker.state().position_tip_mm.x, 5);
+  EXPECT_DOUBLE_EQ(checker.state().position_tip_mm.y, -0.125);
+}
+
 TEST(ReentryPreamble, RestoresIncrementalRapidAndFeedPerRevolution) {
   ReentryInput in;
   in.state_before = cutting_state();

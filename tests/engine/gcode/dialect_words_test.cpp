@@ -122,6 +122,68 @@ TEST(DialectWords, DwellInSecondsOrSpindleRevolutions) {
   EXPECT_FALSE(run(s, "G4 F1 S1").ok());
 }
 
+TEST(DialectWords, RParametersAreAssignedInOrderAndGiveAddressesTheirValues) {
+  ModalState s;
+  ASSERT_TRUE(run(s, "R1=5 R2=R1*2+1 R3=SQRT(POT(3)+POT(4)) R4=-R1/4").ok());
+  EXPECT_DOUBLE_EQ(s.r[1], 5);
+  EXPECT_DOUBLE_EQ(s.r[2], 11);  // sees R1 assigned before it in the same block
+  EXPECT_DOUBLE_EQ(s.r[3], 5);
+  EXPECT_DOUBLE_EQ(s.r[4], -1.25);
+  ASSERT_TRUE(run(s, "R10=SIN(30)+COS(60)+ATAN2(1,1) R11=TRUNC(2.7)+ABS(-1) R12=( R1 + 1 )*2").ok());
+  EXPECT_NEAR(s.r[10], 46, 1e-12);  // degrees
+  EXPECT_DOUBLE_EQ(s.r[11], 3);
+  EXPECT_DOUBLE_EQ(s.r[12], 12);
+  auto e = run(s, "G1 X=R1 Y=-R2 Z=R3+10 F=R1*100");
+  ASSERT_TRUE(e.ok());
+  EXPECT_DOUBLE_EQ(e.move->end_tip_mm.x, 5);
+  EXPECT_DOUBLE_EQ(e.move->end_tip_mm.y, -11);
+  EXPECT_DOUBLE_EQ(e.move->end_tip_mm.z, 15);
+  EXPECT_DOUBLE_EQ(e.move->feed_mm_per_min, 500);
+  EXPECT_DOUBLE_EQ(run(s, "X10.5").move->end_tip_mm.x, 10.5);  // plain numbers as before
+  EXPECT_DOUBLE_EQ(run(s, "X=2.5").move->end_tip_mm.x, 2.5);
+}
+
+TEST(DialectWords, RParameterRefusalsNameTheWordAndTheReason) {
+  EXPECT_EQ(parse_fail("R300=1").kind, GcodeErrorKind::OutOfRange);          // R0..R299
+  EXPECT_EQ(parse_fail("R1 X1").kind, GcodeErrorKind::MissingValue);          // needs =
+  EXPECT_NE(parse_fail("R1=(2+3").reason.find("missing ')'"), std::string::npos);
+  EXPECT_NE(parse_fail("R1=FOO(2)").reason.find("unknown function 'FOO'"), std::string::npos);
+  const GcodeError bad = parse_fail("G1 X=R1+*2");
+  EXPECT_EQ(bad.kind, GcodeErrorKind::BadNumber);
+  EXPECT_EQ(bad.column, 9u);  // at the '*'
+  EXPECT_EQ(parse_fail("G1 X=").kind, GcodeErrorKind::MissingValue);
+  ModalState s;
+  const auto zero = run(s, "R1=0 R2=5/R1");
+  ASSERT_FALSE(zero.ok());
+  EXPECT_NE(zero.error->reason.find("division by zero"), std::string::npos);
+  EXPECT_EQ(zero.error->column, 6u);
+  EXPECT_DOUBLE_EQ(s.r[1], 0);  // a refused block changes nothing
+  ASSERT_TRUE(run(s, "R1=99999").ok());
+  const auto far = run(s, "G0 X=R1*2");
+  ASSERT_FALSE(far.ok());
+  EXPECT_EQ(far.error->kind, GcodeErrorKind::OutOfRange);
+  EXPECT_FALSE(run(s, "R2=SQRT(-1)").ok());
+}
+
+TEST(DialectWords, RParameterBlocksRestoreTheValues) {
+  ModalState s;
+  EXPECT_TRUE(s.r_parameter_blocks(200).empty());
+  ASSERT_TRUE(run(s, "R1=5 R7=-2.5 R299=1/3").ok());
+  const auto blocks = s.r_parameter_blocks(200);
+  ASSERT_EQ(blocks.size(), 1u);
+  EXPECT_EQ(blocks[0].rfind("R1=5 R7=-2.5 R299=.333333333", 0), 0u) << blocks[0];
+  for (std::size_t i = 0; i < 60; ++i) s.r[i] = 1000 + static_cast<double>(i);
+  const auto many = s.r_parameter_blocks(40);
+  EXPECT_GT(many.size(), 10u);
+  ModalState fresh;
+  for (const std::string& b : many) {
+    EXPECT_LE(b.size(), 40u);
+    ASSERT_TRUE(run(fresh, b).ok()) << b;
+  }
+  EXPECT_DOUBLE_EQ(fresh.r[59], 1059);
+  EXPECT_NEAR(fresh.r[299], 1.0 / 3, 1e-9);
+}
+
 TEST(DialectWords, AThirdPartyFinishingProgramReadsToItsEnd) {
   const char* program[] = {"%_N_FINISH_MPF",      ";$PATH=/_N_MPF_DIR", "N10 G90 G17 G71 G94 G40",
                            "N20 T1 D1",           "N30 M6",             "N40 S8000 M3 M8",
@@ -129,7 +191,7 @@ TEST(DialectWords, AThirdPartyFinishingProgramReadsToItsEnd) {
                            "N80 G1 Z0 F300",      "N90 X10 F1500",      "N100 G9 Y10",
                            "/N120 M0",            ":130 G641 ADIS=.02 X0", "N140 G4 S100",
                            "N150 G60 G0 Z50",     "N160 MSG()",         "N170 M9 M5",
-                           "N180 M30"};
+                           "N175 R1=2.5 R2=R1*4", "N176 G1 X=R2 Y=-R1 F=R1*200", "N180 M30"};
   ModalState s;
   std::size_t line = 0;
   for (const char* text : program) {
@@ -139,6 +201,8 @@ TEST(DialectWords, AThirdPartyFinishingProgramReadsToItsEnd) {
     ASSERT_TRUE(e.ok()) << text << ": " << e.error->message();
   }
   EXPECT_TRUE(s.program_ended);
+  EXPECT_DOUBLE_EQ(s.position_tip_mm.x, 10);
+  EXPECT_DOUBLE_EQ(s.position_tip_mm.y, -2.5);
   EXPECT_DOUBLE_EQ(s.position_tip_mm.z, 50);
   EXPECT_EQ(s.path_mode, PathMode::ExactStop);
   EXPECT_EQ(s.acceleration, Acceleration::Soft);
