@@ -2,6 +2,7 @@
 #include <iostream>
 
 #include "app/commands/command_table.h"
+#include "app/commands/stream_options.h"
 #include "app/jobs/stream_outcome.h"
 #include "common/error.h"
 #include "common/machine_profile.h"
@@ -19,8 +20,7 @@ struct ResumeOptions {
   std::optional<long> from_line;
   std::string machine = "siemens-802d";
   std::string port_profile = "802d-default";
-  std::string check = "strict";
-  std::string progress = "auto";
+  StreamCliOptions stream;  // --check, --progress (the line settings come from the journal)
 };
 
 int run(const ResumeOptions& o) {
@@ -32,8 +32,7 @@ int run(const ResumeOptions& o) {
   if (o.from_line) request.target = {dnc::OperatorTarget::By::Line, *o.from_line};
   request.machine = common::load_machine_profile(common::locate_profile(common::ProfileKind::Machine, o.machine));
   request.port = common::load_port_profile(common::locate_profile(common::ProfileKind::Port, o.port_profile));
-  request.check = dnc::parse_check_mode(o.check);
-  request.progress = parse_progress_style(o.progress);
+  apply_job_options(o.stream, request);
   const dnc::StreamOutcome outcome = dnc::run_resume(request);
   return report_stream_outcome(outcome);
 }
@@ -50,10 +49,7 @@ void add_resume_command(CLI::App& root, CommandTable& table) {
   sub->add_option("--profile", o->machine, "Machine profile NAME|PATH (buffer size, safe Z, plunge feed)");
   sub->add_option("--port-profile", o->port_profile, "Port profile NAME|PATH (framing, timeouts; line settings "
                                                      "come from the journal)");
-  sub->add_option("--check", o->check, "Check each block before sending: strict, warn, off")
-      ->check(CLI::IsMember({"strict", "warn", "off"}));
-  sub->add_option("--progress", o->progress, "Progress display: auto, bar, lines, none")
-      ->check(CLI::IsMember({"auto", "bar", "lines", "none"}));
+  add_stream_cli_options(*sub, o->stream, false, false);
   table.push_back({sub, [o]() { return run(*o); }});
 }
 

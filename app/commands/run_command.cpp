@@ -7,6 +7,7 @@
 #include <optional>
 
 #include "app/commands/command_table.h"
+#include "app/commands/stream_options.h"
 #include "app/jobs/stream_outcome.h"
 #include "app/jobs/plan_job.h"
 #include "common/error.h"
@@ -17,28 +18,23 @@ namespace {
 
 struct RunArgs {
   PlanJobArgs plan;
-  std::string device, journal, check = "strict";
-  std::optional<int> baud;
-  std::optional<std::string> handshake;
+  std::string device;
+  StreamCliOptions stream;
 };
 
 int run_job(RunArgs a) {
   if (a.plan.output.empty()) a.plan.output = std::filesystem::path(a.plan.mesh).stem().string() + ".mpf";
-  a.plan.baud = a.baud;  // the line-rate warning is judged at the rate the job streams at
+  a.plan.baud = a.stream.baud;  // the line-rate warning is judged at the rate the job streams at
   const PlanJobResult plan = run_plan_job(a.plan);
   std::cout << plan_summary_line(plan.summary) << "\n";
 
   dnc::StreamRequest request;
   request.program = a.plan.output;
   request.device = a.device;
-  request.port = plan.port;  // with --baud applied (run_plan_job checks it is a standard rate)
-  if (a.handshake)
-    request.port.handshake = *a.handshake == "rtscts" ? common::Handshake::RtsCts
-                             : *a.handshake == "none" ? common::Handshake::None
-                                                      : common::Handshake::XonXoff;
+  request.port = with_line_settings(plan.port, a.stream);  // plan checked --baud is a standard rate
   request.machine = plan.machine;
-  request.journal = a.journal;
-  request.check = dnc::parse_check_mode(a.check);
+  request.journal = a.stream.journal;
+  apply_job_options(a.stream, request);
   const dnc::StreamOutcome outcome = dnc::run_stream(request);
   return report_stream_outcome(outcome);
 }
@@ -54,12 +50,7 @@ void add_run_command(CLI::App& root, CommandTable& table) {
   c->add_option("--report", a->plan.report, "Plan report JSON to write");
   add_plan_options(*c, a->plan, false);
   c->get_option("--scallop")->required();
-  c->add_option("--journal", a->journal, "Journal file (default: PROGRAM.journal)");
-  c->add_option("--baud", a->baud, "Baud rate (overrides the port profile)");
-  c->add_option("--handshake", a->handshake, "xonxoff | rtscts | none (overrides the port profile)")
-      ->check(CLI::IsMember({"xonxoff", "rtscts", "none"}));
-  c->add_option("--check", a->check, "Check each block before sending: strict, warn, off")
-      ->check(CLI::IsMember({"strict", "warn", "off"}));
+  add_stream_cli_options(*c, a->stream, true, true);
   table.push_back({c, [a]() { return run_job(*a); }});
 }
 

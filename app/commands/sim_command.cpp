@@ -46,6 +46,10 @@ int run_sim(const SimArgs& a) {
   o.machine = common::load_machine_profile(common::locate_profile(common::ProfileKind::Machine, a.profile));
   o.port = common::load_port_profile(common::locate_profile(common::ProfileKind::Port, a.port_profile));
   o.baud = a.baud > 0 ? a.baud : o.port.baud;
+  // The 802D's V24 interface offers the standard rates up to 115200: any other is refused, as its dialog does.
+  if (!common::is_standard_baud(o.baud) || o.baud < 300 || o.baud > 115200)
+    throw common::InputError("--baud " + std::to_string(o.baud) +
+                             ": the 802D offers 300, 600, 1200, 2400, 4800, 9600, 19200, 38400, 57600 or 115200");
   if (!(a.speed > 0) || a.speed > 1e9)
     throw common::InputError("--speed " + std::to_string(a.speed) + ": must be in (0, 1e9]");
   o.speed = a.speed;
@@ -71,8 +75,8 @@ void add_sim_command(CLI::App& root, CommandTable& table) {
   sub->add_option("--profile", args->profile, "Machine profile NAME|PATH (travel, rapid, reload buffer)");
   sub->add_option("--port-profile", args->port_profile, "Port profile NAME|PATH (framing, XON/XOFF, EOT)");
   sub->add_option("--link", args->link, "Also make a symlink PATH to the pty slave (removed on exit)");
-  sub->add_option("--baud", args->baud, "Line rate for the wire model (default: the port profile's)")
-      ->check(CLI::Range(50, 100000000));
+  sub->add_option("--baud", args->baud,
+                  "Line rate of the wire model, a rate the 802D offers: 300 .. 115200 (default: the port profile's)");
   sub->add_option("--speed", args->speed, "Run execution K times faster than real time");
   sub->add_option("--mode", args->mode, "execute (Execute from external) or receive (program input)")
       ->check(CLI::IsMember({"execute", "receive"}));

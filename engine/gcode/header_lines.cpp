@@ -16,7 +16,8 @@ GcodeError make_error(std::size_t line, std::size_t column, GcodeErrorKind kind,
 
 }  // namespace
 
-// "%_N_NAME_MPF" (or _SPF) in column 1.
+// "%_N_NAME_MPF" (or _SPF) in column 1, or the short forms "%NAME_MPF" and "%MPF123" (840D HMI Advanced
+// 03/04, punched-tape format: read as well as the long one).
 ParseResult parse_header_line(std::string_view text, Block block, const DialectLimits& limits) {
   const std::size_t line = block.line_number;
   std::string clean;
@@ -24,17 +25,28 @@ ParseResult parse_header_line(std::string_view text, Block block, const DialectL
     if (!is_control(c)) clean.push_back(c);
   }
   while (!clean.empty() && (clean.back() == ' ' || clean.back() == '\t')) clean.pop_back();
-  if (clean.size() < 9 || clean.compare(0, 4, "%_N_") != 0) {
-    return {make_error(line, 1, GcodeErrorKind::BadHeader, "bad header '" + clean + "': expected %_N_NAME_MPF")};
+  const bool numbered = clean.size() > 4 && (clean.compare(1, 3, "MPF") == 0 || clean.compare(1, 3, "SPF") == 0) &&
+                        clean.find_first_not_of("0123456789", 4) == std::string::npos;
+  if (numbered) {
+    block.kind = BlockKind::Header;
+    block.program_name = clean.substr(1);
+    block.program_suffix = clean.substr(1, 3);
+    return {std::move(block)};
+  }
+  const bool long_form = clean.compare(0, 4, "%_N_") == 0;
+  if (clean.size() < (long_form ? 9u : 6u)) {
+    return {make_error(line, 1, GcodeErrorKind::BadHeader,
+                       "bad header '" + clean + "': expected %_N_NAME_MPF, %NAME_MPF or %MPF<number>")};
   }
   const std::string suffix = clean.substr(clean.size() - 4);
   if (suffix != "_MPF" && suffix != "_SPF") {
     return {make_error(line, clean.size() - 3, GcodeErrorKind::BadHeader,
                        "bad header '" + clean + "': the name must end in _MPF or _SPF")};
   }
-  const std::string name = clean.substr(4, clean.size() - 8);
+  const std::size_t first = long_form ? 4 : 1;
+  const std::string name = clean.substr(first, clean.size() - 4 - first);
   if (const std::string problem = program_name_problem(name, limits.program_name_max_chars); !problem.empty()) {
-    return {make_error(line, 5, GcodeErrorKind::BadHeader, "bad header: " + problem)};
+    return {make_error(line, first + 1, GcodeErrorKind::BadHeader, "bad header: " + problem)};
   }
   block.kind = BlockKind::Header;
   block.program_name = name;

@@ -24,7 +24,7 @@ TEST(RunCommand, PlansAndStreamsToTheControlWithAJournal) {
   test_support::SimProcess sim({"--once", "--baud", "38400", "--speed", "50", "--report", report.string()});
   const auto r = test_support::run_command(test_support::spiraldnc_binary() + " -q run " + mesh.string() +
                                            " --port " + sim.port() + " --baud 38400 --radius 3 --scallop 0.05 -o " +
-                                           program.string());
+                                           program.string() + " --progress none --parity none --check strict");
   EXPECT_EQ(r.exit_code, 0) << r.err;
   ASSERT_EQ(sim.wait(60), 0) << sim.stderr_text();
   std::ifstream in(report);

@@ -184,6 +184,21 @@ TEST(DialectWords, RParameterBlocksRestoreTheValues) {
   EXPECT_NEAR(fresh.r[299], 1.0 / 3, 1e-9);
 }
 
+TEST(DialectWords, ShortHeadersAreReadAsTheLongOne) {
+  const Block numbered = parse_ok("%MPF123");
+  EXPECT_EQ(numbered.kind, BlockKind::Header);
+  EXPECT_EQ(numbered.program_name, "MPF123");
+  EXPECT_EQ(numbered.program_suffix, "MPF");
+  const Block named = parse_ok("%FINISH_2_SPF");
+  EXPECT_EQ(named.program_name, "FINISH_2");
+  EXPECT_EQ(named.program_suffix, "SPF");
+  EXPECT_EQ(parse_ok("%_N_FINISH_MPF").program_name, "FINISH");
+  EXPECT_EQ(parse_fail("%MPF12A").kind, GcodeErrorKind::BadHeader);
+  const GcodeError digits_first = parse_fail("%1ABC_MPF");
+  EXPECT_EQ(digits_first.column, 2u);
+  EXPECT_NE(digits_first.reason.find("first two characters"), std::string::npos);
+}
+
 TEST(DialectWords, AThirdPartyFinishingProgramReadsToItsEnd) {
   const char* program[] = {"%_N_FINISH_MPF",      ";$PATH=/_N_MPF_DIR", "N10 G90 G17 G71 G94 G40",
                            "N20 T1 D1",           "N30 M6",             "N40 S8000 M3 M8",

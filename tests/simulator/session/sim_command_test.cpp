@@ -23,6 +23,9 @@ TEST(SimCommand, BadOptionsExitTwoWithOneLine) {
   expect_usage_error("--speed 0", "--speed");
   expect_usage_error("--mode teleport", "--mode");
   expect_usage_error("--profile no-such-machine", "no-such-machine");
+  // Rates the 802D does not offer: above 115200, and any non-standard one.
+  expect_usage_error("--baud 230400", "the 802D offers");
+  expect_usage_error("--baud 12345", "--baud 12345");
 }
 
 }  // namespace
