@@ -20,6 +20,7 @@ struct SimArgs {
   std::string port_profile = "802d-default";
   std::string link, trace, receive_to, report, control, mode = "execute";
   int baud = 0;
+  double override_pct = 100;
   double speed = 1;
   bool once = false;
   std::vector<std::string> faults;
@@ -53,6 +54,7 @@ int run_sim(const SimArgs& a) {
   if (!(a.speed > 0) || a.speed > 1e9)
     throw common::InputError("--speed " + std::to_string(a.speed) + ": must be in (0, 1e9]");
   o.speed = a.speed;
+  o.override_pct = a.override_pct;
   if (!a.start.empty()) o.start_tip_mm = parse_start(a.start);
   o.mode = a.mode == "receive" ? simulator::SimMode::Receive : simulator::SimMode::Execute;
   o.faults = simulator::parse_faults(a.faults);
@@ -78,6 +80,9 @@ void add_sim_command(CLI::App& root, CommandTable& table) {
   sub->add_option("--baud", args->baud,
                   "Line rate of the wire model, a rate the 802D offers: 300 .. 115200 (default: the port profile's)");
   sub->add_option("--speed", args->speed, "Run execution K times faster than real time");
+  sub->add_option("--override", args->override_pct,
+                  "Feed override switch at power on, 0-120 % (the control socket turns it while running)")
+      ->check(CLI::Range(0.0, 120.0));
   sub->add_option("--mode", args->mode, "execute (Execute from external) or receive (program input)")
       ->check(CLI::IsMember({"execute", "receive"}));
   sub->add_option("--trace", args->trace, "CSV of executed motion blocks: block,x,y,z,feed_mm_min");

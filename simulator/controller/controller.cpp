@@ -30,8 +30,11 @@ Controller::Controller(const ControllerConfig& config, AlarmTable alarms, TraceW
 
 void Controller::power_on(double now_s) {
   now_s_ = now_s;
+  executor_.set_override(config_.override_pct / 100, now_s);
   if (config_.port.start_with_xon) output_.push_back(static_cast<char>(config_.port.xon_char));
 }
+
+void Controller::set_override(double pct, double now_s) { executor_.set_override(pct / 100, now_s); }
 
 void Controller::repeat_start_xon() {
   if (config_.port.start_with_xon && bytes_received_ == 0 && !line_dead_)

@@ -37,6 +37,7 @@ struct ControllerConfig {
   FaultPlan faults;
   double speed = 1;  // simulated seconds per real second: hold-xoff-ms and data_timeout_s are real time
   engine::Vec3 start_tip_mm;  // where the tool tip stands at power on (a resumed job: where it stopped)
+  double override_pct = 100;  // the feed override switch at power on (0-120 %)
 };
 
 class Controller {
@@ -54,6 +55,8 @@ class Controller {
   void receive(const char* data, std::size_t count, double now_s);
   /// The sender closed the port after sending data: the end of the data.
   void sender_gone(double now_s);
+  /// The operator turns the feed override to `pct` (0-120 %) at `now_s`: 0 holds the axes where they are.
+  void set_override(double pct, double now_s);
   /// Runs the control up to `now_s`: executes blocks, ends holds, raises timeouts.
   void tick(double now_s);
   /// Flow characters to send to the sender now (XON/XOFF), in order.

@@ -3,6 +3,7 @@
 #include "simulator/controller/controller.h"
 
 #include <algorithm>
+#include <cmath>
 #include <optional>
 
 namespace simulator {
@@ -141,6 +142,7 @@ HmiState Controller::snapshot(double now_s) const {
   s.position_mm = executor_.position_mm();
   const engine::ModalState& modal = interpreter_.state();
   s.feed_mm_per_min = config_.mode == SimMode::Execute ? executor_.feed_mm_per_min() : modal.feed_mm_per_min();
+  s.override_pct = std::round(executor_.override_fraction() * 1000) / 10;  // the switch in 0.1 % steps
   s.spindle_rpm = modal.spindle_rpm;
   s.spindle = modal.spindle == engine::SpindleState::Cw ? "cw" : modal.spindle == engine::SpindleState::Ccw ? "ccw"
                                                                                                           : "off";

@@ -1,6 +1,7 @@
 #include "simulator/controller/executor.h"
 
 #include <algorithm>
+#include <limits>
 
 #include "engine/toolpath/tool_path.h"
 
@@ -13,6 +14,30 @@ double Executor::duration_s(const engine::Move& move) const {
   const double rate = move.kind == engine::MoveKind::Rapid ? machine_.rapid_mm_per_min : move.feed_mm_per_min;
   if (length_mm <= 0 || rate <= 0) return 0;
   return length_mm / rate * 60.0;
+}
+
+double Executor::rate_of(const engine::Move& move) const {
+  return move.kind == engine::MoveKind::Rapid ? std::min(override_, 1.0) : override_;
+}
+
+void Executor::retime(double now_s) {
+  if (!pending_) return;
+  const double rate = rate_of(*pending_);
+  const double left_s = std::max(0.0, work_s_ - work_done_s_);
+  end_s_ = rate > 0 ? now_s + left_s / rate : std::numeric_limits<double>::infinity();
+  free_at_s_ = end_s_;
+}
+
+void Executor::set_override(double fraction, double now_s) {
+  fraction = std::clamp(fraction, 0.0, 1.2);
+  complete_until(now_s);
+  if (pending_) {
+    // The work done so far at the old rate, then the rest at the new one.
+    work_done_s_ = std::min(work_s_, work_done_s_ + std::max(0.0, now_s - work_at_s_) * rate_of(*pending_));
+    work_at_s_ = std::max(now_s, work_at_s_);
+  }
+  override_ = fraction;
+  retime(std::max(now_s, work_at_s_));
 }
 
 void Executor::complete_until(double now_s) {
@@ -57,13 +82,17 @@ void Executor::start(std::size_t block, const BlockOutcome& outcome, double now_
   end_s_ = begin_s + outcome.dwell_s;
   if (outcome.move) {
     start_pos_mm_ = position_mm_;
-    end_s_ += duration_s(*outcome.move);
     if (outcome.move->kind != engine::MoveKind::Rapid) feed_mm_per_min_ = outcome.move->feed_mm_per_min;
     pending_ = outcome.move;
+    work_s_ = duration_s(*outcome.move);
+    work_done_s_ = 0;
+    work_at_s_ = end_s_;  // after the block's dwell
+    retime(work_at_s_);
   }
   holding_ = outcome.dwell_s > 0;
   free_at_s_ = end_s_;
 }
+
 
 void Executor::hold(double now_s, double duration_s) {
   const double begin_s = std::max(free_at_s_, now_s);
@@ -77,9 +106,10 @@ void Executor::hold(double now_s, double duration_s) {
 void Executor::abort(double now_s) {
   complete_until(now_s);
   if (pending_) {
-    // The axes stop on the way: linear interpolation of the move (exact for G0/G1, a chord for arcs).
-    const double span = end_s_ - start_s_;
-    const double f = span > 0 ? std::clamp((now_s - start_s_) / span, 0.0, 1.0) : 1.0;
+    // The axes stop on the way: linear interpolation of the move (exact for G0/G1, a chord for arcs), by the
+    // share of its work done (the override may have changed on the way).
+    const double done_s = work_done_s_ + std::max(0.0, now_s - work_at_s_) * rate_of(*pending_);
+    const double f = work_s_ > 0 ? std::clamp(done_s / work_s_, 0.0, 1.0) : 1.0;
     position_mm_ = start_pos_mm_ + (pending_->end_tip_mm - start_pos_mm_) * f;
     pending_.reset();
   }

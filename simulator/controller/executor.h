@@ -1,7 +1,9 @@
 #pragma once
 // Executor: runs interpreted blocks in simulated time, as the interpolator of the control would.
 //   duration = move length / feed (G1, G2/G3 along the arc); rapids at MachineProfile::rapid_mm_per_min;
-//   G4 dwells; non-motion blocks take no time. No acceleration is modelled.
+//   G4 dwells; non-motion blocks take no time. No acceleration is modelled. The feed override (0-120 %)
+//   scales feed moves and caps rapids at 100 %; changed during a move, the rest of the move runs at the new
+//   rate, and at 0 % the axes stand (an operator's hold, not a starvation) until it is raised again.
 // Blocks start back to back; when the next block is not there when the last one ends, the axes stand still
 // (a starvation): counted, with the position where they stood and how long, from the end of the first
 // motion block to the program end. Operator holds are not starvation.
@@ -43,6 +45,9 @@ class Executor {
   std::optional<std::string> outside_travel(const engine::Move& move) const;
   /// Starts block `block` at max(free_at, now_s); records a starvation when the axes had to wait.
   void start(std::size_t block, const BlockOutcome& outcome, double now_s);
+  /// The feed override from `now_s` on, as a fraction (0 .. 1.2).
+  void set_override(double fraction, double now_s);
+  double override_fraction() const { return override_; }
   /// Operator feed hold from max(free_at, now_s) for `duration_s` (hold-xoff-ms fault).
   void hold(double now_s, double duration_s);
   /// Stops at once (alarm, reset, power off): a running move stops where the axes are at `now_s`.
@@ -69,6 +74,9 @@ class Executor {
  private:
   void record_starvation(std::size_t block, double from_s, double to_s);
   double duration_s(const engine::Move& move) const;
+  double rate_of(const engine::Move& move) const;  // the override's factor on this move's time
+  void retime(double now_s);                        // end_s_ of the running move from its work left
+
 
   common::MachineProfile machine_;
   TraceWriter* trace_;
@@ -79,6 +87,11 @@ class Executor {
   engine::Vec3 start_pos_mm_;
   double start_s_ = 0;
   double end_s_ = 0;
+  // The running move's time at 100 % (work), the part done by work_at_s_, and the override in force.
+  double work_s_ = 0;
+  double work_done_s_ = 0;
+  double work_at_s_ = 0;
+  double override_ = 1;
   double free_at_s_ = 0;
   bool holding_ = false;
   bool motion_started_ = false;

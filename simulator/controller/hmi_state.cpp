@@ -32,6 +32,7 @@ std::string to_json_line(const HmiState& s, bool with_events) {
   j["n_number"] = s.n_number;
   j["position_mm"] = point(s.position_mm);
   j["feed_mm_per_min"] = s.feed_mm_per_min;
+  j["override_pct"] = s.override_pct;
   j["spindle"] = {{"rpm", s.spindle_rpm}, {"direction", s.spindle}};
   j["buffer"] = {{"level_bytes", s.buffer_level_bytes},
                  {"capacity_bytes", s.buffer_capacity_bytes},

@@ -24,6 +24,7 @@ struct HmiState {
   long n_number = -1;                     // its N word, -1 when it has none
   engine::Vec3 position_mm;               // tool tip
   double feed_mm_per_min = 0;             // feed in force
+  double override_pct = 100;              // the feed override switch
   double spindle_rpm = 0;
   std::string spindle = "off";            // off / cw / ccw
   std::size_t buffer_level_bytes = 0;

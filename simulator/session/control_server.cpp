@@ -1,5 +1,6 @@
 #include "simulator/session/control_server.h"
 
+#include <cstdlib>
 #include <memory>
 #include <system_error>
 
@@ -13,8 +14,9 @@ using boost::asio::local::stream_protocol;
 // One client: read a line, write the answer, repeat until the client closes.
 class ControlClient : public std::enable_shared_from_this<ControlClient> {
  public:
-  ControlClient(stream_protocol::socket socket, const std::function<std::string(bool)>& answer)
-      : socket_(std::move(socket)), answer_(answer) {}
+  ControlClient(stream_protocol::socket socket, const std::function<std::string(bool)>& answer,
+                const std::function<void(double)>& set_override)
+      : socket_(std::move(socket)), answer_(answer), set_override_(set_override) {}
   void start() { do_read(); }
 
  private:
@@ -26,7 +28,7 @@ class ControlClient : public std::enable_shared_from_this<ControlClient> {
                                     std::string line = self->input_.substr(0, n - 1);
                                     self->input_.erase(0, n);
                                     if (!line.empty() && line.back() == '\r') line.pop_back();
-                                    self->output_ = answer_request(line, self->answer_) + "\n";
+                                    self->output_ = answer_request(line, self->answer_, self->set_override_) + "\n";
                                     self->do_write();
                                   });
   }
@@ -38,13 +40,26 @@ class ControlClient : public std::enable_shared_from_this<ControlClient> {
   }
   stream_protocol::socket socket_;
   std::function<std::string(bool)> answer_;
+  std::function<void(double)> set_override_;
   std::string input_;
   std::string output_;
 };
 
 }  // namespace
 
-std::string answer_request(const std::string& line, const std::function<std::string(bool)>& answer) {
+std::string answer_request(const std::string& line, const std::function<std::string(bool)>& answer,
+                           const std::function<void(double)>& set_override) {
+  if (line.rfind("override", 0) == 0) {
+    // "override PCT": the operator's feed override switch, 0 to 120 %.
+    const std::string value = line.substr(8);
+    char* end = nullptr;
+    const double pct = std::strtod(value.c_str(), &end);
+    const bool rest_blank = end && std::string(end).find_first_not_of(" \t") == std::string::npos;
+    if (value.find_first_not_of(" \t") == std::string::npos || !rest_blank || !(pct >= 0 && pct <= 120))
+      return "{\"error\":\"override needs a percentage from 0 to 120\"}";
+    set_override(pct);
+    return answer(false);
+  }
   std::string word;
   for (char c : line)
     if (c != ' ' && c != '\t' && c != '"' && c != '{' && c != '}') word.push_back(c);
@@ -53,12 +68,12 @@ std::string answer_request(const std::string& line, const std::function<std::str
   std::string quoted;
   for (char c : line.substr(0, 64))
     if (c >= 0x20 && c < 0x7f && c != '"' && c != '\\') quoted.push_back(c);
-  return "{\"error\":\"unknown request '" + quoted + "' (state, report)\"}";
+  return "{\"error\":\"unknown request '" + quoted + "' (state, report, override PCT)\"}";
 }
 
 ControlServer::ControlServer(boost::asio::io_context& io, std::filesystem::path path,
-                             std::function<std::string(bool)> answer)
-    : path_(std::move(path)), answer_(std::move(answer)), acceptor_(io) {
+                             std::function<std::string(bool)> answer, std::function<void(double)> set_override)
+    : path_(std::move(path)), answer_(std::move(answer)), set_override_(std::move(set_override)), acceptor_(io) {
   std::error_code ec;
   if (std::filesystem::is_socket(path_, ec)) std::filesystem::remove(path_, ec);
   try {
@@ -81,7 +96,7 @@ ControlServer::~ControlServer() {
 void ControlServer::do_accept() {
   acceptor_.async_accept([this](boost::system::error_code ec, stream_protocol::socket socket) {
     if (ec) return;  // closed at exit
-    std::make_shared<ControlClient>(std::move(socket), answer_)->start();
+    std::make_shared<ControlClient>(std::move(socket), answer_, set_override_)->start();
     do_accept();
   });
 }

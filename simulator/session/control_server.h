@@ -3,6 +3,7 @@
 // is one JSON line:
 //   "state" (or an empty line, or {"request":"state"})  -> the HmiState snapshot (no starvation events)
 //   "report" (or {"request":"report"})                   -> the snapshot with the starvation events
+//   "override PCT" (0-120)                               -> turns the feed override switch, then the snapshot
 //   anything else                                        -> {"error":"unknown request '...'"}
 // The socket file is created at start (a stale one is replaced) and removed when the server is destroyed.
 #include <utility>  // before Asio: Boost 1.74 awaitable.hpp uses std::exchange under C++20
@@ -15,9 +16,10 @@ namespace simulator {
 
 class ControlServer {
  public:
-  /// `answer(with_events)` returns the JSON line to send. Throws common::InputError when the socket
-  /// cannot be created at `path`.
-  ControlServer(boost::asio::io_context& io, std::filesystem::path path, std::function<std::string(bool)> answer);
+  /// `answer(with_events)` returns the JSON line to send; `set_override(pct)` turns the feed override.
+  /// Throws common::InputError when the socket cannot be created at `path`.
+  ControlServer(boost::asio::io_context& io, std::filesystem::path path, std::function<std::string(bool)> answer,
+                std::function<void(double)> set_override);
   ~ControlServer();
   ControlServer(const ControlServer&) = delete;
   ControlServer& operator=(const ControlServer&) = delete;
@@ -26,10 +28,12 @@ class ControlServer {
   void do_accept();
   std::filesystem::path path_;
   std::function<std::string(bool)> answer_;
+  std::function<void(double)> set_override_;
   boost::asio::local::stream_protocol::acceptor acceptor_;
 };
 
-/// The answer to one request line (without its LF), given the answering function.
-std::string answer_request(const std::string& line, const std::function<std::string(bool)>& answer);
+/// The answer to one request line (without its LF), given the answering and override functions.
+std::string answer_request(const std::string& line, const std::function<std::string(bool)>& answer,
+                           const std::function<void(double)>& set_override);
 
 }  // namespace simulator

@@ -38,12 +38,16 @@ class Session {
     if (o.link) link_ = std::make_unique<PtyLink>(*o.link, pty_.slave_path());
     if (o.trace) trace_ = std::make_unique<TraceWriter>(*o.trace);
     if (o.receive_to) program_ = std::make_unique<common::AtomicFileWriter>(*o.receive_to);
-    ControllerConfig cc{o.mode, o.machine, o.port, o.faults, o.speed, o.start_tip_mm};
+    ControllerConfig cc{o.mode, o.machine, o.port, o.faults, o.speed, o.start_tip_mm, o.override_pct};
     controller_ = std::make_unique<Controller>(
         cc, o.alarms ? AlarmTable::load(*o.alarms) : AlarmTable::load_default(), trace_.get(), program_.get());
     if (o.control)
       control_ = std::make_unique<ControlServer>(
-          io_, *o.control, [this](bool events) { return to_json_line(snapshot(), events); });
+          io_, *o.control, [this](bool events) { return to_json_line(snapshot(), events); },
+          [this](double pct) {
+            controller_->set_override(pct, sim_now());
+            spdlog::info("sim: feed override {:.0f} %", pct);
+          });
     out << "port: " << pty_.slave_path() << std::endl;
     if (link_) out << "link: " << link_->path().string() << std::endl;
   }

@@ -35,6 +35,7 @@ struct SessionOptions {
   std::optional<std::filesystem::path> alarms;      // alarm table (default config/alarms.toml)
   bool once = false;                       // exit after program end, alarm, reset or power off
   engine::Vec3 start_tip_mm;               // tool tip at power on (--start X,Y,Z)
+  double override_pct = 100;               // feed override at power on (--override PCT, 0-120)
 };
 
 struct SessionResult {

@@ -98,3 +98,39 @@ TEST(Executor, TraceHasOneRowPerExecutedMotionBlock) {
 
 }  // namespace
 }  // namespace simulator
+
+namespace simulator {
+namespace {
+
+// The feed override scales what is left of a running feed move; at 0 % the axes stand (busy, not starved)
+// until it is turned up again; rapids never run faster than 100 %.
+TEST(Executor, FeedOverrideScalesTheRestOfTheMoveAndZeroHoldsIt) {
+  Executor e(machine(), nullptr);
+  e.start(1, feed(60, 0, 0, 600), 0);  // 60 mm at 600 mm/min: 6 s at 100 %
+  EXPECT_DOUBLE_EQ(e.free_at_s(), 6.0);
+  e.set_override(0.5, 2.0);  // 2 s done, 4 s of work left at half the rate: 8 s more
+  EXPECT_DOUBLE_EQ(e.free_at_s(), 10.0);
+  e.set_override(0.0, 4.0);  // 1 s more of work done; then held
+  EXPECT_TRUE(e.busy(1e6));
+  EXPECT_DOUBLE_EQ(e.starved_for_s(100), 0.0);
+  e.set_override(1.2, 100.0);  // 3 s of work left at 120 %
+  EXPECT_DOUBLE_EQ(e.free_at_s(), 102.5);
+  e.complete_until(102.5);
+  EXPECT_EQ(e.position_mm(), (engine::Vec3{60, 0, 0}));
+  EXPECT_EQ(e.starvation_count(), 0u);
+  BlockOutcome rapid;
+  rapid.move = engine::rapid_to({60, 0, 100});  // 1 s at the rapid rate, not faster under 120 %
+  e.start(2, rapid, 102.5);
+  EXPECT_DOUBLE_EQ(e.free_at_s(), 103.5);
+}
+
+TEST(Executor, AnAbortDuringAnOverriddenMoveStopsWhereTheAxesAre) {
+  Executor e(machine(), nullptr);
+  e.start(1, feed(60, 0, 0, 600), 0);
+  e.set_override(0.5, 2.0);  // 20 mm done
+  e.abort(4.0);              // 2 s more at half the rate: 10 mm more
+  EXPECT_NEAR(e.position_mm().x, 30.0, 1e-9);
+}
+
+}  // namespace
+}  // namespace simulator

@@ -166,11 +166,55 @@ TEST(SimHmi, ControlSocketLinkStartXonAndSigtermWriteTheReport) {
   EXPECT_EQ(state["state"], "idle");
   EXPECT_EQ(state["buffer"]["capacity_bytes"], 30720);  // the bundled profile's
   EXPECT_NE(ask(str(sock), "launch missiles").find("\"error\""), std::string::npos);
+  EXPECT_EQ(state["override_pct"], 100);
+  EXPECT_EQ(nlohmann::json::parse(ask(str(sock), "override 55"))["override_pct"], 55);  // the operator's switch
+  EXPECT_NE(ask(str(sock), "override 130").find("0 to 120"), std::string::npos);
+  EXPECT_NE(ask(str(sock), "override fast").find("\"error\""), std::string::npos);
+  EXPECT_EQ(nlohmann::json::parse(ask(str(sock), "state"))["override_pct"], 55);
   sim.send_signal(SIGTERM);
   EXPECT_EQ(sim.wait(5), 0);
   EXPECT_EQ(sim_test::read_report(str(report))["state"], "idle");
   EXPECT_FALSE(std::filesystem::exists(std::filesystem::symlink_status(link)));
   EXPECT_FALSE(std::filesystem::exists(sock));
+}
+
+
+// The operator turns the override to 0 %: the axes stand, the buffer fills, XOFF holds the line and the
+// streamer waits without a timeout; turned up again, the job runs to its end with nothing lost.
+TEST(SimHmi, OverrideZeroHoldsTheLineUntilTurnedUp) {
+  TempDir dir;
+  const auto sock = dir.path() / "hmi.sock", report = dir.path() / "report.json";
+  const std::string machine = sim_test::machine_profile(dir, 4096, 120, 1024, 5);
+  const std::string text = make_test_program(2500, 0.5, 1500);
+  ASSERT_GT(text.size(), 4 * 4096u);
+  const std::string program = dir.write("HELD.MPF", text).string();
+  SimProcess sim({"--once", "--baud", "115200", "--speed", "50", "--override", "0", "--profile", machine,
+                  "--control", str(sock), "--report", str(report)});
+  test_support::CommandResult streamed;
+  std::thread streamer([&] {
+    streamed = test_support::run_command(test_support::spiraldnc_binary() + " stream " + program + " --port " +
+                                         sim.port() + " --baud 115200 --profile " + machine + " --progress none");
+  });
+  // Held for longer than the data timeout (5 s, which only an empty buffer would trip).
+  nlohmann::json state;
+  for (int i = 0; i < 70; ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    const std::string reply = ask(str(sock), "state");
+    if (!reply.empty()) state = nlohmann::json::parse(reply);
+  }
+  EXPECT_EQ(state["override_pct"], 0);
+  EXPECT_TRUE(state["buffer"]["xoff_in_force"].get<bool>()) << state.dump();
+  EXPECT_LE(state["block"].get<int>(), 12) << "the axes stood at the first feed move";
+  EXPECT_TRUE(state["alarms"].empty()) << state.dump();
+  ASSERT_FALSE(ask(str(sock), "override 100").empty());
+  streamer.join();
+  EXPECT_EQ(streamed.exit_code, 0) << streamed.err;
+  EXPECT_EQ(sim.wait(60), 0) << sim.stderr_text();
+  const auto final_state = sim_test::read_report(str(report));
+  EXPECT_EQ(final_state["state"], "done");
+  EXPECT_EQ(final_state["overflows"], 0);
+  EXPECT_TRUE(final_state["alarms"].empty()) << final_state.dump();
+  EXPECT_GE(final_state["bytes_received"].get<std::size_t>(), text.size());  // the program, then the EOT
 }
 
 }  // namespace
