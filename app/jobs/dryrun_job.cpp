@@ -174,7 +174,9 @@ int run_dryrun(const DryrunArgs& args) {
   const PlanJobResult plan = plan_step(a);
   std::vector<SimulatorRun> runs = resume_steps(a, plan, port, {stream_step(a, plan, port)});
   const engine::VerifyResult verified = verify_step(a, plan, runs);
-  return print_dryrun_summary(a.out_dir, a.plan.mesh, plan, port, stream_totals(runs, port), verified, a.speed);
+  StreamTotals totals = stream_totals(runs, port);
+  totals.machine = machine_starvation(a.plan.output, plan.machine, port);
+  return print_dryrun_summary(a.out_dir, a.plan.mesh, plan, port, totals, verified, a.speed);
 }
 
 }  // namespace app

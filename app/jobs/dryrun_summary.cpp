@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <fstream>
 #include <iostream>
 #include <sstream>
 
@@ -92,6 +93,16 @@ StreamTotals stream_totals(const std::vector<SendRecord>& sends, const common::P
   return t;
 }
 
+dnc::MachineStarvation machine_starvation(const std::filesystem::path& program, const common::MachineProfile& machine,
+                                          const common::PortProfile& port) {
+  std::ifstream in(program, std::ios::binary);
+  std::stringstream text;
+  text << in.rdbuf();
+  const std::size_t line_end = port.line_ending == common::LineEnding::CrLf ? 2 : 1;
+  return dnc::machine_time_starvation(dnc::timed_blocks(text.str(), machine, line_end), port.line_bytes_per_s(),
+                                      machine.buffer_size_bytes);
+}
+
 int print_dryrun_summary(const std::filesystem::path& out_dir, const std::string& mesh, const PlanJobResult& plan,
                          const common::PortProfile& port, const StreamTotals& t, const engine::VerifyResult& v,
                          double speed) {
@@ -117,11 +128,14 @@ int print_dryrun_summary(const std::filesystem::path& out_dir, const std::string
       << " s at " << port.baud << " baud, line efficiency " << fmt_number(100 * t.line_efficiency, 1) << " %\n"
       << "  flow control    " << t.xoff_holds << " XOFF holds (" << fmt_number(t.held_s, 1)
       << " s), at most " << t.bytes_after_xoff_max << " bytes after XOFF, " << t.overflows << " overflows\n"
-      << "  starvation      " << t.starvations << " events, " << fmt_number(t.starvation_dwell_s, 2) << " s dwell"
-      << (t.starvations ? ": the axes waited for data (witness marks): raise the baud or the merge tolerance" : "")
-      << (t.starvations && speed > 1 ? " (simulated " + fmt_number(speed, 0) + "x faster than real time, so the line is " +
-                                           fmt_number(speed, 0) + "x slower for the axes than on the machine)"
-                                     : "")
+      << "  starvation      " << t.machine.events << " events, " << fmt_number(t.machine.total_s, 2)
+      << " s in the machine's time at " << port.baud << " baud"
+      << (t.machine.events ? " from block " + std::to_string(t.machine.first_block) +
+                                 ": the axes would wait for data (witness marks): raise the baud or the merge tolerance"
+                           : "")
+      << (speed > 1 ? "; the simulator, " + fmt_number(speed, 0) + "x faster than real time (its line " +
+                          fmt_number(speed, 0) + "x slower for the axes), saw " + std::to_string(t.starvations)
+                    : "")
       << "\n"
       << (plan.line_rate_warning.empty() ? "" : "  line rate       " + plan.line_rate_warning + "\n")
       << "  verification    max under-cut " << fmt_number(s.max_undercut_mm, 4) << " mm ("
@@ -159,7 +173,9 @@ int print_dryrun_summary(const std::filesystem::path& out_dir, const std::string
        {{"sends", t.sends}, {"seconds", t.seconds}, {"baud", port.baud}, {"wire_bytes", t.wire_bytes},
         {"line_efficiency", t.line_efficiency}, {"xoff_holds", t.xoff_holds}, {"held_s", t.held_s},
         {"bytes_after_xoff_max", t.bytes_after_xoff_max}, {"overflows", t.overflows},
-        {"starvations", t.starvations}, {"starvation_dwell_s", t.starvation_dwell_s}, {"alarms", t.alarms},
+        {"starvations", t.machine.events}, {"starvation_dwell_s", t.machine.total_s},
+        {"simulated_starvations", t.starvations}, {"simulated_starvation_dwell_s", t.starvation_dwell_s},
+        {"alarms", t.alarms},
         {"interruptions", interruptions}, {"line_rate_warning", plan.line_rate_warning}}},
       {"verify", verify}};
   common::write_file_atomically(out_dir / "verify.json", verify.dump(2) + "\n");

@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include "dnc/flow/buffer_model.h"
+
 #include "app/jobs/plan_job.h"
 #include "dnc/stream/stream_request.h"
 #include "engine/verify/verify_run.h"
@@ -31,7 +33,8 @@ struct StreamTotals {
   double seconds = 0, held_s = 0, line_efficiency = 0;  // efficiency: wire bytes / (line rate x unheld time)
   std::uintmax_t wire_bytes = 0;
   std::size_t xoff_holds = 0, bytes_after_xoff_max = 0, overflows = 0, starvations = 0;
-  double starvation_dwell_s = 0;
+  double starvation_dwell_s = 0;      // as the simulator saw them, in its (speeded-up) time
+  dnc::MachineStarvation machine;     // the same program at the real line rate (dnc/flow/buffer_model.h)
   std::vector<std::string> alarms;  // "number text (block N)" of every simulator
   std::vector<SendInterruption> interruptions;
 };
@@ -39,7 +42,12 @@ struct StreamTotals {
 /// Adds up the sends; alarms raised by faults the user asked for are listed too.
 StreamTotals stream_totals(const std::vector<SendRecord>& sends, const common::PortProfile& port);
 
-/// `speed` is the simulator's time factor (starvation is judged in simulated time).
+/// The program's starvation in the machine's time at the port's line rate, into the control's buffer.
+dnc::MachineStarvation machine_starvation(const std::filesystem::path& program, const common::MachineProfile& machine,
+                                          const common::PortProfile& port);
+
+/// `speed` is the simulator's time factor (the simulator's own starvation count is in its time, shown beside
+/// the machine's).
 /// Prints the summary, writes <out_dir>/dryrun.json (atomically) and returns 1 when a critical check fails (a
 /// gouge beyond the tolerance plus the words' rounding, a rapid through material, a buffer overflow), else 0;
 /// under-cut beyond the allowance and incomplete coverage are warnings (WARN lines, "passed" stays true).

@@ -88,6 +88,14 @@ TEST(DryrunJob, UninterruptedJobVerifies) {
   EXPECT_EQ(report.at("stream").at("sends").get<int>(), 1);
   expect_part_verifies(report);
   EXPECT_NE(r.out.find("verification"), std::string::npos);
+  // Starvation is judged in the machine's time: a line that carries what the axes consume starves nothing,
+  // whatever the speeded-up simulator saw.
+  const json& stream = report.at("stream");
+  ASSERT_TRUE(stream.contains("simulated_starvations"));
+  if (stream.at("line_rate_warning").get<std::string>().empty()) {
+    EXPECT_EQ(stream.at("starvations").get<int>(), 0);
+  }
+  EXPECT_NE(r.out.find("in the machine's time at 38400 baud"), std::string::npos) << r.out;
   for (const char* f : {"program.mpf", "trace.csv", "verify.json", "errormap.png", "plan.json"})
     EXPECT_TRUE(std::filesystem::exists(out / f)) << f;
 }
