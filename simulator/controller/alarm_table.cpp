@@ -12,6 +12,7 @@ const char* to_string(AlarmKind kind) {
     case AlarmKind::DataTimeout: return "data_timeout";
     case AlarmKind::EndOfFile: return "end_of_file";
     case AlarmKind::AxisLimit: return "axis_limit";
+    case AlarmKind::LineError: return "line_error";
   }
   return "?";
 }

@@ -7,8 +7,8 @@
 
 namespace simulator {
 
-enum class AlarmKind { SyntaxError, BufferOverflow, DataTimeout, EndOfFile, AxisLimit };
-inline constexpr std::size_t kAlarmKinds = 5;
+enum class AlarmKind { SyntaxError, BufferOverflow, DataTimeout, EndOfFile, AxisLimit, LineError };
+inline constexpr std::size_t kAlarmKinds = 6;
 
 /// What an alarm stops (see config/alarms.toml).
 enum class AlarmStops { Program, Reading };

@@ -34,6 +34,12 @@ void Controller::power_on(double now_s) {
   if (config_.port.start_with_xon) output_.push_back(static_cast<char>(config_.port.xon_char));
 }
 
+void Controller::line_error(const std::string& reason, double now_s) {
+  if (line_error_raised_) return;
+  line_error_raised_ = true;
+  raise(AlarmKind::LineError, executed_lines_, reason, now_s);
+}
+
 void Controller::set_override(double pct, double now_s) { executor_.set_override(pct / 100, now_s); }
 
 void Controller::repeat_start_xon() {

@@ -55,6 +55,9 @@ class Controller {
   void receive(const char* data, std::size_t count, double now_s);
   /// The sender closed the port after sending data: the end of the data.
   void sender_gone(double now_s);
+  /// The sender's UART runs at other line settings (`reason` says which): what arrives is framing errors,
+  /// so the control raises its line alarm and takes no more of it.
+  void line_error(const std::string& reason, double now_s);
   /// The operator turns the feed override to `pct` (0-120 %) at `now_s`: 0 holds the axes where they are.
   void set_override(double pct, double now_s);
   /// Runs the control up to `now_s`: executes blocks, ends holds, raises timeouts.
@@ -101,6 +104,7 @@ class Controller {
   ControlState state_ = ControlState::Idle;
   std::string output_;
   std::vector<RaisedAlarm> alarms_raised_;
+  bool line_error_raised_ = false;
   std::uint64_t bytes_received_ = 0;
   std::uint64_t bytes_discarded_ = 0;
   std::size_t overflows_ = 0;

@@ -44,11 +44,12 @@ void configure_slave(int master_fd, const common::PortProfile& port, int baud) {
 
 }  // namespace
 
+constexpr std::array<std::pair<int, speed_t>, 15> kSpeeds{{
+    {50, B50}, {75, B75}, {110, B110}, {150, B150}, {300, B300}, {600, B600}, {1200, B1200},
+    {2400, B2400}, {4800, B4800}, {9600, B9600}, {19200, B19200}, {38400, B38400}, {57600, B57600},
+    {115200, B115200}, {230400, B230400}}};
+
 unsigned int termios_speed_for(int baud) {
-  static constexpr std::array<std::pair<int, speed_t>, 15> kSpeeds{{
-      {50, B50}, {75, B75}, {110, B110}, {150, B150}, {300, B300}, {600, B600}, {1200, B1200},
-      {2400, B2400}, {4800, B4800}, {9600, B9600}, {19200, B19200}, {38400, B38400}, {57600, B57600},
-      {115200, B115200}, {230400, B230400}}};
   speed_t best = B50;
   for (const auto& [rate, constant] : kSpeeds)
     if (baud >= rate) best = constant;
@@ -125,6 +126,25 @@ bool PtyMaster::write(const char* bytes, std::size_t count) {
     count -= static_cast<std::size_t>(n);
   }
   return true;
+}
+
+std::optional<std::string> PtyMaster::sender_line_mismatch(int baud, int stop_bits) const {
+  if (fd_ < 0) return std::nullopt;
+  termios tio{};
+  if (::tcgetattr(fd_, &tio) != 0) return std::nullopt;
+  const speed_t sender = ::cfgetospeed(&tio);
+  if (sender != termios_speed_for(baud)) {
+    int sender_baud = 0;
+    for (const auto& [rate, constant] : kSpeeds)
+      if (constant == sender) sender_baud = rate;
+    return "the sender's line runs at " + (sender_baud ? std::to_string(sender_baud) : std::string("another rate")) +
+           " baud, the interface at " + std::to_string(baud);
+  }
+  const int sender_stop_bits = (tio.c_cflag & CSTOPB) ? 2 : 1;
+  if (sender_stop_bits != stop_bits)
+    return "the sender's line has " + std::to_string(sender_stop_bits) + " stop bits, the interface " +
+           std::to_string(stop_bits);
+  return std::nullopt;
 }
 
 bool PtyMaster::sender_obeys_xoff(unsigned char xoff_char) const {

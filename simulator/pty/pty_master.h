@@ -8,6 +8,7 @@
 //     the slave) has stopped its output;
 //   - reading the master gives EIO while no process has the slave open (sender not there or gone).
 #include <cstddef>
+#include <optional>
 #include <string>
 
 #include "common/port_profile.h"
@@ -43,6 +44,10 @@ class PtyMaster {
   PtyRead read(char* out, std::size_t max_data);
   /// Writes bytes to the sender (XON/XOFF); returns false when the line is gone or the write would block.
   bool write(const char* bytes, std::size_t count);
+  /// Why the slave's line settings (as its sender set them) cannot talk to an interface at `baud` with
+  /// `stop_bits`, or nullopt when they agree. A pty keeps the baud and stop bits a sender sets and forces
+  /// 8 data bits without parity, so only those two can be compared.
+  std::optional<std::string> sender_line_mismatch(int baud, int stop_bits) const;
   /// True when the slave currently has IXON set with VSTOP == `xoff_char` (its kernel obeys our XOFF).
   bool sender_obeys_xoff(unsigned char xoff_char) const;
   /// Closes the master: the sender's next read or write fails (a dead line).

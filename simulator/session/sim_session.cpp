@@ -157,6 +157,14 @@ class Session {
         continue;
       }
       got = true;
+      // A sender at other line settings: its characters arrive as framing errors (what a UART would see).
+      if (!line_mismatch_told_) {
+        if (const auto mismatch = pty_.sender_line_mismatch(options_.baud, options_.port.stop_bits)) {
+          spdlog::warn("sim: {}: framing errors", *mismatch);
+          controller_->line_error(*mismatch, sim);
+          line_mismatch_told_ = true;
+        }
+      }
       // The chunk's last byte arrived when the line delivered it, not when we got round to reading it.
       const double arrived_sim = std::max(0.0, sim - pacer_.lateness_s(r.bytes) * options_.speed);
       pacer_.consume(r.bytes);
@@ -213,6 +221,7 @@ class Session {
   std::unique_ptr<common::AtomicFileWriter> program_;
   std::unique_ptr<Controller> controller_;
   std::unique_ptr<ControlServer> control_;
+  bool line_mismatch_told_ = false;  // the line alarm is raised once
   Clock::time_point start_ = Clock::now();
   double last_data_real_ = -1;
   double last_xon_real_ = 0;

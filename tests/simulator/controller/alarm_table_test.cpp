@@ -28,8 +28,8 @@ TEST(AlarmTable, MissingEntryAndUnknownKeyAreNamed) {
     EXPECT_NE(std::string(e.what()).find("buffer_overflow.number"), std::string::npos) << e.what();
   }
   std::string all;
-  for (const char* k : {"syntax_error", "buffer_overflow", "data_timeout", "end_of_file", "axis_limit"})
-    all += std::string("[") + k + "]\nnumber = 5\ntext = \"t\"\nstops = \"reading\"\n";
+  for (std::size_t k = 0; k < kAlarmKinds; ++k)  // every kind the table must have
+    all += std::string("[") + to_string(static_cast<AlarmKind>(k)) + "]\nnumber = 5\ntext = \"t\"\nstops = \"reading\"\n";
   EXPECT_EQ(AlarmTable::load(dir.write("b.toml", all)).at(AlarmKind::AxisLimit).stops, AlarmStops::Reading);
   EXPECT_THROW(AlarmTable::load(dir.write("c.toml", all + "[extra]\nnumber = 1\n")), common::InputError);
 }

@@ -1,6 +1,7 @@
 // Each alarm of config/alarms.toml raised by the simulator process, with its block.
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <thread>
 
 #include "simulator/session/sim_test_env.h"
@@ -102,6 +103,30 @@ TEST(SimAlarms, DataTimeoutWhileRunning) {
   ASSERT_EQ(r["alarms"].size(), 1u);
   EXPECT_EQ(r["alarms"][0]["number"], 15150);
   EXPECT_GE(r["starvation"]["total_dwell_s"].get<double>(), 0.5);
+}
+
+// A streamer whose line runs at another baud than the control's interface: what a UART gives, framing
+// errors and the control's line alarm at once, not a silent stall.
+TEST(SimAlarms, ASenderAtAnotherBaudRaisesTheLineAlarm) {
+  TempDir dir;
+  const auto report = dir.path() / "report.json";
+  const std::string program = dir.write("FAST.MPF", test_support::make_test_program(200, 1.0, 3000)).string();
+  SimProcess sim({"--once", "--baud", "19200", "--speed", "50", "--report", str(report)});
+  const auto start = std::chrono::steady_clock::now();
+  const auto streamed = test_support::run_command(test_support::spiraldnc_binary() + " stream " + program +
+                                                  " --port " + sim.port() + " --baud 115200 --progress none");
+  sim.wait(20);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const auto state = sim_test::read_report(str(report));
+  ASSERT_FALSE(state["alarms"].empty()) << state.dump() << streamed.err;
+  const auto& alarm = state["alarms"][0];
+  EXPECT_EQ(alarm["kind"], "line_error");
+  EXPECT_EQ(alarm["number"], 15170);
+  EXPECT_NE(alarm["reason"].get<std::string>().find("115200 baud, the interface at 19200"), std::string::npos)
+      << alarm["reason"];
+  EXPECT_EQ(state["motion_blocks"], 0);
+  EXPECT_EQ(streamed.err.find("made no progress"), std::string::npos) << streamed.err;
+  EXPECT_LT(seconds, 9.0) << streamed.err;
 }
 
 }  // namespace
