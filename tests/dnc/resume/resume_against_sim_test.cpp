@@ -231,15 +231,16 @@ XoffAttempt stream_against_pacing_sim(int baud) {
   test_support::TempDir dir;
   const std::string text = dnc_test::finishing_program(500, 20);  // ~11 KB against a 4 KB buffer
   const std::string program = dir.write("PART.MPF", text).string();
+  const std::string profile = machine_profile_with_buffer(dir, 4096);
   const std::string report = (dir.path() / "report.json").string();
   int stream_exit = -1, sim_exit = -1;
   std::string stream_err, sim_err;
   {
     // Execution at K x real time drains about 440 K B/s, 40% of the line: the buffer fills, XOFF/XON cycle.
     SimProcess sim({"--once", "--baud", std::to_string(baud), "--speed", baud == 38400 ? "3.5" : "10", "--report",
-                    report});
+                    report, "--profile", profile});
     const auto r = run_command(bin() + " stream " + program + " --port " + sim.port() + " --baud " +
-                               std::to_string(baud) + " --progress none");
+                               std::to_string(baud) + " --progress none --profile " + profile);
     stream_exit = r.exit_code;
     stream_err = r.err;
     if (stream_exit != 0) sim.send_signal(SIGTERM);  // an alarmed control does not end on its own
