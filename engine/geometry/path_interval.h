@@ -1,7 +1,7 @@
 #pragma once
 // Path interval L(h, r, R): the largest spacing of cutter-contact (CC) points on a surface of signed radius
 // R (R > 0 convex, R < 0 concave, +inf flat) at which a ball of radius r leaves a scallop no higher than h
-// (seed paper Sec. 2.2). L is the CHORD between the two contact points; /work/shared/notes/path-interval.md.
+// (the paper, Sec. 2.2). L is the CHORD between the two contact points (docs/design.md).
 //
 //        ball 1   ball 2          Eq. 2  exact, written in the cancellation-free form
 //         (O1)     (O2)             L = |R| sqrt(h (2r - h) (4R^2 + 4R (r + h) + 2 r h + h^2)) / ((r + R)(h + R))
