@@ -5,6 +5,7 @@
 #include <cstddef>
 
 #include "common/machine_profile.h"
+#include "engine/gcode/block.h"
 
 namespace engine {
 
@@ -20,6 +21,10 @@ struct DialectLimits {
   long block_number_max = 99999999;          // N
   double arc_end_tolerance_mm = 0.01;        // |start radius - end radius| allowed for I J K arcs
 };
+
+/// True when `value` is within the dialect's range for `address`: F (feed, or a dwell) and S from 0, the
+/// others within the coordinate format. Numbers and R-parameter expressions are judged alike.
+bool value_in_range(RealAddress address, double value, const DialectLimits& limits);
 
 /// The limits for a machine: its block length limit, the rest at the dialect defaults above.
 DialectLimits dialect_limits_for(const common::MachineProfile& machine);

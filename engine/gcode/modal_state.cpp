@@ -132,11 +132,7 @@ std::optional<GcodeError> evaluate_r_words(const Block& b, ModalState& s, Block&
   for (const auto& [address, word] : b.expressions) {
     const auto v = evaluate_r_expression(word.expression, s.r, &why);
     if (!v) return GcodeError{b.line_number, word.column, GcodeErrorKind::StateError, word.expression + ": " + why};
-    const bool feed_like = address == RealAddress::F, speed = address == RealAddress::S;
-    const bool in_range = feed_like ? (*v >= 0 && *v <= std::max(limits.feed_max, limits.dwell_max_s))
-                          : speed   ? (*v >= 0 && *v <= limits.spindle_max_rpm)
-                                    : std::fabs(*v) <= limits.coordinate_max_abs_mm;
-    if (!in_range)
+    if (!value_in_range(address, *v, limits))
       return GcodeError{b.line_number, word.column, GcodeErrorKind::OutOfRange,
                         "value out of range: " + word.expression + " = " + format_decimal(*v, 4)};
     Word<double>& w = resolved.real_word(address);

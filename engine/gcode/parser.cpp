@@ -217,7 +217,7 @@ class WordLexer {
     if (ec != std::errc() || ptr != s.data() + s.size() || !has_digit || s.size() > 20 || !std::isfinite(v)) {
       return fail(start + 1, GcodeErrorKind::BadNumber, std::string("bad number ") + name + s);
     }
-    if (!in_range(name, v)) {
+    if (!value_in_range(address, v, limits_)) {
       return fail(start + 1, GcodeErrorKind::OutOfRange, std::string("value out of range: ") + name + s);
     }
     w.value = v;
@@ -261,12 +261,6 @@ class WordLexer {
         {static_cast<std::size_t>(index), std::string(text_.substr(pos_, scan.end - pos_)), start + 1});
     pos_ = scan.end;
     return true;
-  }
-  bool in_range(const char* name, double v) const {
-    const char c = name[0];
-    if (c == 'F') return v >= 0 && v <= std::max(limits_.feed_max, limits_.dwell_max_s);
-    if (c == 'S') return v >= 0 && v <= limits_.spindle_max_rpm;
-    return std::fabs(v) <= limits_.coordinate_max_abs_mm;
   }
   bool unsigned_int(const char* name, std::size_t start, long max, long& out) {
     const std::string s = number_text();
