@@ -55,6 +55,16 @@ TEST(Profiles, MachineRejectsApproachClearanceOutOfRange) {
             std::string::npos);
 }
 
+TEST(Profiles, MachineRejectsAPathModeThe802DDoesNotHave) {
+  const std::string bundled = read_bundled(ProfileKind::Machine, "siemens-802d");
+  const auto g65 = replace_once(bundled, "path_mode = \"G64\"", "path_mode = \"G65\"");
+  const std::string why = rejection(load_machine_profile, g65);
+  EXPECT_NE(why.find("post.path_mode"), std::string::npos) << why;
+  EXPECT_NE(why.find("\"G65\""), std::string::npos) << why;
+  const auto far = replace_once(bundled, "smoothing_mm = 0.0", "smoothing_mm = -1.0");
+  EXPECT_NE(rejection(load_machine_profile, far).find("post.smoothing_mm"), std::string::npos);
+}
+
 TEST(Profiles, BundledPortProfilesLoad) {
   const auto p = default_port_profile();
   EXPECT_EQ(p.baud, 19200);

@@ -26,6 +26,7 @@ TEST(SimCommand, BadOptionsExitTwoWithOneLine) {
   // Rates the 802D does not offer: above 115200, and any non-standard one.
   expect_usage_error("--baud 230400", "the 802D offers");
   expect_usage_error("--baud 12345", "--baud 12345");
+  expect_usage_error("--override 150", "--override");  // the switch turns from 0 to 120 %
 }
 
 }  // namespace
