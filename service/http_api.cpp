@@ -9,6 +9,7 @@
 #include <spdlog/spdlog.h>
 
 #include <fstream>
+#include <future>
 #include <map>
 #include <optional>
 #include <sstream>
@@ -158,36 +159,38 @@ ApiResponse handle_request(ShopService& shop, const std::string& token, const st
   return error(404, "no such endpoint: " + method + " " + path);
 }
 
-struct HttpApi::Impl {
+// The listener and its connections, on the shop's event loop: each connection a strand, each request's work
+// (a check, a plan, the store) in the work pool, so a slow upload never delays a machine's line.
+struct HttpApi::Impl : std::enable_shared_from_this<HttpApi::Impl> {
   ShopService& shop;
   std::string token;
-  asio::io_context io;
-  tcp::acceptor acceptor{io};
-  std::thread thread;
+  tcp::acceptor acceptor;
 
-  Impl(ShopService& s, std::string t) : shop(s), token(std::move(t)) {}
+  Impl(ShopService& s, std::string t)
+      : shop(s), token(std::move(t)), acceptor(asio::make_strand(s.loop().loop())) {}
 
   void accept() {
-    acceptor.async_accept([this](beast::error_code ec, tcp::socket socket) {
-      if (ec) return;  // the acceptor closed: shutting down
-      std::make_shared<Session>(*this, std::move(socket))->read();
-      accept();
-    });
+    acceptor.async_accept(asio::make_strand(shop.loop().loop()),
+                          [self = shared_from_this()](beast::error_code ec, tcp::socket socket) {
+                            if (ec) return;  // the acceptor closed: shutting down
+                            std::make_shared<Session>(self, std::move(socket))->read();
+                            self->accept();
+                          });
   }
 
   // One connection: request after request (keep-alive) until the client closes.
   struct Session : std::enable_shared_from_this<Session> {
-    Impl& api;
+    std::shared_ptr<Impl> api;
     beast::tcp_stream stream;
     beast::flat_buffer buffer;
     std::optional<http::request_parser<http::string_body>> parser;
     http::response<http::string_body> response;
 
-    Session(Impl& a, tcp::socket s) : api(a), stream(std::move(s)) {}
+    Session(std::shared_ptr<Impl> a, tcp::socket s) : api(std::move(a)), stream(std::move(s)) {}
 
     void read() {
       parser.emplace();
-      parser->body_limit(api.shop.config().service.max_upload_bytes + 4096);
+      parser->body_limit(api->shop.config().service.max_upload_bytes + 4096);
       stream.expires_after(std::chrono::seconds(60));
       http::async_read(stream, buffer, *parser, [self = shared_from_this()](beast::error_code ec, std::size_t) {
         self->on_read(ec);
@@ -196,23 +199,31 @@ struct HttpApi::Impl {
 
     void on_read(beast::error_code ec) {
       if (ec == http::error::end_of_stream || ec == beast::error::timeout) return;
-      ApiResponse r;
-      bool keep = false;
       if (ec == http::error::body_limit) {
-        r = error(413, "the upload is over the limit of " +
-                           std::to_string(api.shop.config().service.max_upload_bytes) + " bytes");
-      } else if (ec) {
+        respond(error(413, "the upload is over the limit of " +
+                               std::to_string(api->shop.config().service.max_upload_bytes) + " bytes"),
+                false);
         return;
-      } else {
-        const auto& req = parser->get();
-        keep = req.keep_alive();
+      }
+      if (ec) return;
+      stream.expires_never();  // the work may take a while (planning a mesh); the answer goes out after it
+      asio::post(api->shop.loop().work(), [self = shared_from_this()] {
+        const auto& req = self->parser->get();
+        ApiResponse r;
         try {
-          r = handle_request(api.shop, api.token, std::string(req.method_string()), std::string(req.target()),
-                             std::string(req[http::field::authorization]), req.body());
+          r = handle_request(self->api->shop, self->api->token, std::string(req.method_string()),
+                             std::string(req.target()), std::string(req[http::field::authorization]), req.body());
         } catch (const std::exception& e) {
           r = error(500, e.what());
         }
-      }
+        const bool keep = req.keep_alive();
+        asio::post(self->stream.get_executor(), [self, r = std::move(r), keep]() mutable {
+          self->respond(std::move(r), keep);
+        });
+      });
+    }
+
+    void respond(ApiResponse r, bool keep) {
       response = {};
       response.result(static_cast<http::status>(r.status));
       response.version(11);
@@ -221,6 +232,7 @@ struct HttpApi::Impl {
       response.keep_alive(keep);
       response.body() = std::move(r.body);
       response.prepare_payload();
+      stream.expires_after(std::chrono::seconds(60));
       http::async_write(stream, response, [self = shared_from_this(), keep](beast::error_code wec, std::size_t) {
         if (!wec && keep) self->read();
         else self->stream.socket().shutdown(tcp::socket::shutdown_send, wec);
@@ -229,7 +241,7 @@ struct HttpApi::Impl {
   };
 };
 
-HttpApi::HttpApi(ShopService& shop, std::string token) : impl_(std::make_unique<Impl>(shop, std::move(token))) {
+HttpApi::HttpApi(ShopService& shop, std::string token) : impl_(std::make_shared<Impl>(shop, std::move(token))) {
   const ServiceSettings& s = shop.config().service;
   try {
     const tcp::endpoint at(asio::ip::make_address(s.listen_host), s.listen_port);
@@ -241,19 +253,21 @@ HttpApi::HttpApi(ShopService& shop, std::string token) : impl_(std::make_unique<
     throw common::RuntimeError("service.listen " + s.listen_host + ":" + std::to_string(s.listen_port) +
                                ": cannot listen (" + e.what() + ")");
   }
+  port_ = impl_->acceptor.local_endpoint().port();
   impl_->accept();
-  impl_->thread = std::thread([this] { impl_->io.run(); });
 }
 
 HttpApi::~HttpApi() {
-  asio::post(impl_->io, [this] {
+  // Closed on its strand; connections still open end with the loop (each holds what it needs).
+  std::promise<void> closed;
+  asio::post(impl_->acceptor.get_executor(), [impl = impl_, &closed] {
     beast::error_code ignored;
-    impl_->acceptor.close(ignored);
-    impl_->io.stop();
+    impl->acceptor.close(ignored);
+    closed.set_value();
   });
-  impl_->thread.join();
+  closed.get_future().wait_for(std::chrono::seconds(5));
 }
 
-std::uint16_t HttpApi::port() const { return impl_->acceptor.local_endpoint().port(); }
+std::uint16_t HttpApi::port() const { return port_; }
 
 }  // namespace service

@@ -1,5 +1,5 @@
 #pragma once
-// HttpApi: the service's HTTP API (Boost.Beast, JSON), on one Asio thread, every API request authenticated
+// HttpApi: the service's HTTP API (Boost.Beast, JSON), on the shop's event loop, every API request authenticated
 // by the bearer token (Authorization: Bearer <token>), loopback unless the config opens it:
 //
 //   GET  /api/machines                 name, state, job, progress of each machine
@@ -18,7 +18,6 @@
 #include <cstdint>
 #include <memory>
 #include <string>
-#include <thread>
 
 #include "service/shop_service.h"
 
@@ -37,9 +36,10 @@ ApiResponse handle_request(ShopService& shop, const std::string& token, const st
 
 class HttpApi {
  public:
-  /// Listens on the config's host and port (port 0: any free one, port() tells which); throws RuntimeError.
+  /// Listens on the config's host and port (port 0: any free one, port() tells which) on shop.loop();
+  /// throws RuntimeError. The shop must outlive it.
   HttpApi(ShopService& shop, std::string token);
-  ~HttpApi();  // stops the thread
+  ~HttpApi();  // stops listening
   HttpApi(const HttpApi&) = delete;
   HttpApi& operator=(const HttpApi&) = delete;
 
@@ -47,7 +47,8 @@ class HttpApi {
 
  private:
   struct Impl;
-  std::unique_ptr<Impl> impl_;
+  std::shared_ptr<Impl> impl_;
+  std::uint16_t port_ = 0;
 };
 
 }  // namespace service

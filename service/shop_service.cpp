@@ -19,7 +19,7 @@ namespace fs = std::filesystem;
 
 }  // namespace
 
-ShopService::ShopService(ShopConfig config) : config_(std::move(config)) {
+ShopService::ShopService(ShopConfig config, unsigned threads) : config_(std::move(config)) {
   const fs::path& data = config_.service.data_dir;
   std::error_code ec;
   fs::create_directories(data / "programs", ec);
@@ -27,11 +27,19 @@ ShopService::ShopService(ShopConfig config) : config_(std::move(config)) {
   ::chmod(data.c_str(), 0700);
   store_ = std::make_unique<JobStore>(data / "jobs.db");
   recover();
-  for (const MachineEntry& m : config_.machines) workers_.push_back(std::make_unique<MachineWorker>(m, *store_));
+  loop_ = std::make_unique<EventLoop>(threads > 0 ? threads : loop_threads_for(config_.machines.size()));
+  for (const MachineEntry& m : config_.machines) {
+    workers_.push_back(std::make_unique<MachineWorker>(m, *store_, *loop_));
+  }
   for (auto& w : workers_) w->wake();
 }
 
-ShopService::~ShopService() { workers_.clear(); }
+ShopService::~ShopService() {
+  for (auto& w : workers_) w->begin_stop();
+  for (auto& w : workers_) w->stop();
+  loop_->stop();  // no handler runs after this, so the workers can go
+  workers_.clear();
+}
 
 void ShopService::recover() {
   for (const JobEntry& job : store_->left_running()) {

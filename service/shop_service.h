@@ -17,6 +17,7 @@
 #include <variant>
 #include <vector>
 
+#include "service/event_loop.h"
 #include "service/job_store.h"
 #include "service/machine_worker.h"
 #include "service/shop_config.h"
@@ -38,8 +39,13 @@ using Planner = std::function<void(const std::filesystem::path& mesh, const Mach
 
 class ShopService {
  public:
-  explicit ShopService(ShopConfig config);
-  ~ShopService();
+  /// Opens the store, recovers what the last process left streaming, and starts every machine on one event
+  /// loop run by `threads` threads (0: loop_threads_for(machines); see event_loop.h).
+  explicit ShopService(ShopConfig config, unsigned threads = 0);
+  ~ShopService();  // every send stopped at a block boundary (interrupted, to resume), then the loop
+
+  /// The event loop the machines run on; the HTTP API serves on it too.
+  EventLoop& loop() { return *loop_; }
 
   const ShopConfig& config() const { return config_; }
   std::vector<MachineStatus> machines() const;
@@ -69,6 +75,7 @@ class ShopService {
 
   ShopConfig config_;
   std::unique_ptr<JobStore> store_;
+  std::unique_ptr<EventLoop> loop_;  // before the workers: it outlives them
   std::vector<std::unique_ptr<MachineWorker>> workers_;
   std::mutex submit_mutex_;
   Planner planner_;

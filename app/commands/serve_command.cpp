@@ -56,6 +56,7 @@ void plan_upload(const std::filesystem::path& mesh, const service::MachineEntry&
 struct ServeOptions {
   std::string config;
   std::string listen;
+  unsigned threads = 0;
 };
 
 int run(const ServeOptions& o) {
@@ -69,11 +70,11 @@ int run(const ServeOptions& o) {
   sigaddset(&stop, SIGINT);
   sigaddset(&stop, SIGTERM);
   pthread_sigmask(SIG_BLOCK, &stop, nullptr);
-  service::ShopService shop(config);
+  service::ShopService shop(config, o.threads);
   shop.set_planner(plan_upload);
   service::HttpApi api(shop, token);
   std::cout << "listening on http://" << config.service.listen_host << ":" << api.port() << " ("
-            << config.machines.size() << " machines, data in " << config.service.data_dir.string() << ")"
+            << config.machines.size() << " machines on " << shop.loop().threads() << " loop threads, data in " << config.service.data_dir.string() << ")"
             << std::endl;
   int received = 0;
   sigwait(&stop, &received);
@@ -89,6 +90,8 @@ void add_serve_command(CLI::App& root, CommandTable& table) {
   CLI::App* sub = root.add_subcommand("serve", "Run the shop's DNC service: every machine, a job queue, an HTTP API");
   sub->add_option("--config", o->config, "Shop configuration (config/shop.toml is the example)")->required();
   sub->add_option("--listen", o->listen, "HOST:PORT to listen on instead of the config's (PORT 0: any free one)");
+  sub->add_option("--threads", o->threads, "Threads of the event loop (default: one per 16 machines, at most one per core)")
+      ->check(CLI::Range(1u, 256u));
   table.push_back({sub, [o]() { return run(*o); }});
 }
 

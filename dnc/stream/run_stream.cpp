@@ -1,6 +1,4 @@
-// run_stream: the set-up and close-out around StreamJob (stream_request.h).
-#include <pthread.h>
-#include <sched.h>
+// run_stream: the set-up and close-out around StreamJob (stream_request.h, stream_session.h).
 #include <sys/resource.h>
 #include <unistd.h>
 
@@ -15,40 +13,11 @@
 #include "dnc/journal/journal_writer.h"
 #include "dnc/journal/program_hash.h"
 #include "dnc/stream/stream_job.h"
+#include "dnc/stream/stream_session.h"
+#include "dnc/stream/streaming_priority.h"
 
 namespace dnc {
 namespace {
-
-// The streamer's reaction to XOFF and its pacing both hang on wake-up latency (at 115200 baud 24 bytes in
-// flight last 2 ms, and a byte 87 us): on a busy PC a normal thread oversleeps by milliseconds. So the
-// streaming thread asks for SCHED_FIFO priority 10 when it may (root, CAP_SYS_NICE or RLIMIT_RTPRIO; the
-// loop sleeps between writes and the kernel's RT throttling bounds it anyway), else nice -10, and gives it
-// back afterwards.
-class StreamingPriority {
- public:
-  StreamingPriority() : nice_before_(getpriority(PRIO_PROCESS, 0)) {
-    pthread_getschedparam(pthread_self(), &policy_before_, &param_before_);
-    sched_param rt{};
-    rt.sched_priority = 10;
-    realtime_ = pthread_setschedparam(pthread_self(), SCHED_FIFO, &rt) == 0;
-    if (realtime_) return;
-    niced_ = setpriority(PRIO_PROCESS, 0, std::max(-20, nice_before_ - 10)) == 0;
-    spdlog::debug("streaming at {} (no permission for SCHED_FIFO)", niced_ ? "nice -10" : "normal priority");
-  }
-  ~StreamingPriority() {
-    if (realtime_) pthread_setschedparam(pthread_self(), policy_before_, &param_before_);
-    if (niced_) setpriority(PRIO_PROCESS, 0, nice_before_);
-  }
-  StreamingPriority(const StreamingPriority&) = delete;
-  StreamingPriority& operator=(const StreamingPriority&) = delete;
-
- private:
-  int nice_before_;
-  int policy_before_ = SCHED_OTHER;
-  sched_param param_before_{};
-  bool realtime_ = false;
-  bool niced_ = false;
-};
 
 double cpu_seconds() {
   rusage usage{};
@@ -136,9 +105,10 @@ const char* to_string(StreamStatus status) {
   return "?";
 }
 
-StreamOutcome run_stream(const StreamRequest& request) {
-  const std::filesystem::path journal_path = request.journal.empty() ? default_journal_path(request.program)
-                                                                     : request.journal;
+std::unique_ptr<StreamParts> prepare_stream(const StreamRequest& request) {
+  auto parts = std::make_unique<StreamParts>();
+  parts->request = request;
+  parts->journal_path = request.journal.empty() ? default_journal_path(request.program) : request.journal;
   FeedSettings settings;
   settings.program = request.program;
   if (request.resume) {
@@ -146,12 +116,12 @@ StreamOutcome run_stream(const StreamRequest& request) {
     settings.start_offset = request.resume->restart_offset;
     settings.preamble = request.resume->preamble;
   } else {
-    require_free_for_new_job(journal_path);
+    require_free_for_new_job(parts->journal_path);
   }
   const FileDigest digest = sha256_file(request.program);
   if (request.check == CheckMode::Strict) precheck(request, settings);
 
-  const std::unique_ptr<Line> line = open_line(request.device, request.port);  // exclusive from here on
+  parts->line = open_line(request.device, request.port);  // exclusive from here on
 
   SegmentRecord segment;
   segment.restart_block = settings.start_line;
@@ -159,35 +129,51 @@ StreamOutcome run_stream(const StreamRequest& request) {
   segment.preamble_bytes = request.port.leader_bytes;
   for (const auto& l : settings.preamble) segment.preamble_bytes += l.size() + line_end_bytes(request.port).size();
   segment.started_utc = utc_now_iso();
-  std::unique_ptr<JournalWriter> journal;
   if (request.resume) {
-    segment.index = read_journal(journal_path).segments;
-    journal = JournalWriter::append_to(journal_path);
-    journal->append(encode(segment), false);
-    journal->sync();
+    segment.index = read_journal(parts->journal_path).segments;
+    parts->journal = JournalWriter::append_to(parts->journal_path);
+    parts->journal->append(encode(segment), false);
+    parts->journal->sync();
   } else {
-    journal = JournalWriter::create(journal_path, job_record(request, digest), segment);
+    parts->journal = JournalWriter::create(parts->journal_path, job_record(request, digest), segment);
   }
+  parts->segment = segment.index;
 
-  auto checker = make_checker(request);
-  ProgramFeed feed(settings, request.port, checker.get(), request.check);
+  parts->checker = make_checker(request);
+  parts->feed = std::make_unique<ProgramFeed>(settings, parts->request.port, parts->checker.get(), request.check);
   std::ostream& out = request.progress_out ? *request.progress_out : std::cerr;
-  ProgressDisplay display(display_style(request, out), out);
-  const std::uintmax_t total = segment.preamble_bytes + (digest.size_bytes - settings.start_offset) +
-                               request.port.trailer_bytes + (request.port.end_of_transmission_char ? 1 : 0);
-  const double cpu_before = cpu_seconds();
+  parts->display = std::make_unique<ProgressDisplay>(display_style(request, out), out);
+  parts->total_wire_bytes = segment.preamble_bytes + (digest.size_bytes - settings.start_offset) +
+                            request.port.trailer_bytes + (request.port.end_of_transmission_char ? 1 : 0);
+  parts->cpu_before_s = cpu_seconds();
+  return parts;
+}
+
+void start_stream(std::unique_ptr<StreamParts> parts, const boost::asio::any_io_executor& executor,
+                  std::function<void(const StreamOutcome&)> done) {
+  StreamParts* p = parts.get();  // owned by the job, which lives while its handlers (and this one) run
+  auto job = std::make_shared<StreamJob>(std::move(parts), executor);
+  auto finish = [p, done = std::move(done)](const StreamOutcome& ended) {
+    StreamOutcome outcome = ended;
+    outcome.cpu_s = cpu_seconds() - p->cpu_before_s;
+    outcome.journal = p->journal_path;
+    if (outcome.status != StreamStatus::Completed && outcome.status != StreamStatus::Rejected) {
+      outcome.resume_hint = "resume with: spiraldnc resume --journal " + p->journal_path.string();
+    }
+    p->display->finish(summary_line(outcome, p->request.port));
+    done(outcome);
+  };
+  // Started on the executor, like every later handler: the caller may be another thread (a work pool).
+  boost::asio::post(executor, [job, finish = std::move(finish)]() mutable { job->start(std::move(finish)); });
+}
+
+StreamOutcome run_stream(const StreamRequest& request) {
+  std::unique_ptr<StreamParts> parts = prepare_stream(request);
+  boost::asio::io_context io;
   StreamOutcome outcome;
-  {
-    const StreamingPriority priority;
-    StreamJob job(*line, feed, *journal, segment.index, request, display, total);
-    outcome = job.run();
-  }
-  outcome.cpu_s = cpu_seconds() - cpu_before;
-  outcome.journal = journal_path;
-  if (outcome.status != StreamStatus::Completed && outcome.status != StreamStatus::Rejected) {
-    outcome.resume_hint = "resume with: spiraldnc resume --journal " + journal_path.string();
-  }
-  display.finish(summary_line(outcome, request.port));
+  start_stream(std::move(parts), io.get_executor(), [&outcome](const StreamOutcome& o) { outcome = o; });
+  const StreamingPriority priority;
+  io.run();
   return outcome;
 }
 

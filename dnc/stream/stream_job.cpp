@@ -24,14 +24,14 @@ double seconds_between(std::chrono::steady_clock::time_point a, std::chrono::ste
 
 }  // namespace
 
-StreamJob::StreamJob(Line& line, ProgramFeed& feed, JournalWriter& journal, int segment,
-                     const StreamRequest& request, ProgressDisplay& display, std::uintmax_t total_wire_bytes)
-    : line_(line), feed_(feed), journal_(journal), segment_(segment), request_(request), display_(display),
-      total_wire_bytes_(total_wire_bytes), port_(io_, line.fd()), pace_timer_(io_), tick_timer_(io_),
-      signals_(io_, SIGINT, SIGTERM),
-      flow_(request.port.xon_char, request.port.xoff_char,
-            request.port.start_with_xon && request.port.handshake == common::Handshake::XonXoff, Clock::now()),
-      pacer_(pacing(request)) {}
+StreamJob::StreamJob(std::unique_ptr<StreamParts> parts, const boost::asio::any_io_executor& executor)
+    : parts_(std::move(parts)), line_(*parts_->line), feed_(*parts_->feed), journal_(*parts_->journal),
+      segment_(parts_->segment), request_(parts_->request), display_(*parts_->display),
+      total_wire_bytes_(parts_->total_wire_bytes), port_(executor, line_.fd()), pace_timer_(executor),
+      tick_timer_(executor), signals_(executor),
+      flow_(request_.port.xon_char, request_.port.xoff_char,
+            request_.port.start_with_xon && request_.port.handshake == common::Handshake::XonXoff, Clock::now()),
+      pacer_(pacing(request_)) {}
 
 StreamJob::~StreamJob() {
   // LibSerial owns the descriptor: hand it back instead of closing it.
@@ -40,19 +40,48 @@ StreamJob::~StreamJob() {
   port_.release();
 }
 
-StreamOutcome StreamJob::run() {
+void StreamJob::start(Done done) {
+  done_ = std::move(done);
   last_tick_ = Clock::now();
-  signals_.async_wait([this](const boost::system::error_code& ec, int n) { if (!ec) on_signal(n); });
-  do_read();
+  boost::system::error_code ec;
+  port_.non_blocking(true, ec);  // reads take what is waiting and never block the loop
+  if (ec) {
+    finish(StreamStatus::LineLost, "line lost (" + ec.message() + ")");
+    return;
+  }
+  if (request_.stop_on_signals) {
+    signals_.add(SIGINT);
+    signals_.add(SIGTERM);
+    signals_.async_wait([this, self = shared_from_this()](const boost::system::error_code& e, int n) {
+      if (!e) on_signal(n);
+    });
+  }
+  wait_readable();
   arm_tick();
   do_write();
-  io_.run();
-  return outcome_;
 }
 
-void StreamJob::do_read() {
-  port_.async_read_some(boost::asio::buffer(rx_), [this](const boost::system::error_code& ec, std::size_t n) {
-    if (finished_ || ec == boost::asio::error::operation_aborted) return;
+void StreamJob::wait_readable() {
+  port_.async_wait(boost::asio::posix::descriptor_base::wait_read,
+                   [this, self = shared_from_this()](const boost::system::error_code& ec) {
+                     if (finished_ || ec == boost::asio::error::operation_aborted) return;
+                     if (ec) {
+                       finish(StreamStatus::LineLost, "line lost while waiting to read (" + ec.message() + ")");
+                       return;
+                     }
+                     if (read_waiting()) wait_readable();
+                   });
+  // The reactor reports a byte's arrival once (edge-triggered) and only to a wait already registered: a
+  // byte that came after the last read but before this wait would sit unread until the next one. So read
+  // once more, now that the wait is in place.
+  read_waiting();
+}
+
+bool StreamJob::read_waiting() {
+  for (;;) {
+    boost::system::error_code ec;
+    const std::size_t n = port_.read_some(boost::asio::buffer(rx_), ec);
+    if (ec == boost::asio::error::would_block || ec == boost::asio::error::try_again) return true;
     if (ec) {
       // A control that ends the program (M30 / end of transmission) may close the line at once: if every
       // byte was written and has drained, the job is complete, not lost.
@@ -64,31 +93,35 @@ void StreamJob::do_read() {
           drained_bytes_ = written_bytes_;
           update_drained_blocks();
           finish(StreamStatus::Completed, "completed (the control closed the line after the end of the program)");
-          return;
+          return false;
         }
       }
       finish(StreamStatus::LineLost, "line lost while reading (" + ec.message() + ")");
-      return;
+      return false;
     }
-    n = line_.filter_input(rx_.data(), n);  // a Telnet line's commands are not the control's bytes
-    const bool could_send = flow_.may_send();
-    const auto now = Clock::now();
-    flow_.on_received(std::string_view(rx_.data(), n), now);
-    if (!could_send && flow_.may_send()) {
-      spdlog::debug("XON: released");
-      warned_hold_ = false;
-      do_write();
-    }
-    if (stop_requested_ && !flow_.may_send() && !writing_) {
-      finish(StreamStatus::Interrupted, "interrupted by signal while the control held the line");
-      return;
-    }
-    do_read();
-  });
+    on_received(n);
+    if (finished_) return false;
+  }
+}
+
+void StreamJob::on_received(std::size_t n) {
+  n = line_.filter_input(rx_.data(), n);  // a Telnet line's commands are not the control's bytes
+  const bool could_send = flow_.may_send();
+  flow_.on_received(std::string_view(rx_.data(), n), Clock::now());
+  if (!could_send && flow_.may_send()) {
+    spdlog::debug("XON: released");
+    warned_hold_ = false;
+    do_write();
+  }
+  if (stop_requested_ && !flow_.may_send() && !writing_) {
+    finish(StreamStatus::Interrupted, "interrupted by signal while the control held the line");
+  }
 }
 
 void StreamJob::do_write() {
   if (finished_ || writing_ || timer_armed_ || all_written_ || !flow_.may_send()) return;
+  // What the control sent while we were away (a stall, a busy machine) counts before the next byte goes.
+  if (!read_waiting() || finished_ || writing_ || timer_armed_ || all_written_ || !flow_.may_send()) return;
   if (!piece_ || piece_pos_ == piece_->bytes.size()) {
     if (stop_requested_) {
       drain_then_finish(StreamStatus::Interrupted, stop_reason_ == "cancelled"
@@ -107,7 +140,7 @@ void StreamJob::do_write() {
       all_written_ = true;  // complete once everything has drained (checked then, and by the tick)
       timer_armed_ = true;
       pace_timer_.expires_at(pacer_.drained_at() + std::chrono::milliseconds(1));
-      pace_timer_.async_wait([this](const boost::system::error_code& ec) {
+      pace_timer_.async_wait([this, self = shared_from_this()](const boost::system::error_code& ec) {
         timer_armed_ = false;
         if (ec || finished_) return;
         update_drained(Clock::now());
@@ -129,7 +162,7 @@ void StreamJob::do_write() {
   if (room == 0) {
     timer_armed_ = true;
     pace_timer_.expires_at(pacer_.next_fit(std::min(remaining, pacer_.settings().chunk_bytes), now));
-    pace_timer_.async_wait([this](const boost::system::error_code& ec) {
+    pace_timer_.async_wait([this, self = shared_from_this()](const boost::system::error_code& ec) {
       timer_armed_ = false;
       if (!ec) do_write();
     });
@@ -140,7 +173,8 @@ void StreamJob::do_write() {
   write_started_ = now;
   if (written_bytes_ == 0) first_write_ = now;
   boost::asio::async_write(port_, boost::asio::buffer(piece_->bytes.data() + piece_pos_, n),
-                           [this](const boost::system::error_code& ec, std::size_t written) {
+                           [this, self = shared_from_this()](const boost::system::error_code& ec,
+                                                             std::size_t written) {
                              writing_ = false;
                              if (finished_) return;
                              if (ec) {
@@ -182,7 +216,7 @@ void StreamJob::on_piece_written() {
 
 void StreamJob::arm_tick() {
   tick_timer_.expires_after(kTick);
-  tick_timer_.async_wait([this](const boost::system::error_code& ec) {
+  tick_timer_.async_wait([this, self = shared_from_this()](const boost::system::error_code& ec) {
     if (!ec && !finished_) on_tick();
   });
 }
@@ -236,7 +270,9 @@ void StreamJob::on_tick() {
 }
 
 void StreamJob::on_signal(int signal_number) {
-  signals_.async_wait([this](const boost::system::error_code& ec, int n) { if (!ec) on_signal(n); });
+  signals_.async_wait([this, self = shared_from_this()](const boost::system::error_code& ec, int n) {
+    if (!ec) on_signal(n);
+  });
   request_stop(signal_number == SIGINT ? "SIGINT" : "SIGTERM");
 }
 

@@ -1,19 +1,26 @@
 #pragma once
-// StreamJob: the event loop of one send (Boost.Asio, one thread): the port's descriptor, a pacing timer, a
-// 100 ms tick and SIGINT/SIGTERM, after asio's chat_client: ONE async_write in flight, the next one started
-// from its completion handler, and only while the XON/XOFF state machine releases the line and the pacer
-// has room.
+// StreamJob: the handlers of one send on an Asio executor (its own io_context in run_stream, a strand of the
+// service's shared loop there): the port's descriptor, a pacing timer, a 100 ms tick and SIGINT/SIGTERM,
+// after asio's chat_client: ONE async_write in flight, the next one started from its completion handler,
+// and only while the XON/XOFF state machine releases the line and the pacer has room.
 //
-//   read  ──bytes──> XonXoff ──released──> do_write ──pacer room?──no──> pace timer ──> do_write
-//                                              │ yes
+//   readable ──read all waiting──> XonXoff ──released──> do_write ──read all waiting (an XOFF that came
+//                                                            │       during a stall stops this write)
+//                                                            │──pacer room?──no──> pace timer ──> do_write
+//                                                            │ yes
 //                                        async_write(<= chunk) ──done──> account, journal, do_write
 //   tick: drained bytes/blocks, journal fsync >= 1/s, XOFF warn/abort, write timeout, progress, completion
 //   signal: stop at the next block boundary (at once when held)
+// Every byte is read by the job's own handlers (wait for readable, then a non-blocking read), so the
+// XON/XOFF state machine sees the control's bytes in order whichever handler reads them.
+// Every handler holds the job (shared_from_this): it lives until the last of them has run.
 #include <utility>  // before Asio: Boost 1.74 awaitable.hpp uses std::exchange without it
 
 #include <boost/asio.hpp>
 
 #include <deque>
+#include <functional>
+#include <memory>
 #include <optional>
 
 #include "dnc/flow/pacer.h"
@@ -26,18 +33,35 @@
 
 namespace dnc {
 
-class StreamJob {
+/// What a send needs once it is set up (run_stream.cpp prepares it): owned by the job that sends it.
+struct StreamParts {
+  StreamRequest request;
+  std::unique_ptr<Line> line;
+  std::unique_ptr<JournalWriter> journal;
+  std::unique_ptr<BlockChecker> checker;
+  std::unique_ptr<ProgramFeed> feed;
+  std::unique_ptr<ProgressDisplay> display;
+  std::filesystem::path journal_path;
+  int segment = 0;
+  std::uintmax_t total_wire_bytes = 0;
+  double cpu_before_s = 0;  // the process's CPU time when the send was set up
+};
+
+class StreamJob : public std::enable_shared_from_this<StreamJob> {
  public:
-  StreamJob(Line& line, ProgramFeed& feed, JournalWriter& journal, int segment,
-            const StreamRequest& request, ProgressDisplay& display, std::uintmax_t total_wire_bytes);
+  using Done = std::function<void(const StreamOutcome&)>;
+  StreamJob(std::unique_ptr<StreamParts> parts, const boost::asio::any_io_executor& executor);
   ~StreamJob();
 
-  /// Runs the loop until the send completes or fails; returns how it ended (journal closed out).
-  StreamOutcome run();
+  /// Starts the handlers; `done` is posted to the executor with the outcome once the send has ended and
+  /// its journal is closed out.
+  void start(Done done);
 
  private:
   using Clock = std::chrono::steady_clock;
-  void do_read();
+  void wait_readable();
+  bool read_waiting();  // false: the line is gone (the job has finished)
+  void on_received(std::size_t n);
   void do_write();
   void on_written(std::size_t bytes);
   void on_piece_written();
@@ -51,6 +75,7 @@ class StreamJob {
   void drain_then_finish(StreamStatus status, const std::string& reason);  // once the wire has it all
   void finish(StreamStatus status, const std::string& reason);
 
+  std::unique_ptr<StreamParts> parts_;  // first: the references below point into it
   Line& line_;
   ProgramFeed& feed_;
   JournalWriter& journal_;
@@ -58,8 +83,8 @@ class StreamJob {
   const StreamRequest& request_;
   ProgressDisplay& display_;
   std::uintmax_t total_wire_bytes_;
+  Done done_;
 
-  boost::asio::io_context io_;
   boost::asio::posix::stream_descriptor port_;
   boost::asio::steady_timer pace_timer_;
   boost::asio::steady_timer tick_timer_;

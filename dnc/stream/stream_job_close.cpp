@@ -53,7 +53,7 @@ void StreamJob::drain_then_finish(StreamStatus status, const std::string& reason
   }
   timer_armed_ = true;
   pace_timer_.expires_at(std::max(pacer_.drained_at(), now + std::chrono::milliseconds(1)));
-  pace_timer_.async_wait([this, status, reason](const boost::system::error_code& ec) {
+  pace_timer_.async_wait([this, self = shared_from_this(), status, reason](const boost::system::error_code& ec) {
     timer_armed_ = false;
     if (!ec && !finished_) drain_then_finish(status, reason);
   });
@@ -97,5 +97,6 @@ void StreamJob::finish(StreamStatus status, const std::string& reason) {
   pace_timer_.cancel();
   tick_timer_.cancel();
   signals_.cancel(ignored);
+  if (done_) boost::asio::post(port_.get_executor(), [self = shared_from_this()] { self->done_(self->outcome_); });
 }
 }  // namespace dnc

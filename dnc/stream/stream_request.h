@@ -52,6 +52,8 @@ struct StreamRequest {
   std::ostream* progress_out = nullptr;  // nullptr: stderr
   /// Asked every tick (100 ms): true stops the send at the next block boundary, as SIGINT does.
   std::function<bool()> stop_requested;
+  /// SIGINT and SIGTERM stop the send at the next block boundary (a service with many sends handles them itself).
+  bool stop_on_signals = true;
   /// Told every tick how far the send is.
   std::function<void(const StreamProgress&)> on_progress;
   std::size_t max_in_flight_bytes = 0;   // pacing; 0: pacer_settings_for(line rate) (see flow/pacer.h)

@@ -32,6 +32,7 @@ struct BenchOptions {
   int baud = 38400;
   std::size_t bytes = 24000;
   double speed = 6;
+  unsigned threads = 0;  // the service's loop threads; 0: one per 16 machines
 };
 
 // The bundled machine profile with a 4 KB reload buffer, so every program fills it several times.
@@ -66,7 +67,7 @@ int run(const BenchOptions& o) {
   common::write_file_atomically(dir / "shop.toml", "[service]\nlisten = \"127.0.0.1:0\"\ntoken_file = \"shop.token\"\n"
                                                    "data_dir = \"var\"\n" + machines);
   const std::string program = bench_program_of(o.bytes);
-  service::ShopService shop(service::load_shop_config(dir / "shop.toml"));
+  service::ShopService shop(service::load_shop_config(dir / "shop.toml"), o.threads);
   const BenchClock clock;
   std::vector<std::int64_t> ids;
   for (int m = 0; m < o.machines; ++m) {
@@ -104,7 +105,8 @@ int run(const BenchOptions& o) {
     xoff += report["xoff_sent"].get<long>();
     overflows += report["overflows"].get<long>();
   }
-  const nlohmann::ordered_json j = {{"machines", o.machines}, {"baud", o.baud}, {"program_bytes", program.size()},
+  const nlohmann::ordered_json j = {{"machines", o.machines}, {"baud", o.baud},
+                                    {"loop_threads", shop.loop().threads()}, {"program_bytes", program.size()},
                                     {"completed", completed}, {"min_line_fraction", min_fraction},
                                     {"mean_line_fraction", sum_fraction / static_cast<double>(done.size())},
                                     {"max_bytes_after_xoff", after_max}, {"xoff_total", xoff}, {"overflows", overflows},
@@ -126,6 +128,7 @@ void add_serve_bench(CLI::App& bench, CommandTable& table) {
         c.add_option("--baud", o.baud, "Line rate of every machine (default 38400)");
         c.add_option("--bytes", o.bytes, "Program size per machine (default 24000)");
         c.add_option("--speed", o.speed, "Each simulator's execution speed (default 6: slower than the line)");
+        c.add_option("--threads", o.threads, "Threads of the service's event loop (default: one per 16 machines, at most one per core)");
       },
       run);
 }
