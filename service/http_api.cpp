@@ -60,6 +60,9 @@ json machine_json(const MachineStatus& m) {
            {"blocks_sent", p.blocks_written}, {"bytes_sent", p.wire_bytes}};
   out["job"] = m.job ? json(*m.job) : json(nullptr);
   out["progress"] = p.total_wire_bytes ? json(double(p.wire_bytes) / double(p.total_wire_bytes)) : json(nullptr);
+  // While a job streams: the earliest line its control may be executing (a reload buffer behind the line).
+  const bool sending = m.state == "streaming" || m.state == "held";
+  out["executing_line"] = sending && p.executing_line ? json(p.executing_line) : json(nullptr);
   return out;
 }
 

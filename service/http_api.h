@@ -2,7 +2,7 @@
 // HttpApi: the service's HTTP API (Boost.Beast, JSON), on the shop's event loop, every API request authenticated
 // by the bearer token (Authorization: Bearer <token>), loopback unless the config opens it:
 //
-//   GET  /api/machines                 name, state, job, progress of each machine
+//   GET  /api/machines                 name, state, job, progress, the line executing (estimated) of each
 //   POST /api/machines/NAME/jobs       body: the program -> 201 {"id": N}
 //        ...?plan&scallop=H[&radius=R&strategy=S...]   body: an STL, planned as `plan` would, then queued
 //   GET  /api/jobs                     every job, newest first

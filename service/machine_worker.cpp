@@ -81,6 +81,7 @@ void LiveProgress::write(const dnc::StreamProgress& p) {
   total_wire_bytes.store(p.total_wire_bytes, std::memory_order_relaxed);
   xoff_count.store(p.xoff_count, std::memory_order_relaxed);
   held.store(p.held, std::memory_order_relaxed);
+  executing_line.store(p.executing_line, std::memory_order_relaxed);
 }
 
 dnc::StreamProgress LiveProgress::read() const {
@@ -90,6 +91,7 @@ dnc::StreamProgress LiveProgress::read() const {
   p.total_wire_bytes = total_wire_bytes.load(std::memory_order_relaxed);
   p.xoff_count = xoff_count.load(std::memory_order_relaxed);
   p.held = held.load(std::memory_order_relaxed);
+  p.executing_line = executing_line.load(std::memory_order_relaxed);
   return p;
 }
 

@@ -49,6 +49,7 @@ struct LiveProgress {
   std::atomic<std::uintmax_t> total_wire_bytes{0};
   std::atomic<std::size_t> xoff_count{0};
   std::atomic<bool> held{false};
+  std::atomic<std::size_t> executing_line{0};
   void write(const dnc::StreamProgress& p);
   dnc::StreamProgress read() const;
 };

@@ -256,7 +256,7 @@ void StreamJob::on_tick() {
   display_.update({written_bytes_, total_wire_bytes_, last_line_written_, recent_rate_, flow_.state(), in_state}, now);
   if (request_.on_progress) {
     request_.on_progress({blocks_written_, written_bytes_, total_wire_bytes_, flow_.xoff_count(),
-                          flow_.state() == FlowState::Held});
+                          flow_.state() == FlowState::Held, executing_line()});
   }
   if (request_.stop_requested && !stop_requested_ && request_.stop_requested()) {
     request_stop("cancelled");

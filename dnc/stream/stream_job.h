@@ -108,7 +108,9 @@ class StreamJob : public std::enable_shared_from_this<StreamJob> {
   std::uintmax_t journal_mark_ = 0;  // written + drained at the last progress record
 
   struct PendingEnd { std::uintmax_t end_byte; std::size_t line; };
-  std::deque<PendingEnd> pending_;
+  std::deque<PendingEnd> pending_;        // written, not yet drained
+  std::deque<PendingEnd> in_buffer_;      // drained within the last buffer's worth of bytes
+  std::size_t executing_line() const;
   std::uintmax_t written_bytes_ = 0;
   std::uintmax_t drained_bytes_ = 0;
   std::size_t last_line_written_ = 0;

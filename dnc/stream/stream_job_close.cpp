@@ -25,8 +25,20 @@ void StreamJob::update_drained(Clock::time_point now) {
 void StreamJob::update_drained_blocks() {
   while (!pending_.empty() && pending_.front().end_byte <= drained_bytes_) {
     last_line_drained_ = pending_.front().line;
+    in_buffer_.push_back(pending_.front());
     pending_.pop_front();
   }
+  // Blocks that ended a whole buffer before the drained byte have surely left the control's buffer.
+  const std::uintmax_t buffer = request_.machine.buffer_size_bytes;
+  const std::uintmax_t oldest = drained_bytes_ > buffer ? drained_bytes_ - buffer : 0;
+  while (!in_buffer_.empty() && in_buffer_.front().end_byte <= oldest) in_buffer_.pop_front();
+}
+
+// The block holding the byte a full buffer behind the drained one: the control cannot be earlier.
+std::size_t StreamJob::executing_line() const {
+  if (!in_buffer_.empty()) return in_buffer_.front().line;
+  if (last_line_drained_ == 0) return 0;
+  return pending_.empty() ? last_line_drained_ : pending_.front().line;
 }
 
 void StreamJob::journal_progress(bool durable) {

@@ -28,6 +28,9 @@ struct StreamProgress {
   std::uintmax_t total_wire_bytes = 0;
   std::size_t xoff_count = 0;
   bool held = false;                     // the control holds the line (XOFF) now
+  /// The earliest program line the control may be executing: the one holding the byte a full reload
+  /// buffer behind what has drained (the rule resume restarts by); 0 before any block has drained.
+  std::size_t executing_line = 0;
 };
 
 /// Where a resumed send starts and what it sends first (from dnc/resume).

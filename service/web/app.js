@@ -98,11 +98,11 @@ function refresh() {
     showMachines(machines);
     showJobs(jobs);
     const picked = jobs.find((j) => j.id === state.picked);
-    if (picked && state.path) mark(picked.blocks_sent);
+    if (picked && state.path) mark(markedLine(picked, machines));
   }, report);
 }
 
-// The 3D view: feed moves and rapids as two line sets, the last block sent as a red point.
+// The 3D view: feed moves and rapids as two line sets, the block being executed as a red point.
 function setupView() {
   const holder = document.getElementById("view");
   const renderer = new THREE.WebGLRenderer({ antialias: true, preserveDrawingBuffer: true });
@@ -149,12 +149,23 @@ function pick(id) {
   }, report);
 }
 
-// Marks the point of the last block sent (the control runs at most its buffer's worth behind it).
-function mark(blocksSent) {
+// The program line to mark for a job: while it streams, the block its control is executing (the service's
+// estimate: at least this far, a reload buffer behind the line); an interrupted job's restart line; the
+// end of a completed one.
+function markedLine(job, machines) {
+  const m = machines.find((x) => x.job === job.id && x.executing_line !== null);
+  if (m) return m.executing_line;
+  if (job.restart_line !== null) return job.restart_line;
+  return job.state === "completed" ? Infinity : 0;
+}
+
+// Marks the last point of the path at or before program line `line`.
+function mark(line) {
   const path = state.path;
   if (!path || !path.lines.length) return;
   let i = 0;
-  while (i + 1 < path.lines.length && path.lines[i + 1] <= blocksSent) ++i;
+  while (i + 1 < path.lines.length && path.lines[i + 1] <= line) ++i;
+  state.marker_line = path.lines[i];
   state.scene.marker.position.set(path.points[3 * i], path.points[3 * i + 1], path.points[3 * i + 2]);
   draw();
 }

@@ -48,8 +48,10 @@ def main(url, token, expected_cards, screenshot=None):
                 let n = 0;
                 for (let i = 0; i < d.length; i += 4) if (d[i + 2] > 150 && d[i] < 80) ++n;  // the feed's blue
                 return n;""")
+        time.sleep(1.5)  # a poll after the path came: the marker moves to the block being executed
         state = dict(driver.execute_script(read))
         state["path_pixels"] = drawn
+        state["marker_line"] = driver.execute_script("return state.marker_line === undefined ? null : state.marker_line;")
         state["address_has_token"] = token in driver.current_url
         if screenshot:
             time.sleep(3)  # a few polls: the cards then show their ETA

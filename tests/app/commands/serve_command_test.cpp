@@ -12,6 +12,7 @@
 #include <chrono>
 #include <cstdlib>
 #include <fstream>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <thread>
 
@@ -101,6 +102,7 @@ struct Shop {
 TEST(Serve, KilledWhileStreamingTheJobsAreInterruptedAndResumeToTheEnd) {
   Shop shop(4);
   std::vector<std::int64_t> ids;
+  std::map<std::string, std::size_t> executing;  // the service's estimate of each control's block, at the kill
   const auto trace = [&](const std::string& m, const char* run) { return (shop.dir.path() / (m + run)).string(); };
   {
     std::vector<std::unique_ptr<test_support::SimProcess>> sims;
@@ -116,6 +118,10 @@ TEST(Serve, KilledWhileStreamingTheJobsAreInterruptedAndResumeToTheEnd) {
       const json j = wait_for(serve.port(), "/api/jobs/" + std::to_string(id),
                               [](const json& j) { return j["bytes_sent"].get<int>() > 3000; });
       ASSERT_EQ(j["state"], "streaming") << j.dump();
+    }
+    for (const json& m : get(serve.port(), "/api/machines")) {
+      ASSERT_TRUE(m["executing_line"].is_number()) << m.dump();
+      executing[m["name"]] = m["executing_line"].get<std::size_t>();
     }
     serve.stop(SIGKILL);
   }  // the simulators go with their line
@@ -134,6 +140,9 @@ TEST(Serve, KilledWhileStreamingTheJobsAreInterruptedAndResumeToTheEnd) {
     std::size_t last_run = 0;
     for (std::string row; std::getline(first_run, row);) last_run = std::max<std::size_t>(last_run, std::atol(row.c_str()));
     EXPECT_LE(j["restart_line"].get<std::size_t>(), last_run + 1) << shop.names[k];
+    // The block the view marks is one the control had reached: never ahead of it.
+    EXPECT_GT(executing[shop.names[k]], 0u);
+    EXPECT_LE(executing[shop.names[k]], last_run + 1) << shop.names[k];
   }
   std::this_thread::sleep_for(std::chrono::milliseconds(300));
   EXPECT_EQ(get(serve.port(), "/api/jobs/" + std::to_string(ids[0]))["state"], "interrupted");
@@ -242,6 +251,8 @@ TEST(Serve, TheBrowserViewShowsTheMachinesTheirJobsAndAToolPath) {
   }
   EXPECT_EQ(seen["jobs"].size(), 2u);
   EXPECT_GT(seen["path_pixels"].get<int>(), 100) << "the tool path is drawn";
+  ASSERT_TRUE(seen["marker_line"].is_number()) << seen.dump();
+  EXPECT_GT(seen["marker_line"].get<int>(), 0) << "the block being executed (or the end) is marked";
   EXPECT_FALSE(seen["address_has_token"].get<bool>());
   // The page itself needs no token; its data does.
   EXPECT_EQ(http_request(serve.port(), "GET", "/").status, 200);
