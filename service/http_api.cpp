@@ -38,6 +38,13 @@ bool same_token(const std::string& given, const std::string& token) {
   return diff == 0;
 }
 
+std::string file_text(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
 json job_json(const JobEntry& j) {
   json out{{"id", j.id},
            {"machine", j.machine},
@@ -51,6 +58,8 @@ json job_json(const JobEntry& j) {
            {"reason", j.reason}};
   out["restart_line"] = j.restart_line ? json(*j.restart_line) : json(nullptr);
   out["line_fraction"] = j.line_fraction ? json(*j.line_fraction) : json(nullptr);
+  out["dryrun"] = j.dryrun.summary.empty() ? json(nullptr) : json(j.dryrun.summary);
+  out["errormap"] = !j.dryrun.errormap.empty();
   return out;
 }
 
@@ -153,10 +162,12 @@ ApiResponse handle_request(ShopService& shop, const std::string& token, const st
     }
     if (p.size() == 4 && p[3] == "program") {
       if (!get) return error(405, "GET only");
-      std::ifstream in(j->program, std::ios::binary);
-      std::ostringstream text;
-      text << in.rdbuf();
-      return {200, "text/plain; charset=us-ascii", text.str()};
+      return {200, "text/plain; charset=us-ascii", file_text(j->program)};
+    }
+    if (p.size() == 4 && p[3] == "errormap") {
+      if (!get) return error(405, "GET only");
+      if (j->dryrun.errormap.empty()) return error(404, "job " + p[2] + " had no dry run");
+      return {200, "image/png", file_text(j->dryrun.errormap)};
     }
   }
   return error(404, "no such endpoint: " + method + " " + path);

@@ -5,12 +5,14 @@
 //   GET  /api/machines                 name, state, job, progress, the line executing (estimated) of each
 //   POST /api/machines/NAME/jobs       body: the program -> 201 {"id": N}
 //        ...?plan&scallop=H[&radius=R&strategy=S...]   body: an STL, planned as `plan` would, then queued
+//        ...?plan&scallop=H&dryrun                    planned, then dry-run and verified first (`dryrun`)
 //   GET  /api/jobs                     every job, newest first
 //   GET  /api/jobs/ID                  state, blocks and bytes sent, XOFF holds, interruptions, restart point
 //   POST /api/jobs/ID/resume           an interrupted job continues from its restart point
 //   POST /api/jobs/ID/cancel           stops at a block boundary (the retract is the operator's)
 //   GET  /api/jobs/ID/program          the program as uploaded
 //   GET  /api/jobs/ID/path             its tool path for the 3D view (web_files.h)
+//   GET  /api/jobs/ID/errormap         the error map (PNG) of a job planned with ?plan&dryrun
 //   GET  /, /app.js, /style.css, /three.min.js   the browser view (no token: it asks for one)
 //
 // Refusals are 4xx with {"error": "<one line>"}: 401 no or wrong token, 404 unknown machine or job, 405 wrong

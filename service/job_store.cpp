@@ -69,7 +69,7 @@ class Statement {
 
 constexpr const char* kColumns =
     "id, machine, state, program, journal, created_utc, updated_utc, blocks_sent, bytes_sent, xoff_holds, "
-    "interruptions, restart_line, reason, line_fraction";
+    "interruptions, restart_line, reason, line_fraction, dryrun, errormap";
 
 JobEntry row(const Statement& s) {
   JobEntry e;
@@ -87,6 +87,8 @@ JobEntry row(const Statement& s) {
   if (!s.is_null(11)) e.restart_line = s.integer(11);
   e.reason = s.text(12);
   if (!s.is_null(13)) e.line_fraction = s.real(13);
+  e.dryrun.summary = s.text(14);
+  e.dryrun.errormap = s.text(15);
   return e;
 }
 
@@ -115,8 +117,24 @@ JobStore::JobStore(const std::filesystem::path& file) : file_(file) {
        "journal TEXT NOT NULL, created_utc TEXT NOT NULL, updated_utc TEXT NOT NULL, "
        "blocks_sent INTEGER NOT NULL DEFAULT 0, bytes_sent INTEGER NOT NULL DEFAULT 0, "
        "xoff_holds INTEGER NOT NULL DEFAULT 0, interruptions INTEGER NOT NULL DEFAULT 0, restart_line INTEGER, "
-       "reason TEXT NOT NULL DEFAULT '', line_fraction REAL)");
+       "reason TEXT NOT NULL DEFAULT '', line_fraction REAL, dryrun TEXT NOT NULL DEFAULT '', "
+       "errormap TEXT NOT NULL DEFAULT '')");
   exec("CREATE INDEX IF NOT EXISTS jobs_by_machine ON jobs (machine, state, id)");
+  add_missing_columns();
+}
+
+// A database written before the dry-run columns existed gains them (its jobs had no dry run).
+void JobStore::add_missing_columns() {
+  bool has_dryrun = false;
+  {
+    Statement s(db_, "PRAGMA table_info(jobs)", file_);
+    while (s.step()) has_dryrun = has_dryrun || s.text(1) == "dryrun";
+  }
+  if (has_dryrun) return;
+  exec("BEGIN IMMEDIATE");
+  exec("ALTER TABLE jobs ADD COLUMN dryrun TEXT NOT NULL DEFAULT ''");
+  exec("ALTER TABLE jobs ADD COLUMN errormap TEXT NOT NULL DEFAULT ''");
+  exec("COMMIT");
 }
 
 JobStore::~JobStore() { sqlite3_close(db_); }
@@ -166,6 +184,12 @@ void JobStore::set_progress(std::int64_t id, const JobProgress& p) {
 void JobStore::set_line_fraction(std::int64_t id, double fraction) {
   Statement s(db_, "UPDATE jobs SET line_fraction = ? WHERE id = ?", file_);
   s.bind_real(1, fraction).bind(2, id);
+  s.step();
+}
+
+void JobStore::set_dryrun(std::int64_t id, const DryRunRecord& dryrun) {
+  Statement s(db_, "UPDATE jobs SET dryrun = ?, errormap = ?, updated_utc = ? WHERE id = ?", file_);
+  s.bind(1, dryrun.summary).bind(2, dryrun.errormap.string()).bind(3, utc_now()).bind(4, id);
   s.step();
 }
 

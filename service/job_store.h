@@ -20,6 +20,12 @@ enum class JobState : std::uint8_t { Queued, Streaming, Held, Completed, Interru
 const char* to_string(JobState state);
 std::optional<JobState> job_state_from(const std::string& text);
 
+/// What a dry run before the queue found: one line, and the error map it drew.
+struct DryRunRecord {
+  std::string summary;                       // empty: the job had no dry run
+  std::filesystem::path errormap;            // the PNG (in the data folder), empty when none was drawn
+};
+
 /// One job as stored.
 struct JobEntry {
   std::int64_t id = 0;
@@ -33,6 +39,7 @@ struct JobEntry {
   std::optional<std::int64_t> restart_line;  // where a resume would restart (interrupted jobs)
   std::optional<double> line_fraction;       // the last send's bytes/s while not held, over the line rate
   std::string reason;                        // one line: why it ended as it did
+  DryRunRecord dryrun;                       // set for a program that went through a dry run first
 };
 
 /// Progress figures of a streaming job (written at most a few times a second).
@@ -56,6 +63,7 @@ class JobStore {
                  std::optional<std::int64_t> restart_line = std::nullopt);
   void set_progress(std::int64_t id, const JobProgress& progress);
   void set_line_fraction(std::int64_t id, double fraction);
+  void set_dryrun(std::int64_t id, const DryRunRecord& dryrun);
 
   std::optional<JobEntry> get(std::int64_t id) const;
   /// Every job, newest first; only `machine`'s when given.
@@ -72,6 +80,7 @@ class JobStore {
 
  private:
   void exec(const char* sql) const;
+  void add_missing_columns();
   std::vector<JobEntry> query(const std::string& where, std::int64_t bind_id, const std::string& bind_text) const;
 
   std::filesystem::path file_;

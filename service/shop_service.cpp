@@ -123,13 +123,16 @@ std::variant<std::int64_t, Refusal> ShopService::submit_mesh(const std::string& 
   fs::path program = mesh_file;
   program.replace_extension(".mpf");
   common::write_file_atomically(mesh_file, mesh);
+  DryRunRecord dryrun;
   try {
-    planner_(mesh_file, *m, options, program);
+    dryrun = planner_(mesh_file, *m, options, program);
   } catch (const common::InputError& e) {
     fs::remove(mesh_file);
     return Refusal{422, e.what()};
   }
-  return queue_checked(*m, program);
+  auto queued = queue_checked(*m, program);
+  if (const auto* id = std::get_if<std::int64_t>(&queued); id && !dryrun.summary.empty()) store_->set_dryrun(*id, dryrun);
+  return queued;
 }
 
 std::optional<JobEntry> ShopService::job(std::int64_t id) const { return store_->get(id); }

@@ -6,6 +6,7 @@
 //
 //   data_dir/jobs.db                  the job store (SQLite)
 //   data_dir/programs/J<n>.mpf        each uploaded program, written atomically; its journal beside it
+//   data_dir/programs/J<n>.mpf.dryrun/ a dry run's files (program, traces, verify.json, errormap.png)
 #include <cstdint>
 #include <filesystem>
 #include <functional>
@@ -31,11 +32,14 @@ struct Refusal {
 };
 
 /// Plans `mesh` (an STL the upload brought) for `machine` with `options` (name -> value, as `plan`'s options
-/// without the dashes: scallop, radius, strategy, ...) and writes the program to `program`. Throws InputError
-/// for bad options or a mesh that does not load. Given by the command line (app), which owns planning.
-using Planner = std::function<void(const std::filesystem::path& mesh, const MachineEntry& machine,
-                                   const std::map<std::string, std::string>& options,
-                                   const std::filesystem::path& program)>;
+/// without the dashes: scallop, radius, strategy, ...) and writes the program to `program`. With the option
+/// `dryrun`, the program is first run against a simulated control and verified against the mesh (as
+/// `spiraldnc dryrun` does, its files in `program` + ".dryrun/"): the record says what it found. Throws
+/// InputError for bad options, a mesh that does not load, or a dry run that would scrap the part. Given by the
+/// command line (app), which owns planning.
+using Planner = std::function<DryRunRecord(const std::filesystem::path& mesh, const MachineEntry& machine,
+                                           const std::map<std::string, std::string>& options,
+                                           const std::filesystem::path& program)>;
 
 class ShopService {
  public:

@@ -1,12 +1,16 @@
-// `spiraldnc serve --config FILE [--listen HOST:PORT]`: the shop's DNC service (service::ShopService and its
+// `spiraldnc serve --config FILE [--listen HOST:PORT] [--threads N]`: the shop's DNC service (service::ShopService and its
 // HTTP API) until SIGINT or SIGTERM. Jobs streaming then stop at a block boundary and are `interrupted`.
 #include <signal.h>
+
+#include <nlohmann/json.hpp>
 
 #include <iostream>
 #include <map>
 
 #include "app/commands/command_table.h"
+#include "app/jobs/dryrun_job.h"
 #include "app/jobs/plan_job.h"
+#include "common/atomic_file.h"
 #include "common/error.h"
 #include "service/http_api.h"
 #include "service/shop_config.h"
@@ -25,9 +29,33 @@ double plan_number(const std::string& key, const std::string& value) {
   throw common::InputError("plan option " + key + "=" + value + ": not a number");
 }
 
+// ?plan&dryrun: the planned program runs against a simulated control at the machine's line rate and is verified
+// against the mesh first, as `spiraldnc dryrun` does; only a program that would not scrap the part is queued.
+service::DryRunRecord dry_run_upload(const PlanJobArgs& plan, const std::filesystem::path& program) {
+  DryrunArgs d;
+  d.plan = plan;
+  d.baud = plan.baud;
+  std::filesystem::path dir = program;
+  dir += ".dryrun";
+  d.out_dir = dir.string();
+  const int verdict = run_dryrun(d);
+  const auto report = nlohmann::json::parse(common::read_file(dir / "dryrun.json"));
+  std::string summary = report.value("passed", false) ? "dry run passed" : "dry run failed";
+  std::string sep = ": ";
+  for (const auto& check : report["checks"]) {
+    if (check.value("ok", true)) continue;
+    summary.append(sep).append(check.value("check", "?")).append(" (").append(check.value("detail", "")).append(")");
+    sep = "; ";
+  }
+  if (verdict != common::kExitOk) throw common::InputError(summary + "; not queued");
+  common::write_file_atomically(program, common::read_file(dir / "program.mpf"));
+  return {summary, dir / "errormap.png"};
+}
+
 // ?plan uploads: `plan`'s options by name (without the dashes), through the same planning job as `plan`.
-void plan_upload(const std::filesystem::path& mesh, const service::MachineEntry& machine,
-                 const std::map<std::string, std::string>& options, const std::filesystem::path& program) {
+service::DryRunRecord plan_upload(const std::filesystem::path& mesh, const service::MachineEntry& machine,
+                                  const std::map<std::string, std::string>& options,
+                                  const std::filesystem::path& program) {
   PlanJobArgs a;
   a.mesh = mesh.string();
   a.output = program.string();
@@ -45,12 +73,15 @@ void plan_upload(const std::filesystem::path& mesh, const service::MachineEntry&
     else if (key == "strategy") a.strategy = value;
     else if (key == "mode") a.mode = value;
     else if (key == "curvature") a.curvature = value;
+    else if (key == "dryrun") continue;
     else throw common::InputError("plan option '" + key + "': not one of scallop, radius, feed, spindle, safe_z, "
-                                  "stock, strategy, mode, curvature");
+                                  "stock, strategy, mode, curvature, dryrun");
   }
   if (a.strategy != "spiral" && a.strategy != "vertex-spiral" && a.strategy != "parallel" && a.strategy != "contour")
     throw common::InputError("plan option strategy=" + a.strategy + ": spiral, vertex-spiral, parallel or contour");
+  if (options.count("dryrun")) return dry_run_upload(a, program);
   run_plan_job(a);
+  return {};
 }
 
 struct ServeOptions {

@@ -121,9 +121,25 @@ function lines(points, color) {
 
 function draw() { state.scene.renderer.render(state.scene.scene, state.scene.camera); }
 
+// The dry run's error map of a job planned with it (fetched with the token, shown from a blob).
+function showErrorMap(job) {
+  const box = document.getElementById("errormap-box");
+  box.hidden = !job || !job.errormap;
+  if (box.hidden) return;
+  document.getElementById("dryrun").textContent = job.dryrun || "";
+  fetch("/api/jobs/" + job.id + "/errormap", { headers: { Authorization: "Bearer " + state.token } })
+    .then((r) => (r.ok ? r.blob() : Promise.reject(new Error("error map: " + r.statusText))))
+    .then((png) => {
+      const img = document.getElementById("errormap");
+      if (img.src) URL.revokeObjectURL(img.src);
+      img.src = URL.createObjectURL(png);
+    }, report);
+}
+
 function pick(id) {
   state.picked = id;
   document.getElementById("view-title").textContent = "tool path of job " + id;
+  api("/api/jobs/" + id).then(showErrorMap, report);
   api("/api/jobs/" + id + "/path").then((path) => {
     state.path = path;
     const s = state.scene;

@@ -7,6 +7,8 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <sqlite3.h>
+
 #include "support/temp_dir.h"
 
 namespace service {
@@ -50,6 +52,36 @@ TEST(JobStore, JobsKeepTheirStatesAcrossAReopen) {
   EXPECT_EQ(store.list().front().id, c);  // newest first
   EXPECT_EQ(store.list(std::string("mill-1")).size(), 2u);
   EXPECT_FALSE(store.get(999));
+  EXPECT_EQ(store.integrity_check(), "ok");
+}
+
+// A database from before the dry-run columns: its jobs read back without a dry run, and new ones record theirs.
+TEST(JobStore, AnOlderDatabaseGainsTheDryRunColumns) {
+  test_support::TempDir dir;
+  const auto file = dir.path() / "jobs.db";
+  sqlite3* db = nullptr;
+  ASSERT_EQ(sqlite3_open(file.c_str(), &db), SQLITE_OK);
+  ASSERT_EQ(sqlite3_exec(db,
+                         "CREATE TABLE jobs (id INTEGER PRIMARY KEY AUTOINCREMENT, machine TEXT NOT NULL, "
+                         "state TEXT NOT NULL, program TEXT NOT NULL, journal TEXT NOT NULL, created_utc TEXT NOT NULL, "
+                         "updated_utc TEXT NOT NULL, blocks_sent INTEGER NOT NULL DEFAULT 0, bytes_sent INTEGER NOT "
+                         "NULL DEFAULT 0, xoff_holds INTEGER NOT NULL DEFAULT 0, interruptions INTEGER NOT NULL DEFAULT "
+                         "0, restart_line INTEGER, reason TEXT NOT NULL DEFAULT '', line_fraction REAL);"
+                         "INSERT INTO jobs (machine, state, program, journal, created_utc, updated_utc) VALUES "
+                         "('mill-1', 'completed', 'a.mpf', 'a.journal', 'x', 'x');",
+                         nullptr, nullptr, nullptr),
+            SQLITE_OK);
+  sqlite3_close(db);
+  JobStore store(file);
+  const auto old = store.get(1);
+  ASSERT_TRUE(old);
+  EXPECT_EQ(old->state, JobState::Completed);
+  EXPECT_TRUE(old->dryrun.summary.empty());
+  EXPECT_TRUE(old->dryrun.errormap.empty());
+  const std::int64_t id = store.add("mill-1", dir.path() / "b.mpf", dir.path() / "b.journal");
+  store.set_dryrun(id, {"dry run passed", dir.path() / "b.png"});
+  EXPECT_EQ(store.get(id)->dryrun.summary, "dry run passed");
+  EXPECT_EQ(store.get(id)->dryrun.errormap, dir.path() / "b.png");
   EXPECT_EQ(store.integrity_check(), "ok");
 }
 

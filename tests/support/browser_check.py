@@ -52,6 +52,8 @@ def main(url, token, expected_cards, screenshot=None):
         state = dict(driver.execute_script(read))
         state["path_pixels"] = drawn
         state["marker_line"] = driver.execute_script("return state.marker_line === undefined ? null : state.marker_line;")
+        state["errormap_width"] = driver.execute_script("return document.getElementById('errormap').naturalWidth;")
+        state["dryrun"] = driver.execute_script("return document.getElementById('dryrun').textContent;")
         state["address_has_token"] = token in driver.current_url
         if screenshot:
             time.sleep(3)  # a few polls: the cards then show their ETA

@@ -80,7 +80,8 @@ struct Shop {
   test_support::TempDir dir;
   std::string config, program_text;
   std::vector<std::string> names;
-  explicit Shop(int machines = 2) {
+  int baud;
+  explicit Shop(int machines = 2, int line_baud = 19200) : baud(line_baud) {
     const auto token = dir.write("shop.token", kToken + "\n");
     ::chmod(token.c_str(), 0600);
     std::string text = "[service]\nlisten = \"127.0.0.1:0\"\ntoken_file = \"shop.token\"\ndata_dir = \"var\"\n";
@@ -88,14 +89,14 @@ struct Shop {
       std::string name(1, 'm');
       name.append(std::to_string(m));
       names.push_back(name);
-      text += "[[machine]]\nname = \"" + names.back() + "\"\nport = \"" + tty(names.back()) + "\"\nbaud = 19200\n";
+      text += "[[machine]]\nname = \"" + names.back() + "\"\nport = \"" + tty(names.back()) + "\"\nbaud = " + std::to_string(baud) + "\n";
     }
     config = dir.write("shop.toml", text).string();
     program_text = dnc_test::finishing_program(500, 20);  // ~11 KB: about 6 s at 19200
   }
   std::string tty(const std::string& m) const { return (dir.path() / (m + ".tty")).string(); }
   std::vector<std::string> sim_args(const std::string& m, const std::string& trace) const {
-    return {"--link", tty(m), "--baud", "19200", "--speed", "20", "--trace", trace};
+    return {"--link", tty(m), "--baud", std::to_string(baud), "--speed", "20", "--trace", trace};
   }
 };
 
@@ -221,6 +222,45 @@ TEST(Serve, AMeshUploadIsPlannedAndQueued) {
   EXPECT_NE(unknown.body.find("'speed'"), std::string::npos) << unknown.body;
   EXPECT_EQ(http_request(serve.port(), "POST", "/api/machines/m1/jobs?plan&scallop=0.05", kToken, "solid x\n").status, 422);
   EXPECT_EQ(http_request(serve.port(), "GET", "/api/jobs?plan", kToken).status, 400);
+}
+
+// A mesh uploaded with ?plan&dryrun is planned, run against a simulated control at the machine's line rate and
+// verified against the mesh before it is queued: the job carries the dry run's verdict and its error map, which
+// the browser view shows beside the tool path.
+TEST(Serve, AMeshUploadWithADryRunCarriesItsVerdictAndErrorMap) {
+  Shop shop(1, 115200);
+  ServeProcess serve(shop.config, (shop.dir.path() / "serve.out").string());
+  ASSERT_GT(serve.port(), 0);
+  std::ifstream in(std::string(SPIRALDNC_SOURCE_DIR) + "/data/sample-part.stl", std::ios::binary);
+  const std::string mesh((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const auto plain = http_request(serve.port(), "POST", "/api/machines/m1/jobs?plan&scallop=0.2", kToken, mesh);
+  ASSERT_EQ(plain.status, 201) << plain.body;
+  const std::string plain_id = std::to_string(json::parse(plain.body)["id"].get<std::int64_t>());
+  const auto checked = http_request(serve.port(), "POST", "/api/machines/m1/jobs?plan&scallop=0.2&dryrun", kToken, mesh);
+  ASSERT_EQ(checked.status, 201) << checked.body;
+  const std::string id = std::to_string(json::parse(checked.body)["id"].get<std::int64_t>());
+  const json job = get(serve.port(), "/api/jobs/" + id);
+  ASSERT_TRUE(job["dryrun"].is_string()) << job.dump();
+  EXPECT_EQ(job["dryrun"].get<std::string>().rfind("dry run passed", 0), 0u) << job.dump();
+  EXPECT_TRUE(job["errormap"].get<bool>());
+  const auto png = http_request(serve.port(), "GET", "/api/jobs/" + id + "/errormap", kToken);
+  ASSERT_EQ(png.status, 200);
+  EXPECT_EQ(png.body.substr(0, 8), std::string("\x89PNG\r\n\x1a\n", 8));
+  // The program queued is the one the dry run ran, byte for byte.
+  const auto program = http_request(serve.port(), "GET", "/api/jobs/" + id + "/program", kToken);
+  std::ifstream ran(shop.dir.path() / "var" / "programs" / ("J" + id + ".mpf.dryrun") / "program.mpf", std::ios::binary);
+  EXPECT_EQ(program.body, std::string((std::istreambuf_iterator<char>(ran)), std::istreambuf_iterator<char>()));
+  const json plain_job = get(serve.port(), "/api/jobs/" + plain_id);
+  EXPECT_TRUE(plain_job["dryrun"].is_null());
+  EXPECT_EQ(http_request(serve.port(), "GET", "/api/jobs/" + plain_id + "/errormap", kToken).status, 404);
+  // In the browser: the newest job (this one) picked, its error map drawn below the tool path.
+  const std::string script = std::string(SPIRALDNC_SOURCE_DIR) + "/tests/support/browser_check.py";
+  const auto r = test_support::run_command("/usr/bin/python3 " + script + " http://127.0.0.1:" +
+                                           std::to_string(serve.port()) + " " + kToken + " 1");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const json seen = json::parse(r.out);
+  EXPECT_GT(seen["errormap_width"].get<int>(), 100) << seen.dump();
+  EXPECT_EQ(seen["dryrun"].get<std::string>(), job["dryrun"].get<std::string>());
 }
 
 // The browser view in a real headless Chromium (tests/support/browser_check.py): a card per machine with its
