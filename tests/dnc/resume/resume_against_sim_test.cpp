@@ -278,16 +278,14 @@ TEST(ResumeAgainstSim, AResumedJobCanBeResumedAgain) {
 namespace dnc {
 namespace {
 
-// The simulator's own count (its report): at most 32 bytes after its XOFF, no overflow, program whole.
-// A stall of the streamer's process on a shared VM can let a chunk more through (over about 10 ms, enough to
-// overflow and alarm), so each stream is judged whole and the best of up to three must hold, as RunStream's
-// test does: a streamer that writes ahead or ignores XOFF fails all three.
-struct XoffAttempt {
+// The simulator's own count (its report): at most 32 bytes after its XOFF, no overflow, program whole; one
+// stream per rate, judged as it comes.
+struct XoffStream {
   bool held = false;
-  std::string why;  // what this stream showed, printed for every attempt
+  std::string why;  // what this stream showed
 };
 
-XoffAttempt stream_against_pacing_sim(int baud) {
+XoffStream stream_against_pacing_sim(int baud) {
   test_support::TempDir dir;
   const std::string text = dnc_test::finishing_program(500, 20);  // ~11 KB against a 4 KB buffer
   const std::string program = dir.write("PART.MPF", text).string();
@@ -314,7 +312,7 @@ XoffAttempt stream_against_pacing_sim(int baud) {
   };
   const long xoff = number("xoff_sent"), after = number("bytes_after_xoff_max"), overflows = number("overflows");
   const long received = number("bytes_received"), expected = static_cast<long>(text.size() + 1);
-  XoffAttempt a;
+  XoffStream a;
   a.why = "stream exit " + std::to_string(stream_exit) + ", sim exit " + std::to_string(sim_exit) + ", " +
           std::to_string(xoff) + " XOFF, at most " + std::to_string(after) + " bytes after one (" +
           std::to_string(number("bytes_before_xoff_left_total")) + " before it left), " +
@@ -329,15 +327,9 @@ XoffAttempt stream_against_pacing_sim(int baud) {
 
 TEST(StreamAgainstSim, XoffHoldsWithAtMost32BytesAfterItAt38400And115200) {
   for (const int baud : {38400, 115200}) {
-    std::string log;
-    bool held = false;
-    for (int attempt = 1; attempt <= 3 && !held; ++attempt) {
-      const XoffAttempt a = stream_against_pacing_sim(baud);
-      std::printf("sim at %d baud, stream %d: %s\n", baud, attempt, a.why.c_str());
-      log += "\n  stream " + std::to_string(attempt) + ": " + a.why;
-      held = a.held;
-    }
-    EXPECT_TRUE(held) << baud << " baud: no stream of three held XOFF within 32 bytes without overflow:" << log;
+    const XoffStream a = stream_against_pacing_sim(baud);
+    std::printf("sim at %d baud: %s\n", baud, a.why.c_str());
+    EXPECT_TRUE(a.held) << baud << " baud: " << a.why;
   }
 }
 

@@ -51,59 +51,47 @@ TEST(RunStream, CrLfLineEndsFromTheProfile) {
   EXPECT_EQ(controller.received(), "G90 G17 G71 G94\r\nG0 Z10\r\nM30\r\n");
 }
 
-// At every baud the controller may see at most 32 bytes after it sent XOFF, counting every byte written.
-// An attempt holds when nothing overflowed and at most 32 bytes followed any XOFF. A stall of the pty's
-// kernel worker or of the streamer on a shared VM (tens of ms seen in CI) delays one XOFF and overruns that
-// attempt, overflow included, so the best of up to three streams is judged: a streamer that writes ahead
-// fails all three.
+// At every baud the controller may see at most 32 bytes after it sent XOFF, counting every byte written, and
+// nothing overflows: one stream each, judged as it comes. The streamer reads what is waiting before every
+// write, so an XOFF that came during a stall of ours stops the next byte.
 TEST(RunStream, XoffHoldsWithAtMost32BytesAfterIt) {
   for (const int baud : {1200, 9600, 38400, 115200}) {  // 1200: about 3 s
     const double rate = baud / 10.0;
-    bool held = false;
-    for (int attempt = 0; attempt < 3 && !held; ++attempt) {
-      test_support::TempDir dir;
-      const int moves = std::max(12, static_cast<int>(rate * 1.0 / 24));  // about 1 s of line time
-      const std::string text = dnc_test::finishing_program(moves);
-      const auto program = dir.write("PART.MPF", text);
-      PtyController controller({.line_bytes_per_s = rate, .buffer_bytes = 256, .xoff_free_below = 120,
-                                .xon_free_above = 200, .execute_bytes_per_s = rate * 0.4});
-      const StreamOutcome outcome = run_stream(dnc_test::test_request(program, controller.port(), baud));
-      ASSERT_EQ(outcome.status, StreamStatus::Completed) << baud << ": " << outcome.reason;
-      ASSERT_TRUE(controller.wait_done(10));
-      EXPECT_GE(controller.xoff_sent(), 2u) << baud;
-      EXPECT_EQ(controller.received(), text + "\x1A") << baud;
-      EXPECT_GE(outcome.xoff_count, 2u);
-      std::printf("%d baud, stream %d: %zu XOFF, at most %zu bytes after one%s\n", baud, attempt + 1,
-                  controller.xoff_sent(), controller.max_after_xoff(), controller.overflow() ? ", OVERFLOW" : "");
-      held = !controller.overflow() && controller.max_after_xoff() <= 32;
-    }
-    EXPECT_TRUE(held) << baud << " baud: every stream overflowed or let more than 32 bytes follow an XOFF";
+    test_support::TempDir dir;
+    const int moves = std::max(12, static_cast<int>(rate * 1.0 / 24));  // about 1 s of line time
+    const std::string text = dnc_test::finishing_program(moves);
+    const auto program = dir.write("PART.MPF", text);
+    PtyController controller({.line_bytes_per_s = rate, .buffer_bytes = 256, .xoff_free_below = 120,
+                              .xon_free_above = 200, .execute_bytes_per_s = rate * 0.4});
+    const StreamOutcome outcome = run_stream(dnc_test::test_request(program, controller.port(), baud));
+    ASSERT_EQ(outcome.status, StreamStatus::Completed) << baud << ": " << outcome.reason;
+    ASSERT_TRUE(controller.wait_done(10));
+    EXPECT_GE(controller.xoff_sent(), 2u) << baud;
+    EXPECT_EQ(controller.received(), text + "\x1A") << baud;
+    EXPECT_GE(outcome.xoff_count, 2u);
+    std::printf("%d baud: %zu XOFF, at most %zu bytes after one%s\n", baud, controller.xoff_sent(),
+                controller.max_after_xoff(), controller.overflow() ? ", OVERFLOW" : "");
+    EXPECT_FALSE(controller.overflow()) << baud;
+    EXPECT_LE(controller.max_after_xoff(), 32u) << baud;
   }
 }
 
 TEST(RunStream, KeepsAtLeast97PercentOfTheLineRateWithoutXoff) {
-  // One scheduling stall of 0.1 s on a shared VM costs 7 % of a 1.5 s stream, so the best of up to three
-  // streams is judged: a streamer that is really slow fails all three.
   for (const int baud : {38400, 115200}) {
     const double rate = baud / 10.0;
-    double best_measured = 0, best_efficiency = 0;
-    for (int attempt = 0; attempt < 3 && !(best_measured / rate >= 0.97 && best_efficiency >= 0.97); ++attempt) {
-      test_support::TempDir dir;
-      const std::string text = dnc_test::finishing_program(static_cast<int>(rate * 1.5 / 22));
-      const auto program = dir.write("PART.MPF", text);
-      PtyController controller({.line_bytes_per_s = rate, .buffer_bytes = 1 << 30});
-      const StreamOutcome outcome = run_stream(dnc_test::test_request(program, controller.port(), baud));
-      ASSERT_EQ(outcome.status, StreamStatus::Completed) << outcome.reason;
-      ASSERT_TRUE(controller.wait_done(5));
-      EXPECT_EQ(controller.received(), text + "\x1A") << baud;
-      const double measured = double(controller.received().size() - 1) / controller.receive_seconds();
-      std::printf("%d baud, stream %d: %.0f B/s at the controller, line efficiency %.4f\n", baud, attempt + 1,
-                  measured, outcome.line_efficiency);
-      best_measured = std::max(best_measured, measured);
-      best_efficiency = std::max(best_efficiency, outcome.line_efficiency);
-    }
-    EXPECT_GE(best_measured / rate, 0.97) << baud << " baud: " << best_measured << " B/s at the controller";
-    EXPECT_GE(best_efficiency, 0.97) << baud;
+    test_support::TempDir dir;
+    const std::string text = dnc_test::finishing_program(static_cast<int>(rate * 1.5 / 22));
+    const auto program = dir.write("PART.MPF", text);
+    PtyController controller({.line_bytes_per_s = rate, .buffer_bytes = 1 << 30});
+    const StreamOutcome outcome = run_stream(dnc_test::test_request(program, controller.port(), baud));
+    ASSERT_EQ(outcome.status, StreamStatus::Completed) << outcome.reason;
+    ASSERT_TRUE(controller.wait_done(5));
+    EXPECT_EQ(controller.received(), text + "\x1A") << baud;
+    const double measured = double(controller.received().size() - 1) / controller.receive_seconds();
+    std::printf("%d baud: %.0f B/s at the controller, line efficiency %.4f\n", baud, measured,
+                outcome.line_efficiency);
+    EXPECT_GE(measured / rate, 0.97) << baud << " baud: " << measured << " B/s at the controller";
+    EXPECT_GE(outcome.line_efficiency, 0.97) << baud;
   }
 }
 
