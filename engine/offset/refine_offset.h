@@ -7,7 +7,7 @@
 //
 // Edge constraint: an offset edge is long when the distance between the CONTACT points of its two ends exceeds
 // the smaller interval of the two (not its own CL length: in concave regions CL edges span contact points
-// farther apart than themselves; notes/path-interval.md).
+// farther apart than themselves: the interval of Eq. 2-4 is measured between contact points).
 #include <cstddef>
 #include <filesystem>
 #include <string>

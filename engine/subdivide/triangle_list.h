@@ -24,7 +24,7 @@ struct TriangleList {
 };
 
 /// Length measure of the edge (a, b) against the required interval: contact distance / min(L_a, L_b).
-/// The edge is "long" (must be split) when this exceeds 1 (notes/path-interval.md).
+/// The edge is "long" (must be split) when this exceeds 1 (the interval is measured between contact points).
 double edge_over_interval(const TriangleList& list, std::uint32_t a, std::uint32_t b);
 
 /// An edge whose CL points are closer than this fraction of the interval is never split, whatever its contact

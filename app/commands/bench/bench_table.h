@@ -5,7 +5,7 @@
 
 namespace app {
 
-void add_dropcutter_bench(CLI::App& bench, CommandTable& table);  // issue: drop-cutter points/s
+void add_dropcutter_bench(CLI::App& bench, CommandTable& table);  // drop-cutter points/s
 void add_refine_bench(CLI::App& bench, CommandTable& table);      // curvature + offset + subdivision
 void add_plan_bench(CLI::App& bench, CommandTable& table);        // load to program, end to end
 void add_post_bench(CLI::App& bench, CommandTable& table);        // merge factor, bytes, blocks

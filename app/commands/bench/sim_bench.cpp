@@ -1,6 +1,6 @@
 // `spiraldnc bench sim`: streams a generated program far larger than the reload buffer through a real
 // simulator process (this executable's `sim --once`) and reports throughput and the simulator's peak memory,
-// which must stay bounded whatever the program's size. One JSON line on stdout (docs/benchmarks/sim.md).
+// which must stay bounded whatever the program's size. One JSON line on stdout (docs/benchmarks.md).
 #include <fcntl.h>
 #include <poll.h>
 #include <signal.h>
