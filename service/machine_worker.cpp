@@ -18,6 +18,21 @@ namespace {
 
 constexpr auto kStoreEvery = std::chrono::milliseconds(500);  // the store's progress figures; the queue: 2 x
 
+// A machine whose job was cut short waits for a person before the next job: its state says why.
+bool waits_for_a_person(const std::string& state) {
+  return state == "interrupted" || state == "offline" || state == "alarm";
+}
+
+// interrupted: the service stopped the send; alarm: the control held the line past xoff_abort_s (an alarm or
+// a feed hold nobody released); offline: the line is gone or refuses data.
+const char* machine_state_after(dnc::StreamStatus status) {
+  switch (status) {
+    case dnc::StreamStatus::Interrupted: return "interrupted";
+    case dnc::StreamStatus::XoffTimeout: return "alarm";
+    default: return "offline";
+  }
+}
+
 }  // namespace
 
 std::optional<std::int64_t> restart_line_of(const JobEntry& job, const common::MachineProfile& profile) {
@@ -128,7 +143,7 @@ void MachineWorker::look_at_queue(bool woken) {
     std::lock_guard lock(mutex_);
     if (busy_ || stopping_) return;
     // A machine left interrupted or offline waits for a person (a new or resumed job wakes it).
-    if (!woken && (status_.state == "interrupted" || status_.state == "offline")) return;
+    if (!woken && waits_for_a_person(status_.state)) return;
     busy_ = true;
   }
   take_next();
@@ -219,7 +234,7 @@ void MachineWorker::job_over(bool after_job) {
   {
     std::lock_guard lock(mutex_);
     busy_ = false;
-    next = after_job && !stopping_ && status_.state != "interrupted" && status_.state != "offline";
+    next = after_job && !stopping_ && !waits_for_a_person(status_.state);
   }
   idle_.notify_all();
   if (next) boost::asio::post(work_, [this] { look_at_queue(false); });
@@ -255,7 +270,7 @@ void MachineWorker::record_end(const JobEntry& job, const dnc::StreamOutcome& ou
       [[fallthrough]];  // the service is stopping: the job continues on a person's resume
     default:
       store_.set_state(job.id, JobState::Interrupted, outcome.reason, restart_line_of(job, profile_));
-      set_status(outcome.status == dnc::StreamStatus::Interrupted ? "interrupted" : "offline", outcome.reason);
+      set_status(machine_state_after(outcome.status), outcome.reason);
       break;
   }
   spdlog::info("{}: job {} {}: {}", machine_.name, job.id, dnc::to_string(outcome.status), outcome.reason);

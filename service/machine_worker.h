@@ -11,8 +11,9 @@
 //                                        v                                                    v
 //                                 failed | interrupted (offline)              work: record the ending, next job
 //
-//   queued ──send──> completed | cancelled (at a block boundary) | interrupted (line lost, XOFF held too long:
-//                    restart point recorded, the machine offline) | failed (refused program)
+//   queued ──send──> completed | cancelled (at a block boundary) | interrupted (restart point recorded; the
+//                    machine interrupted when the service stopped, alarm when the control held the line past
+//                    xoff_abort_s, offline when the line was lost) | failed (refused program)
 #include <atomic>
 #include <condition_variable>
 #include <cstdint>
@@ -35,7 +36,7 @@ namespace service {
 /// A machine as the API shows it.
 struct MachineStatus {
   std::string name;
-  std::string state = "idle";          // idle | streaming | held | interrupted | offline
+  std::string state = "idle";          // idle | streaming | held | interrupted | alarm | offline
   std::optional<std::int64_t> job;     // the job streaming now, or the last one
   dnc::StreamProgress progress;
   std::string reason;                  // why it is interrupted or offline

@@ -13,6 +13,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <map>
+#include <regex>
 #include <nlohmann/json.hpp>
 #include <thread>
 
@@ -198,6 +199,48 @@ TEST(Serve, AMachineWhoseControlVanishesGoesOfflineAlone) {
   const json machines = get(serve.port(), "/api/machines");
   EXPECT_EQ(machines[0]["state"], "idle");
   EXPECT_EQ(machines[1]["state"], "offline");
+}
+
+// A control that holds the line past the port profile's abort limit (an alarm, a feed hold nobody released)
+// puts its machine in `alarm`, the job interrupted with its restart point; the other machine streams on.
+TEST(Serve, AControlHoldingTheLinePastTheLimitPutsItsMachineInAlarm) {
+  Shop shop;
+  std::string port_profile = test_support::slurp(std::string(SPIRALDNC_SOURCE_DIR) + "/config/ports/802d-default.toml");
+  port_profile = std::regex_replace(port_profile, std::regex("\nxoff_abort_s = [0-9.]+"), "\nxoff_abort_s = 1.0");
+  port_profile = std::regex_replace(port_profile, std::regex("\nxoff_timeout_action = \"wait\""),
+                                    "\nxoff_timeout_action = \"abort\"");
+  const auto abort_profile = shop.dir.write("abort.toml", port_profile);
+  std::string config = test_support::slurp(shop.config);
+  const std::string m2 = "name = \"m2\"\n";
+  config.insert(config.find(m2) + m2.size(), "port_profile = \"" + abort_profile.string() + "\"\n");
+  shop.dir.write("shop.toml", config);
+  test_support::SimProcess sim1(shop.sim_args("m1", (shop.dir.path() / "a1.csv").string()));
+  auto args2 = shop.sim_args("m2", (shop.dir.path() / "a2.csv").string());
+  args2.insert(args2.end(), {"--fault", "hold-xoff-ms=6000@block=60"});
+  test_support::SimProcess sim2(args2);
+  ServeProcess serve(shop.config, (shop.dir.path() / "serve.out").string());
+  ASSERT_GT(serve.port(), 0);
+  std::vector<std::int64_t> ids;
+  for (const char* m : {"m1", "m2"}) {
+    const auto r = http_request(serve.port(), "POST", std::string("/api/machines/") + m + "/jobs", kToken,
+                                shop.program_text);
+    ASSERT_EQ(r.status, 201) << r.body;
+    ids.push_back(json::parse(r.body)["id"]);
+  }
+  const json held = wait_for(serve.port(), "/api/jobs/" + std::to_string(ids[1]),
+                             [](const json& j) { return j["state"] != "queued" && j["state"] != "streaming" &&
+                                                        j["state"] != "held"; });
+  EXPECT_EQ(held["state"], "interrupted") << held.dump();
+  EXPECT_TRUE(held["restart_line"].is_number()) << held.dump();
+  EXPECT_NE(held["reason"].get<std::string>().find("XOFF"), std::string::npos) << held.dump();
+  json machines = get(serve.port(), "/api/machines");
+  EXPECT_EQ(machines[1]["state"], "alarm") << machines.dump();
+  const json m1 = wait_for(serve.port(), "/api/jobs/" + std::to_string(ids[0]),
+                           [](const json& j) { return j["state"] == "completed" || j["state"] == "interrupted"; });
+  EXPECT_EQ(m1["state"], "completed") << m1.dump();
+  machines = get(serve.port(), "/api/machines");
+  EXPECT_EQ(machines[0]["state"], "idle");
+  EXPECT_EQ(machines[1]["state"], "alarm") << "it waits for a person";
 }
 
 // A mesh uploaded with ?plan is planned as `plan` plans it (the options by name) and its program queued; bad
