@@ -135,9 +135,28 @@ std::variant<std::int64_t, Refusal> ShopService::submit_mesh(const std::string& 
   return queued;
 }
 
-std::optional<JobEntry> ShopService::job(std::int64_t id) const { return store_->get(id); }
+// A streaming job whose control holds the line right now reads `held` (the store keeps `streaming`: a hold
+// is the control's, not a change of the job).
+JobEntry ShopService::with_hold(JobEntry job) const {
+  if (job.state != JobState::Streaming) return job;
+  if (const MachineWorker* w = worker(job.machine)) {
+    const MachineStatus m = w->status();
+    if (m.job == job.id && m.state == "held") job.state = JobState::Held;
+  }
+  return job;
+}
 
-std::vector<JobEntry> ShopService::jobs() const { return store_->list(); }
+std::optional<JobEntry> ShopService::job(std::int64_t id) const {
+  auto j = store_->get(id);
+  if (j) j = with_hold(*j);
+  return j;
+}
+
+std::vector<JobEntry> ShopService::jobs() const {
+  std::vector<JobEntry> out = store_->list();
+  for (JobEntry& j : out) j = with_hold(std::move(j));
+  return out;
+}
 
 std::optional<Refusal> ShopService::resume(std::int64_t id) {
   const auto j = store_->get(id);

@@ -75,6 +75,7 @@ class ShopService {
   std::filesystem::path next_file(const std::string& extension);
   std::variant<std::int64_t, Refusal> queue_checked(const MachineEntry& m, const std::filesystem::path& file);
   MachineWorker* worker(const std::string& name) const;
+  JobEntry with_hold(JobEntry job) const;
   const MachineEntry* entry(const std::string& name) const;
 
   ShopConfig config_;

@@ -76,6 +76,18 @@ json wait_for(int port, const std::string& path, Done done, double seconds = 60)
   return j;
 }
 
+// Queues `program` for each machine in turn; the job ids in that order (none when one is refused).
+std::vector<std::int64_t> submit_each(int port, const std::vector<std::string>& machines, const std::string& program) {
+  std::vector<std::int64_t> ids;
+  for (const std::string& m : machines) {
+    const auto r = http_request(port, "POST", "/api/machines/" + m + "/jobs", kToken, program);
+    EXPECT_EQ(r.status, 201) << m << ": " << r.body;
+    if (r.status != 201) return {};
+    ids.push_back(json::parse(r.body)["id"]);
+  }
+  return ids;
+}
+
 // A shop of `machines` machines m1, m2, ... on ptys at 19200 baud.
 struct Shop {
   test_support::TempDir dir;
@@ -111,11 +123,8 @@ TEST(Serve, KilledWhileStreamingTheJobsAreInterruptedAndResumeToTheEnd) {
     for (const auto& m : shop.names) sims.push_back(std::make_unique<test_support::SimProcess>(shop.sim_args(m, trace(m, "a.csv"))));
     ServeProcess serve(shop.config, (shop.dir.path() / "serve1.out").string());
     ASSERT_GT(serve.port(), 0);
-    for (const auto& m : shop.names) {
-      const auto r = http_request(serve.port(), "POST", "/api/machines/" + m + "/jobs", kToken, shop.program_text);
-      ASSERT_EQ(r.status, 201) << r.body;
-      ids.push_back(json::parse(r.body)["id"]);
-    }
+    ids = submit_each(serve.port(), shop.names, shop.program_text);
+    ASSERT_EQ(ids.size(), shop.names.size());
     for (const std::int64_t id : ids) {
       const json j = wait_for(serve.port(), "/api/jobs/" + std::to_string(id),
                               [](const json& j) { return j["bytes_sent"].get<int>() > 3000; });
@@ -180,13 +189,8 @@ TEST(Serve, AMachineWhoseControlVanishesGoesOfflineAlone) {
   auto sim2 = std::make_unique<test_support::SimProcess>(shop.sim_args("m2", (shop.dir.path() / "a2.csv").string()));
   ServeProcess serve(shop.config, (shop.dir.path() / "serve.out").string());
   ASSERT_GT(serve.port(), 0);
-  std::vector<std::int64_t> ids;
-  for (const char* m : {"m1", "m2"}) {
-    const auto r = http_request(serve.port(), "POST", std::string("/api/machines/") + m + "/jobs", kToken,
-                                shop.program_text);
-    ASSERT_EQ(r.status, 201) << r.body;
-    ids.push_back(json::parse(r.body)["id"]);
-  }
+  const std::vector<std::int64_t> ids = submit_each(serve.port(), shop.names, shop.program_text);
+  ASSERT_EQ(ids.size(), 2u);
   wait_for(serve.port(), "/api/jobs/" + std::to_string(ids[1]),
            [](const json& j) { return j["bytes_sent"].get<int>() > 2000; });
   sim2->send_signal(SIGKILL);  // the cable pulled: its pty goes with it
@@ -220,13 +224,11 @@ TEST(Serve, AControlHoldingTheLinePastTheLimitPutsItsMachineInAlarm) {
   test_support::SimProcess sim2(args2);
   ServeProcess serve(shop.config, (shop.dir.path() / "serve.out").string());
   ASSERT_GT(serve.port(), 0);
-  std::vector<std::int64_t> ids;
-  for (const char* m : {"m1", "m2"}) {
-    const auto r = http_request(serve.port(), "POST", std::string("/api/machines/") + m + "/jobs", kToken,
-                                shop.program_text);
-    ASSERT_EQ(r.status, 201) << r.body;
-    ids.push_back(json::parse(r.body)["id"]);
-  }
+  const std::vector<std::int64_t> ids = submit_each(serve.port(), shop.names, shop.program_text);
+  ASSERT_EQ(ids.size(), 2u);
+  const json holding = wait_for(serve.port(), "/api/jobs/" + std::to_string(ids[1]),
+                                [](const json& j) { return j["state"] == "held" || j["state"] == "interrupted"; });
+  EXPECT_EQ(holding["state"], "held") << "while its control holds the line: " << holding.dump();
   const json held = wait_for(serve.port(), "/api/jobs/" + std::to_string(ids[1]),
                              [](const json& j) { return j["state"] != "queued" && j["state"] != "streaming" &&
                                                         j["state"] != "held"; });
@@ -315,10 +317,7 @@ TEST(Serve, TheBrowserViewShowsTheMachinesTheirJobsAndAToolPath) {
   test_support::SimProcess sim2(shop.sim_args("m2", (shop.dir.path() / "a2.csv").string()));
   ServeProcess serve(shop.config, (shop.dir.path() / "serve.out").string());
   ASSERT_GT(serve.port(), 0);
-  for (const char* m : {"m1", "m2"}) {
-    ASSERT_EQ(http_request(serve.port(), "POST", std::string("/api/machines/") + m + "/jobs", kToken,
-                           shop.program_text).status, 201);
-  }
+  ASSERT_EQ(submit_each(serve.port(), shop.names, shop.program_text).size(), 2u);
   const std::string script = std::string(SPIRALDNC_SOURCE_DIR) + "/tests/support/browser_check.py";
   const auto r = test_support::run_command("/usr/bin/python3 " + script + " http://127.0.0.1:" +
                                            std::to_string(serve.port()) + " " + kToken + " 2");
