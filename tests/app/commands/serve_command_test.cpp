@@ -245,6 +245,16 @@ TEST(Serve, AControlHoldingTheLinePastTheLimitPutsItsMachineInAlarm) {
   EXPECT_EQ(machines[1]["state"], "alarm") << "it waits for a person";
 }
 
+// A loop thread count out of range is refused on one line, exit 2, before anything starts.
+TEST(Serve, AThreadCountOutOfRangeIsAUsageError) {
+  Shop shop;
+  const auto r = test_support::run_command(test_support::spiraldnc_binary() + " serve --config " + shop.config +
+                                           " --threads 0");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--threads"), std::string::npos) << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+}
+
 // A mesh uploaded with ?plan is planned as `plan` plans it (the options by name) and its program queued; bad
 // options are 422 naming them. The machine has no control connected: the job then waits, interrupted.
 TEST(Serve, AMeshUploadIsPlannedAndQueued) {
