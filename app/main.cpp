@@ -5,8 +5,10 @@
 #include <iostream>
 
 #include "app/commands/command_table.h"
+#include "app/threads_option.h"
 #include "common/error.h"
 #include "common/log.h"
+#include "common/thread_limit.h"
 
 namespace {
 
@@ -48,6 +50,7 @@ int run(int argc, char** argv) {
   common::init_logging(quiet ? common::Verbosity::Quiet
                        : verbose ? common::Verbosity::Verbose
                                  : common::Verbosity::Normal);
+  const common::ThreadLimit thread_limit(app::requested_threads());
   for (const auto& entry : table) {
     if (entry.command->parsed()) return entry.action();
   }

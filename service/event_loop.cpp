@@ -4,6 +4,7 @@
 
 #include <algorithm>
 
+#include "common/thread_limit.h"
 #include "dnc/stream/streaming_priority.h"
 
 namespace service {
@@ -11,22 +12,17 @@ namespace {
 
 constexpr std::size_t kMachinesPerLoopThread = 16;
 
-unsigned cores() {
-  const unsigned n = std::thread::hardware_concurrency();
-  return n > 0 ? n : 1;
-}
-
 }  // namespace
 
 unsigned loop_threads_for(std::size_t machines) {
   const std::size_t wanted = std::max<std::size_t>(1, (machines + kMachinesPerLoopThread - 1) / kMachinesPerLoopThread);
-  return static_cast<unsigned>(std::min<std::size_t>(wanted, cores()));
+  return static_cast<unsigned>(std::min<std::size_t>(wanted, common::machine_cores()));
 }
 
 EventLoop::EventLoop(unsigned loop_threads)
     : threads_(loop_threads > 0 ? loop_threads : loop_threads_for(1)),
       keep_running_(boost::asio::make_work_guard(io_)),
-      work_(cores()) {
+      work_(common::machine_cores()) {
   for (unsigned i = 0; i < threads_; ++i) {
     loop_threads_.emplace_back([this] {
       const dnc::StreamingPriority priority;  // the XOFF reaction of every machine hangs on these threads

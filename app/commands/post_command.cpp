@@ -10,6 +10,7 @@
 #include "common/port_profile.h"
 #include "common/profile_locator.h"
 #include "common/tool_profile.h"
+#include "dnc/flow/line_rate.h"
 #include "engine/gcode/dialect.h"
 #include "engine/gcode/number_format.h"
 #include "engine/gcode/post_program.h"
@@ -129,7 +130,7 @@ int run_repost(const PostOptions& o, const common::MachineProfile& machine) {
     std::cerr << "spiraldnc: warning: merged segments stay within " << engine::format_decimal(o.tolerance_mm, 4)
               << " mm of the program's points but are not re-checked against a surface (post has no mesh)\n";
   }
-  const engine::PostResult result = engine::post_program(moves, settings, merge, port, o.output);
+  const engine::PostResult result = engine::post_program(moves, settings, merge, o.output);
   const auto& rep = result.report;
   std::cout << o.output << ": " << rep.bytes << " bytes, " << rep.blocks << " blocks (" << r.blocks << " before), "
             << result.merge.moves_in << " moves -> " << result.merge.moves_out << " (" << result.merge.arcs_out
@@ -137,7 +138,8 @@ int run_repost(const PostOptions& o, const common::MachineProfile& machine) {
   std::cout << "streaming needs " << engine::format_decimal(rep.mean_bytes_per_s, 0) << " B/s mean, "
             << engine::format_decimal(rep.peak_bytes_per_s, 0) << " B/s peak at the programmed feed; port '" << port.name
             << "' carries " << engine::format_decimal(port.line_bytes_per_s(), 0) << " B/s\n";
-  if (!result.line_rate_warning.empty()) std::cerr << "spiraldnc: " << result.line_rate_warning << "\n";
+  if (const std::string warning = dnc::line_rate_warning(rep, port); !warning.empty())
+    std::cerr << "spiraldnc: " << warning << "\n";
   return common::kExitOk;
 }
 

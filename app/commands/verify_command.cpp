@@ -11,6 +11,7 @@
 
 #include "app/commands/command_table.h"
 #include "app/jobs/verify_report.h"
+#include "app/threads_option.h"
 #include "common/atomic_file.h"
 #include "common/error.h"
 #include "common/log.h"
@@ -119,7 +120,7 @@ void add_verify_command(CLI::App& root, CommandTable& table) {
                   "Over-cut below this is rounding, not gouge (mm)")->capture_default_str();
   sub->add_option("--stock", o->request.stock_mm, "Stock top above the part's highest point (mm)")
       ->capture_default_str();
-  sub->add_option("--threads", o->request.threads, "Threads cutting the Z-map")->capture_default_str();
+  add_threads_option(*sub);
   table.push_back({sub, [o]() { return run_verify(*o); }});
 }
 

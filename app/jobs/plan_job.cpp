@@ -5,9 +5,11 @@
 #include <cmath>
 #include <sstream>
 
+#include "app/threads_option.h"
 #include "common/atomic_file.h"
 #include "common/error.h"
 #include "common/profile_locator.h"
+#include "dnc/flow/line_rate.h"
 #include "engine/gcode/number_format.h"
 #include "engine/gcode/program_name.h"
 #include "engine/plan/plan_pipeline.h"
@@ -179,11 +181,11 @@ PlanJobResult run_plan_job(const PlanJobArgs& a) {
                                      number(*approach_z) + ", then plunge");
     }
     const engine::PostResult posted =
-        engine::post_planned_program(result, machine, tool, port, post, a.output);
+        engine::post_planned_program(result, machine, tool, post, a.output);
     s.program_bytes = posted.report.bytes;
     s.program_blocks = posted.report.blocks;
     s.estimated_time_s = posted.report.machining_time_s;
-    warning = posted.line_rate_warning;
+    warning = dnc::line_rate_warning(posted.report, port);
     if (!warning.empty()) spdlog::warn("{}", warning);
     s.stage_seconds.emplace_back(
         "post", std::chrono::duration<double>(std::chrono::steady_clock::now() - t_write).count());
@@ -206,6 +208,7 @@ void add_plan_options(CLI::App& c, PlanJobArgs& a, bool plan_command) {
     c.add_option("--export-offset", args->export_offset, "Write the refined offset mesh (CL points) as PLY");
   }
   c.add_option("--radius", args->radius_mm, "Ball radius r in mm (default: the tool profile's)");
+  add_threads_option(c);
   auto* scallop = c.add_option("--scallop", args->scallop_mm, "Scallop height h in mm (0 < h < r)");
   if (plan_command) scallop->required();
   c.add_option("--strategy", args->strategy,

@@ -1,7 +1,9 @@
 #include "dnc/journal/program_hash.h"
 
 #include <openssl/evp.h>
+#include <zlib.h>
 
+#include <algorithm>
 #include <array>
 #include <cerrno>
 #include <cstring>
@@ -42,18 +44,16 @@ FileDigest sha256_file(const std::filesystem::path& path) {
 }
 
 std::uint32_t crc32(std::string_view bytes) {
-  static const auto table = [] {
-    std::array<std::uint32_t, 256> t{};
-    for (std::uint32_t i = 0; i < 256; ++i) {
-      std::uint32_t c = i;
-      for (int k = 0; k < 8; ++k) c = (c & 1) ? 0xEDB88320u ^ (c >> 1) : c >> 1;
-      t[i] = c;
-    }
-    return t;
-  }();
-  std::uint32_t crc = 0xFFFFFFFFu;
-  for (char ch : bytes) crc = table[(crc ^ static_cast<unsigned char>(ch)) & 0xFF] ^ (crc >> 8);
-  return crc ^ 0xFFFFFFFFu;
+  // zlib's crc32 takes at most a uInt of bytes per call; a record is far smaller, but a long view is walked.
+  uLong crc = ::crc32(0L, Z_NULL, 0);
+  const auto* data = reinterpret_cast<const Bytef*>(bytes.data());
+  for (std::size_t left = bytes.size(); left > 0;) {
+    const auto piece = static_cast<uInt>(std::min<std::size_t>(left, 1u << 30));
+    crc = ::crc32(crc, data, piece);
+    data += piece;
+    left -= piece;
+  }
+  return static_cast<std::uint32_t>(crc);
 }
 
 }  // namespace dnc

@@ -1,5 +1,6 @@
 #pragma once
-// SHA-256 of a program file (OpenSSL EVP), read in 64 KiB pieces so any size takes constant memory.
+// SHA-256 of a program file (OpenSSL EVP), read in 64 KiB pieces so any size takes constant memory, and the
+// journal's record check (zlib's CRC-32).
 #include <cstdint>
 #include <filesystem>
 #include <string>
@@ -15,7 +16,7 @@ struct FileDigest {
 /// Hashes the file at `path`; throws InputError "<path>: <reason>" when it cannot be read.
 FileDigest sha256_file(const std::filesystem::path& path);
 
-/// CRC-32 (IEEE 802.3, as zlib) of `bytes`: the journal's per-record check.
+/// CRC-32 (IEEE 802.3, zlib's) of `bytes`: the journal's per-record check.
 std::uint32_t crc32(std::string_view bytes);
 
 }  // namespace dnc

@@ -69,20 +69,6 @@ PostSettings post_settings_for(const common::MachineProfile& machine, const comm
   return s;
 }
 
-std::string line_rate_warning(const PostReport& report, const common::PortProfile& port) {
-  if (report.bytes == 0) return {};
-  // The streamer adds a CR per line for CR LF framing.
-  const double framing = port.line_ending == common::LineEnding::CrLf
-                             ? static_cast<double>(report.bytes + report.lines) / static_cast<double>(report.bytes)
-                             : 1.0;
-  const double needed = std::max(report.peak_bytes_per_s, report.mean_bytes_per_s) * framing;
-  const double line = port.line_bytes_per_s();
-  if (needed <= line) return {};
-  return "warning: streaming needs " + format_decimal(needed, 0) + " B/s (the axes at their feeds and accelerations) but port '" +
-         port.name + "' carries " + format_decimal(line, 0) + " B/s (" + std::to_string(port.baud) +
-         " baud): the axes would dwell and mark the part; raise the baud, the tolerance or lower the feed";
-}
-
 GcodeWriter::GcodeWriter(PostSettings settings, std::ostream& out)
     : settings_(std::move(settings)),
       out_(out),

@@ -26,7 +26,6 @@
 #include <vector>
 
 #include "common/machine_profile.h"
-#include "common/port_profile.h"
 #include "common/tool_profile.h"
 #include "engine/gcode/dialect.h"
 #include "engine/gcode/modal_state.h"
@@ -88,10 +87,6 @@ struct PostReport {
   std::size_t epilogue_moves = 0;      // moves of the retract written by end()
   std::size_t skipped_moves = 0;       // moves that did not change the position at `decimals` (not written)
 };
-
-/// A warning line when streaming needs more than the port carries (the axes would dwell and mark the part),
-/// naming both rates; empty when the line keeps up.
-std::string line_rate_warning(const PostReport& report, const common::PortProfile& port);
 
 class GcodeWriter : public MoveSink {
  public:

@@ -49,7 +49,7 @@ PostResult run_post(const ToolPath& path, const PostSettings& settings, const Me
 }  // namespace
 
 PostResult post_program(const ToolPath& path, const PostSettings& settings, const MergeOptions& merge,
-                        const common::PortProfile& port, const std::filesystem::path& program_file) {
+                        const std::filesystem::path& program_file) {
   common::AtomicFileWriter file(program_file);
   ResumeSidecar sidecar;
   PostResult result;
@@ -63,7 +63,6 @@ PostResult post_program(const ToolPath& path, const PostSettings& settings, cons
   sidecar.program = program_file.filename().string();
   sidecar.program_bytes = result.report.bytes;
   write_resume_sidecar(resume_sidecar_path(program_file), sidecar);
-  result.line_rate_warning = line_rate_warning(result.report, port);
   return result;
 }
 

@@ -4,7 +4,6 @@
 #include <filesystem>
 #include <string>
 
-#include "common/port_profile.h"
 #include "engine/gcode/gcode_writer.h"
 #include "engine/gcode/path_merger.h"
 #include "engine/toolpath/tool_path.h"
@@ -14,13 +13,12 @@ namespace engine {
 struct PostResult {
   PostReport report;
   MergeStats merge;
-  std::string line_rate_warning;   // empty when the port keeps up (see line_rate_warning())
 };
 
 /// Posts `path` to `program_file` (written atomically) and its resume sidecar next to it.
 /// Throws common::InputError for bad settings, common::RuntimeError when a file cannot be written.
 PostResult post_program(const ToolPath& path, const PostSettings& settings, const MergeOptions& merge,
-                        const common::PortProfile& port, const std::filesystem::path& program_file);
+                        const std::filesystem::path& program_file);
 
 /// The same into a string (no files; tests and benchmarks).
 std::string post_to_string(const ToolPath& path, const PostSettings& settings, const MergeOptions& merge,

@@ -1,11 +1,11 @@
 #include "engine/geometry/drop_cutter.h"
 
+#include "common/parallel_for.h"
 #include "engine/geometry/xy_barycentric.h"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <thread>
 
 #include "common/error.h"
 
@@ -24,8 +24,8 @@ float float_up(double v) {
 
 constexpr double kTangentBoundMargin = 1e-9;  // mm: rounding of the bound against the solve
 
-// The prepared triangles of the mesh's live faces, in face order. Two threads share the work (each fills its
-// own half of the array; the live faces are listed first so the halves line up).
+// The prepared triangles of the mesh's live faces, in face order, prepared in parallel (each slot written once;
+// the live faces are listed first so the slots line up).
 LargeArray<DropTriangle> prepare_triangles(const TriMesh& mesh) {
   std::vector<TriMesh::FaceHandle> faces;
   faces.reserve(mesh.n_faces());
@@ -45,10 +45,7 @@ LargeArray<DropTriangle> prepare_triangles(const TriMesh& mesh) {
       triangles[i] = make_drop_triangle(corner[0], corner[1], corner[2], faces[i].idx());
     }
   };
-  const std::size_t half = faces.size() / 2;
-  std::thread helper(prepare, half, faces.size());
-  prepare(0, half);
-  helper.join();
+  common::parallel_for(faces.size(), [&](std::size_t i, unsigned) { prepare(i, i + 1); }, 4096);
   return triangles;
 }
 
@@ -219,18 +216,15 @@ double DropCutter::window_bound(const Bound& tri, const PackedBox& box, double x
 }
 
 std::vector<DropResult> drop_grid(const DropCutter& cutter, const std::vector<double>& xs_mm,
-                                  const std::vector<double>& ys_mm, int threads) {
-  if (threads < 1) throw common::InputError("drop_grid needs at least one thread");
+                                  const std::vector<double>& ys_mm) {
   std::vector<DropResult> results(xs_mm.size() * ys_mm.size());
-  // Each row is written by one thread only; rows are interleaved so steep and flat areas share out.
-  auto work = [&](std::size_t first_row) {
-    for (std::size_t j = first_row; j < ys_mm.size(); j += static_cast<std::size_t>(threads))
-      for (std::size_t i = 0; i < xs_mm.size(); ++i) results[j * xs_mm.size() + i] = cutter.drop(xs_mm[i], ys_mm[j]);
-  };
-  std::vector<std::thread> pool;
-  for (int t = 1; t < threads; ++t) pool.emplace_back(work, static_cast<std::size_t>(t));
-  work(0);
-  for (auto& thread : pool) thread.join();
+  // A row at a time (the pool balances steep rows against flat ones); each result slot is written once.
+  common::parallel_for(
+      ys_mm.size(),
+      [&](std::size_t j, unsigned) {
+        for (std::size_t i = 0; i < xs_mm.size(); ++i) results[j * xs_mm.size() + i] = cutter.drop(xs_mm[i], ys_mm[j]);
+      },
+      1);
   return results;
 }
 

@@ -2,9 +2,9 @@
 
 #include <limits>
 #include <numeric>
-#include <thread>
 
 #include "common/error.h"
+#include "common/parallel_for.h"
 
 namespace engine {
 namespace {
@@ -89,21 +89,12 @@ void TriangleBins::fill(std::span<const TriangleBox> triangles, double query_rad
       for (int i = b.x0; i <= b.x1; ++i) items_[fill[static_cast<std::size_t>(j) * bins_x_ + i]++] = index;
   }
   top_z_mm_.assign(bin_count, -inf);
-  // Each bin sorted on its own: two threads take half the bins each (same result as one thread).
-  auto sort_bins = [&](std::size_t first_bin, std::size_t last_bin) {
-    for (std::size_t k = first_bin; k < last_bin; ++k) {
-      const auto first = items_.begin() + starts_[k], last = items_.begin() + starts_[k + 1];
-      std::sort(first, last, [&](std::uint32_t a, std::uint32_t b) { return triangles[a].z_max > triangles[b].z_max; });
-      if (first != last) top_z_mm_[k] = triangles[*first].z_max;
-    }
-  };
-  if (items_.size() < 100000) {
-    sort_bins(0, bin_count);
-  } else {
-    std::thread helper(sort_bins, bin_count / 2, bin_count);
-    sort_bins(0, bin_count / 2);
-    helper.join();
-  }
+  // Each bin sorted on its own, bins in parallel (the same result on any number of threads).
+  common::parallel_for(bin_count, [&](std::size_t k, unsigned) {
+    const auto first = items_.begin() + starts_[k], last = items_.begin() + starts_[k + 1];
+    std::sort(first, last, [&](std::uint32_t a, std::uint32_t b) { return triangles[a].z_max > triangles[b].z_max; });
+    if (first != last) top_z_mm_[k] = triangles[*first].z_max;
+  });
 }
 
 BinRange TriangleBins::cells_of(const TriangleBox& box) const {

@@ -4,9 +4,11 @@
 #include <cmath>
 #include <limits>
 #include <array>
-#include <thread>
 #include <vector>
 
+#include <tbb/task_group.h>
+
+#include "common/parallel_for.h"
 #include "engine/geometry/triangle_bins.h"
 #include "engine/geometry/xy_barycentric.h"
 #include "engine/mesh/large_array.h"
@@ -81,9 +83,10 @@ std::vector<std::vector<TriMesh::VertexHandle>> boundary_loops(const TriMesh& me
 
 MeshAnalysis analyse_mesh(const TriMesh& mesh) {
   MeshAnalysis analysis;
-  // The topology (components, boundary loops, non-manifold vertices) on a thread of its own while the ray
-  // tests below run; both only read the mesh.
-  std::thread topology([&] {
+  // The topology (components, boundary loops, non-manifold vertices) is a task of its own beside the ray
+  // tests below; both only read the mesh.
+  tbb::task_group topology;
+  topology.run([&] {
     int components = 0;
     face_components(mesh, components);
     analysis.components = components;
@@ -113,22 +116,17 @@ MeshAnalysis analyse_mesh(const TriMesh& mesh) {
   // Deleted faces (if any) keep a zero box and coincident corners (det 0), so no ray meets them.
   const TriangleBins bins = TriangleBins::of_boxes(boxes, 0);
   const double tolerance_mm = 1e-9 * (1 + (lo.x > hi.x ? 0 : distance(lo, hi)));
-  // The ray tests are independent per face: two threads share them; counts are taken afterwards in face order.
+  // The ray tests are independent per face, run in parallel; counts are taken afterwards in face order.
   std::vector<char> hidden(n, 0);  // 1 facing down, 2 under another face
-  auto test_faces = [&](std::size_t first, std::size_t step) {
-    for (std::size_t i = first; i < n; i += step) {
-      if (!live[i]) continue;
-      const Vec3 centroid = (corners[i][0] + corners[i][1] + corners[i][2]) * (1.0 / 3);
-      if (mesh.normal(TriMesh::FaceHandle(static_cast<int>(i)))[2] < -1e-9)
-        hidden[i] = 1;
-      else if (covered_from_above(corners, boxes, bins, centroid, i, tolerance_mm))
-        hidden[i] = 2;
-    }
-  };
-  std::thread helper(test_faces, 1, 2);
-  test_faces(0, 2);
-  helper.join();
-  topology.join();
+  common::parallel_for(n, [&](std::size_t i, unsigned) {
+    if (!live[i]) return;
+    const Vec3 centroid = (corners[i][0] + corners[i][1] + corners[i][2]) * (1.0 / 3);
+    if (mesh.normal(TriMesh::FaceHandle(static_cast<int>(i)))[2] < -1e-9)
+      hidden[i] = 1;
+    else if (covered_from_above(corners, boxes, bins, centroid, i, tolerance_mm))
+      hidden[i] = 2;
+  });
+  topology.wait();
   for (std::size_t i = 0; i < n; ++i) {
     if (hidden[i] == 0) continue;
     if (hidden[i] == 1) ++analysis.faces_facing_down;

@@ -20,20 +20,20 @@ struct SnapStats {
 };
 
 /// Snaps every vertex v with (*only)[v] != 0 (every vertex when only is null); clears those flags.
-/// Runs on up to two threads (the locator must be thread-safe). `paper_offset_floor`: the vertices are still at
+/// Runs in parallel (the locator must be thread-safe). `paper_offset_floor`: the vertices are still at
 /// vertex + r n with the normal pointing up, so the exact CL point is no lower (searched with locate_above,
 /// less a 1e-6 mm margin).
 SnapStats snap_to_exact(TriangleList& list, const CutterLocator& locator, std::vector<std::uint8_t>* only,
                         bool paper_offset_floor = false);
 
 /// A SurfaceSampler that is also given a guess of the answer's CL height (a sampler may search less with it;
-/// the answer must not depend on it). Must be safe to call from two threads.
+/// the answer must not depend on it). Must be safe to call from several threads at once.
 using GuidedSampler =
     std::function<std::optional<SurfaceSample>(double x_mm, double y_mm, double guess_cl_z_mm)>;
 
 /// Re-samples every vertex v with (*only)[v] != 0 (every vertex when only is null) at its (x, y), its present
 /// CL height as the guess: CL point, contact, interval, curvature and flag all from `sampler`; a vertex the
-/// sampler misses keeps its values and is counted unreachable. Two threads.
+/// sampler misses keeps its values and is counted unreachable. Runs in parallel.
 SnapStats resample(TriangleList& list, const GuidedSampler& sampler, const std::vector<std::uint8_t>* only);
 
 }  // namespace engine

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include "common/parallel_for.h"
+
 namespace engine {
 namespace {
 
@@ -89,7 +91,7 @@ CutStepBins row_step_bins(const std::vector<ContourRow>& rows, double max_interv
 
 std::vector<std::pair<double, ContourPoint>> uncovered_points(const RefinedOffset& refined, const CutStepBins& bins,
                                                               const CoverageLimits& limits, const TipProbe& probe,
-                                                              unsigned threads, std::size_t* unreachable) {
+                                                              std::size_t* unreachable) {
   const TriMesh& mesh = refined.offset_mesh;
   const double r = limits.radius_mm;
   // The interpolated contact lies on the chord of the contacts; the design's own height there is the point.
@@ -105,8 +107,16 @@ std::vector<std::pair<double, ContourPoint>> uncovered_points(const RefinedOffse
       curvature = std::max(curvature, 1 / std::abs(d.curvature_radius_mm));
   const double facet_sag_mm = curvature * std::pow(probe.longest_facet_edge_mm(), 2) / 8;
   const double coarse_mm = kFineShare * limits.allowed_mm;
-  std::vector<std::vector<std::pair<double, ContourPoint>>> found(std::max(1u, threads));
-  std::vector<std::size_t> unreachable_of(std::max(1u, threads), 0);
+  // Each found sample keeps its face and its place among that face's samples: the order the plan takes them
+  // in (most material first, then face order) is then the same however the faces were shared out.
+  struct Found {
+    double material_mm;
+    ContourPoint point;
+    std::size_t face;
+    std::uint32_t sample;
+  };
+  std::vector<std::vector<Found>> found(common::worker_slots());
+  std::vector<std::size_t> unreachable_of(common::worker_slots(), 0);
   // A point that a ball standing at its own CL point leaves over the allowance lies where the ball cannot
   // reach (a hollow narrower than the ball): no spur brings it closer; it is counted, not spurred.
   const auto unreachable_at = [&](const ContourPoint& p) {
@@ -114,7 +124,7 @@ std::vector<std::pair<double, ContourPoint>> uncovered_points(const RefinedOffse
     redrop(aim, probe);
     return residue_mm(p.contact, aim, aim, r) > limits.allowed_mm;
   };
-  parallel_for(mesh.n_faces(), threads, [&](std::size_t face, unsigned worker) {
+  common::parallel_for(mesh.n_faces(), [&](std::size_t face, unsigned worker) {
     const TriMesh::FaceHandle f(static_cast<int>(face));
     if (mesh.status(f).deleted()) return;
     FaceCorners corners;
@@ -170,7 +180,9 @@ std::vector<std::pair<double, ContourPoint>> uncovered_points(const RefinedOffse
     });
     if (!near_limit) return;
     const double sure_fine_mm = limits.allowed_mm - (coarse_mm - sure_mm);
+    std::uint32_t sample_index = 0;
     for_face_samples(corners, fine_n, [&](const ContourPoint& sample) {
+      ++sample_index;
       if (covered(sample, sure_fine_mm)) return true;
       const ContourPoint p = on_design(sample);
       if (covered(p, limits.allowed_mm)) return true;
@@ -180,22 +192,23 @@ std::vector<std::pair<double, ContourPoint>> uncovered_points(const RefinedOffse
         ++unreachable_of[worker];
         return true;
       }
-      found[worker].push_back({bins.least_residue_mm(p, r, 4), p});
+      found[worker].push_back({bins.least_residue_mm(p, r, 4), p, face, sample_index});
       return true;
     });
   });
-  std::vector<std::pair<double, ContourPoint>> open;
-  for (auto& part : found) open.insert(open.end(), part.begin(), part.end());
+  std::vector<Found> all;
+  for (auto& part : found) all.insert(all.end(), part.begin(), part.end());
   if (unreachable) {
     *unreachable = 0;
     for (const std::size_t n : unreachable_of) *unreachable += n;
   }
-  // Most material first; ties by position, so the plan does not depend on how the faces were shared out.
-  std::sort(open.begin(), open.end(), [](const auto& a, const auto& b) {
-    if (a.first != b.first) return a.first > b.first;
-    if (a.second.cl.x != b.second.cl.x) return a.second.cl.x < b.second.cl.x;
-    return a.second.cl.y < b.second.cl.y;
+  std::sort(all.begin(), all.end(), [](const Found& a, const Found& b) {
+    if (a.material_mm != b.material_mm) return a.material_mm > b.material_mm;
+    return a.face != b.face ? a.face < b.face : a.sample < b.sample;
   });
+  std::vector<std::pair<double, ContourPoint>> open;
+  open.reserve(all.size());
+  for (const Found& f : all) open.push_back({f.material_mm, f.point});
   return open;
 }
 

@@ -32,13 +32,13 @@ struct CoverageLimits {
 };
 
 /// The samples of `refined`'s faces (contact on the design by `probe` where it knows the surface) left with
-/// more than limits.allowed_mm by every step in `bins`, with that material, most first (ties by position:
-/// the result does not depend on `threads`). Samples the ball cannot reach at all (a ball at their own CL
+/// more than limits.allowed_mm by every step in `bins`, with that material, most first (ties in face order:
+/// the result does not depend on how the faces were shared out). Samples the ball cannot reach at all (a ball at their own CL
 /// point leaves them over the allowance: a hollow narrower than the ball) are left out and counted in
 /// *unreachable when given.
 std::vector<std::pair<double, ContourPoint>> uncovered_points(const RefinedOffset& refined, const CutStepBins& bins,
                                                               const CoverageLimits& limits, const TipProbe& probe,
-                                                              unsigned threads, std::size_t* unreachable = nullptr);
+                                                              std::size_t* unreachable = nullptr);
 
 /// Adds a spur for every point of `open` still uncovered when its turn comes (to rows and bins); returns
 /// how many points of `open` are left over the allowance after all of them (0 unless no row point lies near

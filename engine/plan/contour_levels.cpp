@@ -5,6 +5,7 @@
 #include <spdlog/fmt/fmt.h>
 
 #include "common/error.h"
+#include "common/parallel_for.h"
 #include "engine/plan/cl_graph.h"
 #include "engine/plan/level_loops.h"
 
@@ -43,7 +44,7 @@ void settle_on_spacing(ContourPoint& p, const CutStepBins& level_before, double 
 // interpolated positions first and only those kept are dropped and placed; level_rows thins the placed row
 // again on its exact points.
 ContourRow row_of_level_loop(const LevelLoop& loop, std::uint32_t level, const CutStepBins& level_before,
-                             double spacing, const TipProbe& probe, unsigned threads, const PathThinning* thinning) {
+                             double spacing, const TipProbe& probe, const PathThinning* thinning) {
   ContourRow row;
   row.level = level;
   for (const LevelPoint& p : loop.points)
@@ -55,7 +56,7 @@ ContourRow row_of_level_loop(const LevelLoop& loop, std::uint32_t level, const C
     for (std::size_t i = 0; i < row.points.size(); ++i) kept.push_back(i);
   }
   std::vector<ContourPoint> placed(kept.size());
-  parallel_for(kept.size(), threads, [&](std::size_t k, unsigned) {
+  common::parallel_for(kept.size(), [&](std::size_t k, unsigned) {
     ContourPoint p = row.points[kept[k]];
     redrop(p, probe);
     settle_on_spacing(p, level_before, spacing, probe);
@@ -130,7 +131,7 @@ std::vector<LevelLoop> ridge_loops(const RefinedOffset& refined, const std::vect
 }  // namespace
 
 std::vector<ContourRow> level_rows(const RefinedOffset& refined, double spacing, double limit, const TipProbe& probe,
-                                   double cell_mm, unsigned threads, std::size_t* areas, const PathThinning* thinning) {
+                                   double cell_mm, std::size_t* areas, const PathThinning* thinning) {
   const TriMesh& mesh = refined.offset_mesh;
   const CLGraph graph(mesh);
   *areas = graph.area_count();
@@ -174,10 +175,10 @@ std::vector<ContourRow> level_rows(const RefinedOffset& refined, double spacing,
       if (field[v.idx()] < spacing) inner[v.idx()] = 0;
     first = rows.size();
     for (const LevelLoop& loop : extract_level_loops(mesh, refined.vertex_data, field, spacing, 1))
-      rows.push_back(row_of_level_loop(loop, level, level_before, spacing, probe, threads, thinning));
+      rows.push_back(row_of_level_loop(loop, level, level_before, spacing, probe, thinning));
     // A ridge loop lies at half the farthest distance, not at the spacing: nothing to settle it to.
     for (const LevelLoop& loop : ridges)
-      rows.push_back(row_of_level_loop(loop, level, level_before, INFINITY, probe, threads, thinning));
+      rows.push_back(row_of_level_loop(loop, level, level_before, INFINITY, probe, thinning));
     if (thinning)
       for (std::size_t r = first; r < rows.size(); ++r) thin_path(rows[r], *thinning);
   }

@@ -12,14 +12,14 @@
 
 namespace engine {
 
-/// The rows of `refined` at `spacing` intervals, levels in order; points re-dropped by `probe` on `threads`
-/// workers; `cell_mm` (>= the largest interval) bins the steps. A part left inside a level whose farthest
+/// The rows of `refined` at `spacing` intervals, levels in order; points re-dropped by `probe` in parallel;
+/// `cell_mm` (>= the largest interval) bins the steps. A part left inside a level whose farthest
 /// point is beyond `limit` (the coverage limit, intervals) but within `spacing` gets a ridge loop at half
 /// that distance instead of spurs along it. *areas gets the mesh's connected areas. InputError for an area
 /// without boundary (a closed surface). With `thinning`, each level is thinned (thin_path) before the next is
 /// measured from it.
 std::vector<ContourRow> level_rows(const RefinedOffset& refined, double spacing, double limit, const TipProbe& probe,
-                                   double cell_mm, unsigned threads, std::size_t* areas,
+                                   double cell_mm, std::size_t* areas,
                                    const PathThinning* thinning = nullptr);
 
 }  // namespace engine

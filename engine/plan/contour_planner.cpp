@@ -37,7 +37,7 @@ ContourToolPath plan_contour(const RefinedOffset& refined, const TipProbe& probe
   for (const OffsetVertexData& d : refined.vertex_data) max_interval = std::max(max_interval, d.interval_mm);
   const double limit = options.coverage_ratio * 0.5;
   std::vector<ContourRow> rows =
-      level_rows(refined, options.level_spacing, limit, probe, max_interval, settings.threads, &out.areas);
+      level_rows(refined, options.level_spacing, limit, probe, max_interval, &out.areas);
   for (ContourRow& r : rows) {
     out.levels = std::max<std::size_t>(out.levels, r.level + 1);
     split_bent_steps(r, settings.radius_mm, settings.gouge.tolerance_mm, probe);
@@ -45,7 +45,7 @@ ContourToolPath plan_contour(const RefinedOffset& refined, const TipProbe& probe
   CutStepBins bins = row_step_bins(rows, max_interval);
   const CoverageLimits limits{options.residue_share * scallop_mm, settings.radius_mm, limit,
                               settings.gouge.tolerance_mm};
-  const auto open = uncovered_points(refined, bins, limits, probe, settings.threads);
+  const auto open = uncovered_points(refined, bins, limits, probe);
   out.coverage_left = add_coverage_spurs(rows, bins, open, limits, probe);
   walk_contour_rows(rows, settings, out);
   return out;

@@ -3,7 +3,6 @@
 // design, and the cut steps binned in XY for its distance questions. Internal to engine/plan.
 #include <cstdint>
 #include <limits>
-#include <thread>
 #include <unordered_map>
 #include <utility>
 #include <vector>
@@ -90,21 +89,6 @@ inline constexpr double kContactJumpRatio = 3;
 /// Material a ball of `radius_mm` whose centre runs from a to b leaves at the surface point `on_design`: its
 /// distance from the segment less the radius (the swept ball is a capsule; < 0 inside it).
 double residue_mm(const Vec3& on_design, const ContourPoint& a, const ContourPoint& b, double radius_mm);
-
-/// Runs body(i, worker) for i in [0, n) on `threads` workers (interleaved chunks); body must be thread-safe.
-template <class Body>
-void parallel_for(std::size_t n, unsigned threads, Body&& body) {
-  constexpr std::size_t kChunk = 256;
-  threads = std::max(1u, threads);
-  auto work = [&](unsigned worker) {
-    for (std::size_t first = worker * kChunk; first < n; first += static_cast<std::size_t>(threads) * kChunk)
-      for (std::size_t i = first; i < std::min(n, first + kChunk); ++i) body(i, worker);
-  };
-  std::vector<std::thread> pool;
-  for (unsigned w = 1; w < threads; ++w) pool.emplace_back(work, w);
-  work(0);
-  for (auto& t : pool) t.join();
-}
 
 /// Indices binned by XY cells of `cell_mm`; an entry spans the cells of its box. A query `rings` cells around
 /// a point sees every entry within rings x cell_mm of it in XY.

@@ -1,33 +1,22 @@
 #include "engine/plan/guard_feed_moves.h"
 
 #include <algorithm>
-#include <thread>
 #include <vector>
+
+#include "common/parallel_for.h"
 
 namespace engine {
 
-GuardedMovesStats guard_feed_moves(ToolPath& path, const TipProbe& probe, const GougeGuardOptions& options,
-                                   unsigned threads) {
+GuardedMovesStats guard_feed_moves(ToolPath& path, const TipProbe& probe, const GougeGuardOptions& options) {
   std::vector<Move>& moves = path.moves();
   const std::size_t n = moves.size();
   std::vector<std::vector<Vec3>> inserted(n);
-  std::vector<double> deepest(std::max(1u, threads), 0.0);
-  constexpr std::size_t kChunk = 256;  // interleaved chunks balance rows of different cost
-  auto work = [&](unsigned worker) {
-    for (std::size_t first = worker * kChunk; first < n; first += static_cast<std::size_t>(threads) * kChunk) {
-      for (std::size_t i = first; i < std::min(n, first + kChunk); ++i) {
-        if (moves[i].kind != MoveKind::Feed) continue;
-        const Vec3 from = i == 0 ? path.start_tip_mm() : moves[i - 1].end_tip_mm;
-        deepest[worker] =
-            std::max(deepest[worker], refine_segment(probe, from, moves[i].end_tip_mm, options, inserted[i]));
-      }
-    }
-  };
-  threads = std::max(1u, threads);
-  std::vector<std::thread> pool;
-  for (unsigned w = 1; w < threads; ++w) pool.emplace_back(work, w);
-  work(0);
-  for (auto& t : pool) t.join();
+  std::vector<double> deepest(common::worker_slots(), 0.0);
+  common::parallel_for(n, [&](std::size_t i, unsigned worker) {
+    if (moves[i].kind != MoveKind::Feed) return;
+    const Vec3 from = i == 0 ? path.start_tip_mm() : moves[i - 1].end_tip_mm;
+    deepest[worker] = std::max(deepest[worker], refine_segment(probe, from, moves[i].end_tip_mm, options, inserted[i]));
+  });
 
   GuardedMovesStats stats;
   stats.max_gouge_found_mm = *std::max_element(deepest.begin(), deepest.end());

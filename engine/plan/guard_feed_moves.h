@@ -1,8 +1,8 @@
 #pragma once
 // Exact mode's gouge guard over a finished tool path, in parallel: every feed move is checked (and refined)
-// independently of the others, so the moves are split over worker threads and the drop points spliced in.
+// independently of the others, so the moves are shared out over the task pool and the drop points spliced in.
 //
-//   moves:  ... F(a) F(b) F(c) ...   worker k takes feed moves k, k + n, ...: refine_segment(prev end, end)
+//   moves:  ... F(a) F(b) F(c) ...   each feed move on its own: refine_segment(prev end, end)
 //   result: ... F(a) f f F(b) F(c) f F(d) ...   (f = inserted drop points, cl_index -1)
 #include "engine/plan/gouge_guard.h"
 #include "engine/toolpath/tool_path.h"
@@ -15,8 +15,7 @@ struct GuardedMovesStats {
 };
 
 /// Refines every feed move of `path` with refine_segment; a resume mark on a refined move moves to its first
-/// inserted point (re-entry before the whole step). `threads` >= 1.
-GuardedMovesStats guard_feed_moves(ToolPath& path, const TipProbe& probe, const GougeGuardOptions& options,
-                                   unsigned threads);
+/// inserted point (re-entry before the whole step). The result does not depend on the thread count.
+GuardedMovesStats guard_feed_moves(ToolPath& path, const TipProbe& probe, const GougeGuardOptions& options);
 
 }  // namespace engine

@@ -9,6 +9,7 @@
 
 #include <spdlog/spdlog.h>
 
+#include "common/parallel_for.h"
 #include "engine/plan/cl_graph.h"
 #include "engine/plan/contour_coverage.h"
 #include "engine/plan/contour_levels.h"
@@ -48,7 +49,7 @@ void append(ContourRow& path, const ContourPoint& p) {
 
 // STEP 3 for one chain: its first loop once round from `start`, the revolutions, its last loop once round.
 ContourRow chain_path(const std::vector<ContourRow>& rows, const std::vector<std::uint32_t>& chain, std::size_t start,
-                      double cell_mm, const PathThinning& thinning, const TipProbe& probe, unsigned threads) {
+                      double cell_mm, const PathThinning& thinning, const TipProbe& probe) {
   ContourRow path;
   path.closed = false;
   path.level = rows[chain.front()].level;
@@ -65,8 +66,8 @@ ContourRow chain_path(const std::vector<ContourRow>& rows, const std::vector<std
     revolution.closed = false;
     revolution.points = morph_revolution(inner, feet);
     thin_path(revolution, thinning);
-    parallel_for(revolution.points.size(), threads,
-                 [&](std::size_t i, unsigned) { redrop(revolution.points[i], probe); });
+    common::parallel_for(revolution.points.size(),
+                         [&](std::size_t i, unsigned) { redrop(revolution.points[i], probe); });
     for (const ContourPoint& p : revolution.points) append(path, p);
     ring = std::move(inner);
   }
@@ -83,9 +84,8 @@ class ChainOrder {
  public:
   ChainOrder(const std::vector<ContourRow>& rows, const LevelTree& tree,
              const std::vector<std::vector<std::uint32_t>>& chains, double cell_mm, const PathThinning& thinning,
-             const TipProbe& probe, unsigned threads)
-      : rows_(rows), tree_(tree), chains_(chains), cell_mm_(cell_mm), thinning_(thinning), probe_(probe),
-        threads_(threads) {
+             const TipProbe& probe)
+      : rows_(rows), tree_(tree), chains_(chains), cell_mm_(cell_mm), thinning_(thinning), probe_(probe) {
     for (std::uint32_t c = 0; c < chains.size(); ++c) chain_of_row_[chains[c].front()] = c;
   }
 
@@ -111,7 +111,7 @@ class ChainOrder {
       const std::uint32_t first = first_rows[pick];
       first_rows.erase(first_rows.begin() + static_cast<std::ptrdiff_t>(pick));
       const std::vector<std::uint32_t>& chain = chains_[chain_of_row_.at(first)];
-      paths_.push_back(chain_path(rows_, chain, start, cell_mm_, thinning_, probe_, threads_));
+      paths_.push_back(chain_path(rows_, chain, start, cell_mm_, thinning_, probe_));
       tool_ = paths_.back().points.back().cl;
       visit_nearest_first(tree_.children[chain.back()]);
     }
@@ -123,7 +123,6 @@ class ChainOrder {
   double cell_mm_;
   const PathThinning& thinning_;
   const TipProbe& probe_;
-  unsigned threads_;
   std::unordered_map<std::uint32_t, std::uint32_t> chain_of_row_;
   std::vector<ContourRow> paths_;
   Vec3 tool_;
@@ -180,14 +179,14 @@ ContourToolPath plan_level_spiral(const RefinedOffset& refined, const TipProbe& 
   // The levels themselves are not thinned: measured from thinned levels, the next ones left the bundled sample
   // 0.0507 mm of its 0.05 (on its seam) where unthinned ones leave 0.0496.
   const std::vector<ContourRow> levels =
-      level_rows(refined, options.level_spacing, limit, probe, max_interval, settings.threads, &out.areas);
+      level_rows(refined, options.level_spacing, limit, probe, max_interval, &out.areas);
   for (const ContourRow& r : levels) out.levels = std::max<std::size_t>(out.levels, r.level + 1);
   clock.done("levels");
   const LevelTree tree = level_tree(levels, max_interval);
   const auto chains = level_chains(tree);
   out.chains = chains.size();
   std::vector<ContourRow> paths =
-      ChainOrder(levels, tree, chains, max_interval, thinning, probe, settings.threads).paths();
+      ChainOrder(levels, tree, chains, max_interval, thinning, probe).paths();
   clock.done("revolutions");
   for (ContourRow& p : paths) {
     thin_path(p, thinning);
@@ -198,7 +197,7 @@ ContourToolPath plan_level_spiral(const RefinedOffset& refined, const TipProbe& 
   const CoverageLimits limits{options.residue_share * scallop_mm, settings.radius_mm, limit,
                               settings.gouge.tolerance_mm};
   std::size_t unreachable = 0;
-  const auto open = uncovered_points(refined, bins, limits, probe, settings.threads, &unreachable);
+  const auto open = uncovered_points(refined, bins, limits, probe, &unreachable);
   clock.done("coverage");
   const std::size_t unspurred = add_coverage_spurs(paths, bins, open, limits, probe);
   spdlog::debug("spiral: {} open points, {} out of reach, {} left by the spurs", open.size(), unreachable, unspurred);

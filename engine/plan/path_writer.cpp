@@ -150,7 +150,7 @@ ToolPath PathWriter::finish() {
   if (started_ && at_tip_.z < settings_.safe_z_mm) push(rapid_to({at_tip_.x, at_tip_.y, settings_.safe_z_mm}), false);
   if (settings_.exact) {
     const auto start = std::chrono::steady_clock::now();
-    const GuardedMovesStats guarded = guard_feed_moves(path_, *settings_.probe, settings_.gouge, settings_.threads);
+    const GuardedMovesStats guarded = guard_feed_moves(path_, *settings_.probe, settings_.gouge);
     spdlog::debug("gouge guard: {} moves, {} points inserted, {:.3f} s", path_.moves().size(), guarded.inserted_points,
                   std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
     stats_.inserted_points = guarded.inserted_points;

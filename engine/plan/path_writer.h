@@ -8,7 +8,7 @@
 //     SINUMERIK's reference plane + safety distance) and plunges only from there: uncut stock may stand
 //     anywhere up to its top, so without it the plunge starts at the safe height;
 //   - exact mode: every CL tip below the probe is lifted onto it, and when the path is finished every feed
-//     segment passes the gouge guard (drop points inserted, guard_feed_moves.h, on `threads` workers);
+//     segment passes the gouge guard (drop points inserted, guard_feed_moves.h, in parallel);
 //   - surface links (spiral, optional): a corner escape fed along cut CL points at the cutting feed, its end
 //     (the new row start) a resume point;
 //   - resume marks at every row start and after at most `resume_interval_s` of machining.
@@ -37,7 +37,6 @@ struct PathSettings {
   bool exact = true;                    // gouge guard on feed moves (needs `probe`)
   GougeGuardOptions gouge;
   const TipProbe* probe = nullptr;      // exact mode; also checks the rapids at the safe height when given
-  unsigned threads = 2;                 // workers of the exact-mode gouge guard
   bool surface_links = false;           // spiral: corner escapes feed over the cut surface where a short chain
                                         // of cut vertices reaches the new row (surface_link.h), else retract
   std::optional<double> link_max_mm;    // longest such link (CL length); none: kDefaultLinkMaxRadii x radius_mm.

@@ -7,8 +7,8 @@
 namespace engine {
 
 PostResult post_planned_program(const PlanResult& result, const common::MachineProfile& machine,
-                                const common::ToolProfile& tool, const common::PortProfile& port,
-                                const PlanPostOptions& options, const std::filesystem::path& program_file) {
+                                const common::ToolProfile& tool, const PlanPostOptions& options,
+                                const std::filesystem::path& program_file) {
   PostSettings settings = post_settings_for(machine, tool, options.program_name);
   settings.spindle_rpm = options.spindle_rpm;
   settings.safe_z_mm = options.safe_z_mm;
@@ -21,7 +21,7 @@ PostResult post_planned_program(const PlanResult& result, const common::MachineP
   merge.chord_tolerance_mm = machine.chord_tolerance_mm;
   merge.fit_arcs = options.fit_arcs;
   merge.guard = &guard;
-  return post_program(result.path, settings, merge, port, program_file);
+  return post_program(result.path, settings, merge, program_file);
 }
 
 }  // namespace engine

@@ -5,7 +5,6 @@
 #include <memory>
 
 #include "common/machine_profile.h"
-#include "common/port_profile.h"
 #include "common/tool_profile.h"
 #include "engine/gcode/post_program.h"
 #include "engine/plan/plan_pipeline.h"
@@ -23,7 +22,7 @@ struct PlanPostOptions {
 /// Writes `result.path` to `program_file` (atomically, with its resume sidecar): merged within the machine's
 /// chord tolerance, every merge re-checked against the part with `result.drop_cutter` at the gouge tolerance.
 PostResult post_planned_program(const PlanResult& result, const common::MachineProfile& machine,
-                                const common::ToolProfile& tool, const common::PortProfile& port,
-                                const PlanPostOptions& options, const std::filesystem::path& program_file);
+                                const common::ToolProfile& tool, const PlanPostOptions& options,
+                                const std::filesystem::path& program_file);
 
 }  // namespace engine

@@ -3,9 +3,9 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <thread>
 #include <vector>
 
+#include "common/parallel_for.h"
 #include "engine/mesh/large_array.h"
 
 namespace engine {
@@ -65,31 +65,25 @@ VisibleRegion extract_visible_from_top(const TriMesh& design_mesh, double min_no
         for (int i = r.x0; i <= r.x1; ++i) items[fill[static_cast<std::size_t>(j) * bins + i]++] = f;
     }
   }
-  // The ray tests are independent per face: two threads share them; areas are summed afterwards in face
-  // order, so the totals do not depend on the split.
+  // The ray tests are independent per face, run in parallel; areas are summed afterwards in face order, so
+  // the totals do not depend on the split.
   LargeArray<double> area(nf);
   std::vector<char> keep(nf, 0);
-  auto test_faces = [&](std::size_t first, std::size_t step) {
-    for (std::size_t f = first; f < nf; f += step) {
-      const auto& t = tri[f];
-      const P n = (t[1] - t[0]) % (t[2] - t[0]);
-      area[f] = 0.5 * n.norm();
-      bool visible = area[f] > 0 && n[2] / (2 * area[f]) > min_normal_z;
-      const P c = (t[0] + t[1] + t[2]) / 3.0;
-      const double eps = 1e-7 * (1 + std::abs(c[2]));
-      const std::size_t k = static_cast<std::size_t>(bin_y(c[1])) * bins + bin_x(c[0]);
-      for (std::uint64_t it = start[k]; visible && it < start[k + 1]; ++it) {
-        const std::uint32_t g = items[it];
-        double z = 0;
-        if (g != f && height_at(tri[g][0], tri[g][1], tri[g][2], c[0], c[1], z) && z > c[2] + eps) visible = false;
-      }
-      keep[f] = visible;
+  common::parallel_for(nf, [&](std::size_t f, unsigned) {
+    const auto& t = tri[f];
+    const P n = (t[1] - t[0]) % (t[2] - t[0]);
+    area[f] = 0.5 * n.norm();
+    bool visible = area[f] > 0 && n[2] / (2 * area[f]) > min_normal_z;
+    const P c = (t[0] + t[1] + t[2]) / 3.0;
+    const double eps = 1e-7 * (1 + std::abs(c[2]));
+    const std::size_t k = static_cast<std::size_t>(bin_y(c[1])) * bins + bin_x(c[0]);
+    for (std::uint64_t it = start[k]; visible && it < start[k + 1]; ++it) {
+      const std::uint32_t g = items[it];
+      double z = 0;
+      if (g != f && height_at(tri[g][0], tri[g][1], tri[g][2], c[0], c[1], z) && z > c[2] + eps) visible = false;
     }
-  };
-  constexpr std::size_t kStripe = 1;  // faces interleaved one by one: both threads see the same mix
-  std::thread helper(test_faces, kStripe, 2 * kStripe);
-  test_faces(0, 2 * kStripe);
-  helper.join();
+    keep[f] = visible;
+  });
   VisibleRegion out;
   for (std::size_t f = 0; f < nf; ++f) {
     out.area_in_mm2 += area[f];

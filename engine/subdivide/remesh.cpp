@@ -2,10 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
-#include <thread>
 #include <vector>
 
 #include "common/error.h"
+#include "common/parallel_for.h"
 #include "engine/subdivide/edge_collapse.h"
 
 namespace engine {
@@ -19,19 +19,11 @@ constexpr double kNegligibleMove = 0.02;   // of the vertex's interval
 constexpr double kClearlyOver = 1.05;       // of max_ratio: the midpoint estimate's margin for a sample's shift
 constexpr double kSettledFraction = 0.005;  // of the vertices: splits + collapses of a settled pass
 
-// Samples at many (x, y) at once on `threads` threads (a drop on a dense mesh costs microseconds).
-std::vector<std::optional<SurfaceSample>> sample_all(const SurfaceSampler& sampler,
-                                                     const std::vector<Point>& requests, int threads) {
+// Samples at many (x, y) at once, in parallel (a drop on a dense mesh costs microseconds).
+std::vector<std::optional<SurfaceSample>> sample_all(const SurfaceSampler& sampler, const std::vector<Point>& requests) {
   std::vector<std::optional<SurfaceSample>> out(requests.size());
-  const std::size_t stride = requests.size() > 64 ? static_cast<std::size_t>(std::max(threads, 1)) : 1;
-  auto work = [&](std::size_t first) {
-    for (std::size_t i = first; i < requests.size(); i += stride)
-      out[i] = sampler(requests[i][0], requests[i][1]);
-  };
-  std::vector<std::thread> pool;
-  for (std::size_t t = 1; t < stride; ++t) pool.emplace_back(work, t);
-  work(0);
-  for (auto& thread : pool) thread.join();
+  common::parallel_for(
+      requests.size(), [&](std::size_t i, unsigned) { out[i] = sampler(requests[i][0], requests[i][1]); }, 64);
   return out;
 }
 
@@ -66,7 +58,7 @@ class Remesher {
     if (list_.vertex_count() + edges.size() > options_.vertex_limit)
       throw common::InputError("remeshing needs more than vertex_limit = " + std::to_string(options_.vertex_limit) +
                                " offset vertices (machine profile [job] vertex_limit)");
-    const auto samples = sample_all(sampler_, midpoints, options_.threads);
+    const auto samples = sample_all(sampler_, midpoints);
     std::size_t splits = 0;
     for (std::size_t i = 0; i < edges.size(); ++i) {
       if (!samples[i]) continue;
@@ -97,7 +89,7 @@ class Remesher {
       interior.push_back({edge, a, b});
       midpoints.push_back(mid);
     }
-    const auto samples = sample_all(sampler_, midpoints, options_.threads);
+    const auto samples = sample_all(sampler_, midpoints);
     std::vector<std::uint8_t> touched(list_.vertex_count(), 0);
     std::size_t collapses = 0;
     for (std::size_t i = 0; i < interior.size(); ++i) {
@@ -181,7 +173,7 @@ class Remesher {
       movable.push_back(v);
       targets.push_back(p + options_.relax_step * step);
     }
-    const auto samples = sample_all(sampler_, targets, options_.threads);
+    const auto samples = sample_all(sampler_, targets);
     std::size_t moves = 0;
     for (std::size_t i = 0; i < movable.size(); ++i) {
       if (samples[i] && try_move(movable[i], *samples[i])) ++moves;

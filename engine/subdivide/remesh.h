@@ -32,7 +32,7 @@ struct SurfaceSample {
   bool concave_unreachable = false;
 };
 
-/// The CL surface at (x, y), or nothing where the ball touches nothing. Must be safe to call from two threads.
+/// The CL surface at (x, y), or nothing where the ball touches nothing. Must be safe to call from several threads at once.
 using SurfaceSampler = std::function<std::optional<SurfaceSample>(double x_mm, double y_mm)>;
 
 struct RemeshOptions {
@@ -46,7 +46,6 @@ struct RemeshOptions {
   double relax_step = 0.5;             // fraction of the way to the tangential centroid
   int max_passes = 12;
   std::size_t vertex_limit = 5000000;  // InputError when splits would pass it
-  int threads = 2;                     // for the samples of a pass
 };
 
 struct RemeshResult {

@@ -18,7 +18,6 @@ void check_verify_request(const VerifyRequest& r) {
   if (!(r.gouge_tolerance_mm >= 0) || !std::isfinite(r.gouge_tolerance_mm)) bad("--gouge-tolerance", r.gouge_tolerance_mm);
   if (!(r.grid_mm >= 0) || !std::isfinite(r.grid_mm)) bad("--grid", r.grid_mm);
   if (!(r.stock_mm >= 0) || !std::isfinite(r.stock_mm)) bad("--stock", r.stock_mm);
-  if (r.threads < 1) throw common::InputError("--threads must be at least 1");
   make_cutter(r.cutter, r.radius_mm, r.corner_radius_mm);  // throws for a bad cutter
 }
 
@@ -39,7 +38,7 @@ VerifyResult verify_moves(const TriMesh& design_mesh, const VerifyRequest& reque
   const ZMapGrid grid = ZMapGrid::covering(b.x_min_mm, b.x_max_mm, b.y_min_mm, b.y_max_mm, cell);
   VerifyResult result{ZMap(grid, b.z_max_mm + request.stock_mm), {}, {}, {}, {}, {}, 0};
   result.design_top_mm = rasterise_design(design_mesh, grid, &result.design_normal_z);
-  ZMapCutter cutter_sink(result.machined, *cutter, request.threads);
+  ZMapCutter cutter_sink(result.machined, *cutter);
   source(cutter_sink);
   result.totals = cutter_sink.totals();
   result.error_mm = error_field(result.machined, result.design_top_mm);

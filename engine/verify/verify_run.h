@@ -2,7 +2,7 @@
 // One verification, the chain spelled out once (the verify command and bench table1 both use it):
 //   design mesh -> bounds -> Z-map grid over its XY extent, stock top = part top + stock_mm
 //               -> design top rasterised on the grid
-//   moves (G-code reader, simulator trace or a ToolPath) -> ZMapCutter (2 threads) -> machined Z-map
+//   moves (G-code reader, simulator trace or a ToolPath) -> ZMapCutter (in parallel) -> machined Z-map
 //   machined - design -> error field -> statistics, along Z and along the design's normal (and the PNG, by the
 //   caller; it shows the vertical error)
 #include <functional>
@@ -27,7 +27,6 @@ struct VerifyRequest {
   double gouge_tolerance_mm = 0.002;   // coordinate rounding of 0.001 mm words, not machining error
   double grid_mm = 0;                  // 0: the longer side of the part / 1000, at least 0.01 mm
   double stock_mm = 0.5;               // stock top above the part's highest point
-  int threads = 2;
 };
 
 struct VerifyResult {

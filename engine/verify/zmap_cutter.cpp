@@ -1,8 +1,9 @@
 #include "engine/verify/zmap_cutter.h"
 
 #include <algorithm>
-#include <thread>
 
+#include "common/parallel_for.h"
+#include "common/thread_limit.h"
 #include "engine/toolpath/tool_path.h"
 
 namespace engine {
@@ -12,8 +13,7 @@ constexpr std::size_t kFlushMoves = 65536;
 
 }  // namespace
 
-ZMapCutter::ZMapCutter(ZMap& map, const CutterProfile& profile, int threads)
-    : map_(map), profile_(profile), threads_(std::max(1, threads)) {
+ZMapCutter::ZMapCutter(ZMap& map, const CutterProfile& profile) : map_(map), profile_(profile) {
   pending_.reserve(kFlushMoves);
 }
 
@@ -53,17 +53,18 @@ void ZMapCutter::end() { flush(); }
 
 void ZMapCutter::flush() {
   if (pending_.empty()) return;
-  const int count = std::min(threads_, std::max(1, (map_.grid().cells_y + kRowChunk - 1) / kRowChunk));
-  const auto work = [this, count](int index) {
-    const RowBand band{index, count};
-    for (std::size_t k = 0; k < pending_.size(); ++k) {
-      raster_sweep(map_, profile_, pending_[k], k + 1 < pending_.size() ? &pending_[k + 1] : nullptr, band);
-    }
-  };
-  std::vector<std::thread> helpers;
-  for (int t = 1; t < count; ++t) helpers.emplace_back(work, t);
-  work(0);
-  for (auto& h : helpers) h.join();
+  // One band per thread the pool may use: each band replays the whole buffer, so more bands than threads
+  // would only repeat the primitives' set-up.
+  const int chunks = std::max(1, (map_.grid().cells_y + kRowChunk - 1) / kRowChunk);
+  const int count = std::min(static_cast<int>(common::worker_threads()), chunks);
+  common::parallel_for(
+      static_cast<std::size_t>(count),
+      [&](std::size_t index, unsigned) {
+        const RowBand band{static_cast<int>(index), count};
+        for (std::size_t k = 0; k < pending_.size(); ++k)
+          raster_sweep(map_, profile_, pending_[k], k + 1 < pending_.size() ? &pending_[k + 1] : nullptr, band);
+      },
+      1);
   pending_.clear();
 }
 

@@ -3,8 +3,8 @@
 // Rapids cut too: a G0 through material removes it like any move and is flagged in ZMap::rapid_cut().
 //
 //   program/tool path --move()--> buffer of SweepPrimitive --flush (every 65536 moves, and at end())-->
-//        thread 0: rows of band 0  \   each thread replays the whole buffer in order on its own rows,
-//        thread 1: rows of band 1  /   so no two threads ever write the same cell (no locks)
+//        band 0: rows of band 0  \   one band per thread --threads allows; each replays the whole buffer
+//        band 1: rows of band 1  /   in order on its own rows, so no two threads write the same cell (no locks)
 //
 // Known limits: the tool tip must stay inside the program's coordinates (no tool length compensation);
 // arcs are in the XY plane (G17).
@@ -27,8 +27,8 @@ struct ZMapCutTotals {
 
 class ZMapCutter : public MoveSink {
  public:
-  /// Cuts into `map` (kept by reference) with `profile` (kept by reference) on `threads` >= 1 threads.
-  ZMapCutter(ZMap& map, const CutterProfile& profile, int threads = 2);
+  /// Cuts into `map` (kept by reference) with `profile` (kept by reference), in parallel.
+  ZMapCutter(ZMap& map, const CutterProfile& profile);
 
   // From MoveSink
   void begin(const Vec3& start_tip_mm) override;
@@ -42,7 +42,6 @@ class ZMapCutter : public MoveSink {
   void flush();
   ZMap& map_;
   const CutterProfile& profile_;
-  int threads_;
   Vec3 at_tip_mm_;
   bool chain_open_ = false;  // the next primitive starts where a cut primitive ended
   bool last_was_cut_ = false;

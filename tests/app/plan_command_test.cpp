@@ -4,6 +4,8 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
+#include <string>
+#include <vector>
 
 #include "engine/mesh/height_field_mesh.h"
 #include "engine/mesh/mesh_writer.h"
@@ -56,6 +58,32 @@ TEST_F(PlanCommand, WritesAnMpfProgramAndAJsonReport) {
   EXPECT_EQ(j["strategy"], "spiral");
   EXPECT_EQ(j["mode"], "exact");
   EXPECT_EQ(j["curvature"], "principal");
+}
+
+// The same mesh gives the same program, byte for byte, on one thread or several, run after run: the parallel
+// stages share their work out differently each time, and nothing of that may reach the tool path (the coverage
+// spurs, taken in an order fixed by the faces, are where it once did).
+TEST(PlanThreads, TheProgramIsTheSameOnAnyNumberOfThreads) {
+  test_support::TempDir dir;
+  const auto stl = dir.path() / "dome.stl";
+  engine::write_mesh(engine::make_named_surface("dome", 120), stl);
+  std::vector<std::string> programs, feeds;
+  for (const char* threads : {"1", "2", "2", "3"}) {
+    const auto out = dir.path() / threads;
+    std::filesystem::create_directories(out);
+    const auto r = run_command(spiraldnc_binary() + " -q plan " + stl.string() + " -o " + (out / "p.mpf").string() +
+                               " --radius 4 --scallop 0.05 --threads " + threads + " --report " +
+                               (out / "r.json").string());
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const auto report = nlohmann::json::parse(slurp(out / "r.json"));
+    ASSERT_GT(report["coverage_spurs"].get<int>(), 0);
+    programs.push_back(slurp(out / "p.mpf"));
+    feeds.push_back(report["feed_length_mm"].dump());
+  }
+  for (std::size_t k = 1; k < programs.size(); ++k) {
+    EXPECT_EQ(programs[k], programs[0]) << k;
+    EXPECT_EQ(feeds[k], feeds[0]) << k;
+  }
 }
 
 // A part 60 mm tall plans with default options: the safe height is its top plus the profile's clearance

@@ -8,8 +8,10 @@
 
 #include "app/commands/bench/bench_report.h"
 #include "app/commands/bench/bench_table.h"
+#include "app/threads_option.h"
 #include "common/atomic_file.h"
 #include "common/error.h"
+#include "common/thread_limit.h"
 #include "engine/geometry/drop_cutter.h"
 #include "engine/mesh/mesh_loader.h"
 
@@ -20,7 +22,6 @@ struct DropcutterOptions {
   std::string mesh_path;
   double radius_mm = 0;
   double grid_mm = 0;
-  int threads = 2;
   std::string dump_path;
 };
 
@@ -37,7 +38,6 @@ int run_dropcutter(const DropcutterOptions& options) {
     throw common::InputError("--radius must be a positive number of mm");
   if (!(options.grid_mm > 0) || !std::isfinite(options.grid_mm))
     throw common::InputError("--grid must be a positive number of mm");
-  if (options.threads < 1 || options.threads > 256) throw common::InputError("--threads must be 1..256");
 
   const engine::LoadedMesh loaded = engine::load_mesh(options.mesh_path);
   const BenchClock index_clock;
@@ -51,7 +51,7 @@ int run_dropcutter(const DropcutterOptions& options) {
   const std::size_t points = xs.size() * ys.size();
 
   const BenchClock drop_clock;
-  const std::vector<engine::DropResult> results = engine::drop_grid(cutter, xs, ys, options.threads);
+  const std::vector<engine::DropResult> results = engine::drop_grid(cutter, xs, ys);
   const double seconds = drop_clock.wall_s(), cpu_seconds = drop_clock.cpu_s();
 
   std::size_t hits = 0;
@@ -71,7 +71,7 @@ int run_dropcutter(const DropcutterOptions& options) {
 
   const nlohmann::json figures = {
       {"bench", "dropcutter"}, {"mesh", options.mesh_path}, {"triangles", cutter.triangle_count()},
-      {"radius_mm", options.radius_mm}, {"grid_mm", options.grid_mm}, {"threads", options.threads},
+      {"radius_mm", options.radius_mm}, {"grid_mm", options.grid_mm}, {"threads", common::worker_threads()},
       {"points", points}, {"hits", hits}, {"index_seconds", index_seconds}, {"seconds", seconds},
       {"points_per_s", per_second(static_cast<double>(points), seconds)}, {"cpu_seconds", cpu_seconds},
       {"points_per_cpu_s", per_second(static_cast<double>(points), cpu_seconds)}};
@@ -88,7 +88,7 @@ void add_dropcutter_bench(CLI::App& bench, CommandTable& table) {
         c.add_option("mesh", o.mesh_path, "Mesh file (.stl .obj .ply .off), mm")->required();
         c.add_option("--radius", o.radius_mm, "Ball radius, mm")->required();
         c.add_option("--grid", o.grid_mm, "Grid step in X and Y, mm")->required();
-        c.add_option("--threads", o.threads, "Worker threads (default 2)");
+        add_threads_option(c);
         c.add_option("--dump", o.dump_path, "Write 'x y z' (tool tip, mm) for each point that touches the mesh");
       },
       run_dropcutter);

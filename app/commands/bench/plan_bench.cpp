@@ -9,15 +9,16 @@
 #include <unistd.h>
 
 #include "app/commands/bench/bench_table.h"
+#include "app/threads_option.h"
 #include "common/atomic_file.h"
 #include "common/error.h"
 #include "common/machine_profile.h"
 #include "common/profile_locator.h"
+#include "common/thread_limit.h"
 #include "common/tool_profile.h"
 #include "engine/mesh/height_field_mesh.h"
 #include "engine/mesh/mesh_loader.h"
 #include "engine/mesh/mesh_writer.h"
-#include "common/port_profile.h"
 #include "engine/plan/plan_pipeline.h"
 #include "engine/plan/plan_post.h"
 
@@ -83,7 +84,7 @@ int run_plan_bench(const PlanBenchArgs& a) {
   post.spindle_rpm = machine.spindle_rpm;
   post.safe_z_mm = request.path.safe_z_mm;
   const engine::PostResult posted =
-      engine::post_planned_program(result, machine, tool, common::default_port_profile(), post, program_file);
+      engine::post_planned_program(result, machine, tool, post, program_file);
   const double write_s = since(t_write), total_s = since(t0);
 
   const engine::PlanSummary& s = result.summary;
@@ -121,6 +122,7 @@ int run_plan_bench(const PlanBenchArgs& a) {
   j["moves"] = result.path.moves().size();
   j["program_bytes"] = posted.report.bytes;
   j["program_blocks"] = posted.report.blocks;
+  j["threads"] = common::worker_threads();
   j["load_s"] = load_s;
   for (const auto& [name, seconds] : s.stage_seconds) j[name + "_s"] = seconds;
   j["post_s"] = write_s;
@@ -148,6 +150,7 @@ void add_plan_bench(CLI::App& bench, CommandTable& table) {
   c->add_flag("--surface-links", args->surface_links,
               "Corner escapes linked over the cut surface (plan --links surface)");
   c->add_option("--keep", args->keep_dir, "Keep the STL and the program in this folder");
+  add_threads_option(*c);
   c->add_option("--stock", args->stock_mm, "Stock top above the part in mm (plan --stock); none: plunge from safe Z");
   table.push_back({c, [args]() { return run_plan_bench(*args); }});
 }

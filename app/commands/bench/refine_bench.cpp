@@ -7,6 +7,7 @@
 
 #include "app/commands/bench/bench_report.h"
 #include "app/commands/bench/bench_table.h"
+#include "app/threads_option.h"
 #include "common/error.h"
 #include "engine/geometry/drop_cutter.h"
 #include "engine/mesh/height_field_mesh.h"
@@ -83,6 +84,7 @@ void add_refine_bench(CLI::App& bench, CommandTable& table) {
         c.add_option("--scallop", o.scallop_mm, "Scallop height h, mm (default 0.01)");
         c.add_option("--model", o.model, "Interval model eq2 | eq3 | eq4 (default eq2)");
         c.add_option("--mode", o.mode, "paper | exact (default paper)");
+        add_threads_option(c);
         c.add_flag("--no-coarsen", o.no_coarsen, "Skip the coarsening of edges far below the interval");
         c.add_option("--vertex-limit", o.vertex_limit, "Offset vertex limit (default 20000000)");
       },

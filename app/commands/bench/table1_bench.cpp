@@ -15,6 +15,7 @@
 
 #include "app/commands/bench/bench_report.h"
 #include "app/commands/bench/bench_table.h"
+#include "app/threads_option.h"
 #include "common/atomic_file.h"
 #include "common/error.h"
 #include "common/log.h"
@@ -342,6 +343,7 @@ int run_table1(const Table1Options& o) {
 void add_table1_bench(CLI::App& bench, CommandTable& table) {
   auto o = std::make_shared<Table1Options>();
   CLI::App* sub = bench.add_subcommand("table1", "Reproduce the paper's Table 1 into docs/table1.md");
+  add_threads_option(*sub);
   sub->add_option("--data", o->data_dir, "Folder of concave.stl, convex.stl, face.stl")->capture_default_str();
   sub->add_option("--out", o->out, "Markdown table to write (PNGs go to <out folder>/<out stem>/)")
       ->capture_default_str();

@@ -6,7 +6,9 @@
 
 #include "app/commands/bench/bench_report.h"
 #include "app/commands/bench/bench_table.h"
+#include "app/threads_option.h"
 #include "common/error.h"
+#include "common/thread_limit.h"
 #include "engine/verify/zmap_cutter.h"
 
 namespace app {
@@ -16,15 +18,14 @@ struct ZMapBenchOptions {
   long moves = 1'000'000;
   int cells = 1000;
   double radius_mm = 4;
-  int threads = 2;
   int rows = 200;
 };
 
 double dome_mm(double x, double y) { return std::sqrt(80.0 * 80.0 - x * x - y * y) - 80.0; }
 
 int run_zmap_bench(const ZMapBenchOptions& o) {
-  if (o.moves < o.rows || o.rows < 2 || o.cells < 1 || o.threads < 1) {
-    throw common::InputError("bench zmap: need --moves >= --rows >= 2, --cells >= 1, --threads >= 1");
+  if (o.moves < o.rows || o.rows < 2 || o.cells < 1) {
+    throw common::InputError("bench zmap: need --moves >= --rows >= 2, --cells >= 1");
   }
   const double half = 50;
   engine::ZMap map(engine::ZMapGrid::covering(-half, half, -half, half, 2 * half / o.cells), 5.0);
@@ -32,7 +33,7 @@ int run_zmap_bench(const ZMapBenchOptions& o) {
   const long per_row = o.moves / o.rows;
   const double step = 2 * half / per_row, spacing = 2 * half / (o.rows - 1);
   const BenchClock timer;
-  engine::ZMapCutter cutter(map, ball, o.threads);
+  engine::ZMapCutter cutter(map, ball);
   cutter.begin({-half, -half, 20});
   cutter.move(engine::rapid_to({-half, -half, dome_mm(-half, -half) + 1}));
   for (int row = 0; row < o.rows; ++row) {
@@ -55,7 +56,7 @@ int run_zmap_bench(const ZMapBenchOptions& o) {
       {"cells", map.grid().cell_count()},
       {"grid_mm", map.grid().cell_mm},
       {"radius_mm", o.radius_mm},
-      {"threads", o.threads},
+      {"threads", common::worker_threads()},
       {"feed_length_mm", cutter.totals().feed_length_mm},
       {"reached_pct", 100.0 * reached / map.grid().cell_count()},
       {"seconds", seconds},
@@ -74,7 +75,7 @@ void add_zmap_bench(CLI::App& bench, CommandTable& table) {
         c.add_option("--moves", o.moves, "Number of feed moves in the program")->capture_default_str();
         c.add_option("--cells", o.cells, "Grid cells per side of the 100 mm part")->capture_default_str();
         c.add_option("--radius", o.radius_mm, "Ball radius in mm")->capture_default_str();
-        c.add_option("--threads", o.threads, "Threads cutting the map")->capture_default_str();
+        add_threads_option(c);
         c.add_option("--rows", o.rows, "Zig-zag rows of the program")->capture_default_str();
       },
       run_zmap_bench);

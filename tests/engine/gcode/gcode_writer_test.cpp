@@ -154,7 +154,7 @@ TEST(GcodeWriter, RefusesBadSettingsAndBadMoves) {
   EXPECT_THROW(ok.move(rapid_to({NAN, 1, 1})), common::InputError);
 }
 
-TEST(GcodeWriter, ReportsBytesPerSecondAndWarnsAboveTheLineRate) {
+TEST(GcodeWriter, ReportsBytesPerSecond) {
   const ToolPath path = test_paths::dome_spiral({}, 5, 0.5, 0.1, 3000);
   PostReport report;
   const std::string program = post_plain(path, PostSettings{}, &report);
@@ -163,23 +163,6 @@ TEST(GcodeWriter, ReportsBytesPerSecondAndWarnsAboveTheLineRate) {
   // About 25 bytes per 0.1 mm at 3000 mm/min (50 mm/s): roughly 12,000 B/s, far above 19200 baud.
   EXPECT_GT(report.peak_bytes_per_s, 5000);
   EXPECT_LT(report.peak_bytes_per_s, 30000);
-  common::PortProfile slow;
-  slow.name = "slow";
-  slow.baud = 19200;
-  const std::string warning = line_rate_warning(report, slow);
-  EXPECT_NE(warning.find("1920 B/s"), std::string::npos) << warning;
-  // CR LF framing adds a byte per line: a port just fast enough for LF is too slow for CR LF.
-  common::PortProfile exact;
-  exact.name = "exact";
-  exact.data_bits = 8;
-  exact.stop_bits = 1;
-  exact.baud = static_cast<int>(std::ceil(std::max(report.peak_bytes_per_s, report.mean_bytes_per_s) * 10));
-  EXPECT_EQ(line_rate_warning(report, exact), "");
-  exact.line_ending = common::LineEnding::CrLf;
-  EXPECT_NE(line_rate_warning(report, exact), "");
-  common::PortProfile fast;
-  fast.baud = 4000000;
-  EXPECT_EQ(line_rate_warning(report, fast), "");
 }
 
 // The estimate and the bytes per second follow the machine, not the programmed feed: under G60 every

@@ -8,6 +8,7 @@
 #include <thread>
 
 #include "common/error.h"
+#include "common/thread_limit.h"
 #include "engine/mesh/height_field_mesh.h"
 
 namespace engine {
@@ -237,13 +238,14 @@ TEST(DropCutter, ConcurrentDropsAgreeWithSerialOnes) {
   EXPECT_EQ(serial, parallel);
 }
 
-TEST(DropCutter, GridOnThreeThreadsEqualsSingleDrops) {
+TEST(DropCutter, GridInParallelEqualsSingleDrops) {
+  const common::ThreadLimit three(3);
   const TriMesh mesh = make_named_surface("two-areas", 20);
   const DropCutter cutter(mesh, 2.5);
   std::vector<double> xs, ys;
   for (double x = -52; x <= 52; x += 3.7) xs.push_back(x);
   for (double y = -51; y <= 51; y += 4.1) ys.push_back(y);
-  const std::vector<DropResult> grid = drop_grid(cutter, xs, ys, 3);
+  const std::vector<DropResult> grid = drop_grid(cutter, xs, ys);
   ASSERT_EQ(grid.size(), xs.size() * ys.size());
   int misses = 0;
   for (std::size_t j = 0; j < ys.size(); ++j)
@@ -257,7 +259,6 @@ TEST(DropCutter, GridOnThreeThreadsEqualsSingleDrops) {
       }
     }
   EXPECT_GT(misses, 0);  // the gap between the two areas and the margins
-  EXPECT_THROW(drop_grid(cutter, xs, ys, 0), common::InputError);
 }
 
 TEST(DropCutter, RejectsNonPositiveRadiusAndMissesOutside) {

@@ -44,7 +44,7 @@ LevelCheck check_levels(const engine::TriMesh& design, double interval_mm,
   const engine::ContourOptions contour;
   std::size_t areas = 0;
   const auto rows = engine::level_rows(refined, contour.level_spacing, contour.coverage_ratio * 0.5, probe,
-                                       1.1 * interval_mm, 1, &areas, thinning);
+                                       1.1 * interval_mm, &areas, thinning);
   EXPECT_EQ(areas, 1u);
   LevelCheck check;
   for (const auto& row : rows) check.levels = std::max(check.levels, row.level + 1);

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <random>
 
+#include "common/thread_limit.h"
 #include "engine/toolpath/tool_path.h"
 
 namespace engine {
@@ -35,7 +36,7 @@ TEST(ZMapCutterTest, ParallelPassesOnAPlaneLeaveTheScallopOfTheirSpacing) {
   const double r = 4, spacing = 1.2, cell = 0.01;
   ZMap map = flat_stock(12, cell, 1.0);
   const BallCutter ball(r);
-  ZMapCutter cutter(map, ball, 2);
+  ZMapCutter cutter(map, ball);
   parallel_passes(12, spacing).replay(cutter);
   const double h = r - std::sqrt(r * r - spacing * spacing / 4);  // 0.0454 mm
   // The cusp lies between two passes; a cell centre is within cell/2 of it, where the ball's slope is
@@ -62,7 +63,7 @@ TEST(ZMapCutterTest, APlungeLeavesASphericalDimple) {
   const double r = 3, depth = 2;
   ZMap map = flat_stock(10, 0.05, 0.0);
   const BallCutter ball(r);
-  ZMapCutter cutter(map, ball, 2);
+  ZMapCutter cutter(map, ball);
   cutter.begin({5, 5, 10});
   cutter.move(feed_to({5, 5, -depth}, 100));
   cutter.end();
@@ -80,7 +81,7 @@ TEST(ZMapCutterTest, APlungeLeavesASphericalDimple) {
 TEST(ZMapCutterTest, ARapidThroughTheStockIsFlaggedAsARapidCut) {
   ZMap map = flat_stock(20, 0.1, 0.0);
   const BallCutter ball(2);
-  ZMapCutter cutter(map, ball, 2);
+  ZMapCutter cutter(map, ball);
   cutter.begin({0, 10, 10});
   cutter.move(rapid_to({0, 10, -0.5}));
   cutter.move(rapid_to({20, 10, -0.5}));
@@ -96,7 +97,7 @@ TEST(ZMapCutterTest, ARapidThroughTheStockIsFlaggedAsARapidCut) {
 TEST(ZMapCutterTest, ArcGrooveFollowsTheCircle) {
   ZMap map = flat_stock(30, 0.1, 1.0);
   const BallCutter ball(1);
-  ZMapCutter cutter(map, ball, 2);
+  ZMapCutter cutter(map, ball);
   cutter.begin({25, 15, 0});
   cutter.move(arc_to(false, {15, 25, 0}, {15, 15, 0}, 500));  // G3 quarter, radius 10 about (15, 15)
   cutter.end();
@@ -124,9 +125,16 @@ TEST(ZMapCutterTest, OneAndTwoThreadsCutTheSameMap) {
     path.move(feed_to({10 + a / 3 * std::cos(a), 10 + a / 3 * std::sin(a), -0.2 + 0.001 * k}, 800));
   }
   path.move(arc_to(true, {3, 3, 0}, {6, 6, 0}, 800));
-  ZMapCutter c1(one, ball, 1), c2(two, ball, 2);
-  path.replay(c1);
-  path.replay(c2);
+  {
+    const common::ThreadLimit limit(1);
+    ZMapCutter c1(one, ball);
+    path.replay(c1);
+  }
+  {
+    const common::ThreadLimit limit(2);
+    ZMapCutter c2(two, ball);
+    path.replay(c2);
+  }
   EXPECT_EQ(one.heights_mm(), two.heights_mm());
 }
 
@@ -149,7 +157,7 @@ TEST(ZMapCutterTest, SkippedEndBallsLeaveTheExactUnionOfCapsules) {
   }
   ZMap map = flat_stock(10, 0.05, 5.0);
   const BallCutter ball(r);
-  ZMapCutter cutter(map, ball, 2);
+  ZMapCutter cutter(map, ball);
   path.replay(cutter);
   const ZMapGrid& g = map.grid();
   std::vector<BallLineSweep> capsules;
@@ -173,7 +181,7 @@ TEST(ZMapCutterTest, SkippedEndBallsLeaveTheExactUnionOfCapsules) {
 TEST(ZMapCutterTest, FlatCutterLeavesAFlatBottomedSlot) {
   ZMap map = flat_stock(20, 0.1, 1.0);
   const FlatCutter flat(2);
-  ZMapCutter cutter(map, flat, 2);
+  ZMapCutter cutter(map, flat);
   cutter.begin({2, 10, -0.3});
   cutter.move(feed_to({18, 10, -0.3}, 500));
   cutter.end();

@@ -1,0 +1,29 @@
+#pragma once
+// The one way the engine runs a loop in parallel: oneTBB's task pool, capped for the whole process by
+// common::ThreadLimit (`--threads N`). Chunks are handed out as workers come free, so rows of different cost
+// (steep against flat, long needles against small facets) balance without any split written here.
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+
+#include <cstddef>
+
+namespace common {
+
+/// Slots for per-worker partial results (a running maximum, found points): every `worker` parallel_for passes
+/// is below this. Combine the slots after the loop; the sum or maximum of them does not depend on the split.
+inline unsigned worker_slots() { return static_cast<unsigned>(tbb::this_task_arena::max_concurrency()); }
+
+/// Runs body(i, worker) for every i in [0, n), `grain` indices at a time, on the task pool; the calling thread
+/// takes part. body must be safe to run on several threads at once; `worker` < worker_slots() names the thread
+/// running it (no two running bodies share one). Returns when every index is done; an exception in a body is
+/// rethrown here.
+template <class Body>
+void parallel_for(std::size_t n, Body&& body, std::size_t grain = 256) {
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, grain), [&](const tbb::blocked_range<std::size_t>& range) {
+    const auto worker = static_cast<unsigned>(tbb::this_task_arena::current_thread_index());
+    for (std::size_t i = range.begin(); i != range.end(); ++i) body(i, worker);
+  });
+}
+
+}  // namespace common
