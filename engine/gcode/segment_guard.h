@@ -2,7 +2,7 @@
 // SegmentGuard: the gouge re-check of a merged segment, implemented by whoever owns the surface (the planner
 // with the drop-cutter in target `engine`; tests with an analytic surface). The G-code module cannot link the
 // drop-cutter, so the writer only sees this interface.
-#include "engine/geometry/vec3.h"
+#include "engine/core/vec3.h"
 
 namespace engine {
 

@@ -3,7 +3,7 @@
 // (the ball centre) and the tool tip (centre minus the radius along Z).
 #include <cstdint>
 
-#include "engine/geometry/vec3.h"
+#include "engine/core/vec3.h"
 
 namespace engine {
 

@@ -19,8 +19,8 @@
 #include "engine/geometry/cc_point.h"
 #include "engine/geometry/drop_triangle.h"
 #include "engine/geometry/triangle_bins.h"
-#include "engine/mesh/large_array.h"
-#include "engine/mesh/tri_mesh.h"
+#include "engine/core/large_array.h"
+#include "engine/core/tri_mesh.h"
 
 namespace engine {
 
@@ -88,7 +88,7 @@ class DropCutter {
 };
 
 /// Drops at every grid point (xs[i], ys[j]), rows in parallel; result[j * xs.size() + i]. The batch form the benchmark, Z-map rasters and baselines share.
-std::vector<DropResult> drop_grid(const DropCutter& cutter, const std::vector<double>& xs_mm,
+LargeArray<DropResult> drop_grid(const DropCutter& cutter, const std::vector<double>& xs_mm,
                                   const std::vector<double>& ys_mm);
 
 /// Reference: the same drop against every triangle, no index (for tests and audits). O(faces).

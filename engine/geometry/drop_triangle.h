@@ -11,7 +11,7 @@
 #include <cstdint>
 
 #include "engine/geometry/cc_point.h"
-#include "engine/geometry/vec3.h"
+#include "engine/core/vec3.h"
 
 namespace engine {
 

@@ -18,7 +18,7 @@
 #include <vector>
 
 #include "engine/geometry/drop_triangle.h"
-#include "engine/mesh/large_array.h"
+#include "engine/core/large_array.h"
 
 namespace engine {
 

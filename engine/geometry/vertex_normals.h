@@ -4,7 +4,7 @@
 // which matters for long-thin CAD triangles.
 #include <vector>
 
-#include "engine/mesh/tri_mesh.h"
+#include "engine/core/tri_mesh.h"
 
 namespace engine {
 

@@ -6,7 +6,7 @@
 #include <limits>
 #include <optional>
 
-#include "engine/geometry/vec3.h"
+#include "engine/core/vec3.h"
 
 namespace engine {
 

@@ -11,7 +11,7 @@
 #include <functional>
 #include <string>
 
-#include "engine/mesh/tri_mesh.h"
+#include "engine/core/tri_mesh.h"
 
 namespace engine {
 

@@ -11,7 +11,7 @@
 #include "common/parallel_for.h"
 #include "engine/geometry/triangle_bins.h"
 #include "engine/geometry/xy_barycentric.h"
-#include "engine/mesh/large_array.h"
+#include "engine/core/large_array.h"
 
 namespace engine {
 namespace {

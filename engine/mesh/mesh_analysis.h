@@ -4,8 +4,8 @@
 #include <cstdint>
 #include <vector>
 
-#include "engine/geometry/vec3.h"
-#include "engine/mesh/tri_mesh.h"
+#include "engine/core/vec3.h"
+#include "engine/core/tri_mesh.h"
 
 namespace engine {
 

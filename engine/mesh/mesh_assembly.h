@@ -4,7 +4,7 @@
 // the non-manifold edge or vertex is split apart there, and the surface stays complete.
 #include <cstdint>
 
-#include "engine/mesh/tri_mesh.h"
+#include "engine/core/tri_mesh.h"
 #include "engine/mesh/triangle_soup.h"
 
 namespace engine {

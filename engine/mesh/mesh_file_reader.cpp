@@ -14,7 +14,7 @@
 #include "common/atomic_file.h"
 #include "common/error.h"
 #include "engine/mesh/binary_stl_reader.h"
-#include "engine/mesh/large_array.h"
+#include "engine/core/large_array.h"
 #include "engine/mesh/soup_importer.h"
 #include "engine/mesh/stl_check.h"
 

@@ -10,7 +10,7 @@
 #include "common/error.h"
 #include "engine/mesh/mesh_analysis.h"
 #include "engine/mesh/mesh_assembly.h"
-#include "engine/mesh/large_array.h"
+#include "engine/core/large_array.h"
 #include "engine/mesh/mesh_file_reader.h"
 #include "engine/mesh/soup_cleaning.h"
 #include "engine/mesh/soup_orientation.h"

@@ -2,7 +2,7 @@
 // Writing a TriMesh for data files and exports, atomically (common::write_file_atomically).
 #include <filesystem>
 
-#include "engine/mesh/tri_mesh.h"
+#include "engine/core/tri_mesh.h"
 
 namespace engine {
 

@@ -16,7 +16,7 @@
 //              whose lower half overhangs (not visible from +Z).
 #include <string>
 
-#include "engine/mesh/tri_mesh.h"
+#include "engine/core/tri_mesh.h"
 
 namespace engine {
 

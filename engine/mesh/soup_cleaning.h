@@ -7,7 +7,7 @@
 //         weld tolerance (a zero-area sliver), or a repeat of an earlier triangle (same three corners).
 #include <cstdint>
 
-#include "engine/geometry/vec3.h"
+#include "engine/core/vec3.h"
 #include "engine/mesh/triangle_soup.h"
 
 namespace engine {

@@ -4,7 +4,7 @@
 // normals face +Z on average (sum of area * n.z >= 0) or, for a closed patch, outwards (positive volume).
 #include <cstdint>
 
-#include "engine/geometry/vec3.h"
+#include "engine/core/vec3.h"
 #include "engine/mesh/triangle_soup.h"
 
 namespace engine {

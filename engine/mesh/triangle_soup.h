@@ -5,8 +5,8 @@
 #include <cstdint>
 #include <vector>
 
-#include "engine/geometry/vec3.h"
-#include "engine/mesh/large_array.h"
+#include "engine/core/vec3.h"
+#include "engine/core/large_array.h"
 
 namespace engine {
 

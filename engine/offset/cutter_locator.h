@@ -5,7 +5,7 @@
 #include <cstdint>
 #include <optional>
 
-#include "engine/geometry/vec3.h"
+#include "engine/core/vec3.h"
 
 namespace engine {
 

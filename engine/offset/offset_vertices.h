@@ -7,7 +7,7 @@
 
 #include "engine/geometry/curvature.h"
 #include "engine/geometry/path_interval.h"
-#include "engine/mesh/tri_mesh.h"
+#include "engine/core/tri_mesh.h"
 #include "engine/subdivide/triangle_list.h"
 
 namespace engine {

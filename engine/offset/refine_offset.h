@@ -15,8 +15,8 @@
 
 #include "engine/geometry/curvature.h"
 #include "engine/geometry/path_interval.h"
-#include "engine/geometry/vec3.h"
-#include "engine/mesh/tri_mesh.h"
+#include "engine/core/vec3.h"
+#include "engine/core/tri_mesh.h"
 #include "engine/offset/cutter_locator.h"
 
 namespace engine {

@@ -7,8 +7,8 @@
 #include <utility>
 #include <vector>
 
-#include "engine/geometry/vec3.h"
-#include "engine/mesh/tri_mesh.h"
+#include "engine/core/vec3.h"
+#include "engine/core/tri_mesh.h"
 #include "engine/offset/refine_offset.h"
 #include "engine/plan/tip_probe.h"
 

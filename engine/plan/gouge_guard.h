@@ -9,7 +9,7 @@
 //            (chord dips)                 (halves re-checked)
 #include <vector>
 
-#include "engine/geometry/vec3.h"
+#include "engine/core/vec3.h"
 #include "engine/plan/tip_probe.h"
 
 namespace engine {

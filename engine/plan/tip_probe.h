@@ -4,7 +4,7 @@
 // drop-cutter). The pipeline implements it with engine::DropCutter; tests may use analytic surfaces.
 #include <optional>
 
-#include "engine/geometry/vec3.h"
+#include "engine/core/vec3.h"
 
 namespace engine {
 

@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "common/parallel_for.h"
-#include "engine/mesh/large_array.h"
+#include "engine/core/large_array.h"
 
 namespace engine {
 namespace {

@@ -4,7 +4,7 @@
 //
 //      visible from +Z:  ___/^^^\___        kept: faces facing up whose centre no other face covers from above
 //      left out:            \___/  <- underside (facing down) and faces under an overhang
-#include "engine/mesh/tri_mesh.h"
+#include "engine/core/tri_mesh.h"
 
 namespace engine {
 

@@ -18,7 +18,7 @@
 // connected area without boundary keep +inf.
 #include <vector>
 
-#include "engine/mesh/tri_mesh.h"
+#include "engine/core/tri_mesh.h"
 #include "engine/subdivide/triangle_list.h"
 
 namespace engine {

@@ -11,7 +11,7 @@
 // u inherits min(L_u, L_v), so a required interval never grows. The mesh's vertex i is the list's vertex i.
 #include <cstddef>
 
-#include "engine/mesh/tri_mesh.h"
+#include "engine/core/tri_mesh.h"
 #include "engine/subdivide/triangle_list.h"
 
 namespace engine {

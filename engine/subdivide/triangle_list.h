@@ -5,7 +5,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "engine/mesh/tri_mesh.h"
+#include "engine/core/tri_mesh.h"
 
 namespace engine {
 

@@ -4,7 +4,7 @@
 // A ball cutter's centre (the CL point of the offset mesh) is the tip + radius along +Z.
 #include <cstdint>
 
-#include "engine/geometry/vec3.h"
+#include "engine/core/vec3.h"
 
 namespace engine {
 

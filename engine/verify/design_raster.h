@@ -8,7 +8,7 @@
 // covers are NaN (outside the part; they do not count in the error statistics).
 #include <vector>
 
-#include "engine/mesh/tri_mesh.h"
+#include "engine/core/tri_mesh.h"
 #include "engine/verify/zmap.h"
 
 namespace engine {

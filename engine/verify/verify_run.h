@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "engine/mesh/tri_mesh.h"
+#include "engine/core/tri_mesh.h"
 #include "engine/toolpath/move_sink.h"
 #include "engine/verify/cutter_profile.h"
 #include "engine/verify/error_stats.h"

@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "engine/geometry/vec3.h"
+#include "engine/core/vec3.h"
 #include "simulator/controller/alarm_table.h"
 #include "simulator/controller/executor.h"
 

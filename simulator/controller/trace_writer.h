@@ -7,7 +7,7 @@
 #include <filesystem>
 #include <string>
 
-#include "engine/geometry/vec3.h"
+#include "engine/core/vec3.h"
 
 namespace simulator {
 

@@ -4,7 +4,7 @@
 #include <array>
 #include <cstdint>
 
-#include "engine/mesh/tri_mesh.h"
+#include "engine/core/tri_mesh.h"
 #include "engine/subdivide/triangle_list.h"
 
 namespace engine_test {

@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "engine/gcode/program_reader.h"
-#include "engine/geometry/vec3.h"
+#include "engine/core/vec3.h"
 #include "support/profile_files.h"
 #include "support/pty_sim.h"
 #include "support/temp_dir.h"

@@ -4,7 +4,7 @@
 // said by its parameter name (design_mesh / offset_mesh).
 #include <OpenMesh/Core/Mesh/TriMesh_ArrayKernelT.hh>
 
-#include "engine/geometry/vec3.h"
+#include "engine/core/vec3.h"
 
 namespace engine {
 

@@ -1,4 +1,4 @@
-#include "engine/mesh/large_array.h"
+#include "engine/core/large_array.h"
 
 #include <sys/mman.h>
 
