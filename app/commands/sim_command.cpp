@@ -21,6 +21,7 @@ struct SimArgs {
   std::string port_profile = "802d-default";
   std::string link, listen, trace, receive_to, report, control, mode = "execute", program;
   int baud = 0;
+  bool any_baud = false;  // --any-baud: no 802D rate check (benchmarks of the simulator)
   double override_pct = 100;
   double speed = 1;
   bool once = false;
@@ -60,7 +61,7 @@ int run_sim(const SimArgs& a) {
   o.port = common::load_port_profile(common::locate_profile(common::ProfileKind::Port, a.port_profile));
   o.baud = a.baud > 0 ? a.baud : o.port.baud;
   // The 802D's V24 interface offers the standard rates up to 115200: any other is refused, as its dialog does.
-  if (!common::is_standard_baud(o.baud) || o.baud < 300 || o.baud > 115200)
+  if (o.baud <= 0 || (!a.any_baud && (!common::is_standard_baud(o.baud) || o.baud < 300 || o.baud > 115200)))
     throw common::InputError("--baud " + std::to_string(o.baud) +
                              ": the 802D offers 300, 600, 1200, 2400, 4800, 9600, 19200, 38400, 57600 or 115200");
   if (a.mode == "send") {
@@ -100,6 +101,8 @@ void add_sim_command(CLI::App& root, CommandTable& table) {
   sub->add_option("--baud", args->baud,
                   "Line rate of the wire model, a rate the 802D offers: 300 .. 115200 (default: the port profile's)");
   sub->add_option("--speed", args->speed, "Run execution K times faster than real time");
+  sub->add_flag("--any-baud", args->any_baud,
+                "Accept a --baud no 802D offers (above 0): measures the simulator itself beyond any real line");
   sub->add_option("--override", args->override_pct,
                   "Feed override switch at power on, 0-120 % (the control socket turns it while running)")
       ->check(CLI::Range(0.0, 120.0));

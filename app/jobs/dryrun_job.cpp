@@ -7,7 +7,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "app/dryrun/child_process.h"
+#include "common/child_process.h"
 #include "app/jobs/dryrun_summary.h"
 #include "app/jobs/trace_join.h"
 #include "common/atomic_file.h"
@@ -51,7 +51,7 @@ SimulatorRun run_against_simulator(const DryrunArgs& a, const common::PortProfil
   SimulatorRun run;
   run.trace = fs::path(a.out_dir) / ("trace-" + std::to_string(index) + ".csv");
   run.report = fs::path(a.out_dir) / ("sim-" + std::to_string(index) + ".json");
-  ChildProcess sim(ChildProcess::self_binary(), simulator_args(a, port, run, faults, start));
+  common::ChildProcess sim(common::ChildProcess::self_binary(), simulator_args(a, port, run, faults, start));
   const std::string first = sim.read_line(kSimulatorStartTimeoutS);
   if (!first.starts_with("port: ")) throw common::RuntimeError("simulator: unexpected first line '" + first + "'");
   run.outcome = send(first.substr(6));

@@ -15,6 +15,7 @@
 #include <stdexcept>
 #include <thread>
 
+#include "common/child_process.h"
 #include "support/temp_dir.h"
 
 namespace test_support {
@@ -37,74 +38,43 @@ SimProcess::SimProcess(const std::vector<std::string>& args) {
   char pattern[] = "/tmp/spiraldnc-sim-stderr-XXXXXX";
   const int err_fd = ::mkstemp(pattern);
   if (err_fd < 0) throw std::runtime_error("mkstemp failed");
-  stderr_path_ = pattern;
-  int out_pipe[2];
-  if (::pipe(out_pipe) != 0) throw std::runtime_error("pipe failed");
-  std::vector<std::string> argv_s = {spiraldnc_binary(), "sim"};
-  argv_s.insert(argv_s.end(), args.begin(), args.end());
-  pid_ = ::fork();
-  if (pid_ == 0) {
-    ::dup2(out_pipe[1], 1);
-    ::dup2(err_fd, 2);
-    ::close(out_pipe[0]);
-    std::vector<char*> argv;
-    for (auto& a : argv_s) argv.push_back(a.data());
-    argv.push_back(nullptr);
-    ::execv(argv[0], argv.data());
-    std::_Exit(127);
-  }
-  ::close(out_pipe[1]);
   ::close(err_fd);
-  // Read the first line: "port: /dev/pts/N".
+  stderr_path_ = pattern;
+  std::vector<std::string> argv = {"sim"};
+  argv.insert(argv.end(), args.begin(), args.end());
+  child_ = std::make_unique<common::ChildProcess>(spiraldnc_binary(), argv, stderr_path_);
+  // The first line: "port: /dev/pts/N".
   std::string line;
-  const auto start = Clock::now();
-  while (line.find('\n') == std::string::npos && since(start) < 10) {
-    pollfd p{out_pipe[0], POLLIN, 0};
-    if (::poll(&p, 1, 100) <= 0) continue;
-    char c;
-    if (::read(out_pipe[0], &c, 1) != 1) break;
-    line.push_back(c);
+  try {
+    line = child_->read_line(10);
+  } catch (const std::exception& e) {
+    line = e.what();
   }
-  ::close(out_pipe[0]);  // later stdout lines go to a closed pipe: the simulator must not depend on them
-  if (line.rfind("port: ", 0) != 0 || line.back() != '\n') {
+  child_->close_stdout();  // later stdout lines go to a closed pipe: the simulator must not depend on them
+  if (line.rfind("port: ", 0) != 0) {
     send_signal(SIGKILL);
     wait(5);
     throw std::runtime_error("sim did not print its port line; got '" + line + "'; stderr: " + stderr_text());
   }
-  port_ = line.substr(6, line.size() - 7);
+  port_ = line.substr(6);
 }
 
 SimProcess::~SimProcess() {
-  if (exit_code_ < 0 && pid_ > 0) {
-    send_signal(SIGTERM);
-    wait(5);
-  }
+  child_.reset();  // SIGTERM, then SIGKILL, and reaped
   ::unlink(stderr_path_.c_str());
 }
 
+pid_t SimProcess::pid() const { return child_->pid(); }
+
 int SimProcess::wait(double timeout_s) {
-  if (exit_code_ >= 0) return exit_code_;
-  const auto start = Clock::now();
-  for (;;) {
-    int status = 0;
-    const pid_t r = ::waitpid(pid_, &status, WNOHANG);
-    if (r == pid_) {
-      exit_code_ = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-      return exit_code_;
-    }
-    if (since(start) > timeout_s) {
-      ::kill(pid_, SIGKILL);
-      ::waitpid(pid_, &status, 0);
-      exit_code_ = 128 + SIGKILL;
-      return -1;
-    }
-    std::this_thread::sleep_for(std::chrono::milliseconds(5));
-  }
+  const int status = child_->wait(timeout_s);
+  if (status >= 0) return status;
+  child_->signal(SIGKILL);
+  child_->wait(5);
+  return -1;
 }
 
-void SimProcess::send_signal(int sig) {
-  if (pid_ > 0 && exit_code_ < 0) ::kill(pid_, sig);
-}
+void SimProcess::send_signal(int sig) { child_->signal(sig); }
 
 std::string SimProcess::stderr_text() const { return slurp(stderr_path_); }
 

@@ -4,13 +4,18 @@
 //   PtySender   opens that port as a sender would (raw, with or without the kernel's IXON) and writes a
 //               program: blocking writes (the kernel obeys XOFF), deaf (ignores XOFF), or a userland
 //               sender that reads XON/XOFF itself and records how long it was held.
-// POSIX and the standard library only, so every test suite can use them (dnc tests too).
+// POSIX, the standard library and common::ChildProcess only, so every test suite can use them (dnc tests too).
 #include <sys/types.h>
 
 #include <chrono>
+#include <memory>
 #include <string>
 #include <string_view>
 #include <vector>
+
+namespace common {
+class ChildProcess;
+}  // namespace common
 
 namespace test_support {
 
@@ -23,7 +28,7 @@ class SimProcess {
   SimProcess& operator=(const SimProcess&) = delete;
 
   const std::string& port() const { return port_; }
-  pid_t pid() const { return pid_; }
+  pid_t pid() const;
   /// Waits for the exit; returns the exit status, or -1 after `timeout_s` (the process is then killed).
   int wait(double timeout_s);
   void send_signal(int sig);
@@ -31,8 +36,7 @@ class SimProcess {
   std::string stderr_text() const;
 
  private:
-  pid_t pid_ = -1;
-  int exit_code_ = -1;
+  std::unique_ptr<common::ChildProcess> child_;
   std::string port_;
   std::string stderr_path_;
 };

@@ -9,7 +9,7 @@
 
 #include "app/commands/bench/bench_report.h"
 #include "app/commands/bench/bench_table.h"
-#include "app/dryrun/child_process.h"
+#include "common/child_process.h"
 #include "common/atomic_file.h"
 #include "common/error.h"
 #include "common/machine_profile.h"
@@ -30,7 +30,7 @@ int run(const BenchOptions& o) {
   const auto sent = dir / "SENT.MPF", got = dir / "GOT.MPF";
   const std::string program = bench_program_of(o.bytes);
   std::ofstream(sent, std::ios::binary) << program;
-  ChildProcess sim(ChildProcess::self_binary(),
+  common::ChildProcess sim(common::ChildProcess::self_binary(),
                    {"-q", "sim", "--mode", "send", "--program", sent.string(), "--baud", std::to_string(o.baud)});
   const std::string line = sim.read_line(10);
   if (line.rfind("port: ", 0) != 0) throw common::RuntimeError("bench receive: the simulator printed '" + line + "'");

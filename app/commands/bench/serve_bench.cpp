@@ -15,7 +15,7 @@
 
 #include "app/commands/bench/bench_report.h"
 #include "app/commands/bench/bench_table.h"
-#include "app/dryrun/child_process.h"
+#include "common/child_process.h"
 #include "common/atomic_file.h"
 #include "common/error.h"
 #include "common/port_profile.h"
@@ -49,12 +49,12 @@ int run(const BenchOptions& o) {
   const fs::path dir = fs::temp_directory_path() / ("spiraldnc-bench-serve-" + std::to_string(::getpid()));
   fs::create_directories(dir);
   const fs::path profile = small_buffer_profile(dir);
-  std::vector<std::unique_ptr<ChildProcess>> sims;
+  std::vector<std::unique_ptr<common::ChildProcess>> sims;
   std::string machines;
   for (int m = 0; m < o.machines; ++m) {
     const fs::path tty = dir / ("m" + std::to_string(m) + ".tty");
-    sims.push_back(std::make_unique<ChildProcess>(
-        ChildProcess::self_binary(),
+    sims.push_back(std::make_unique<common::ChildProcess>(
+        common::ChildProcess::self_binary(),
         std::vector<std::string>{"-q", "sim", "--once", "--link", tty.string(), "--baud", std::to_string(o.baud),
                                  "--speed", std::to_string(o.speed), "--profile", profile.string(), "--report",
                                  (dir / ("m" + std::to_string(m) + ".json")).string()}));

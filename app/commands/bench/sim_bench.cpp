@@ -18,6 +18,7 @@
 #include "app/commands/bench/bench_report.h"
 #include "app/commands/bench/bench_table.h"
 #include "common/atomic_file.h"
+#include "common/child_process.h"
 #include "common/error.h"
 
 namespace app {
@@ -72,26 +73,11 @@ int run_sim_bench(const SimBenchArgs& a) {
   const auto dir = std::filesystem::temp_directory_path() / ("spiraldnc-bench-sim-" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
   const auto report = dir / "report.json";
-  int out_pipe[2];
-  if (::pipe(out_pipe) != 0) throw common::RuntimeError("bench sim: pipe failed");
-  std::vector<std::string> argv_s = {"/proc/self/exe", "-q",     "sim",     "--once",
-                                     "--mode",         a.mode,   "--baud",  std::to_string(a.baud),
-                                     "--speed",        std::to_string(a.speed), "--report", report.string()};
-  const pid_t pid = ::fork();
-  if (pid == 0) {
-    ::dup2(out_pipe[1], 1);
-    ::close(out_pipe[0]);
-    std::vector<char*> argv;
-    for (auto& s : argv_s) argv.push_back(s.data());
-    argv.push_back(nullptr);
-    ::execv(argv[0], argv.data());
-    std::_Exit(127);
-  }
-  ::close(out_pipe[1]);
-  std::string line;
-  char c;
-  while (::read(out_pipe[0], &c, 1) == 1 && c != '\n') line.push_back(c);
-  ::close(out_pipe[0]);
+  common::ChildProcess sim(common::ChildProcess::self_binary(),
+                           {"-q", "sim", "--once", "--any-baud", "--mode", a.mode, "--baud", std::to_string(a.baud), "--speed",
+                            std::to_string(a.speed), "--report", report.string()});
+  const std::string line = sim.read_line(10);
+  sim.close_stdout();
   if (line.rfind("port: ", 0) != 0) throw common::RuntimeError("bench sim: no port line from the simulator");
   const int fd = ::open(line.substr(6).c_str(), O_RDWR | O_NOCTTY);
   if (fd < 0) throw common::RuntimeError("bench sim: cannot open " + line.substr(6));
@@ -119,9 +105,7 @@ int run_sim_bench(const SimBenchArgs& a) {
     sent += off;
   }
   ::close(fd);
-  int status = 0;
-  rusage usage{};
-  ::wait4(pid, &status, 0, &usage);
+  const int sim_exit = sim.wait(600);
   const double seconds = timer.wall_s();
   const auto r = nlohmann::json::parse(common::read_file(report));
   std::filesystem::remove_all(dir);
@@ -131,10 +115,9 @@ int run_sim_bench(const SimBenchArgs& a) {
                       {"blocks", gen.blocks()},
                       {"seconds", seconds},
                       {"bytes_per_s", per_second(static_cast<double>(sent), seconds)},
-                      {"sim_peak_rss_kb", usage.ru_maxrss},
-                      {"sim_cpu_s", usage.ru_utime.tv_sec + usage.ru_utime.tv_usec / 1e6 + usage.ru_stime.tv_sec +
-                                        usage.ru_stime.tv_usec / 1e6},
-                      {"sim_exit", WIFEXITED(status) ? WEXITSTATUS(status) : -1},
+                      {"sim_peak_rss_kb", sim.usage().peak_rss_kb},
+                      {"sim_cpu_s", sim.usage().cpu_s},
+                      {"sim_exit", sim_exit},
                       {"state", r["state"]},
                       {"bytes_received", r["bytes_received"]},
                       {"motion_blocks", r["motion_blocks"]},

@@ -13,6 +13,7 @@
 
 #include "app/commands/bench/bench_report.h"
 #include "app/commands/bench/bench_table.h"
+#include "common/child_process.h"
 #include "common/error.h"
 #include "dnc/stream/stream_request.h"
 
@@ -23,28 +24,6 @@ struct BenchOptions {
   std::vector<int> bauds{9600, 19200, 38400, 115200};
   double seconds = 3;  // of line time per baud
 };
-
-// Starts the simulator; returns its pid and the pty it printed on its first line.
-std::pair<pid_t, std::string> start_sim(int baud) {
-  int out[2];
-  if (::pipe(out) != 0) throw common::RuntimeError("bench stream: pipe failed");
-  const pid_t pid = ::fork();
-  if (pid == 0) {
-    ::dup2(out[1], STDOUT_FILENO);
-    ::close(out[0]);
-    const std::string b = std::to_string(baud);
-    ::execl("/proc/self/exe", "spiraldnc", "-q", "sim", "--once", "--baud", b.c_str(), "--speed", "1000",
-            static_cast<char*>(nullptr));
-    _exit(127);
-  }
-  ::close(out[1]);
-  std::string first;
-  char c;
-  while (::read(out[0], &c, 1) == 1 && c != '\n') first.push_back(c);
-  ::close(out[0]);
-  if (first.rfind("port: ", 0) != 0) throw common::RuntimeError("bench stream: the simulator printed '" + first + "'");
-  return {pid, first.substr(6)};
-}
 
 int run(const BenchOptions& o) {
   const auto dir = std::filesystem::temp_directory_path() / ("spiraldnc-bench-stream-" + std::to_string(::getpid()));
@@ -59,11 +38,14 @@ int run(const BenchOptions& o) {
     request.journal = request.program.string() + ".journal";
     std::filesystem::remove(request.journal);
     request.progress = dnc::ProgressStyle::None;
-    const auto [pid, port] = start_sim(baud);
-    request.device = port;
+    common::ChildProcess sim(common::ChildProcess::self_binary(),
+                             {"-q", "sim", "--once", "--baud", std::to_string(baud), "--speed", "1000"});
+    const std::string port_line = sim.read_line(10);
+    if (port_line.rfind("port: ", 0) != 0)
+      throw common::RuntimeError("bench stream: the simulator printed '" + port_line + "'");
+    request.device = port_line.substr(6);
     const dnc::StreamOutcome out = dnc::run_stream(request);
-    int status = 0;
-    ::waitpid(pid, &status, 0);
+    sim.wait(10);
     const nlohmann::json j = {{"baud", baud}, {"status", dnc::to_string(out.status)}, {"bytes", out.wire_bytes},
                         {"seconds", out.seconds}, {"line_bytes_per_s", request.port.line_bytes_per_s()},
                         {"bytes_per_s", out.bytes_per_s}, {"line_efficiency", out.line_efficiency},
