@@ -22,16 +22,24 @@ double seconds_between(std::chrono::steady_clock::time_point a, std::chrono::ste
   return std::chrono::duration<double>(b - a).count();
 }
 
+XonXoff flow_of(const common::PortProfile& port) {
+  return XonXoff(port.xon_char, port.xoff_char, port.start_with_xon && port.handshake == common::Handshake::XonXoff,
+                 std::chrono::steady_clock::now());
+}
+
 }  // namespace
 
 StreamJob::StreamJob(std::unique_ptr<StreamParts> parts, const boost::asio::any_io_executor& executor)
-    : parts_(std::move(parts)), line_(*parts_->line), feed_(*parts_->feed), journal_(*parts_->journal),
-      segment_(parts_->segment), request_(parts_->request), display_(*parts_->display),
-      total_wire_bytes_(parts_->total_wire_bytes), port_(executor, line_.fd()), pace_timer_(executor),
-      tick_timer_(executor), signals_(executor),
-      flow_(request_.port.xon_char, request_.port.xoff_char,
-            request_.port.start_with_xon && request_.port.handshake == common::Handshake::XonXoff, Clock::now()),
-      pacer_(pacing(request_)) {}
+    : parts_(std::move(parts)),
+      port_(executor, parts_->line->fd()),
+      pace_timer_(executor),
+      tick_timer_(executor),
+      signals_(executor),
+      flow_(flow_of(parts_->request.port)),
+      pacer_(pacing(parts_->request)),
+      ledger_(parts_->request.machine.buffer_size_bytes),
+      holds_(parts_->request.port),
+      journal_(*parts_->journal, parts_->segment) {}
 
 StreamJob::~StreamJob() {
   // LibSerial owns the descriptor: hand it back instead of closing it.
@@ -49,7 +57,7 @@ void StreamJob::start(Done done) {
     finish(StreamStatus::LineLost, "line lost (" + ec.message() + ")");
     return;
   }
-  if (request_.stop_on_signals) {
+  if (request().stop_on_signals) {
     signals_.add(SIGINT);
     signals_.add(SIGTERM);
     signals_.async_wait([this, self = shared_from_this()](const boost::system::error_code& e, int n) {
@@ -87,11 +95,10 @@ bool StreamJob::read_waiting() {
       // byte was written and has drained, the job is complete, not lost.
       // The pacer's model may still count the last few bytes in flight when a fast control has them
       // already; a close within that window after everything was written is the control's doing.
-      if (all_written_) {
+      if (write_.all_written) {
         update_drained(Clock::now());
-        if (written_bytes_ - drained_bytes_ <= pacer_.settings().max_in_flight) {
-          drained_bytes_ = written_bytes_;
-          update_drained_blocks();
+        if (ledger_.written_bytes() - ledger_.drained_bytes() <= pacer_.settings().max_in_flight) {
+          ledger_.set_all_drained();
           finish(StreamStatus::Completed, "completed (the control closed the line after the end of the program)");
           return false;
         }
@@ -105,77 +112,47 @@ bool StreamJob::read_waiting() {
 }
 
 void StreamJob::on_received(std::size_t n) {
-  n = line_.filter_input(rx_.data(), n);  // a Telnet line's commands are not the control's bytes
+  n = line().filter_input(rx_.data(), n);  // a Telnet line's commands are not the control's bytes
   const bool could_send = flow_.may_send();
   flow_.on_received(std::string_view(rx_.data(), n), Clock::now());
   if (!could_send && flow_.may_send()) {
     spdlog::debug("XON: released");
-    warned_hold_ = false;
+    holds_.on_released();
     do_write();
   }
-  if (stop_requested_ && !flow_.may_send() && !writing_) {
+  if (!stop_reason_.empty() && !flow_.may_send() && !write_.in_flight) {
     finish(StreamStatus::Interrupted, "interrupted by signal while the control held the line");
   }
 }
 
 void StreamJob::do_write() {
-  if (finished_ || writing_ || timer_armed_ || all_written_ || !flow_.may_send()) return;
+  const auto blocked = [this] {
+    return finished_ || write_.in_flight || write_.timer_armed || write_.all_written || !flow_.may_send();
+  };
+  if (blocked()) return;
   // What the control sent while we were away (a stall, a busy machine) counts before the next byte goes.
-  if (!read_waiting() || finished_ || writing_ || timer_armed_ || all_written_ || !flow_.may_send()) return;
-  if (!piece_ || piece_pos_ == piece_->bytes.size()) {
-    if (stop_requested_) {
-      drain_then_finish(StreamStatus::Interrupted, stop_reason_ == "cancelled"
-                                                       ? "cancelled at a block boundary"
-                                                       : "interrupted by signal at a block boundary");
-      return;
-    }
-    try {
-      piece_ = feed_.next();
-    } catch (const std::exception& e) {
-      finish(StreamStatus::Rejected, e.what());
-      return;
-    }
-    piece_pos_ = 0;
-    if (!piece_) {
-      all_written_ = true;  // complete once everything has drained (checked then, and by the tick)
-      timer_armed_ = true;
-      pace_timer_.expires_at(pacer_.drained_at() + std::chrono::milliseconds(1));
-      pace_timer_.async_wait([this, self = shared_from_this()](const boost::system::error_code& ec) {
-        timer_armed_ = false;
-        if (ec || finished_) return;
-        update_drained(Clock::now());
-        if (drained_bytes_ == written_bytes_) finish(StreamStatus::Completed, "completed");
-      });
-      return;
-    }
-    if (piece_->check_error) {
-      if (request_.check == CheckMode::Strict) {
-        finish(StreamStatus::Rejected, request_.program.string() + ":" + *piece_->check_error + " (not sent)");
-        return;
-      }
-      spdlog::warn("{}:{} (sent anyway: --check warn)", request_.program.string(), *piece_->check_error);
-    }
-  }
+  if (!read_waiting() || blocked()) return;
+  if (write_.piece_done() && !next_piece()) return;
   const auto now = Clock::now();
-  const std::size_t remaining = piece_->bytes.size() - piece_pos_;
-  const std::size_t room = pacer_.allowance(now, line_.output_queue_bytes());
+  const std::size_t remaining = write_.piece->bytes.size() - write_.piece_pos;
+  const std::size_t room = pacer_.allowance(now, line().output_queue_bytes());
   if (room == 0) {
-    timer_armed_ = true;
+    write_.timer_armed = true;
     pace_timer_.expires_at(pacer_.next_fit(std::min(remaining, pacer_.settings().chunk_bytes), now));
     pace_timer_.async_wait([this, self = shared_from_this()](const boost::system::error_code& ec) {
-      timer_armed_ = false;
+      write_.timer_armed = false;
       if (!ec) do_write();
     });
     return;
   }
   const std::size_t n = std::min(room, remaining);
-  writing_ = true;
-  write_started_ = now;
-  if (written_bytes_ == 0) first_write_ = now;
-  boost::asio::async_write(port_, boost::asio::buffer(piece_->bytes.data() + piece_pos_, n),
+  write_.in_flight = true;
+  write_.started = now;
+  if (ledger_.written_bytes() == 0) write_.first = now;
+  boost::asio::async_write(port_, boost::asio::buffer(write_.piece->bytes.data() + write_.piece_pos, n),
                            [this, self = shared_from_this()](const boost::system::error_code& ec,
                                                              std::size_t written) {
-                             writing_ = false;
+                             write_.in_flight = false;
                              if (finished_) return;
                              if (ec) {
                                const bool gone = ec == boost::asio::error::eof || ec.value() == EIO ||
@@ -189,28 +166,56 @@ void StreamJob::do_write() {
                            });
 }
 
-void StreamJob::on_written(std::size_t bytes) {
-  const auto now = Clock::now();
-  if (written_bytes_ > 0 && now > pacer_.drained_at()) {
-    const double gap = seconds_between(pacer_.drained_at(), now);
-    idle_s_ += gap;
-    if (gap > 0.001) ++late_writes_;
+bool StreamJob::next_piece() {
+  if (!stop_reason_.empty()) {
+    drain_then_finish(StreamStatus::Interrupted, stop_reason_ == "cancelled" ? "cancelled at a block boundary"
+                                                                              : "interrupted by signal at a block boundary");
+    return false;
   }
-  pacer_.on_written(bytes, now);
-  written_bytes_ += bytes;
-  piece_pos_ += bytes;
-  if (piece_pos_ == piece_->bytes.size()) on_piece_written();
+  try {
+    write_.piece = parts_->feed->next();
+  } catch (const std::exception& e) {
+    finish(StreamStatus::Rejected, e.what());
+    return false;
+  }
+  write_.piece_pos = 0;
+  if (!write_.piece) {
+    write_.all_written = true;  // complete once everything has drained (checked then, and by the tick)
+    write_.timer_armed = true;
+    pace_timer_.expires_at(pacer_.drained_at() + std::chrono::milliseconds(1));
+    pace_timer_.async_wait([this, self = shared_from_this()](const boost::system::error_code& ec) {
+      write_.timer_armed = false;
+      if (ec || finished_) return;
+      update_drained(Clock::now());
+      if (ledger_.all_drained()) finish(StreamStatus::Completed, "completed");
+    });
+    return false;
+  }
+  if (write_.piece->check_error) {
+    if (request().check == CheckMode::Strict) {
+      finish(StreamStatus::Rejected, request().program.string() + ":" + *write_.piece->check_error + " (not sent)");
+      return false;
+    }
+    spdlog::warn("{}:{} (sent anyway: --check warn)", request().program.string(), *write_.piece->check_error);
+  }
+  return true;
 }
 
-void StreamJob::on_piece_written() {
-  if (piece_->kind != WirePiece::Kind::Program) return;
-  last_line_written_ = piece_->line;
-  ++blocks_written_;
-  pending_.push_back({written_bytes_, piece_->line});
-  if (piece_->resume_point) {
-    resume_point_ = piece_->line;
-    update_drained(Clock::now());
-    journal_progress(true);  // durable at every resume point
+void StreamJob::on_written(std::size_t bytes) {
+  const auto now = Clock::now();
+  if (ledger_.written_bytes() > 0 && now > pacer_.drained_at()) {
+    const double gap = seconds_between(pacer_.drained_at(), now);
+    write_.idle_s += gap;
+    if (gap > 0.001) ++write_.late;
+  }
+  pacer_.on_written(bytes, now);
+  ledger_.on_written(bytes);
+  write_.piece_pos += bytes;
+  if (write_.piece_pos != write_.piece->bytes.size() || write_.piece->kind != WirePiece::Kind::Program) return;
+  ledger_.on_block_written(write_.piece->line, write_.piece->resume_point);
+  if (write_.piece->resume_point) {
+    update_drained(now);
+    journal_.record(ledger_, elapsed_s(now), true);  // durable at every resume point
   }
 }
 
@@ -226,43 +231,40 @@ void StreamJob::on_tick() {
   const double dt = seconds_between(last_tick_, now);
   last_tick_ = now;
   update_drained(now);
-  const auto& port = request_.port;
+  const auto& port = request().port;
   const double in_state = flow_.seconds_in_state(now);
-  if (flow_.state() == FlowState::Held) {
-    held_s_ += dt;
-    const double abort_s = port.xoff_abort_s > 0 ? port.xoff_abort_s : port.xoff_warn_s;
-    if (port.xoff_timeout_action == common::XoffTimeoutAction::Abort && in_state >= abort_s) {
+  switch (holds_.on_tick(flow_.state(), in_state, dt)) {
+    case HoldWatch::Verdict::Abort:
       finish(StreamStatus::XoffTimeout, "held by XOFF for " + std::to_string(long(in_state)) + " s: aborted");
       return;
-    }
-    if (!warned_hold_ && in_state >= port.xoff_warn_s) {
-      warned_hold_ = true;
+    case HoldWatch::Verdict::NoStart:
+      finish(StreamStatus::StartTimeout, "no XON from the control within " + std::to_string(long(in_state)) + " s");
+      return;
+    case HoldWatch::Verdict::Warn:
       spdlog::warn("held by XOFF for {:.0f} s (feed hold or a control alarm?): still waiting", in_state);
-    }
-  } else if (flow_.state() == FlowState::WaitingForXon && in_state >= port.start_timeout_s) {
-    finish(StreamStatus::StartTimeout, "no XON from the control within " + std::to_string(long(in_state)) + " s");
-    return;
+      break;
+    case HoldWatch::Verdict::Sending:
+      break;
   }
-  if (writing_ && seconds_between(write_started_, now) >= port.write_timeout_s) {
+  if (write_.in_flight && seconds_between(write_.started, now) >= port.write_timeout_s) {
     finish(StreamStatus::LineLost, "a write made no progress for " + std::to_string(long(port.write_timeout_s)) + " s");
     return;
   }
   // At least once a second: a progress record, fsynced (only when something moved since the last one).
-  if (now - last_journal_ >= std::chrono::seconds(1) && drained_bytes_ + written_bytes_ != journal_mark_) {
-    journal_progress(true);
+  if (journal_.due(ledger_, now)) journal_.record(ledger_, elapsed_s(now), true);
+  const double rate = ledger_.smoothed_rate(dt);
+  parts_->display->update({ledger_.written_bytes(), parts_->total_wire_bytes, ledger_.last_line_written(), rate,
+                           flow_.state(), in_state},
+                          now);
+  if (request().on_progress) {
+    request().on_progress({ledger_.blocks_written(), ledger_.written_bytes(), parts_->total_wire_bytes,
+                           flow_.xoff_count(), flow_.state() == FlowState::Held, ledger_.executing_line()});
   }
-  recent_rate_ = 0.8 * recent_rate_ + 0.2 * (dt > 0 ? double(written_bytes_ - rate_bytes_mark_) / dt : 0);
-  rate_bytes_mark_ = written_bytes_;
-  display_.update({written_bytes_, total_wire_bytes_, last_line_written_, recent_rate_, flow_.state(), in_state}, now);
-  if (request_.on_progress) {
-    request_.on_progress({blocks_written_, written_bytes_, total_wire_bytes_, flow_.xoff_count(),
-                          flow_.state() == FlowState::Held, executing_line()});
-  }
-  if (request_.stop_requested && !stop_requested_ && request_.stop_requested()) {
+  if (request().stop_requested && stop_reason_.empty() && request().stop_requested()) {
     request_stop("cancelled");
     if (finished_) return;
   }
-  if (all_written_ && drained_bytes_ == written_bytes_) {
+  if (write_.all_written && ledger_.all_drained()) {
     finish(StreamStatus::Completed, "completed");
     return;
   }
@@ -279,15 +281,14 @@ void StreamJob::on_signal(int signal_number) {
 // Stops at the next block boundary (at once when held, or when asked a second time).
 void StreamJob::request_stop(const std::string& by) {
   spdlog::warn("{}: stopping at the next block boundary", by);
-  if (stop_requested_ || !flow_.may_send() || all_written_) {
+  if (!stop_reason_.empty() || !flow_.may_send() || write_.all_written) {
     finish(StreamStatus::Interrupted, (by == "cancelled" ? std::string("cancelled") : "interrupted by " + by));
     return;
   }
-  stop_requested_ = true;
   stop_reason_ = by;
-  if (!writing_ && (!piece_ || piece_pos_ == piece_->bytes.size())) {
+  if (!write_.in_flight && write_.piece_done()) {
     pace_timer_.cancel();
-    timer_armed_ = false;
+    write_.timer_armed = false;
     do_write();
   }
 }

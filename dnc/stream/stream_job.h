@@ -13,22 +13,27 @@
 //   signal: stop at the next block boundary (at once when held)
 // Every byte is read by the job's own handlers (wait for readable, then a non-blocking read), so the
 // XON/XOFF state machine sees the control's bytes in order whichever handler reads them.
-// Every handler holds the job (shared_from_this): it lives until the last of them has run.
+// Every handler holds the job (shared_from_this): it lives until the last of them has run. Its parts: the
+// SendLedger (written and drained, block by block), the HoldWatch (XOFF warn and abort), the ProgressJournal.
 #include <utility>  // before Asio: Boost 1.74 awaitable.hpp uses std::exchange without it
 
 #include <boost/asio.hpp>
 
-#include <deque>
+#include <array>
 #include <functional>
 #include <memory>
 #include <optional>
+#include <string>
 
 #include "dnc/flow/pacer.h"
 #include "dnc/flow/xon_xoff.h"
 #include "dnc/journal/journal_writer.h"
 #include "dnc/port/line.h"
+#include "dnc/stream/hold_watch.h"
 #include "dnc/stream/program_feed.h"
 #include "dnc/stream/progress_display.h"
+#include "dnc/stream/progress_journal.h"
+#include "dnc/stream/send_ledger.h"
 #include "dnc/stream/stream_request.h"
 
 namespace dnc {
@@ -59,32 +64,41 @@ class StreamJob : public std::enable_shared_from_this<StreamJob> {
 
  private:
   using Clock = std::chrono::steady_clock;
+  // The write side: the piece of the program on its way out, and how the writes keep up with the wire.
+  struct Writing {
+    std::optional<WirePiece> piece;
+    std::size_t piece_pos = 0;
+    bool in_flight = false;    // one async_write at a time
+    bool timer_armed = false;  // waiting for pacer room (or for the last bytes to drain)
+    bool all_written = false;
+    Clock::time_point started{}, first{};
+    double idle_s = 0;         // modelled wire idle while we had data (late wake-ups), for the log
+    std::size_t late = 0;
+    bool piece_done() const { return !piece || piece_pos == piece->bytes.size(); }
+  };
+
+  // stream_job.cpp: the handlers.
   void wait_readable();
   bool read_waiting();  // false: the line is gone (the job has finished)
   void on_received(std::size_t n);
   void do_write();
+  bool next_piece();    // false: nothing to write now (the end, a stop, or a refused block)
   void on_written(std::size_t bytes);
-  void on_piece_written();
   void arm_tick();
   void on_tick();
   void on_signal(int signal_number);
   void request_stop(const std::string& by);
+  // stream_job_close.cpp: the accounting and how a send ends.
   void update_drained(Clock::time_point now);
-  void update_drained_blocks();
-  void journal_progress(bool durable);
+  double elapsed_s(Clock::time_point now) const;
   void drain_then_finish(StreamStatus status, const std::string& reason);  // once the wire has it all
   void finish(StreamStatus status, const std::string& reason);
 
-  std::unique_ptr<StreamParts> parts_;  // first: the references below point into it
-  Line& line_;
-  ProgramFeed& feed_;
-  JournalWriter& journal_;
-  int segment_;
-  const StreamRequest& request_;
-  ProgressDisplay& display_;
-  std::uintmax_t total_wire_bytes_;
-  Done done_;
+  const StreamRequest& request() const { return parts_->request; }
+  Line& line() { return *parts_->line; }
 
+  std::unique_ptr<StreamParts> parts_;  // the line, the feed, the journal, the display: owned here
+  Done done_;
   boost::asio::posix::stream_descriptor port_;
   boost::asio::steady_timer pace_timer_;
   boost::asio::steady_timer tick_timer_;
@@ -92,37 +106,13 @@ class StreamJob : public std::enable_shared_from_this<StreamJob> {
   XonXoff flow_;
   Pacer pacer_;
   std::array<char, 256> rx_{};
-
-  std::optional<WirePiece> piece_;
-  std::size_t piece_pos_ = 0;
-  bool writing_ = false;
-  bool timer_armed_ = false;
-  bool all_written_ = false;
-  bool stop_requested_ = false;
-  std::string stop_reason_ = "SIGINT";  // who asked to stop: "SIGINT", "SIGTERM" or "cancelled"
+  Writing write_;
+  SendLedger ledger_;
+  HoldWatch holds_;
+  ProgressJournal journal_;
+  std::string stop_reason_;  // who asked to stop ("SIGINT", "SIGTERM", "cancelled"); empty: nobody
   bool finished_ = false;
-  Clock::time_point write_started_{};
-  Clock::time_point first_write_{};
   Clock::time_point last_tick_{};
-  Clock::time_point last_journal_{};
-  std::uintmax_t journal_mark_ = 0;  // written + drained at the last progress record
-
-  struct PendingEnd { std::uintmax_t end_byte; std::size_t line; };
-  std::deque<PendingEnd> pending_;        // written, not yet drained
-  std::deque<PendingEnd> in_buffer_;      // drained within the last buffer's worth of bytes
-  std::size_t executing_line() const;
-  std::uintmax_t written_bytes_ = 0;
-  std::uintmax_t drained_bytes_ = 0;
-  std::size_t last_line_written_ = 0;
-  std::size_t last_line_drained_ = 0;
-  std::size_t blocks_written_ = 0;
-  std::size_t resume_point_ = 0;
-  double held_s_ = 0;
-  double idle_s_ = 0;          // modelled wire idle while we had data (late wake-ups), for the log
-  std::size_t late_writes_ = 0;
-  bool warned_hold_ = false;
-  double recent_rate_ = 0;
-  std::uintmax_t rate_bytes_mark_ = 0;
   StreamOutcome outcome_;
 };
 

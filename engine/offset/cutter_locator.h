@@ -1,6 +1,6 @@
 #pragma once
 // CutterLocator: where a ball of radius r rests on the design mesh at a given (x, y). The exact mode of the
-// refinement needs only this, so it can be fed by the exact drop-cutter (engine::DropCutter, branch mesh,
+// refinement needs only this, so it can be fed by the exact drop-cutter (engine::DropCutter, engine/geometry/drop_cutter.h,
 // through drop_cutter_locator) or, in tests, by an analytic surface.
 #include <cstdint>
 #include <optional>

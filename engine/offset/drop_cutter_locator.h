@@ -1,5 +1,5 @@
 #pragma once
-// The exact drop-cutter of the design mesh (engine::DropCutter, branch mesh) as a CutterLocator.
+// The exact drop-cutter of the design mesh (engine::DropCutter) as a CutterLocator.
 #include "engine/geometry/drop_cutter.h"
 #include "engine/offset/cutter_locator.h"
 

@@ -271,7 +271,7 @@ std::string table_markdown(const std::vector<std::pair<const Case*, std::vector<
      << o.grid_mm << " mm cells (engine/verify, exact swept-ball envelope).\n"
      << "Regenerate: `spiraldnc bench table1` (from the repository root; writes this file and docs/table1/*.png).\n\n"
      << "Under-cut = machined - design where positive (material left), over-cut = its negative part (gouge), "
-        "within = cells with -0.002 <= error <= allowance. Planning time is wall time on this machine.\n\n"
+        "within = cells with -0.002 <= error <= allowance. Planning time is wall time on the machine that ran the bench.\n\n"
      << "Every path starts from the Z-map's stock, " << kStockMm << " mm above the part, with "
      << "rapids at 5 mm above the part; entries rapid down to " << kApproachClearanceMm
      << " mm above the stock and plunge from there (`plan --stock`); the plunges count as path length.\n\n";

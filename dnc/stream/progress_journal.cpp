@@ -1,0 +1,39 @@
+#include "dnc/stream/progress_journal.h"
+
+#include "dnc/journal/journal_record.h"
+
+namespace dnc {
+
+ProgressJournal::ProgressJournal(JournalWriter& journal, int segment) : journal_(journal), segment_(segment) {}
+
+void ProgressJournal::record(const SendLedger& ledger, double elapsed_s, bool durable) {
+  ProgressRecord p;
+  p.segment = segment_;
+  p.written_bytes = ledger.written_bytes();
+  p.written_block = ledger.last_line_written();
+  p.drained_bytes = ledger.drained_bytes();
+  p.drained_block = ledger.last_line_drained();
+  p.resume_point = ledger.resume_point();
+  p.elapsed_s = elapsed_s;
+  journal_.append(encode(p), durable);
+  if (durable) last_durable_ = Clock::now();
+  mark_ = ledger.drained_bytes() + ledger.written_bytes();
+}
+
+bool ProgressJournal::due(const SendLedger& ledger, Clock::time_point now) const {
+  return now - last_durable_ >= std::chrono::seconds(1) && ledger.drained_bytes() + ledger.written_bytes() != mark_;
+}
+
+void ProgressJournal::close(const SendLedger& ledger, double elapsed_s, bool completed, const std::string& reason) {
+  record(ledger, elapsed_s, false);
+  EndRecord end;
+  end.segment = segment_;
+  end.completed = completed;
+  end.reason = reason;
+  end.written_bytes = ledger.written_bytes();
+  end.written_block = ledger.last_line_written();
+  journal_.append(encode(end), true);
+  journal_.sync();  // the end record is on disk before the job reports its ending
+}
+
+}  // namespace dnc

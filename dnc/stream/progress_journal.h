@@ -1,0 +1,35 @@
+#pragma once
+// ProgressJournal: a send's records in its journal. A progress record at every resume point and at least once
+// a second while something moves, each fsynced; at the end a last progress record and the end record, on
+// disk before the send reports how it ended (resume reads them back, journal_reader.h).
+#include <chrono>
+#include <cstdint>
+#include <string>
+
+#include "dnc/journal/journal_writer.h"
+#include "dnc/stream/send_ledger.h"
+
+namespace dnc {
+
+class ProgressJournal {
+ public:
+  using Clock = std::chrono::steady_clock;
+
+  /// Appends to `journal` (kept by reference) for segment `segment` of the job.
+  ProgressJournal(JournalWriter& journal, int segment);
+
+  /// Appends a progress record of `ledger`, `elapsed_s` into the send; `durable`: fsynced.
+  void record(const SendLedger& ledger, double elapsed_s, bool durable);
+  /// True when a second has passed since the last durable record and something has moved since the last one.
+  bool due(const SendLedger& ledger, Clock::time_point now) const;
+  /// The last progress record and the end record, synced. Throws what the journal throws.
+  void close(const SendLedger& ledger, double elapsed_s, bool completed, const std::string& reason);
+
+ private:
+  JournalWriter& journal_;
+  int segment_;
+  Clock::time_point last_durable_{};
+  std::uintmax_t mark_ = 0;  // written + drained at the last record
+};
+
+}  // namespace dnc
