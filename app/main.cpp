@@ -47,7 +47,7 @@ int run(int argc, char** argv) {
     std::cerr << "spiraldnc: " << e.what() << " (see spiraldnc --help)\n";
     return common::kExitInput;
   }
-  common::init_logging(quiet ? common::Verbosity::Quiet
+  common::init_logging(quiet     ? common::Verbosity::Quiet
                        : verbose ? common::Verbosity::Verbose
                                  : common::Verbosity::Normal);
   const common::ThreadLimit thread_limit(app::requested_threads());

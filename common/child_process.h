@@ -33,7 +33,7 @@ class ChildProcess {
 
   /// What the child used, once wait() has seen it exit (zeros before).
   struct Usage {
-    double cpu_s = 0;        // user + system
+    double cpu_s = 0;  // user + system
     long peak_rss_kb = 0;
   };
   const Usage& usage() const { return usage_; }

@@ -17,18 +17,24 @@ bool is_standard_baud(int baud) {
 
 const char* to_string(Parity p) {
   switch (p) {
-    case Parity::None: return "none";
-    case Parity::Even: return "even";
-    case Parity::Odd: return "odd";
+    case Parity::None:
+      return "none";
+    case Parity::Even:
+      return "even";
+    case Parity::Odd:
+      return "odd";
   }
   return "?";
 }
 
 const char* to_string(Handshake h) {
   switch (h) {
-    case Handshake::XonXoff: return "xonxoff";
-    case Handshake::RtsCts: return "rtscts";
-    case Handshake::None: return "none";
+    case Handshake::XonXoff:
+      return "xonxoff";
+    case Handshake::RtsCts:
+      return "rtscts";
+    case Handshake::None:
+      return "none";
   }
   return "?";
 }
@@ -51,8 +57,8 @@ PortProfile load_port_profile(const std::filesystem::path& path) {
   if (p.xon_char == p.xoff_char) r.fail("xonxoff.xoff_char", "must differ from xon_char");
   p.start_with_xon = r.boolean_or("xonxoff.start_with_xon", false);
 
-  p.line_ending = r.choice_or("framing.line_ending", "LF", {"LF", "CRLF"}) == "CRLF" ? LineEnding::CrLf
-                                                                                     : LineEnding::Lf;
+  p.line_ending =
+      r.choice_or("framing.line_ending", "LF", {"LF", "CRLF"}) == "CRLF" ? LineEnding::CrLf : LineEnding::Lf;
   const auto eot = r.integer_or("framing.end_of_transmission_char", 0x1A, -1, 0x7f);
   p.end_of_transmission_char = eot < 0 ? std::nullopt : std::optional<unsigned char>(static_cast<unsigned char>(eot));
   p.leader_bytes = r.integer_or("framing.leader_bytes", 0, 0, 4096);
@@ -62,17 +68,15 @@ PortProfile load_port_profile(const std::filesystem::path& path) {
 
   p.xoff_warn_s = r.number_or("timeouts.xoff_warn_s", 30, 0.1, 86400);
   p.xoff_abort_s = r.number_or("timeouts.xoff_abort_s", 0, 0, 86400);
-  p.xoff_timeout_action =
-      r.choice_or("timeouts.xoff_timeout_action", "wait", {"wait", "abort"}) == "abort" ? XoffTimeoutAction::Abort
-                                                                                       : XoffTimeoutAction::Wait;
+  p.xoff_timeout_action = r.choice_or("timeouts.xoff_timeout_action", "wait", {"wait", "abort"}) == "abort"
+                              ? XoffTimeoutAction::Abort
+                              : XoffTimeoutAction::Wait;
   p.write_timeout_s = r.number_or("timeouts.write_timeout_s", 10, 0.1, 3600);
   p.start_timeout_s = r.number_or("timeouts.start_timeout_s", 60, 0.1, 86400);
   r.finish();
   return p;
 }
 
-PortProfile default_port_profile() {
-  return load_port_profile(locate_profile(ProfileKind::Port, "802d-default"));
-}
+PortProfile default_port_profile() { return load_port_profile(locate_profile(ProfileKind::Port, "802d-default")); }
 
 }  // namespace common

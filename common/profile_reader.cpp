@@ -29,13 +29,20 @@ toml::table parse_or_throw(const std::string& text, const std::string& origin) {
 
 std::string type_name(const toml::node& node) {
   switch (node.type()) {
-    case toml::node_type::table: return "a table";
-    case toml::node_type::array: return "an array";
-    case toml::node_type::string: return "a string";
-    case toml::node_type::integer: return "an integer";
-    case toml::node_type::floating_point: return "a number";
-    case toml::node_type::boolean: return "a boolean";
-    default: return "a date or time";
+    case toml::node_type::table:
+      return "a table";
+    case toml::node_type::array:
+      return "an array";
+    case toml::node_type::string:
+      return "a string";
+    case toml::node_type::integer:
+      return "an integer";
+    case toml::node_type::floating_point:
+      return "a number";
+    case toml::node_type::boolean:
+      return "a boolean";
+    default:
+      return "a date or time";
   }
 }
 
@@ -64,8 +71,7 @@ void collect_leaf_keys(const toml::table& table, const std::string& prefix,
 
 }  // namespace
 
-ProfileReader::ProfileReader(const std::filesystem::path& path)
-    : ProfileReader(read_file(path), path.string()) {}
+ProfileReader::ProfileReader(const std::filesystem::path& path) : ProfileReader(read_file(path), path.string()) {}
 
 ProfileReader::ProfileReader(const std::string& toml_text, std::string origin)
     : impl_(std::make_unique<Impl>()), origin_(std::move(origin)) {
@@ -78,9 +84,7 @@ void ProfileReader::fail(const std::string& key, const std::string& reason) cons
   throw InputError(origin_ + ": " + key + ": " + reason);
 }
 
-bool ProfileReader::has(const std::string& key) const {
-  return static_cast<bool>(impl_->table.at_path(key));
-}
+bool ProfileReader::has(const std::string& key) const { return static_cast<bool>(impl_->table.at_path(key)); }
 
 double ProfileReader::number(const std::string& key, double min, double max) {
   read_keys_.insert(key);
@@ -170,7 +174,8 @@ std::size_t ProfileReader::table_count(const std::string& key) {
   const auto node = impl_->table.at_path(key);
   if (!node) return 0;
   const auto* array = node.as_array();
-  if (!array || !array->is_array_of_tables()) fail(key, "must be tables ([[" + key + "]]), not " + type_name(*node.node()));
+  if (!array || !array->is_array_of_tables())
+    fail(key, "must be tables ([[" + key + "]]), not " + type_name(*node.node()));
   return array->size();
 }
 

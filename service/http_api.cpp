@@ -26,7 +26,9 @@ namespace http = beast::http;
 using tcp = asio::ip::tcp;
 using nlohmann::json;
 
-ApiResponse error(int status, const std::string& reason) { return {status, "application/json", json{{"error", reason}}.dump()}; }
+ApiResponse error(int status, const std::string& reason) {
+  return {status, "application/json", json{{"error", reason}}.dump()};
+}
 ApiResponse ok_json(const json& j, int status = 200) { return {status, "application/json", j.dump()}; }
 
 // Compares in time independent of where the strings differ (the length may show).
@@ -65,8 +67,12 @@ json job_json(const JobEntry& j) {
 
 json machine_json(const MachineStatus& m) {
   const auto& p = m.progress;
-  json out{{"name", m.name}, {"state", m.state}, {"reason", m.reason}, {"xoff_holds", p.xoff_count},
-           {"blocks_sent", p.blocks_written}, {"bytes_sent", p.wire_bytes}};
+  json out{{"name", m.name},
+           {"state", m.state},
+           {"reason", m.reason},
+           {"xoff_holds", p.xoff_count},
+           {"blocks_sent", p.blocks_written},
+           {"bytes_sent", p.wire_bytes}};
   out["job"] = m.job ? json(*m.job) : json(nullptr);
   out["progress"] = p.total_wire_bytes ? json(double(p.wire_bytes) / double(p.total_wire_bytes)) : json(nullptr);
   // While a job streams: the earliest line its control may be executing (a reload buffer behind the line).
@@ -85,7 +91,8 @@ std::vector<std::string> split_path(const std::string& path) {
 }
 
 std::optional<std::int64_t> job_id(const std::string& text) {
-  if (text.empty() || text.size() > 18 || text.find_first_not_of("0123456789") != std::string::npos) return std::nullopt;
+  if (text.empty() || text.size() > 18 || text.find_first_not_of("0123456789") != std::string::npos)
+    return std::nullopt;
   return std::stoll(text);
 }
 
@@ -150,8 +157,10 @@ ApiResponse handle_request(ShopService& shop, const std::string& token, const st
     const auto j = shop.job(*id);
     if (!j) return error(404, "no job " + p[2]);
     if (p.size() == 3) return get ? ok_json(job_json(*j)) : error(405, "GET only");
-    if (p.size() == 4 && p[3] == "resume") return post ? from_refusal(shop.resume(*id), *id, shop) : error(405, "POST only");
-    if (p.size() == 4 && p[3] == "cancel") return post ? from_refusal(shop.cancel(*id), *id, shop) : error(405, "POST only");
+    if (p.size() == 4 && p[3] == "resume")
+      return post ? from_refusal(shop.resume(*id), *id, shop) : error(405, "POST only");
+    if (p.size() == 4 && p[3] == "cancel")
+      return post ? from_refusal(shop.cancel(*id), *id, shop) : error(405, "POST only");
     if (p.size() == 4 && p[3] == "path") {
       if (!get) return error(405, "GET only");
       try {
@@ -180,8 +189,7 @@ struct HttpApi::Impl : std::enable_shared_from_this<HttpApi::Impl> {
   std::string token;
   tcp::acceptor acceptor;
 
-  Impl(ShopService& s, std::string t)
-      : shop(s), token(std::move(t)), acceptor(asio::make_strand(s.loop().loop())) {}
+  Impl(ShopService& s, std::string t) : shop(s), token(std::move(t)), acceptor(asio::make_strand(s.loop().loop())) {}
 
   void accept() {
     acceptor.async_accept(asio::make_strand(shop.loop().loop()),
@@ -206,9 +214,8 @@ struct HttpApi::Impl : std::enable_shared_from_this<HttpApi::Impl> {
       parser.emplace();
       parser->body_limit(api->shop.config().service.max_upload_bytes + 4096);
       stream.expires_after(std::chrono::seconds(60));
-      http::async_read(stream, buffer, *parser, [self = shared_from_this()](beast::error_code ec, std::size_t) {
-        self->on_read(ec);
-      });
+      http::async_read(stream, buffer, *parser,
+                       [self = shared_from_this()](beast::error_code ec, std::size_t) { self->on_read(ec); });
     }
 
     void on_read(beast::error_code ec) {
@@ -231,9 +238,8 @@ struct HttpApi::Impl : std::enable_shared_from_this<HttpApi::Impl> {
           r = error(500, e.what());
         }
         const bool keep = req.keep_alive();
-        asio::post(self->stream.get_executor(), [self, r = std::move(r), keep]() mutable {
-          self->respond(std::move(r), keep);
-        });
+        asio::post(self->stream.get_executor(),
+                   [self, r = std::move(r), keep]() mutable { self->respond(std::move(r), keep); });
       });
     }
 
@@ -248,8 +254,10 @@ struct HttpApi::Impl : std::enable_shared_from_this<HttpApi::Impl> {
       response.prepare_payload();
       stream.expires_after(std::chrono::seconds(60));
       http::async_write(stream, response, [self = shared_from_this(), keep](beast::error_code wec, std::size_t) {
-        if (!wec && keep) self->read();
-        else self->stream.socket().shutdown(tcp::socket::shutdown_send, wec);
+        if (!wec && keep)
+          self->read();
+        else
+          self->stream.socket().shutdown(tcp::socket::shutdown_send, wec);
       });
     }
   };

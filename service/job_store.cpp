@@ -112,13 +112,14 @@ JobStore::JobStore(const std::filesystem::path& file) : file_(file) {
   sqlite3_busy_timeout(db_, 5000);
   exec("PRAGMA journal_mode=WAL");
   exec("PRAGMA synchronous=FULL");  // a committed state change survives a power loss
-  exec("CREATE TABLE IF NOT EXISTS jobs ("
-       "id INTEGER PRIMARY KEY AUTOINCREMENT, machine TEXT NOT NULL, state TEXT NOT NULL, program TEXT NOT NULL, "
-       "journal TEXT NOT NULL, created_utc TEXT NOT NULL, updated_utc TEXT NOT NULL, "
-       "blocks_sent INTEGER NOT NULL DEFAULT 0, bytes_sent INTEGER NOT NULL DEFAULT 0, "
-       "xoff_holds INTEGER NOT NULL DEFAULT 0, interruptions INTEGER NOT NULL DEFAULT 0, restart_line INTEGER, "
-       "reason TEXT NOT NULL DEFAULT '', line_fraction REAL, dryrun TEXT NOT NULL DEFAULT '', "
-       "errormap TEXT NOT NULL DEFAULT '')");
+  exec(
+      "CREATE TABLE IF NOT EXISTS jobs ("
+      "id INTEGER PRIMARY KEY AUTOINCREMENT, machine TEXT NOT NULL, state TEXT NOT NULL, program TEXT NOT NULL, "
+      "journal TEXT NOT NULL, created_utc TEXT NOT NULL, updated_utc TEXT NOT NULL, "
+      "blocks_sent INTEGER NOT NULL DEFAULT 0, bytes_sent INTEGER NOT NULL DEFAULT 0, "
+      "xoff_holds INTEGER NOT NULL DEFAULT 0, interruptions INTEGER NOT NULL DEFAULT 0, restart_line INTEGER, "
+      "reason TEXT NOT NULL DEFAULT '', line_fraction REAL, dryrun TEXT NOT NULL DEFAULT '', "
+      "errormap TEXT NOT NULL DEFAULT '')");
   exec("CREATE INDEX IF NOT EXISTS jobs_by_machine ON jobs (machine, state, id)");
   add_missing_columns();
 }
@@ -167,8 +168,10 @@ void JobStore::set_state(std::int64_t id, JobState state, const std::string& rea
               "interruptions = interruptions + ? WHERE id = ?",
               file_);
   s.bind(1, std::string(to_string(state))).bind(2, reason).bind(3, utc_now());
-  if (restart_line) s.bind(4, *restart_line);
-  else s.bind_null(4);
+  if (restart_line)
+    s.bind(4, *restart_line);
+  else
+    s.bind_null(4);
   s.bind(5, std::int64_t{state == JobState::Interrupted ? 1 : 0}).bind(6, id);
   s.step();
 }

@@ -22,8 +22,8 @@ std::optional<JobState> job_state_from(const std::string& text);
 
 /// What a dry run before the queue found: one line, and the error map it drew.
 struct DryRunRecord {
-  std::string summary;                       // empty: the job had no dry run
-  std::filesystem::path errormap;            // the PNG (in the data folder), empty when none was drawn
+  std::string summary;             // empty: the job had no dry run
+  std::filesystem::path errormap;  // the PNG (in the data folder), empty when none was drawn
 };
 
 /// One job as stored.
@@ -31,8 +31,8 @@ struct JobEntry {
   std::int64_t id = 0;
   std::string machine;
   JobState state = JobState::Queued;
-  std::filesystem::path program;     // the program file (in the data folder)
-  std::filesystem::path journal;     // its streaming journal
+  std::filesystem::path program;  // the program file (in the data folder)
+  std::filesystem::path journal;  // its streaming journal
   std::string created_utc, updated_utc;
   std::uint64_t blocks_sent = 0, bytes_sent = 0, xoff_holds = 0;
   std::uint32_t interruptions = 0;

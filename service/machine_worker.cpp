@@ -27,9 +27,12 @@ bool waits_for_a_person(const std::string& state) {
 // a feed hold nobody released); offline: the line is gone or refuses data.
 const char* machine_state_after(dnc::StreamStatus status) {
   switch (status) {
-    case dnc::StreamStatus::Interrupted: return "interrupted";
-    case dnc::StreamStatus::XoffTimeout: return "alarm";
-    default: return "offline";
+    case dnc::StreamStatus::Interrupted:
+      return "interrupted";
+    case dnc::StreamStatus::XoffTimeout:
+      return "alarm";
+    default:
+      return "offline";
   }
 }
 

@@ -36,10 +36,10 @@ namespace service {
 /// A machine as the API shows it.
 struct MachineStatus {
   std::string name;
-  std::string state = "idle";          // idle | streaming | held | interrupted | alarm | offline
-  std::optional<std::int64_t> job;     // the job streaming now, or the last one
+  std::string state = "idle";       // idle | streaming | held | interrupted | alarm | offline
+  std::optional<std::int64_t> job;  // the job streaming now, or the last one
   dnc::StreamProgress progress;
-  std::string reason;                  // why it is interrupted or offline
+  std::string reason;  // why it is interrupted or offline
 };
 
 /// The send's figures as the loop last told them, read by the API and the store without a lock.
@@ -76,9 +76,9 @@ class MachineWorker {
   void begin_stop();
 
  private:
-  void look_at_queue(bool woken);                  // in the work pool, in order (as the rest below)
+  void look_at_queue(bool woken);  // in the work pool, in order (as the rest below)
   void take_next();
-  void start(const JobEntry& job);                 // in the work pool: prepare, then the send on the strand
+  void start(const JobEntry& job);  // in the work pool: prepare, then the send on the strand
   dnc::StreamRequest request_for(const JobEntry& job);
   void store_progress();
   void record_end(const JobEntry& job, const dnc::StreamOutcome& outcome);
@@ -90,14 +90,14 @@ class MachineWorker {
   common::PortProfile port_;
   common::MachineProfile profile_;
   JobStore& store_;
-  boost::asio::strand<boost::asio::io_context::executor_type> strand_;     // the send, on the loop
-  boost::asio::strand<boost::asio::thread_pool::executor_type> work_;      // everything else, in order
-  boost::asio::steady_timer timer_;                                         // store and queue, on work_
+  boost::asio::strand<boost::asio::io_context::executor_type> strand_;  // the send, on the loop
+  boost::asio::strand<boost::asio::thread_pool::executor_type> work_;   // everything else, in order
+  boost::asio::steady_timer timer_;                                     // store and queue, on work_
   unsigned ticks_ = 0;
   LiveProgress live_;
   mutable std::mutex mutex_;
   std::condition_variable idle_;
-  bool busy_ = false;                             // a job is being set up, sent or recorded
+  bool busy_ = false;  // a job is being set up, sent or recorded
   std::atomic<bool> cancel_{false};
   std::atomic<bool> stopping_{false};
   MachineStatus status_;

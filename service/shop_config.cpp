@@ -79,7 +79,8 @@ ShopConfig load_shop_config(const fs::path& given) {
     m.port = r.string(k + "port");
     if (m.port.empty()) r.fail(k + "port", "empty: a tty path, tcp://HOST:PORT or rfc2217://HOST:PORT");
     m.baud = static_cast<int>(r.integer_or(k + "baud", 0, 0, 115200));
-    if (m.baud != 0 && !common::is_standard_baud(m.baud)) r.fail(k + "baud", std::to_string(m.baud) + " is not a standard rate");
+    if (m.baud != 0 && !common::is_standard_baud(m.baud))
+      r.fail(k + "baud", std::to_string(m.baud) + " is not a standard rate");
     m.port_profile = profile_file(r, k + "port_profile", common::ProfileKind::Port, file, "802d-default");
     m.profile = profile_file(r, k + "profile", common::ProfileKind::Machine, file, "siemens-802d");
     c.machines.push_back(std::move(m));
@@ -90,7 +91,8 @@ ShopConfig load_shop_config(const fs::path& given) {
 
 std::string read_token(const fs::path& token_file) {
   struct stat st {};
-  if (::stat(token_file.c_str(), &st) != 0) throw common::InputError(token_file.string() + ": cannot read the token file");
+  if (::stat(token_file.c_str(), &st) != 0)
+    throw common::InputError(token_file.string() + ": cannot read the token file");
   if ((st.st_mode & 077) != 0)
     throw common::InputError(token_file.string() + ": the token file is readable by others: chmod 600 it");
   std::ifstream in(token_file);

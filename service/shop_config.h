@@ -14,19 +14,19 @@
 namespace service {
 
 struct ServiceSettings {
-  std::string listen_host = "127.0.0.1";   // loopback unless the shop opens it
+  std::string listen_host = "127.0.0.1";  // loopback unless the shop opens it
   std::uint16_t listen_port = 8680;
-  std::filesystem::path token_file;         // the bearer token, one line, mode 0600
-  std::filesystem::path data_dir;           // the job database, programs and journals
+  std::filesystem::path token_file;  // the bearer token, one line, mode 0600
+  std::filesystem::path data_dir;    // the job database, programs and journals
   std::uint64_t max_upload_bytes = 64ull << 20;
 };
 
 struct MachineEntry {
-  std::string name;                         // [A-Za-z0-9_-], 1..32 characters, unique
-  std::string port;                         // as `stream --port` takes it
-  int baud = 0;                             // 0: the port profile's
-  std::filesystem::path port_profile;       // resolved file
-  std::filesystem::path profile;            // resolved machine profile file
+  std::string name;                    // [A-Za-z0-9_-], 1..32 characters, unique
+  std::string port;                    // as `stream --port` takes it
+  int baud = 0;                        // 0: the port profile's
+  std::filesystem::path port_profile;  // resolved file
+  std::filesystem::path profile;       // resolved machine profile file
 };
 
 struct ShopConfig {

@@ -131,7 +131,8 @@ std::variant<std::int64_t, Refusal> ShopService::submit_mesh(const std::string& 
     return Refusal{422, e.what()};
   }
   auto queued = queue_checked(*m, program);
-  if (const auto* id = std::get_if<std::int64_t>(&queued); id && !dryrun.summary.empty()) store_->set_dryrun(*id, dryrun);
+  if (const auto* id = std::get_if<std::int64_t>(&queued); id && !dryrun.summary.empty())
+    store_->set_dryrun(*id, dryrun);
   return queued;
 }
 

@@ -136,8 +136,8 @@ int run_repost(const PostOptions& o, const common::MachineProfile& machine) {
             << result.merge.moves_in << " moves -> " << result.merge.moves_out << " (" << result.merge.arcs_out
             << " arcs), " << rep.resume_points << " resume points\n";
   std::cout << "streaming needs " << engine::format_decimal(rep.mean_bytes_per_s, 0) << " B/s mean, "
-            << engine::format_decimal(rep.peak_bytes_per_s, 0) << " B/s peak at the programmed feed; port '" << port.name
-            << "' carries " << engine::format_decimal(port.line_bytes_per_s(), 0) << " B/s\n";
+            << engine::format_decimal(rep.peak_bytes_per_s, 0) << " B/s peak at the programmed feed; port '"
+            << port.name << "' carries " << engine::format_decimal(port.line_bytes_per_s(), 0) << " B/s\n";
   if (const std::string warning = dnc::line_rate_warning(rep, port); !warning.empty())
     std::cerr << "spiraldnc: " << warning << "\n";
   return common::kExitOk;

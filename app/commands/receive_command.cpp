@@ -37,16 +37,17 @@ int run(const ReceiveOptions& o) {
   const dnc::ReceiveResult r = dnc::receive_program(request);
   using engine::format_decimal;
   std::cout << "received " << (r.program_name.empty() ? std::string("a program") : r.program_name)
-            << (r.programs > 1 ? " and " + std::to_string(r.programs - 1) + " more" : std::string()) << ": "
-            << r.lines << " lines, " << r.program_bytes << " bytes to " << o.output << "; " << r.wire_bytes
+            << (r.programs > 1 ? " and " + std::to_string(r.programs - 1) + " more" : std::string()) << ": " << r.lines
+            << " lines, " << r.program_bytes << " bytes to " << o.output << "; " << r.wire_bytes
             << " bytes on the line in " << format_decimal(r.seconds, 1) << " s ("
             << format_decimal(100 * r.line_fraction, 1) << " % of the line rate), ended by "
-            << (r.ended_by_eot ? "the end-of-transmission character" : "the idle timeout") << ", "
-            << r.xoff_sent << " XOFF\n";
+            << (r.ended_by_eot ? "the end-of-transmission character" : "the idle timeout") << ", " << r.xoff_sent
+            << " XOFF\n";
   for (const auto& e : r.errors) std::cerr << o.output << ":" << e.message() << "\n";
   if (!r.errors.empty()) {
     std::cerr << "spiraldnc: " << o.output << ": stored, but " << r.errors.size()
-              << (r.errors.size() == 1 ? " block the control's dialect refuses\n" : " blocks the control's dialect refuses\n");
+              << (r.errors.size() == 1 ? " block the control's dialect refuses\n"
+                                       : " blocks the control's dialect refuses\n");
     return common::kExitInput;
   }
   return 0;

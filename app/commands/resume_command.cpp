@@ -47,8 +47,9 @@ void add_resume_command(CLI::App& root, CommandTable& table) {
   sub->add_option("--from-block", o->from_block, "Restart at block N (the N number on the control's screen)");
   sub->add_option("--from-line", o->from_line, "Restart at line L of the program (programs without N numbers)");
   sub->add_option("--profile", o->machine, "Machine profile NAME|PATH (buffer size, safe Z, plunge feed)");
-  sub->add_option("--port-profile", o->port_profile, "Port profile NAME|PATH (framing, timeouts; line settings "
-                                                     "come from the journal)");
+  sub->add_option("--port-profile", o->port_profile,
+                  "Port profile NAME|PATH (framing, timeouts; line settings "
+                  "come from the journal)");
   add_stream_cli_options(*sub, o->stream, false, false);
   table.push_back({sub, [o]() { return run(*o); }});
 }

@@ -1,5 +1,5 @@
-// `spiraldnc serve --config FILE [--listen HOST:PORT] [--threads N]`: the shop's DNC service (service::ShopService and its
-// HTTP API) until SIGINT or SIGTERM. Jobs streaming then stop at a block boundary and are `interrupted`.
+// `spiraldnc serve --config FILE [--listen HOST:PORT] [--threads N]`: the shop's DNC service (service::ShopService and
+// its HTTP API) until SIGINT or SIGTERM. Jobs streaming then stop at a block boundary and are `interrupted`.
 #include <signal.h>
 
 #include <nlohmann/json.hpp>
@@ -64,18 +64,30 @@ service::DryRunRecord plan_upload(const std::filesystem::path& mesh, const servi
   if (machine.baud > 0) a.baud = machine.baud;
   if (!options.count("scallop")) throw common::InputError("plan option scallop=H is required (the scallop height, mm)");
   for (const auto& [key, value] : options) {
-    if (key == "scallop") a.scallop_mm = plan_number(key, value);
-    else if (key == "radius") a.radius_mm = plan_number(key, value);
-    else if (key == "feed") a.feed_mm_per_min = plan_number(key, value);
-    else if (key == "spindle") a.spindle_rpm = plan_number(key, value);
-    else if (key == "safe_z") a.safe_z_mm = plan_number(key, value);
-    else if (key == "stock") a.stock_mm = plan_number(key, value);
-    else if (key == "strategy") a.strategy = value;
-    else if (key == "mode") a.mode = value;
-    else if (key == "curvature") a.curvature = value;
-    else if (key == "dryrun") continue;
-    else throw common::InputError("plan option '" + key + "': not one of scallop, radius, feed, spindle, safe_z, "
-                                  "stock, strategy, mode, curvature, dryrun");
+    if (key == "scallop")
+      a.scallop_mm = plan_number(key, value);
+    else if (key == "radius")
+      a.radius_mm = plan_number(key, value);
+    else if (key == "feed")
+      a.feed_mm_per_min = plan_number(key, value);
+    else if (key == "spindle")
+      a.spindle_rpm = plan_number(key, value);
+    else if (key == "safe_z")
+      a.safe_z_mm = plan_number(key, value);
+    else if (key == "stock")
+      a.stock_mm = plan_number(key, value);
+    else if (key == "strategy")
+      a.strategy = value;
+    else if (key == "mode")
+      a.mode = value;
+    else if (key == "curvature")
+      a.curvature = value;
+    else if (key == "dryrun")
+      continue;
+    else
+      throw common::InputError("plan option '" + key +
+                               "': not one of scallop, radius, feed, spindle, safe_z, "
+                               "stock, strategy, mode, curvature, dryrun");
   }
   if (a.strategy != "spiral" && a.strategy != "vertex-spiral" && a.strategy != "parallel" && a.strategy != "contour")
     throw common::InputError("plan option strategy=" + a.strategy + ": spiral, vertex-spiral, parallel or contour");
@@ -105,8 +117,8 @@ int run(const ServeOptions& o) {
   shop.set_planner(plan_upload);
   service::HttpApi api(shop, token);
   std::cout << "listening on http://" << config.service.listen_host << ":" << api.port() << " ("
-            << config.machines.size() << " machines on " << shop.loop().threads() << " loop threads, data in " << config.service.data_dir.string() << ")"
-            << std::endl;
+            << config.machines.size() << " machines on " << shop.loop().threads() << " loop threads, data in "
+            << config.service.data_dir.string() << ")" << std::endl;
   int received = 0;
   sigwait(&stop, &received);
   std::cerr << "serve: " << (received == SIGINT ? "SIGINT" : "SIGTERM")
@@ -121,7 +133,8 @@ void add_serve_command(CLI::App& root, CommandTable& table) {
   CLI::App* sub = root.add_subcommand("serve", "Run the shop's DNC service: every machine, a job queue, an HTTP API");
   sub->add_option("--config", o->config, "Shop configuration (config/shop.toml is the example)")->required();
   sub->add_option("--listen", o->listen, "HOST:PORT to listen on instead of the config's (PORT 0: any free one)");
-  sub->add_option("--threads", o->threads, "Threads of the event loop (default: one per 16 machines, at most one per core)")
+  sub->add_option("--threads", o->threads,
+                  "Threads of the event loop (default: one per 16 machines, at most one per core)")
       ->check(CLI::Range(1u, 256u));
   table.push_back({sub, [o]() { return run(*o); }});
 }

@@ -31,7 +31,9 @@ common::PortProfile with_line_settings(common::PortProfile port, const StreamCli
   if (o.data_bits) port.data_bits = *o.data_bits;
   if (o.stop_bits) port.stop_bits = *o.stop_bits;
   if (o.parity)
-    port.parity = *o.parity == "even" ? common::Parity::Even : *o.parity == "odd" ? common::Parity::Odd : common::Parity::None;
+    port.parity = *o.parity == "even"  ? common::Parity::Even
+                  : *o.parity == "odd" ? common::Parity::Odd
+                                       : common::Parity::None;
   if (o.handshake)
     port.handshake = *o.handshake == "rtscts" ? common::Handshake::RtsCts
                      : *o.handshake == "none" ? common::Handshake::None

@@ -92,9 +92,9 @@ int run_verify(VerifyOptions o) {
     common::write_file_atomically(o.report, report.dump(2) + "\n");
     std::cout << "verify: max under-cut " << result.stats.max_undercut_mm << " mm ("
               << result.stats.max_undercut_normal_mm << " along the normal), max over-cut "
-              << result.stats.max_overcut_mm << " mm, " << result.stats.within_allowance_pct
-              << " % within " << result.stats.allowance_mm << " mm, coverage " << result.stats.coverage_pct
-              << " % -> " << o.report << "\n";
+              << result.stats.max_overcut_mm << " mm, " << result.stats.within_allowance_pct << " % within "
+              << result.stats.allowance_mm << " mm, coverage " << result.stats.coverage_pct << " % -> " << o.report
+              << "\n";
   }
   return common::kExitOk;
 }
@@ -105,8 +105,7 @@ void add_verify_command(CLI::App& root, CommandTable& table) {
   auto o = std::make_shared<VerifyOptions>();
   CLI::App* sub = root.add_subcommand("verify", "Simulate a program on a Z-map and compare the cut with the mesh");
   sub->add_option("MESH", o->mesh, "Design mesh (.stl .obj .ply .off)")->required();
-  sub->add_option("PROGRAM", o->program, "802D program, or a simulator trace CSV (detected by its header)")
-      ->required();
+  sub->add_option("PROGRAM", o->program, "802D program, or a simulator trace CSV (detected by its header)")->required();
   sub->add_option("--radius", o->request.radius_mm, "Cutter radius in mm")->required();
   sub->add_option("--scallop", o->scallop_mm, "Scallop height the program was planned for (mm)");
   sub->add_option("--allowance", o->allowance_mm, "Allowed under-cut in mm (default: --scallop)");
@@ -116,8 +115,8 @@ void add_verify_command(CLI::App& root, CommandTable& table) {
   sub->add_option("--title", o->title, "Title printed on the picture (default: the program's file name)");
   sub->add_option("--cutter", o->request.cutter, "ball | flat | bull")->capture_default_str();
   sub->add_option("--corner-radius", o->request.corner_radius_mm, "Corner radius of a bull-nose cutter (mm)");
-  sub->add_option("--gouge-tolerance", o->request.gouge_tolerance_mm,
-                  "Over-cut below this is rounding, not gouge (mm)")->capture_default_str();
+  sub->add_option("--gouge-tolerance", o->request.gouge_tolerance_mm, "Over-cut below this is rounding, not gouge (mm)")
+      ->capture_default_str();
   sub->add_option("--stock", o->request.stock_mm, "Stock top above the part's highest point (mm)")
       ->capture_default_str();
   add_threads_option(*sub);

@@ -35,10 +35,22 @@ using SimulatorRun = SendRecord;
 
 std::vector<std::string> simulator_args(const DryrunArgs& a, const common::PortProfile& port, const SimulatorRun& run,
                                         const std::vector<std::string>& faults, const std::string& start) {
-  std::vector<std::string> args = {"sim", "--mode", "execute", "--once", "--speed", std::to_string(a.speed),
-                                   "--baud", std::to_string(port.baud), "--profile", a.plan.profile,
-                                   "--port-profile", a.plan.port, "--trace", run.trace.string(),
-                                   "--report", run.report.string()};
+  std::vector<std::string> args = {"sim",
+                                   "--mode",
+                                   "execute",
+                                   "--once",
+                                   "--speed",
+                                   std::to_string(a.speed),
+                                   "--baud",
+                                   std::to_string(port.baud),
+                                   "--profile",
+                                   a.plan.profile,
+                                   "--port-profile",
+                                   a.plan.port,
+                                   "--trace",
+                                   run.trace.string(),
+                                   "--report",
+                                   run.report.string()};
   for (const auto& f : faults) args.insert(args.end(), {"--fault", f});
   if (!start.empty()) args.insert(args.end(), {"--start", start});
   return args;
@@ -112,8 +124,8 @@ std::string position_arg(const json& state) {
 }
 
 // STEP 3: resume from the journal on a fresh simulator that starts where the tool stopped.
-std::vector<SimulatorRun> resume_steps(const DryrunArgs& a, const PlanJobResult& plan,
-                                       const common::PortProfile& port, std::vector<SimulatorRun> runs) {
+std::vector<SimulatorRun> resume_steps(const DryrunArgs& a, const PlanJobResult& plan, const common::PortProfile& port,
+                                       std::vector<SimulatorRun> runs) {
   while (runs.back().outcome.status != dnc::StreamStatus::Completed) {
     const auto status = runs.back().outcome.status;
     if (status == dnc::StreamStatus::Rejected) throw common::InputError(runs.back().outcome.reason);
@@ -121,22 +133,23 @@ std::vector<SimulatorRun> resume_steps(const DryrunArgs& a, const PlanJobResult&
       throw common::RuntimeError("dry run: still interrupted after " + std::to_string(a.max_resumes) + " resumes");
     spdlog::info("dryrun: send {} ended: {}; resuming from the journal", runs.size(), runs.back().outcome.reason);
     const std::string start = position_arg(runs.back().state);
-    runs.push_back(run_against_simulator(a, port, static_cast<int>(runs.size()) + 1, {}, start,
-                                         [&](const std::string& device) {
-                                           dnc::ResumeRequest request;
-                                           request.journal = fs::path(a.out_dir) / "job.journal";
-                                           request.device = device;
-                                           request.port = port;
-                                           request.machine = plan.machine;
-                                           request.progress = dnc::ProgressStyle::Lines;
-                                           return dnc::run_resume(request);
-                                         }));
+    runs.push_back(
+        run_against_simulator(a, port, static_cast<int>(runs.size()) + 1, {}, start, [&](const std::string& device) {
+          dnc::ResumeRequest request;
+          request.journal = fs::path(a.out_dir) / "job.journal";
+          request.device = device;
+          request.port = port;
+          request.machine = plan.machine;
+          request.progress = dnc::ProgressStyle::Lines;
+          return dnc::run_resume(request);
+        }));
   }
   return runs;
 }
 
 // STEP 4: verify what the simulators executed.
-engine::VerifyResult verify_step(const DryrunArgs& a, const PlanJobResult& plan, const std::vector<SimulatorRun>& runs) {
+engine::VerifyResult verify_step(const DryrunArgs& a, const PlanJobResult& plan,
+                                 const std::vector<SimulatorRun>& runs) {
   std::vector<fs::path> traces;
   for (const auto& r : runs) traces.push_back(r.trace);
   const fs::path joined = fs::path(a.out_dir) / "trace.csv";

@@ -17,13 +17,13 @@
 namespace app {
 
 struct DryrunArgs {
-  PlanJobArgs plan;                   // plan.mesh empty: the bundled sample, data/sample-part.stl
+  PlanJobArgs plan;  // plan.mesh empty: the bundled sample, data/sample-part.stl
   std::string out_dir = "out/dryrun";
-  std::optional<int> baud;            // default: 57600 (the sample finishes in well under a minute)
-  double speed = 20;                  // simulated execution runs this many times faster than real time
-  std::vector<std::string> faults;    // simulator fault specs for the first send (drop-at-byte=N, ...)
-  std::optional<double> allowance_mm; // default: the scallop height
-  double grid_mm = 0;                 // Z-map cell; 0: part size / 500
+  std::optional<int> baud;             // default: 57600 (the sample finishes in well under a minute)
+  double speed = 20;                   // simulated execution runs this many times faster than real time
+  std::vector<std::string> faults;     // simulator fault specs for the first send (drop-at-byte=N, ...)
+  std::optional<double> allowance_mm;  // default: the scallop height
+  double grid_mm = 0;                  // Z-map cell; 0: part size / 500
   int max_resumes = 3;
 };
 

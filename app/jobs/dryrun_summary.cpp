@@ -46,8 +46,7 @@ std::vector<Check> verdict(const PlanJobResult& plan, const StreamTotals& t, con
   std::vector<Check> checks = {
       {"no gouge", s.max_overcut_mm <= gouge_limit_mm,
        "max over-cut " + fmt_number(s.max_overcut_mm, 4) + " mm" + at_xy(s.max_overcut_x_mm, s.max_overcut_y_mm) +
-           " (tolerance " + fmt_number(s.gouge_tolerance_mm, 4) +
-           " + rounding " + fmt_number(rounding_mm, 4) + ")"},
+           " (tolerance " + fmt_number(s.gouge_tolerance_mm, 4) + " + rounding " + fmt_number(rounding_mm, 4) + ")"},
       {"no rapid through material", s.rapid_cut_cells == 0, std::to_string(s.rapid_cut_cells) + " cells"},
       // Judged along the design's normal, the direction the scallop height (the allowance) is defined in: on a
       // flank of slope a a scallop of h stands h / cos a above the design along Z.
@@ -106,8 +105,8 @@ StreamTotals stream_totals(const std::vector<SendRecord>& sends, const common::P
 dnc::MachineStarvation machine_starvation(const std::filesystem::path& program, const common::MachineProfile& machine,
                                           const common::PortProfile& port) {
   const std::size_t line_end = port.line_ending == common::LineEnding::CrLf ? 2 : 1;
-  return dnc::machine_time_starvation(dnc::timed_blocks(common::read_file(program), machine, line_end), port.line_bytes_per_s(),
-                                      machine.buffer_size_bytes);
+  return dnc::machine_time_starvation(dnc::timed_blocks(common::read_file(program), machine, line_end),
+                                      port.line_bytes_per_s(), machine.buffer_size_bytes);
 }
 
 int print_dryrun_summary(const std::filesystem::path& out_dir, const std::string& mesh, const PlanJobResult& plan,
@@ -132,15 +131,15 @@ int print_dryrun_summary(const std::filesystem::path& out_dir, const std::string
       << " s at the programmed feed\n"
       << "  machining time  " << fmt_number(p.estimated_time_s, 1) << " s estimated with the axes' accelerations; "
       << fmt_number(t.machine.machining_s, 1) << " s in the machine's time at " << port.baud
-      << " baud (waits for data included); the simulator ran it in " << fmt_number(t.simulated_machining_s, 1)
-      << " s" << (speed > 1 ? " of its time, where the line is " + fmt_number(speed, 0) + "x slower" : std::string())
-      << "\n"
+      << " baud (waits for data included); the simulator ran it in " << fmt_number(t.simulated_machining_s, 1) << " s"
+      << (speed > 1 ? " of its time, where the line is " + fmt_number(speed, 0) + "x slower" : std::string()) << "\n"
       << "  program         " << p.program_blocks << " blocks, " << p.program_bytes << " bytes; planned in "
       << fmt_number(p.seconds, 2) << " s\n"
-      << "  streaming       " << t.sends << (t.sends == 1 ? " send, " : " sends (resumed), ") << fmt_number(t.seconds, 1)
-      << " s at " << port.baud << " baud, line efficiency " << fmt_number(100 * t.line_efficiency, 1) << " %\n"
-      << "  flow control    " << t.xoff_holds << " XOFF holds (" << fmt_number(t.held_s, 1)
-      << " s), at most " << t.bytes_after_xoff_max << " bytes after XOFF, " << t.overflows << " overflows\n"
+      << "  streaming       " << t.sends << (t.sends == 1 ? " send, " : " sends (resumed), ")
+      << fmt_number(t.seconds, 1) << " s at " << port.baud << " baud, line efficiency "
+      << fmt_number(100 * t.line_efficiency, 1) << " %\n"
+      << "  flow control    " << t.xoff_holds << " XOFF holds (" << fmt_number(t.held_s, 1) << " s), at most "
+      << t.bytes_after_xoff_max << " bytes after XOFF, " << t.overflows << " overflows\n"
       << "  starvation      " << t.machine.events << " events, " << fmt_number(t.machine.total_s, 2)
       << " s in the machine's time at " << port.baud << " baud"
       << (t.machine.events ? " from block " + std::to_string(t.machine.first_block) +
@@ -164,7 +163,7 @@ int print_dryrun_summary(const std::filesystem::path& out_dir, const std::string
   out << "  files           " << (out_dir / "program.mpf").string() << ", " << (out_dir / "trace.csv").string() << ", "
       << (out_dir / "verify.json").string() << ", " << (out_dir / "errormap.png").string() << ", "
       << (out_dir / "dryrun.json").string() << "\n"
-      << (!ok         ? "dry run FAILED: the part would be scrapped or the job stopped (see FAIL above)\n"
+      << (!ok        ? "dry run FAILED: the part would be scrapped or the job stopped (see FAIL above)\n"
           : warnings ? "dry run passed with warnings: no gouge, but material is left where WARN says\n"
                      : "dry run passed: the part verifies\n");
   std::cout << out.str();
@@ -177,21 +176,29 @@ int print_dryrun_summary(const std::filesystem::path& out_dir, const std::string
     interruptions.push_back(
         {{"send", i.send}, {"status", i.status}, {"reason", i.reason}, {"last_line_written", i.last_line_written}});
   const json verify = verify_stats_json(v);
-  const json report = {
-      {"mesh", mesh},
-      {"passed", ok},
-      {"checks", checks_json},
-      {"plan", json::parse(engine::plan_summary_json(p))},
-      {"stream",
-       {{"sends", t.sends}, {"seconds", t.seconds}, {"baud", port.baud}, {"wire_bytes", t.wire_bytes},
-        {"line_efficiency", t.line_efficiency}, {"xoff_holds", t.xoff_holds}, {"held_s", t.held_s},
-        {"bytes_after_xoff_max", t.bytes_after_xoff_max}, {"overflows", t.overflows},
-        {"starvations", t.machine.events}, {"starvation_dwell_s", t.machine.total_s},
-        {"machining_s", t.machine.machining_s},
-        {"simulated_starvations", t.starvations}, {"simulated_starvation_dwell_s", t.starvation_dwell_s},
-        {"alarms", t.alarms},
-        {"interruptions", interruptions}, {"line_rate_warning", plan.line_rate_warning}}},
-      {"verify", verify}};
+  const json report = {{"mesh", mesh},
+                       {"passed", ok},
+                       {"checks", checks_json},
+                       {"plan", json::parse(engine::plan_summary_json(p))},
+                       {"stream",
+                        {{"sends", t.sends},
+                         {"seconds", t.seconds},
+                         {"baud", port.baud},
+                         {"wire_bytes", t.wire_bytes},
+                         {"line_efficiency", t.line_efficiency},
+                         {"xoff_holds", t.xoff_holds},
+                         {"held_s", t.held_s},
+                         {"bytes_after_xoff_max", t.bytes_after_xoff_max},
+                         {"overflows", t.overflows},
+                         {"starvations", t.machine.events},
+                         {"starvation_dwell_s", t.machine.total_s},
+                         {"machining_s", t.machine.machining_s},
+                         {"simulated_starvations", t.starvations},
+                         {"simulated_starvation_dwell_s", t.starvation_dwell_s},
+                         {"alarms", t.alarms},
+                         {"interruptions", interruptions},
+                         {"line_rate_warning", plan.line_rate_warning}}},
+                       {"verify", verify}};
   common::write_file_atomically(out_dir / "verify.json", verify.dump(2) + "\n");
   common::write_file_atomically(out_dir / "dryrun.json", report.dump(2) + "\n");
   return ok ? 0 : 1;

@@ -22,8 +22,8 @@ struct SendRecord {
 
 /// A send that ended before the program did (the dry run resumed after it).
 struct SendInterruption {
-  std::size_t send = 0;               // 1-based
-  std::string status, reason;         // dnc::to_string(outcome.status), outcome.reason
+  std::size_t send = 0;        // 1-based
+  std::string status, reason;  // dnc::to_string(outcome.status), outcome.reason
   std::size_t last_line_written = 0;
 };
 
@@ -33,10 +33,10 @@ struct StreamTotals {
   double seconds = 0, held_s = 0, line_efficiency = 0;  // efficiency: wire bytes / (line rate x unheld time)
   std::uintmax_t wire_bytes = 0;
   std::size_t xoff_holds = 0, bytes_after_xoff_max = 0, overflows = 0, starvations = 0;
-  double starvation_dwell_s = 0;      // as the simulator saw them, in its (speeded-up) time
-  double simulated_machining_s = 0;   // the simulator's, first move to program end, every send
-  dnc::MachineStarvation machine;     // the same program at the real line rate (dnc/flow/buffer_model.h)
-  std::vector<std::string> alarms;  // "number text (block N)" of every simulator
+  double starvation_dwell_s = 0;     // as the simulator saw them, in its (speeded-up) time
+  double simulated_machining_s = 0;  // the simulator's, first move to program end, every send
+  dnc::MachineStarvation machine;    // the same program at the real line rate (dnc/flow/buffer_model.h)
+  std::vector<std::string> alarms;   // "number text (block N)" of every simulator
   std::vector<SendInterruption> interruptions;
 };
 

@@ -27,8 +27,8 @@ std::string number(double v) {
 
 // The checks a machinist gets as one line each before any work starts (exit 2).
 constexpr double kLargestBallRadiusMm = 100;  // as the tool profiles allow
-constexpr double kLargestStockMm = 1000;       // more is a units mistake
-constexpr double kLongestLinkMm = 1000;        // likewise
+constexpr double kLargestStockMm = 1000;      // more is a units mistake
+constexpr double kLongestLinkMm = 1000;       // likewise
 
 void check_arguments(const PlanJobArgs& a, double radius_mm) {
   if (!std::isfinite(radius_mm) || radius_mm <= 0)
@@ -37,8 +37,8 @@ void check_arguments(const PlanJobArgs& a, double radius_mm) {
     throw common::InputError("--radius " + number(radius_mm) + ": no ball-end cutter is larger than " +
                              number(kLargestBallRadiusMm) + " mm");
   if (!std::isfinite(a.scallop_mm) || a.scallop_mm <= 0 || a.scallop_mm >= radius_mm)
-    throw common::InputError("--scallop " + number(a.scallop_mm) + ": the scallop height must be > 0 and < the radius " +
-                             number(radius_mm) + " mm");
+    throw common::InputError("--scallop " + number(a.scallop_mm) +
+                             ": the scallop height must be > 0 and < the radius " + number(radius_mm) + " mm");
   if (a.feed_mm_per_min && !(*a.feed_mm_per_min > 0))
     throw common::InputError("--feed " + number(*a.feed_mm_per_min) + ": must be > 0 mm/min");
   if (a.spindle_rpm && !(*a.spindle_rpm > 0))
@@ -55,16 +55,17 @@ void check_arguments(const PlanJobArgs& a, double radius_mm) {
   if (a.baud && !common::is_standard_baud(*a.baud))
     throw common::InputError("--baud " + std::to_string(*a.baud) + ": not a standard rate");
   if (!a.export_offset.empty() && a.strategy == "parallel")
-    throw common::InputError("--export-offset needs --strategy spiral or contour (the parallel strategy has no "
-                             "offset mesh)");
-  if (a.rings && (a.strategy != "vertex-spiral" || a.mode != "exact" || a.no_coarsen))
     throw common::InputError(
-        "--rings needs --strategy vertex-spiral, --mode exact and coarsening (not --no-coarsen)");
+        "--export-offset needs --strategy spiral or contour (the parallel strategy has no "
+        "offset mesh)");
+  if (a.rings && (a.strategy != "vertex-spiral" || a.mode != "exact" || a.no_coarsen))
+    throw common::InputError("--rings needs --strategy vertex-spiral, --mode exact and coarsening (not --no-coarsen)");
   if (a.links != "retract" && a.links != "surface")
     throw common::InputError("--links '" + a.links + "': expected retract or surface");
   if (a.links == "surface" && a.strategy != "vertex-spiral")
-    throw common::InputError("--links surface needs --strategy vertex-spiral (only its rows end in corner escapes; "
-                             "the spiral joins its pieces over the surface anyway)");
+    throw common::InputError(
+        "--links surface needs --strategy vertex-spiral (only its rows end in corner escapes; "
+        "the spiral joins its pieces over the surface anyway)");
   if (a.link_max_mm && !(*a.link_max_mm > 0 && *a.link_max_mm <= kLongestLinkMm))
     throw common::InputError("--link-max " + number(*a.link_max_mm) + ": must be > 0 and at most " +
                              number(kLongestLinkMm) + " mm");
@@ -168,9 +169,10 @@ PlanJobResult run_plan_job(const PlanJobArgs& a) {
     std::string upper_stem;
     for (const char c : stem) upper_stem += static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
     if (post.program_name != upper_stem)
-      spdlog::warn("program name {} made from the file name '{}' (the control takes [0-9A-Z_], {} characters at "
-                   "most, the first two letters)",
-                   post.program_name, stem, machine.program_name_max_chars);
+      spdlog::warn(
+          "program name {} made from the file name '{}' (the control takes [0-9A-Z_], {} characters at "
+          "most, the first two letters)",
+          post.program_name, stem, machine.program_name_max_chars);
     post.spindle_rpm = a.spindle_rpm.value_or(machine.spindle_rpm);
     post.safe_z_mm = request.path.safe_z_mm;
     post.fit_arcs = a.arcs;
@@ -180,15 +182,14 @@ PlanJobResult run_plan_job(const PlanJobArgs& a) {
       post.header_comments.push_back("stock top Z" + number(*request.path.stock_top_z_mm) + ": entries rapid to Z" +
                                      number(*approach_z) + ", then plunge");
     }
-    const engine::PostResult posted =
-        engine::post_planned_program(result, machine, tool, post, a.output);
+    const engine::PostResult posted = engine::post_planned_program(result, machine, tool, post, a.output);
     s.program_bytes = posted.report.bytes;
     s.program_blocks = posted.report.blocks;
     s.estimated_time_s = posted.report.machining_time_s;
     warning = dnc::line_rate_warning(posted.report, port);
     if (!warning.empty()) spdlog::warn("{}", warning);
-    s.stage_seconds.emplace_back(
-        "post", std::chrono::duration<double>(std::chrono::steady_clock::now() - t_write).count());
+    s.stage_seconds.emplace_back("post",
+                                 std::chrono::duration<double>(std::chrono::steady_clock::now() - t_write).count());
   }
   s.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   s.peak_memory_mb = engine::peak_memory_mb();
@@ -221,7 +222,8 @@ void add_plan_options(CLI::App& c, PlanJobArgs& a, bool plan_command) {
                "Curvature the interval is judged by: principal (the most convex direction) or mean (Eq. 1)");
   c.add_option("--feed", args->feed_mm_per_min, "Cutting feed in mm/min (default: profile [job])");
   c.add_option("--spindle", args->spindle_rpm, "Spindle speed in rpm (default: profile [job])");
-  c.add_option("--safe-z", args->safe_z_mm, "Tip Z of retracts and rapids (default: the part's or stock's top + the profile's safe_z_mm)");
+  c.add_option("--safe-z", args->safe_z_mm,
+               "Tip Z of retracts and rapids (default: the part's or stock's top + the profile's safe_z_mm)");
   c.add_option("--profile", args->profile, "Machine profile NAME or PATH");
   c.add_option("--tool", args->tool, "Tool profile NAME or PATH (default: the machine profile's)");
   c.add_option("--spacing", args->spacing_mm, "Parallel: drive plane spacing in mm (default: Eq. 3)");
@@ -241,7 +243,8 @@ void add_plan_options(CLI::App& c, PlanJobArgs& a, bool plan_command) {
   c.add_option("--resume-every", args->resume_interval_s, "Resume marks at least every this many s of cutting");
   c.add_option("--port-profile", args->port, "Port profile NAME or PATH (line-rate warning; streaming)");
   c.add_flag("--arcs", args->arcs, "Fit G2/G3 arcs within the chord tolerance when posting");
-  c.add_flag("--no-coarsen", args->no_coarsen, "Keep dense meshes as they are (no edge collapse or remeshing towards L)");
+  c.add_flag("--no-coarsen", args->no_coarsen,
+             "Keep dense meshes as they are (no edge collapse or remeshing towards L)");
   c.add_flag("--rings", args->rings,
              "Exact mode: rows on rings parallel to the boundary instead of the isotropic remesh (shorter path; "
              "see docs/reference/offset.md for its limits)");
@@ -260,12 +263,10 @@ std::string plan_summary_line(const engine::PlanSummary& s) {
                                 " sampled points of the part left over the allowance (where the ball cannot reach, "
                                 "or no row point lies near: verify the cut)"
                           : std::string())
-      << ", feed " << s.feed_length_mm << " mm, "
-      << s.machining_time_s << " s machining at the programmed feed"
+      << ", feed " << s.feed_length_mm << " mm, " << s.machining_time_s << " s machining at the programmed feed"
       << (s.estimated_time_s > 0 ? " (" + engine::format_decimal(s.estimated_time_s, 1) + " s with the accelerations)"
                                  : std::string())
-      << ", area left out " << s.area_left_out_mm2 << " mm2, " << s.seconds
-      << " s";
+      << ", area left out " << s.area_left_out_mm2 << " mm2, " << s.seconds << " s";
   return out.str();
 }
 

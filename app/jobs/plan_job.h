@@ -18,7 +18,8 @@ struct PlanJobArgs {
   std::string mesh, output, report, profile = "siemens-802d", tool, port = "802d-default";
   std::optional<double> radius_mm, feed_mm_per_min, spindle_rpm, safe_z_mm;
   double scallop_mm = 0;
-  std::string strategy = "spiral", mode = "exact", interval_model = "eq2", curvature = "principal", stop_after, export_offset;
+  std::string strategy = "spiral", mode = "exact", interval_model = "eq2", curvature = "principal", stop_after,
+              export_offset;
   double spacing_mm = 0, sampling_mm = 0, resume_interval_s = 5;
   std::optional<double> overrun_mm;   // parallel: none = the pipeline's default
   std::optional<double> stock_mm;     // stock top above the part's highest point; none = unknown
@@ -30,12 +31,12 @@ struct PlanJobArgs {
 
 struct PlanJobResult {
   engine::PlanSummary summary;
-  engine::LoadedMesh design;          // the mesh as planned (verification compares against it)
+  engine::LoadedMesh design;  // the mesh as planned (verification compares against it)
   common::MachineProfile machine;
   common::ToolProfile tool;
-  common::PortProfile port;           // the port profile, with `baud` applied
+  common::PortProfile port;  // the port profile, with `baud` applied
   double radius_mm = 0;
-  std::string line_rate_warning;      // non-empty: the line (at `port.baud`) cannot keep up with the feed
+  std::string line_rate_warning;  // non-empty: the line (at `port.baud`) cannot keep up with the feed
 };
 
 /// Declares the planning options on `command`. With `plan_command` also the MESH positional, -o, --report,

@@ -47,7 +47,8 @@ MachineStarvation machine_time_starvation(const std::vector<TimedBlock>& blocks,
   constexpr double kWaitS = 1e-9;  // rounding, not a wait
   MachineStarvation out;
   std::vector<double> cumulative(blocks.size() + 1, 0), start(blocks.size(), 0);
-  for (std::size_t i = 0; i < blocks.size(); ++i) cumulative[i + 1] = cumulative[i] + static_cast<double>(blocks[i].bytes);
+  for (std::size_t i = 0; i < blocks.size(); ++i)
+    cumulative[i + 1] = cumulative[i] + static_cast<double>(blocks[i].bytes);
   const double capacity = static_cast<double>(capacity_bytes);
   double arrived = 0, ended = 0;
   bool moving = false;

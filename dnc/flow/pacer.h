@@ -18,9 +18,9 @@
 namespace dnc {
 
 struct PacerSettings {
-  double line_bytes_per_s = 1920;   // baud / bits per char
-  std::size_t max_in_flight = 24;   // bytes written but not yet on the wire, at most
-  std::size_t chunk_bytes = 8;      // largest single write
+  double line_bytes_per_s = 1920;  // baud / bits per char
+  std::size_t max_in_flight = 24;  // bytes written but not yet on the wire, at most
+  std::size_t chunk_bytes = 8;     // largest single write
 };
 
 /// Settings for a line rate that keep bytes-after-XOFF within `after_xoff_budget` (32): the controller sees

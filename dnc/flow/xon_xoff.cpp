@@ -3,8 +3,7 @@
 namespace dnc {
 
 XonXoff::XonXoff(unsigned char xon, unsigned char xoff, bool start_with_xon, Clock::time_point now)
-    : xon_(xon), xoff_(xoff), state_(start_with_xon ? FlowState::WaitingForXon : FlowState::Released),
-      since_(now) {}
+    : xon_(xon), xoff_(xoff), state_(start_with_xon ? FlowState::WaitingForXon : FlowState::Released), since_(now) {}
 
 void XonXoff::on_received(std::string_view bytes, Clock::time_point now) {
   for (char c : bytes) {
@@ -31,9 +30,12 @@ void XonXoff::enter(FlowState next, Clock::time_point now) {
 
 const char* to_string(FlowState state) {
   switch (state) {
-    case FlowState::WaitingForXon: return "waiting for XON";
-    case FlowState::Released: return "sending";
-    case FlowState::Held: return "held by XOFF";
+    case FlowState::WaitingForXon:
+      return "waiting for XON";
+    case FlowState::Released:
+      return "sending";
+    case FlowState::Held:
+      return "held by XOFF";
   }
   return "?";
 }

@@ -133,8 +133,10 @@ void require_free_for_new_job(const std::filesystem::path& path) {
   if (!std::filesystem::exists(path, ec)) return;
   const JournalState state = read_journal(path);
   if (!state.completed()) {
-    throw common::InputError(path.string() + ": journal of an unfinished job; resume it with 'spiraldnc resume "
-                             "--journal " + path.string() + "' or remove the file");
+    throw common::InputError(path.string() +
+                             ": journal of an unfinished job; resume it with 'spiraldnc resume "
+                             "--journal " +
+                             path.string() + "' or remove the file");
   }
 }
 

@@ -14,12 +14,12 @@ namespace dnc {
 
 struct JournalState {
   JobRecord job;
-  SegmentRecord segment;                  // the last segment (the first stream, or the latest resume)
-  std::optional<ProgressRecord> progress; // its last progress record
-  std::optional<EndRecord> end;           // its end record, when it got one
+  SegmentRecord segment;                   // the last segment (the first stream, or the latest resume)
+  std::optional<ProgressRecord> progress;  // its last progress record
+  std::optional<EndRecord> end;            // its end record, when it got one
   int segments = 0;
   std::size_t records = 0;
-  std::size_t torn_tail_bytes = 0;        // ignored bytes of a torn last record
+  std::size_t torn_tail_bytes = 0;  // ignored bytes of a torn last record
   bool completed() const { return end && end->completed; }
 };
 

@@ -34,8 +34,8 @@ class Line {
   virtual std::size_t filter_input(char* /*data*/, std::size_t n) { return n; }
 };
 
-/// Opens `port` with `profile`'s line settings: a tcp:// or rfc2217:// address or a tty path. Throws InputError for a bad
-/// address or setting, RuntimeError when the line cannot be opened (busy, refused, unreachable).
+/// Opens `port` with `profile`'s line settings: a tcp:// or rfc2217:// address or a tty path. Throws InputError for a
+/// bad address or setting, RuntimeError when the line cannot be opened (busy, refused, unreachable).
 std::unique_ptr<Line> open_line(const std::string& port, const common::PortProfile& profile);
 
 /// True when `port` names a network line (tcp://, rfc2217://), not a local tty.

@@ -53,8 +53,8 @@ std::string Rfc2217Codec::line_settings(const common::PortProfile& p) {
                          static_cast<char>(b)};
   return sub(kSetBaud, baud) + sub(kSetDataSize, byte(*s.data_bits)) + sub(kSetParity, byte(*s.parity)) +
          sub(kSetStopSize, byte(*s.stop_bits)) + sub(kSetControl, byte(*s.control)) +
-         sub(kLineStateMask, byte(0x1E)) +   // overrun, parity, framing errors, break
-         sub(kModemStateMask, byte(0xF0));   // CD, RI, DSR, CTS
+         sub(kLineStateMask, byte(0x1E)) +  // overrun, parity, framing errors, break
+         sub(kModemStateMask, byte(0xF0));  // CD, RI, DSR, CTS
 }
 
 void Rfc2217Codec::decode(const char* in, std::size_t n, std::string& data, std::string& replies) {
@@ -62,8 +62,10 @@ void Rfc2217Codec::decode(const char* in, std::size_t n, std::string& data, std:
     const auto c = static_cast<unsigned char>(in[i]);
     switch (mode_) {
       case Mode::Data:
-        if (c == kIac) mode_ = Mode::Iac;
-        else data.push_back(static_cast<char>(c));
+        if (c == kIac)
+          mode_ = Mode::Iac;
+        else
+          data.push_back(static_cast<char>(c));
         break;
       case Mode::Iac:
         if (c == kIac) {
@@ -84,8 +86,10 @@ void Rfc2217Codec::decode(const char* in, std::size_t n, std::string& data, std:
         mode_ = Mode::Data;
         break;
       case Mode::Sub:
-        if (c == kIac) mode_ = Mode::SubIac;
-        else sub_.push_back(static_cast<char>(c));
+        if (c == kIac)
+          mode_ = Mode::SubIac;
+        else
+          sub_.push_back(static_cast<char>(c));
         break;
       case Mode::SubIac:
         if (c == kIac) {
@@ -104,13 +108,17 @@ void Rfc2217Codec::decode(const char* in, std::size_t n, std::string& data, std:
 void Rfc2217Codec::option(unsigned char verb, unsigned char opt, std::string& replies) {
   if (verb == kWill || verb == kWont) {
     const bool on = verb == kWill && accepted(opt);
-    if (verb == kWill && !accepted(opt)) replies += command(kDont, opt);
-    else if (they_[opt] != on) replies += command(on ? kDo : kDont, opt);
+    if (verb == kWill && !accepted(opt))
+      replies += command(kDont, opt);
+    else if (they_[opt] != on)
+      replies += command(on ? kDo : kDont, opt);
     they_[opt] = on;
   } else {
     const bool on = verb == kDo && accepted(opt);
-    if (verb == kDo && !accepted(opt)) replies += command(kWont, opt);
-    else if (we_[opt] != on) replies += command(on ? kWill : kWont, opt);
+    if (verb == kDo && !accepted(opt))
+      replies += command(kWont, opt);
+    else if (we_[opt] != on)
+      replies += command(on ? kWill : kWont, opt);
     we_[opt] = on;
   }
 }
@@ -123,13 +131,26 @@ void Rfc2217Codec::subnegotiation() {
     case kServer + kSetBaud:
       if (sub_.size() >= 6) confirmed_.baud = (std::uint32_t{v(0)} << 24) | (v(1) << 16) | (v(2) << 8) | v(3);
       break;
-    case kServer + kSetDataSize: confirmed_.data_bits = v(0); break;
-    case kServer + kSetParity: confirmed_.parity = v(0); break;
-    case kServer + kSetStopSize: confirmed_.stop_bits = v(0); break;
-    case kServer + kSetControl: confirmed_.control = v(0); break;
-    case kServer + kNotifyLineState: line_state_ = v(0); break;
-    case kServer + kNotifyModemState: modem_state_ = v(0); break;
-    default: break;
+    case kServer + kSetDataSize:
+      confirmed_.data_bits = v(0);
+      break;
+    case kServer + kSetParity:
+      confirmed_.parity = v(0);
+      break;
+    case kServer + kSetStopSize:
+      confirmed_.stop_bits = v(0);
+      break;
+    case kServer + kSetControl:
+      confirmed_.control = v(0);
+      break;
+    case kServer + kNotifyLineState:
+      line_state_ = v(0);
+      break;
+    case kServer + kNotifyModemState:
+      modem_state_ = v(0);
+      break;
+    default:
+      break;
   }
 }
 

@@ -24,7 +24,8 @@ std::string as_tcp(const std::string& address) {
 std::string differences(const Rfc2217Settings& got, const Rfc2217Settings& want) {
   std::string out;
   const auto add = [&](const char* name, auto a, auto b) {
-    if (a != b) out += (out.empty() ? "" : ", ") + std::string(name) + " " + std::to_string(a) + ", not " + std::to_string(b);
+    if (a != b)
+      out += (out.empty() ? "" : ", ") + std::string(name) + " " + std::to_string(a) + ", not " + std::to_string(b);
   };
   add("baud", *got.baud, *want.baud);
   add("data bits", +*got.data_bits, +*want.data_bits);

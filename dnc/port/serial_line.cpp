@@ -22,25 +22,39 @@ namespace {
 LibSerial::BaudRate baud_rate(int baud, const std::string& device) {
   using LibSerial::BaudRate;
   switch (baud) {
-    case 300: return BaudRate::BAUD_300;
-    case 600: return BaudRate::BAUD_600;
-    case 1200: return BaudRate::BAUD_1200;
-    case 2400: return BaudRate::BAUD_2400;
-    case 4800: return BaudRate::BAUD_4800;
-    case 9600: return BaudRate::BAUD_9600;
-    case 19200: return BaudRate::BAUD_19200;
-    case 38400: return BaudRate::BAUD_38400;
-    case 57600: return BaudRate::BAUD_57600;
-    case 115200: return BaudRate::BAUD_115200;
-    default: throw common::InputError(device + ": baud " + std::to_string(baud) + " is not one of 300..115200");
+    case 300:
+      return BaudRate::BAUD_300;
+    case 600:
+      return BaudRate::BAUD_600;
+    case 1200:
+      return BaudRate::BAUD_1200;
+    case 2400:
+      return BaudRate::BAUD_2400;
+    case 4800:
+      return BaudRate::BAUD_4800;
+    case 9600:
+      return BaudRate::BAUD_9600;
+    case 19200:
+      return BaudRate::BAUD_19200;
+    case 38400:
+      return BaudRate::BAUD_38400;
+    case 57600:
+      return BaudRate::BAUD_57600;
+    case 115200:
+      return BaudRate::BAUD_115200;
+    default:
+      throw common::InputError(device + ": baud " + std::to_string(baud) + " is not one of 300..115200");
   }
 }
 
 LibSerial::Parity parity(common::Parity p) {
   switch (p) {
-    case common::Parity::Even: return LibSerial::Parity::PARITY_EVEN;
-    case common::Parity::Odd: return LibSerial::Parity::PARITY_ODD;
-    case common::Parity::None: break;
+    case common::Parity::Even:
+      return LibSerial::Parity::PARITY_EVEN;
+    case common::Parity::Odd:
+      return LibSerial::Parity::PARITY_ODD;
+    case common::Parity::None:
+      break;
   }
   return LibSerial::Parity::PARITY_NONE;
 }
@@ -111,9 +125,8 @@ void SerialLine::apply_settings(const common::PortProfile& profile) {
                                                    : LibSerial::CharacterSize::CHAR_SIZE_8);
     port_->SetParity(parity(profile.parity));
     port_->SetStopBits(profile.stop_bits == 2 ? LibSerial::StopBits::STOP_BITS_2 : LibSerial::StopBits::STOP_BITS_1);
-    port_->SetFlowControl(profile.handshake == common::Handshake::RtsCts
-                              ? LibSerial::FlowControl::FLOW_CONTROL_HARDWARE
-                              : LibSerial::FlowControl::FLOW_CONTROL_NONE);
+    port_->SetFlowControl(profile.handshake == common::Handshake::RtsCts ? LibSerial::FlowControl::FLOW_CONTROL_HARDWARE
+                                                                         : LibSerial::FlowControl::FLOW_CONTROL_NONE);
   } catch (const common::InputError&) {
     throw;
   } catch (const std::exception& e) {

@@ -55,7 +55,8 @@ TcpAddress parse_tcp_address(const std::string& address) {
   const std::size_t colon = rest.rfind(':');
   if (colon == std::string::npos || colon == 0) throw bad("no host or no port");
   TcpAddress out{rest.substr(0, colon), rest.substr(colon + 1)};
-  if (out.host.size() > 2 && out.host.front() == '[' && out.host.back() == ']') out.host = out.host.substr(1, out.host.size() - 2);
+  if (out.host.size() > 2 && out.host.front() == '[' && out.host.back() == ']')
+    out.host = out.host.substr(1, out.host.size() - 2);
   if (out.port.empty() || out.port.size() > 5 || out.port.find_first_not_of("0123456789") != std::string::npos ||
       std::stoi(out.port) < 1 || std::stoi(out.port) > 65535) {
     throw bad("port '" + out.port + "' is not 1..65535");

@@ -88,7 +88,8 @@ void take_transfer(const ReceiveRequest& r, Line& line, PunchFramer& framer, Rec
                                " bytes but no program header ('%' at the start of a line)");
   out.ended_by_eot = framer.ended();
   out.seconds = std::chrono::duration<double>(last - first).count();
-  if (out.seconds > 0) out.line_fraction = static_cast<double>(out.wire_bytes) / (r.port.line_bytes_per_s() * out.seconds);
+  if (out.seconds > 0)
+    out.line_fraction = static_cast<double>(out.wire_bytes) / (r.port.line_bytes_per_s() * out.seconds);
 }
 
 // Phase 2: the transfer through the program reader, as `post --check` reads it: its programs one after

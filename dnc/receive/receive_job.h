@@ -22,20 +22,20 @@ struct ReceiveRequest {
   std::string device;
   common::PortProfile port;
   std::filesystem::path output;
-  engine::DialectLimits limits;      // the control's: block length, name length
-  double idle_timeout_s = 5;         // once the program has begun, this long without a byte ends it
-  double wait_s = 0;                 // before the first byte: give up after this long (0: wait until stopped)
+  engine::DialectLimits limits;  // the control's: block length, name length
+  double idle_timeout_s = 5;     // once the program has begun, this long without a byte ends it
+  double wait_s = 0;             // before the first byte: give up after this long (0: wait until stopped)
 };
 
 struct ReceiveResult {
-  std::size_t wire_bytes = 0;        // every byte taken off the line
-  std::size_t program_bytes = 0;     // the stored text
+  std::size_t wire_bytes = 0;     // every byte taken off the line
+  std::size_t program_bytes = 0;  // the stored text
   std::size_t lines = 0;
-  std::string program_name;          // from the first header
-  std::size_t programs = 0;          // programs in the transfer (one per '%' header)
-  double seconds = 0;                // first byte to last byte
-  double line_fraction = 0;          // wire bytes / (line rate x seconds)
-  bool ended_by_eot = false;         // else by the idle timeout
+  std::string program_name;   // from the first header
+  std::size_t programs = 0;   // programs in the transfer (one per '%' header)
+  double seconds = 0;         // first byte to last byte
+  double line_fraction = 0;   // wire bytes / (line rate x seconds)
+  bool ended_by_eot = false;  // else by the idle timeout
   std::size_t xoff_sent = 0;
   std::vector<engine::GcodeError> errors;  // what the reader refused, in line order
 };

@@ -29,8 +29,9 @@ std::vector<std::string> reentry_preamble(const ReentryInput& input, const commo
   const engine::ModalState& s = input.state_before;
   const bool arc = s.motion == engine::MotionMode::ArcCw || s.motion == engine::MotionMode::ArcCcw;
   if (arc && !input.restart_has_motion_word) {
-    throw common::InputError("the restart line continues a modal G2/G3 arc without its own G word: "
-                             "choose another line with --from-block");
+    throw common::InputError(
+        "the restart line continues a modal G2/G3 arc without its own G word: "
+        "choose another line with --from-block");
   }
   const int d = machine.decimals;
   const auto& p = s.position_tip_mm;

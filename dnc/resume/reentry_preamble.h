@@ -22,10 +22,10 @@
 namespace dnc {
 
 struct ReentryInput {
-  std::vector<std::string> header_lines;   // from the program (may be empty)
-  engine::ModalState state_before;         // in force before the restart line; position = re-entry point
-  bool restart_has_motion_word = false;    // the restart line programs G0/G1/G2/G3 itself
-  bool position_known = true;              // false (no Z programmed yet): retract only, no XY and plunge
+  std::vector<std::string> header_lines;  // from the program (may be empty)
+  engine::ModalState state_before;        // in force before the restart line; position = re-entry point
+  bool restart_has_motion_word = false;   // the restart line programs G0/G1/G2/G3 itself
+  bool position_known = true;             // false (no Z programmed yet): retract only, no XY and plunge
 };
 
 /// The preamble lines (no line ends). Throws InputError when re-entry at this line is not possible.

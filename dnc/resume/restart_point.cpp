@@ -100,8 +100,7 @@ std::size_t first_unsure_line(const JournalState& journal, const std::filesystem
 }
 
 RestartChoice choose_restart(const JournalState& journal, const std::filesystem::path& program,
-                             const common::MachineProfile& machine, OperatorTarget target,
-                             std::size_t margin_bytes) {
+                             const common::MachineProfile& machine, OperatorTarget target, std::size_t margin_bytes) {
   engine::ScanOptions options;
   options.limits = engine::dialect_limits_for(machine);
   options.safe_z_mm = machine.safe_z_mm;
@@ -110,7 +109,8 @@ RestartChoice choose_restart(const JournalState& journal, const std::filesystem:
     const auto block = target.by == OperatorTarget::By::Line ? engine::BlockTarget::line(target.value)
                                                              : engine::BlockTarget::block_number(target.value);
     const engine::ScanResult scan = engine::scan_file_to_block(program, block, options);
-    const std::string name = (target.by == OperatorTarget::By::Line ? "line " : "block N") + std::to_string(target.value);
+    const std::string name =
+        (target.by == OperatorTarget::By::Line ? "line " : "block N") + std::to_string(target.value);
     if (!scan.found) throw common::InputError(program.string() + ": no " + name + " in the program");
     choice.restart_line = choice.first_unsure_line = scan.line;
     choice.restart_offset = scan.byte_offset;
@@ -136,8 +136,8 @@ RestartChoice choose_restart(const JournalState& journal, const std::filesystem:
         choice.from_start = false;
         choice.why = "resume point found by scanning at line " + std::to_string(choice.restart_line);
       } else {
-        choice.why = "no resume point before line " + std::to_string(choice.first_unsure_line) +
-                     ": the whole program again";
+        choice.why =
+            "no resume point before line " + std::to_string(choice.first_unsure_line) + ": the whole program again";
       }
     }
   }

@@ -23,14 +23,14 @@
 namespace dnc {
 
 struct RestartChoice {
-  std::size_t first_unsure_line = 1;   // first line that may not have executed
-  std::size_t restart_line = 1;        // where the program is resent from
-  std::uintmax_t restart_offset = 0;   // byte offset of that line
-  engine::ModalState state_before;     // state in force there (position = re-entry point)
-  bool from_start = true;              // the whole program again from its first line with words
+  std::size_t first_unsure_line = 1;  // first line that may not have executed
+  std::size_t restart_line = 1;       // where the program is resent from
+  std::uintmax_t restart_offset = 0;  // byte offset of that line
+  engine::ModalState state_before;    // state in force there (position = re-entry point)
+  bool from_start = true;             // the whole program again from its first line with words
   bool restart_has_motion_word = false;
-  bool position_known = false;         // a Z was programmed before the restart line (else no XY/plunge)
-  std::string why;                     // one line for the log ("resume point ;RESUME 12 at line 340")
+  bool position_known = false;  // a Z was programmed before the restart line (else no XY/plunge)
+  std::string why;              // one line for the log ("resume point ;RESUME 12 at line 340")
 };
 
 /// How the operator named the restart block, if they did.

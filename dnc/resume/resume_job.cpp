@@ -51,7 +51,8 @@ std::vector<std::string> transfer_prologue(const std::filesystem::path& program,
 }
 
 // The subprograms the prologue stores, for the checker of the lines after the restart.
-engine::SubprogramLibrary subprograms_of(const std::vector<std::string>& prologue, const engine::DialectLimits& limits) {
+engine::SubprogramLibrary subprograms_of(const std::vector<std::string>& prologue,
+                                         const engine::DialectLimits& limits) {
   engine::ProgramFlow flow;
   engine::ModalState state;
   for (std::size_t i = 0; i < prologue.size(); ++i) {

@@ -20,9 +20,9 @@ namespace dnc {
 
 struct ResumeRequest {
   std::filesystem::path journal;
-  std::optional<std::string> device;     // default: the journal's device
-  OperatorTarget target;                 // --from-block / --from-line
-  common::PortProfile port;              // framing and timeouts; the line settings come from the journal
+  std::optional<std::string> device;  // default: the journal's device
+  OperatorTarget target;              // --from-block / --from-line
+  common::PortProfile port;           // framing and timeouts; the line settings come from the journal
   common::MachineProfile machine;
   CheckMode check = CheckMode::Strict;
   ProgressStyle progress = ProgressStyle::Auto;
@@ -32,7 +32,7 @@ struct ResumeRequest {
 struct ResumePlan {
   JournalState journal;
   RestartChoice restart;
-  StreamRequest stream;                  // ready for run_stream (make_checker seeded at the restart line)
+  StreamRequest stream;  // ready for run_stream (make_checker seeded at the restart line)
 };
 
 /// Steps 1-3; throws InputError (missing/corrupt journal, completed job, changed program, bad target).

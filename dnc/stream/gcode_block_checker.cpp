@@ -11,7 +11,9 @@ std::string located(const engine::GcodeError& error) { return error.message(); }
 }  // namespace
 
 GcodeBlockChecker::GcodeBlockChecker(const common::MachineProfile& machine, engine::ModalState state, bool z_known)
-    : limits_(engine::dialect_limits_for(machine)), safe_z_mm_(machine.safe_z_mm), state_(std::move(state)),
+    : limits_(engine::dialect_limits_for(machine)),
+      safe_z_mm_(machine.safe_z_mm),
+      state_(std::move(state)),
       z_known_(z_known) {}
 
 BlockVerdict GcodeBlockChecker::check(std::string_view line, std::size_t line_number) {
@@ -38,8 +40,8 @@ BlockVerdict GcodeBlockChecker::check(std::string_view line, std::size_t line_nu
     }
     return verdict;
   }
-  const bool starts_at_safe_z = z_known_ && state_.distance == engine::DistanceMode::Absolute &&
-                                state_.position_tip_mm.z >= safe_z_mm_ - 1e-9;
+  const bool starts_at_safe_z =
+      z_known_ && state_.distance == engine::DistanceMode::Absolute && state_.position_tip_mm.z >= safe_z_mm_ - 1e-9;
   // The line and, for a call, every block it runs, each validated against the state the one before left.
   const std::optional<engine::GcodeError> error = flow_.run_all([&](const engine::FlowStep& step) {
     const engine::ModalState::Effect effect = state_.apply(*step.block, limits_);

@@ -10,10 +10,10 @@ namespace dnc {
 class HoldWatch {
  public:
   enum class Verdict {
-    Sending,    // nothing to say
-    Warn,       // held past xoff_warn_s: say so once per hold
-    Abort,      // held past xoff_abort_s (or the warning time) with action "abort"
-    NoStart,    // no first XON within start_timeout_s
+    Sending,  // nothing to say
+    Warn,     // held past xoff_warn_s: say so once per hold
+    Abort,    // held past xoff_abort_s (or the warning time) with action "abort"
+    NoStart,  // no first XON within start_timeout_s
   };
 
   /// `port` is kept by reference.

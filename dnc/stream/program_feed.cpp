@@ -21,14 +21,18 @@ std::string line_end_bytes(const common::PortProfile& port) {
   return port.line_ending == common::LineEnding::CrLf ? "\r\n" : "\n";
 }
 
-ProgramFeed::ProgramFeed(FeedSettings settings, const common::PortProfile& port, BlockChecker* checker,
-                         CheckMode mode)
-    : settings_(std::move(settings)), port_(port), checker_(checker), mode_(mode),
-      in_(settings_.program, std::ios::binary), line_end_(line_end_bytes(port)) {
+ProgramFeed::ProgramFeed(FeedSettings settings, const common::PortProfile& port, BlockChecker* checker, CheckMode mode)
+    : settings_(std::move(settings)),
+      port_(port),
+      checker_(checker),
+      mode_(mode),
+      in_(settings_.program, std::ios::binary),
+      line_end_(line_end_bytes(port)) {
   if (!in_) throw common::InputError(settings_.program.string() + ": cannot read (" + std::strerror(errno) + ")");
   in_.seekg(static_cast<std::streamoff>(settings_.start_offset));
-  if (!in_) throw common::InputError(settings_.program.string() + ": cannot seek to byte " +
-                                     std::to_string(settings_.start_offset));
+  if (!in_)
+    throw common::InputError(settings_.program.string() + ": cannot seek to byte " +
+                             std::to_string(settings_.start_offset));
   offset_ = settings_.start_offset;
   line_ = settings_.start_line - 1;
 }
@@ -39,7 +43,8 @@ std::optional<WirePiece> ProgramFeed::next() {
       case Phase::Leader:
         phase_ = Phase::Preamble;
         if (port_.leader_bytes > 0) {
-          return framing(WirePiece::Kind::Leader, std::string(port_.leader_bytes, static_cast<char>(port_.leader_char)));
+          return framing(WirePiece::Kind::Leader,
+                         std::string(port_.leader_bytes, static_cast<char>(port_.leader_char)));
         }
         break;
       case Phase::Preamble:
@@ -55,7 +60,8 @@ std::optional<WirePiece> ProgramFeed::next() {
       case Phase::Trailer:
         phase_ = Phase::EndOfTransmission;
         if (port_.trailer_bytes > 0) {
-          return framing(WirePiece::Kind::Trailer, std::string(port_.trailer_bytes, static_cast<char>(port_.leader_char)));
+          return framing(WirePiece::Kind::Trailer,
+                         std::string(port_.trailer_bytes, static_cast<char>(port_.leader_char)));
         }
         break;
       case Phase::EndOfTransmission:
@@ -81,8 +87,8 @@ std::optional<WirePiece> ProgramFeed::next_program_line() {
     ++consumed;
     if (c == '\n') break;
     if (text_.size() >= settings_.max_line_bytes) {
-      throw common::InputError(settings_.program.string() + ":" + std::to_string(line_ + 1) +
-                               ": line longer than " + std::to_string(settings_.max_line_bytes) + " bytes");
+      throw common::InputError(settings_.program.string() + ":" + std::to_string(line_ + 1) + ": line longer than " +
+                               std::to_string(settings_.max_line_bytes) + " bytes");
     }
     text_.push_back(static_cast<char>(c));
   }

@@ -19,8 +19,8 @@ namespace dnc {
 
 struct WirePiece {
   enum class Kind { Leader, Preamble, Program, Trailer, EndOfTransmission } kind = Kind::Program;
-  std::string bytes;             // exactly what goes on the wire
-  std::size_t line = 0;          // program line (1-based) for Kind::Program, else 0
+  std::string bytes;               // exactly what goes on the wire
+  std::size_t line = 0;            // program line (1-based) for Kind::Program, else 0
   std::uintmax_t file_offset = 0;  // offset of the line in the program file
   bool resume_point = false;
   std::optional<std::string> check_error;  // set when the checker rejected this line
@@ -28,9 +28,9 @@ struct WirePiece {
 
 struct FeedSettings {
   std::filesystem::path program;
-  std::uintmax_t start_offset = 0;   // byte offset of the first program line to send
-  std::size_t start_line = 1;        // its line number
-  std::vector<std::string> preamble; // lines sent before the program (without line ends)
+  std::uintmax_t start_offset = 0;         // byte offset of the first program line to send
+  std::size_t start_line = 1;              // its line number
+  std::vector<std::string> preamble;       // lines sent before the program (without line ends)
   std::size_t max_line_bytes = 64 * 1024;  // longer lines are refused (constant memory)
 };
 

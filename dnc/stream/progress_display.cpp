@@ -22,10 +22,11 @@ std::string clock_text(double seconds) {
 void ProgressDisplay::update(const ProgressSnapshot& s, std::chrono::steady_clock::time_point now) {
   if (style_ == Style::None) return;
   const double fraction = s.total_bytes ? std::min(1.0, double(s.sent_bytes) / double(s.total_bytes)) : 0.0;
-  const double eta = s.bytes_per_s > 0 ? double(s.total_bytes - std::min(s.total_bytes, s.sent_bytes)) / s.bytes_per_s : -1;
+  const double eta =
+      s.bytes_per_s > 0 ? double(s.total_bytes - std::min(s.total_bytes, s.sent_bytes)) / s.bytes_per_s : -1;
   char head[160];
-  std::snprintf(head, sizeof head, "%5.1f%%  block %zu  %.0f B/s  ETA %s  ", 100.0 * fraction, s.line,
-                s.bytes_per_s, clock_text(eta).c_str());
+  std::snprintf(head, sizeof head, "%5.1f%%  block %zu  %.0f B/s  ETA %s  ", 100.0 * fraction, s.line, s.bytes_per_s,
+                clock_text(eta).c_str());
   const std::string status = state_text(s.state, s.state_s);
   if (style_ == Style::Bar) {
     constexpr std::size_t kWidth = 24;

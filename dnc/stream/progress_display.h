@@ -16,12 +16,12 @@
 namespace dnc {
 
 struct ProgressSnapshot {
-  std::uintmax_t sent_bytes = 0;     // wire bytes written so far
-  std::uintmax_t total_bytes = 0;    // wire bytes of the whole send (estimate from the file size)
-  std::size_t line = 0;              // last program line written
-  double bytes_per_s = 0;            // recent rate
+  std::uintmax_t sent_bytes = 0;   // wire bytes written so far
+  std::uintmax_t total_bytes = 0;  // wire bytes of the whole send (estimate from the file size)
+  std::size_t line = 0;            // last program line written
+  double bytes_per_s = 0;          // recent rate
   FlowState state = FlowState::Released;
-  double state_s = 0;                // seconds in that state
+  double state_s = 0;  // seconds in that state
 };
 
 class ProgressDisplay {

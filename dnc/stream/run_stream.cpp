@@ -63,10 +63,14 @@ JobRecord job_record(const StreamRequest& request, const FileDigest& digest) {
 
 ProgressDisplay::Style display_style(const StreamRequest& request, std::ostream& out) {
   switch (request.progress) {
-    case ProgressStyle::Bar: return ProgressDisplay::Style::Bar;
-    case ProgressStyle::Lines: return ProgressDisplay::Style::Lines;
-    case ProgressStyle::None: return ProgressDisplay::Style::None;
-    case ProgressStyle::Auto: break;
+    case ProgressStyle::Bar:
+      return ProgressDisplay::Style::Bar;
+    case ProgressStyle::Lines:
+      return ProgressDisplay::Style::Lines;
+    case ProgressStyle::None:
+      return ProgressDisplay::Style::None;
+    case ProgressStyle::Auto:
+      break;
   }
   return (&out == &std::cerr && ::isatty(STDERR_FILENO)) ? ProgressDisplay::Style::Bar : ProgressDisplay::Style::Lines;
 }
@@ -94,13 +98,20 @@ int StreamOutcome::exit_code() const {
 
 const char* to_string(StreamStatus status) {
   switch (status) {
-    case StreamStatus::Completed: return "completed";
-    case StreamStatus::Rejected: return "rejected";
-    case StreamStatus::LineLost: return "line lost";
-    case StreamStatus::XoffTimeout: return "XOFF timeout";
-    case StreamStatus::StartTimeout: return "no start XON";
-    case StreamStatus::Interrupted: return "interrupted";
-    case StreamStatus::WriteError: return "write error";
+    case StreamStatus::Completed:
+      return "completed";
+    case StreamStatus::Rejected:
+      return "rejected";
+    case StreamStatus::LineLost:
+      return "line lost";
+    case StreamStatus::XoffTimeout:
+      return "XOFF timeout";
+    case StreamStatus::StartTimeout:
+      return "no start XON";
+    case StreamStatus::Interrupted:
+      return "interrupted";
+    case StreamStatus::WriteError:
+      return "write error";
   }
   return "?";
 }

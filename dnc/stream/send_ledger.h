@@ -35,7 +35,7 @@ class SendLedger {
   std::size_t last_line_written() const { return last_line_written_; }  // 0: none yet
   std::size_t last_line_drained() const { return last_line_drained_; }  // 0: none yet
   std::size_t blocks_written() const { return blocks_written_; }
-  std::size_t resume_point() const { return resume_point_; }            // last resume mark written, 0: none
+  std::size_t resume_point() const { return resume_point_; }  // last resume mark written, 0: none
   /// The block holding the byte a whole buffer behind the drained one (0 before any block has drained).
   std::size_t executing_line() const;
 

@@ -150,8 +150,7 @@ void StreamJob::do_write() {
   write_.started = now;
   if (ledger_.written_bytes() == 0) write_.first = now;
   boost::asio::async_write(port_, boost::asio::buffer(write_.piece->bytes.data() + write_.piece_pos, n),
-                           [this, self = shared_from_this()](const boost::system::error_code& ec,
-                                                             std::size_t written) {
+                           [this, self = shared_from_this()](const boost::system::error_code& ec, std::size_t written) {
                              write_.in_flight = false;
                              if (finished_) return;
                              if (ec) {
@@ -168,8 +167,9 @@ void StreamJob::do_write() {
 
 bool StreamJob::next_piece() {
   if (!stop_reason_.empty()) {
-    drain_then_finish(StreamStatus::Interrupted, stop_reason_ == "cancelled" ? "cancelled at a block boundary"
-                                                                              : "interrupted by signal at a block boundary");
+    drain_then_finish(StreamStatus::Interrupted, stop_reason_ == "cancelled"
+                                                     ? "cancelled at a block boundary"
+                                                     : "interrupted by signal at a block boundary");
     return false;
   }
   try {
@@ -253,9 +253,9 @@ void StreamJob::on_tick() {
   // At least once a second: a progress record, fsynced (only when something moved since the last one).
   if (journal_.due(ledger_, now)) journal_.record(ledger_, elapsed_s(now), true);
   const double rate = ledger_.smoothed_rate(dt);
-  parts_->display->update({ledger_.written_bytes(), parts_->total_wire_bytes, ledger_.last_line_written(), rate,
-                           flow_.state(), in_state},
-                          now);
+  parts_->display->update(
+      {ledger_.written_bytes(), parts_->total_wire_bytes, ledger_.last_line_written(), rate, flow_.state(), in_state},
+      now);
   if (request().on_progress) {
     request().on_progress({ledger_.blocks_written(), ledger_.written_bytes(), parts_->total_wire_bytes,
                            flow_.xoff_count(), flow_.state() == FlowState::Held, ledger_.executing_line()});

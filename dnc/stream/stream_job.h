@@ -72,7 +72,7 @@ class StreamJob : public std::enable_shared_from_this<StreamJob> {
     bool timer_armed = false;  // waiting for pacer room (or for the last bytes to drain)
     bool all_written = false;
     Clock::time_point started{}, first{};
-    double idle_s = 0;         // modelled wire idle while we had data (late wake-ups), for the log
+    double idle_s = 0;  // modelled wire idle while we had data (late wake-ups), for the log
     std::size_t late = 0;
     bool piece_done() const { return !piece || piece_pos == piece->bytes.size(); }
   };
@@ -82,7 +82,7 @@ class StreamJob : public std::enable_shared_from_this<StreamJob> {
   bool read_waiting();  // false: the line is gone (the job has finished)
   void on_received(std::size_t n);
   void do_write();
-  bool next_piece();    // false: nothing to write now (the end, a stop, or a refused block)
+  bool next_piece();  // false: nothing to write now (the end, a stop, or a refused block)
   void on_written(std::size_t bytes);
   void arm_tick();
   void on_tick();

@@ -4,9 +4,9 @@
 // arrays of hundreds of MB once each; with 4 KiB pages every first touch is a page fault, and on a virtual machine the
 // faults cost more than the work (perf: a third of the load time in exc_page_fault). Where the kernel has no
 // huge page to give, the buffer behaves like any other. Small buffers use the ordinary allocator.
-// Freed large buffers are kept (up to 512 MiB in all, until release_cached_large_buffers) and handed out again for a request of about their size:
-// the stages of a load allocate and free arrays of similar sizes one after another, and a reused buffer needs
-// neither faults nor the kernel's zeroing of fresh pages.
+// Freed large buffers are kept (up to 512 MiB in all, until release_cached_large_buffers) and handed out again for a
+// request of about their size: the stages of a load allocate and free arrays of similar sizes one after another, and a
+// reused buffer needs neither faults nor the kernel's zeroing of fresh pages.
 #include <cstddef>
 #include <new>
 #include <vector>

@@ -29,17 +29,28 @@ bool Block::has_axis_words() const {
 
 Word<double>& Block::real_word(RealAddress address) {
   switch (address) {
-    case RealAddress::X: return x;
-    case RealAddress::Y: return y;
-    case RealAddress::Z: return z;
-    case RealAddress::I: return i;
-    case RealAddress::J: return j;
-    case RealAddress::K: return k;
-    case RealAddress::CR: return cr;
-    case RealAddress::F: return f;
-    case RealAddress::S: return s;
-    case RealAddress::ADIS: return adis;
-    default: return adispos;
+    case RealAddress::X:
+      return x;
+    case RealAddress::Y:
+      return y;
+    case RealAddress::Z:
+      return z;
+    case RealAddress::I:
+      return i;
+    case RealAddress::J:
+      return j;
+    case RealAddress::K:
+      return k;
+    case RealAddress::CR:
+      return cr;
+    case RealAddress::F:
+      return f;
+    case RealAddress::S:
+      return s;
+    case RealAddress::ADIS:
+      return adis;
+    default:
+      return adispos;
   }
 }
 

@@ -12,23 +12,23 @@
 namespace engine {
 
 enum class BlockKind : std::uint8_t {
-  Normal,   // words and/or a comment (may be empty: a blank line)
-  Header,   // "%_N_NAME_MPF" (program_name holds NAME, program_suffix "MPF" or "SPF")
-  Path,     // ";$PATH=/_N_MPF_DIR" (path holds "/_N_MPF_DIR")
+  Normal,  // words and/or a comment (may be empty: a blank line)
+  Header,  // "%_N_NAME_MPF" (program_name holds NAME, program_suffix "MPF" or "SPF")
+  Path,    // ";$PATH=/_N_MPF_DIR" (path holds "/_N_MPF_DIR")
 };
 
 // G word modal groups of the dialect. Non-modal G words (G4, G53, SUPA) live in `non_modal`.
 enum class GGroup : std::uint8_t {
-  Motion,     // G0 G1 G2 G3
-  Plane,      // G17 G18 G19
-  Distance,   // G90 G91
-  Units,      // G70 G71 G700 G710
-  FeedMode,   // G94 G95
-  WorkOffset, // G500 G54 G55 G56 G57
-  PathMode,   // group 10: G60 exact stop, G64 continuous path, G641 with smoothing (ADIS= / ADISPOS=)
-  StopWindow, // group 12: G601 fine, G602 coarse exact-stop window
-  RadiusComp, // group 7: G40 G41 G42 (accepted; the path is not compensated)
-  CornerMode, // group 18: G450 arc, G451 intersection at outer corners under compensation
+  Motion,      // G0 G1 G2 G3
+  Plane,       // G17 G18 G19
+  Distance,    // G90 G91
+  Units,       // G70 G71 G700 G710
+  FeedMode,    // G94 G95
+  WorkOffset,  // G500 G54 G55 G56 G57
+  PathMode,    // group 10: G60 exact stop, G64 continuous path, G641 with smoothing (ADIS= / ADISPOS=)
+  StopWindow,  // group 12: G601 fine, G602 coarse exact-stop window
+  RadiusComp,  // group 7: G40 G41 G42 (accepted; the path is not compensated)
+  CornerMode,  // group 18: G450 arc, G451 intersection at outer corners under compensation
   Count
 };
 inline constexpr std::size_t kGGroupCount = static_cast<std::size_t>(GGroup::Count);
@@ -67,9 +67,9 @@ struct RAssignment {
 // A subprogram call: "L123 P2" calls %_N_L123_SPF twice, "CONTOUR P2" calls %_N_CONTOUR_SPF. It stands alone
 // in its block but for N and P [P&O 2005, subroutines].
 struct SubprogramCall {
-  std::string name;         // upper case as written: "L123" (leading zeros count: L0123 is another program)
+  std::string name;  // upper case as written: "L123" (leading zeros count: L0123 is another program)
   std::size_t column = 0;
-  bool by_name = false;     // "CONTOUR" rather than "L123"
+  bool by_name = false;  // "CONTOUR" rather than "L123"
 };
 
 // The real-valued addresses a block may give by expression.
@@ -77,34 +77,34 @@ enum class RealAddress : std::uint8_t { X, Y, Z, I, J, K, CR, F, S, ADIS, ADISPO
 
 struct Block {
   BlockKind kind = BlockKind::Normal;
-  std::size_t line_number = 0;         // 1-based line in the program
-  std::size_t length_chars = 0;        // characters of the line as parsed (leader bytes and CR removed)
-  Word<long> n;                        // N block number
-  std::array<Word<int>, kGGroupCount> g;  // G code per modal group, e.g. g[Motion] = 1 for G1
-  Word<NonModal> non_modal;            // G4 / G53 / SUPA
-  std::array<Word<int>, kMGroupCount> m;  // M code per group
-  Word<double> x, y, z;                // axis words, in the unit of the units mode
-  Word<double> i, j, k;                // arc centre, incremental from the start point
-  Word<double> cr;                     // CR= arc radius (negative: the arc of more than 180 degrees)
-  Word<double> f;                      // feed (G94 mm/min, G95 mm/rev) or, with G4, dwell in s
-  Word<double> s;                      // spindle speed rpm (with G4: dwell in revolutions, refused)
-  Word<long> t;                        // tool number
-  Word<long> d;                        // tool offset number
-  Word<double> adis, adispos;          // ADIS= / ADISPOS=: G641's smoothing distance for feed / rapid moves
-  Word<Acceleration> acceleration;     // SOFT / BRISK
-  Word<bool> exact_stop_once;          // G9: this block ends at standstill whatever group 10 says
-  std::optional<std::string> message;  // MSG("text") shows text on the control; MSG() (empty) clears it
-  bool skippable = false;              // "/" before the block: left out when the operator's block skip is on
-  bool main_block = false;             // ":" instead of N: a main block number (value in n)
-  std::optional<SubprogramCall> call;  // L123 / NAME: run a stored subprogram (program_flow.h)
-  Word<long> p;                        // P: the call's number of passes (1..9999; 1 when not given)
-  Word<bool> subprogram_return;        // RET: the end of a subprogram, as M17
+  std::size_t line_number = 0;             // 1-based line in the program
+  std::size_t length_chars = 0;            // characters of the line as parsed (leader bytes and CR removed)
+  Word<long> n;                            // N block number
+  std::array<Word<int>, kGGroupCount> g;   // G code per modal group, e.g. g[Motion] = 1 for G1
+  Word<NonModal> non_modal;                // G4 / G53 / SUPA
+  std::array<Word<int>, kMGroupCount> m;   // M code per group
+  Word<double> x, y, z;                    // axis words, in the unit of the units mode
+  Word<double> i, j, k;                    // arc centre, incremental from the start point
+  Word<double> cr;                         // CR= arc radius (negative: the arc of more than 180 degrees)
+  Word<double> f;                          // feed (G94 mm/min, G95 mm/rev) or, with G4, dwell in s
+  Word<double> s;                          // spindle speed rpm (with G4: dwell in revolutions, refused)
+  Word<long> t;                            // tool number
+  Word<long> d;                            // tool offset number
+  Word<double> adis, adispos;              // ADIS= / ADISPOS=: G641's smoothing distance for feed / rapid moves
+  Word<Acceleration> acceleration;         // SOFT / BRISK
+  Word<bool> exact_stop_once;              // G9: this block ends at standstill whatever group 10 says
+  std::optional<std::string> message;      // MSG("text") shows text on the control; MSG() (empty) clears it
+  bool skippable = false;                  // "/" before the block: left out when the operator's block skip is on
+  bool main_block = false;                 // ":" instead of N: a main block number (value in n)
+  std::optional<SubprogramCall> call;      // L123 / NAME: run a stored subprogram (program_flow.h)
+  Word<long> p;                            // P: the call's number of passes (1..9999; 1 when not given)
+  Word<bool> subprogram_return;            // RET: the end of a subprogram, as M17
   std::vector<RAssignment> r_assignments;  // R1=5 R2=R1*2
   std::vector<std::pair<RealAddress, ExpressionWord>> expressions;  // addresses given as X=R1 (no value yet)
-  std::string comment;                 // text after ';' (without it); for a Path line the whole line
-  std::string program_name;            // Header lines: NAME of %_N_NAME_MPF
-  std::string program_suffix;          // Header lines: "MPF" or "SPF"
-  std::string path;                    // Path lines: the value after ";$PATH="
+  std::string comment;         // text after ';' (without it); for a Path line the whole line
+  std::string program_name;    // Header lines: NAME of %_N_NAME_MPF
+  std::string program_suffix;  // Header lines: "MPF" or "SPF"
+  std::string path;            // Path lines: the value after ";$PATH="
 
   /// True when the block has any G/M/axis/technology word (not only a comment, header or nothing).
   bool has_words() const;

@@ -31,7 +31,7 @@ struct GcodeError {
   std::size_t line = 0;    // 1-based line number in the program (0 when not known)
   std::size_t column = 0;  // 1-based column of the offending word's first character (0: whole line)
   GcodeErrorKind kind = GcodeErrorKind::UnknownWord;
-  std::string reason;      // one line, names the word and value, e.g. "value out of range: F200000"
+  std::string reason;  // one line, names the word and value, e.g. "value out of range: F200000"
 
   /// "LINE:COLUMN: reason" (the form `post --check` prints and tests match).
   std::string message() const;

@@ -24,10 +24,14 @@ void require_ascii(const std::string& text, const char* what) {
 
 const char* motion_code(MoveKind kind) {
   switch (kind) {
-    case MoveKind::Rapid: return "G0";
-    case MoveKind::Feed: return "G1";
-    case MoveKind::ArcCw: return "G2";
-    case MoveKind::ArcCcw: return "G3";
+    case MoveKind::Rapid:
+      return "G0";
+    case MoveKind::Feed:
+      return "G1";
+    case MoveKind::ArcCw:
+      return "G2";
+    case MoveKind::ArcCcw:
+      return "G3";
   }
   return "G1";
 }
@@ -53,7 +57,8 @@ PostSettings post_settings_for(const common::MachineProfile& machine, const comm
   std::vector<std::string> mode;
   if (machine.path_mode == "G64" || machine.path_mode == "G60") mode.push_back(machine.path_mode);
   if (machine.path_mode == "G641") {
-    const std::string adis = format_decimal(machine.smoothing_mm > 0 ? machine.smoothing_mm : machine.chord_tolerance_mm, 4);
+    const std::string adis =
+        format_decimal(machine.smoothing_mm > 0 ? machine.smoothing_mm : machine.chord_tolerance_mm, 4);
     mode.push_back("G641 ADIS=" + adis + " ADISPOS=" + adis);
   }
   if (machine.soft_acceleration) mode.push_back("SOFT");
@@ -125,9 +130,9 @@ std::size_t GcodeWriter::write_block(const std::string& words, const char* what)
   // The estimate reads the block as the control will: the same state, the same rounding.
   if (effect.move) {
     motion_serial_ = next_motion_serial_++;
-    timer_.add(block_motion(from, *effect.move, effect.exact_stop, state_, settings_.rapid_mm_per_min,
-                            settings_.dynamics),
-               *motion_serial_);
+    timer_.add(
+        block_motion(from, *effect.move, effect.exact_stop, state_, settings_.rapid_mm_per_min, settings_.dynamics),
+        *motion_serial_);
   }
   if (effect.dwell_s > 0 || effect.stop || effect.program_end) timer_.stop();
   dwell_s_ += effect.dwell_s;
@@ -193,8 +198,11 @@ void GcodeWriter::begin(const Vec3& start_tip_mm) {
   write_block(settings_.safe_start_block, "safe start block");
   if (!settings_.cancel_offsets_block.empty()) write_block(settings_.cancel_offsets_block, "cancel offsets block");
   if (!settings_.path_mode_block.empty()) write_block(settings_.path_mode_block, "path mode block");
-  write_block(join({"T", std::to_string(settings_.tool_number)}) + join({" D", std::to_string(settings_.offset_number)}), "tool call");
-  write_block(join({"S", format_decimal(settings_.spindle_rpm, 0)}) + (settings_.spindle_cw ? " M3" : " M4"), "spindle");
+  write_block(
+      join({"T", std::to_string(settings_.tool_number)}) + join({" D", std::to_string(settings_.offset_number)}),
+      "tool call");
+  write_block(join({"S", format_decimal(settings_.spindle_rpm, 0)}) + (settings_.spindle_cw ? " M3" : " M4"),
+              "spindle");
   account(0, report_.bytes - start_bytes, false);
   // Approach: up to safe Z first (the control's position is unknown), then XY, then down at the plunge feed.
   // A start above the safe height is approached at its own height (never a move down to safe Z and back up).
@@ -211,7 +219,8 @@ void GcodeWriter::begin(const Vec3& start_tip_mm) {
   xyz_known_[0] = xyz_known_[1] = xyz_known_[2] = true;
   if (format_decimal(start_tip_mm.z, dec) != format_decimal(approach_z, dec)) {
     b = write_block(join({"G1 Z", format_decimal(start_tip_mm.z, dec), " F",
-                          format_decimal(settings_.plunge_feed_mm_per_min, dec)}), "approach");
+                          format_decimal(settings_.plunge_feed_mm_per_min, dec)}),
+                    "approach");
     account((approach_z - start_tip_mm.z) / settings_.plunge_feed_mm_per_min * 60, b, true);
     report_.prologue_moves = 3;
   }
@@ -255,7 +264,8 @@ void GcodeWriter::move(const Move& m) {
   if (!began_ || ended_) throw common::RuntimeError("internal: GcodeWriter::move() outside begin()/end()");
   const Vec3& e = m.end_tip_mm;
   if (!std::isfinite(e.x) || !std::isfinite(e.y) || !std::isfinite(e.z)) {
-    throw common::InputError("tool path move " + std::to_string(report_.motion_blocks) + " has a non-finite coordinate");
+    throw common::InputError("tool path move " + std::to_string(report_.motion_blocks) +
+                             " has a non-finite coordinate");
   }
   if (m.kind != MoveKind::Rapid && !(m.feed_mm_per_min > 0)) {
     throw common::InputError("tool path feed move to (" + format_decimal(e.x, 3) + ", " + format_decimal(e.y, 3) +

@@ -35,13 +35,13 @@
 namespace engine {
 
 struct PostSettings {
-  std::string program_name = "SPIRAL";       // checked by program_name_problem()
+  std::string program_name = "SPIRAL";  // checked by program_name_problem()
   std::size_t program_name_max_chars = 16;
   std::size_t block_length_max_chars = 200;
   bool block_numbers = true;
   long block_number_start = 10;
   long block_number_step = 10;
-  int decimals = 3;                          // X Y Z I J K F (0..6, trailing zeros trimmed); S is whole rpm
+  int decimals = 3;  // X Y Z I J K F (0..6, trailing zeros trimmed); S is whole rpm
   std::string safe_start_block = "G90 G17 G71 G94";
   std::string cancel_offsets_block;          // e.g. "G500"; empty: none
   std::string path_mode_block = "G64 SOFT";  // continuous path and jerk-limited acceleration; empty: none
@@ -65,27 +65,27 @@ PostSettings post_settings_for(const common::MachineProfile& machine, const comm
 /// One resume point as written: ";RESUME k" is the line before block `block_number` at `byte_offset`.
 struct WrittenResumePoint {
   long resume_index = 0;
-  long block_number = -1;        // N of the block after the comment (-1 without block numbers)
-  std::size_t line = 0;          // 1-based line of that block
-  std::size_t byte_offset = 0;   // offset of that block's first byte (just after the ";RESUME k" line)
-  ModalState state_before;       // state in force before that block
+  long block_number = -1;       // N of the block after the comment (-1 without block numbers)
+  std::size_t line = 0;         // 1-based line of that block
+  std::size_t byte_offset = 0;  // offset of that block's first byte (just after the ";RESUME k" line)
+  ModalState state_before;      // state in force before that block
 };
 
 struct PostReport {
   std::size_t bytes = 0;
   std::size_t lines = 0;
-  std::size_t blocks = 0;              // lines with words
+  std::size_t blocks = 0;  // lines with words
   std::size_t motion_blocks = 0;
   std::size_t resume_points = 0;
-  double machining_time_s = 0;         // estimate: the axes' accelerations under the program's group 10 (MotionTimer)
-  double programmed_time_s = 0;        // at the programmed feeds, rapids at rapid_mm_per_min, no acceleration
+  double machining_time_s = 0;   // estimate: the axes' accelerations under the program's group 10 (MotionTimer)
+  double programmed_time_s = 0;  // at the programmed feeds, rapids at rapid_mm_per_min, no acceleration
   double feed_time_s = 0;
-  double mean_bytes_per_s = 0;         // bytes of the cutting blocks / their time as the machine runs them
-  double peak_bytes_per_s = 0;         // highest over any rate_window_s of that machining time
+  double mean_bytes_per_s = 0;  // bytes of the cutting blocks / their time as the machine runs them
+  double peak_bytes_per_s = 0;  // highest over any rate_window_s of that machining time
   std::size_t longest_block_chars = 0;
-  std::size_t prologue_moves = 0;      // moves of the approach written by begin() (before the tool path)
-  std::size_t epilogue_moves = 0;      // moves of the retract written by end()
-  std::size_t skipped_moves = 0;       // moves that did not change the position at `decimals` (not written)
+  std::size_t prologue_moves = 0;  // moves of the approach written by begin() (before the tool path)
+  std::size_t epilogue_moves = 0;  // moves of the retract written by end()
+  std::size_t skipped_moves = 0;   // moves that did not change the position at `decimals` (not written)
 };
 
 class GcodeWriter : public MoveSink {
@@ -105,11 +105,11 @@ class GcodeWriter : public MoveSink {
   static std::string format_number(double value, int decimals);
 
  private:
-  void write_line(const std::string& text);          // adds LF, counts bytes and lines
+  void write_line(const std::string& text);  // adds LF, counts bytes and lines
   // Prefixes N when numbering, writes, and applies the block to state_ through the parser and ModalState
   // (so the writer tracks the control exactly as a reader will). Returns the bytes written.
   std::size_t write_block(const std::string& words, const char* what);
-  std::string motion_words(const Move& m) const;     // empty: nothing would change at `decimals`
+  std::string motion_words(const Move& m) const;  // empty: nothing would change at `decimals`
   // The block(s) just written: `programmed_s` at the programmed feed, `bytes`, cutting or not. Their bytes
   // reach the rate window once the look-ahead has timed their move.
   void account(double programmed_s, std::size_t bytes, bool cutting);
@@ -119,29 +119,36 @@ class GcodeWriter : public MoveSink {
   PostSettings settings_;
   std::ostream& out_;
   PostReport report_;
-  ModalState state_;                                 // what the control will have after the last block
+  ModalState state_;  // what the control will have after the last block
   DialectLimits limits_;
-  bool motion_known_ = false;                        // no motion word written yet: first G must be written
-  bool xyz_known_[3] = {false, false, false};        // axis written once: its position is the control's
-  bool resume_pending_ = false;                      // a resume point waits for the next written move
+  bool motion_known_ = false;                  // no motion word written yet: first G must be written
+  bool xyz_known_[3] = {false, false, false};  // axis written once: its position is the control's
+  bool resume_pending_ = false;                // a resume point waits for the next written move
   long next_block_number_ = 0;
   long next_resume_index_ = 0;
   bool began_ = false;
   bool ended_ = false;
   std::vector<WrittenResumePoint> resume_points_;
-  struct WindowEntry { double t_end_s; std::size_t bytes; };
-  std::vector<WindowEntry> window_;                  // blocks inside the current rate window
+  struct WindowEntry {
+    double t_end_s;
+    std::size_t bytes;
+  };
+  std::vector<WindowEntry> window_;  // blocks inside the current rate window
   std::size_t window_head_ = 0;
   std::size_t window_bytes_ = 0;
-  double clock_s_ = 0;                               // machine time of the blocks in the rate window so far
+  double clock_s_ = 0;  // machine time of the blocks in the rate window so far
   double cutting_bytes_ = 0;
-  MotionTimer timer_;                                // the machining-time estimate
+  MotionTimer timer_;  // the machining-time estimate
   double dwell_s_ = 0;
   // Written blocks waiting for their move's time (the look-ahead settles it a few blocks later).
-  struct RatePending { std::size_t bytes; bool cutting; std::optional<std::size_t> motion; };
+  struct RatePending {
+    std::size_t bytes;
+    bool cutting;
+    std::optional<std::size_t> motion;
+  };
   std::deque<RatePending> rate_pending_;
   std::unordered_map<std::size_t, double> move_seconds_;  // timed moves not yet drained, by serial
-  std::optional<std::size_t> motion_serial_;             // the move written since the last account()
+  std::optional<std::size_t> motion_serial_;              // the move written since the last account()
   std::size_t next_motion_serial_ = 0;
 };
 

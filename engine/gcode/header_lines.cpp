@@ -46,7 +46,8 @@ ParseResult parse_header_line(std::string_view text, Block block, const DialectL
   const std::size_t first = long_form ? 4 : 1;
   const std::string name = clean.substr(first, clean.size() - 4 - first);
   // A subprogram may also be named L<number> (L1 .. L9999999), called as "L123" [P&O 2005, subroutines].
-  const bool l_number = suffix == "_SPF" && name.size() >= 2 && name.size() <= 8 && (name[0] == 'L' || name[0] == 'l') &&
+  const bool l_number = suffix == "_SPF" && name.size() >= 2 && name.size() <= 8 &&
+                        (name[0] == 'L' || name[0] == 'l') &&
                         name.find_first_not_of("0123456789", 1) == std::string::npos;
   if (const std::string problem = program_name_problem(name, limits.program_name_max_chars);
       !problem.empty() && !l_number) {

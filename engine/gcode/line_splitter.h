@@ -19,10 +19,10 @@ class LineSplitter {
   /// At end of input: true when an unterminated last line remains (it becomes the current line).
   bool finish();
 
-  const std::string& line() const { return line_; }        // kept characters (no LF, no control bytes)
-  std::size_t line_length() const { return line_length_; } // true characters of the line (may be > kept)
-  std::size_t line_number() const { return line_number_; } // 1-based
-  std::size_t line_offset() const { return line_offset_; } // byte offset of the line's first byte
+  const std::string& line() const { return line_; }         // kept characters (no LF, no control bytes)
+  std::size_t line_length() const { return line_length_; }  // true characters of the line (may be > kept)
+  std::size_t line_number() const { return line_number_; }  // 1-based
+  std::size_t line_offset() const { return line_offset_; }  // byte offset of the line's first byte
   std::size_t bytes_seen() const { return bytes_seen_; }
 
  private:

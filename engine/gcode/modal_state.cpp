@@ -21,11 +21,16 @@ Effect fail(std::size_t line, std::size_t column, GcodeErrorKind kind, std::stri
 void import_g_words(const Block& b, ModalState& s) {
   if (const auto& w = b.g_word(GGroup::Motion)) s.motion = static_cast<MotionMode>(*w);
   if (const auto& w = b.g_word(GGroup::Plane)) s.plane = *w == 17 ? Plane::XY : (*w == 18 ? Plane::ZX : Plane::YZ);
-  if (const auto& w = b.g_word(GGroup::Distance)) s.distance = *w == 90 ? DistanceMode::Absolute : DistanceMode::Incremental;
+  if (const auto& w = b.g_word(GGroup::Distance))
+    s.distance = *w == 90 ? DistanceMode::Absolute : DistanceMode::Incremental;
   if (const auto& w = b.g_word(GGroup::Units)) {
-    s.units = *w == 70 ? UnitsMode::Inch : *w == 71 ? UnitsMode::Metric : *w == 700 ? UnitsMode::InchAll : UnitsMode::MetricAll;
+    s.units = *w == 70    ? UnitsMode::Inch
+              : *w == 71  ? UnitsMode::Metric
+              : *w == 700 ? UnitsMode::InchAll
+                          : UnitsMode::MetricAll;
   }
-  if (const auto& w = b.g_word(GGroup::FeedMode)) s.feed_mode = *w == 94 ? FeedMode::PerMinute : FeedMode::PerRevolution;
+  if (const auto& w = b.g_word(GGroup::FeedMode))
+    s.feed_mode = *w == 94 ? FeedMode::PerMinute : FeedMode::PerRevolution;
   if (const auto& w = b.g_word(GGroup::WorkOffset)) s.work_offset = *w;
   if (const auto& w = b.g_word(GGroup::PathMode))
     s.path_mode = *w == 60 ? PathMode::ExactStop : *w == 64 ? PathMode::Continuous : PathMode::Smoothed;
@@ -111,7 +116,8 @@ Effect arc_move(const Block& b, const ModalState& s, const Vec3& from, const Vec
 
 // STEP 2 for R parameters: the block's assignments in the order written (each sees those before it), then
 // the addresses given by expressions, into a copy of the block with plain values. Ranges as the parser's.
-std::optional<GcodeError> evaluate_r_words(const Block& b, ModalState& s, Block& resolved, const DialectLimits& limits) {
+std::optional<GcodeError> evaluate_r_words(const Block& b, ModalState& s, Block& resolved,
+                                           const DialectLimits& limits) {
   std::string why;
   for (const RAssignment& a : b.r_assignments) {
     const auto v = evaluate_r_expression(a.expression, s.r, &why);
@@ -180,8 +186,10 @@ ModalState::Effect ModalState::apply(const Block& block, const DialectLimits& li
     if (b.has_axis_words() || b.g_word(GGroup::Motion)) {
       return fail(line, b.non_modal.column, GcodeErrorKind::StateError, "G4 must be programmed in a block of its own");
     }
-    if (b.s && b.f) return fail(line, b.s.column, GcodeErrorKind::StateError, "G4 with both F (seconds) and S (revolutions)");
-    if (!b.f && !b.s) return fail(line, b.non_modal.column, GcodeErrorKind::MissingValue, "G4 needs F<seconds> or S<revolutions>");
+    if (b.s && b.f)
+      return fail(line, b.s.column, GcodeErrorKind::StateError, "G4 with both F (seconds) and S (revolutions)");
+    if (!b.f && !b.s)
+      return fail(line, b.non_modal.column, GcodeErrorKind::MissingValue, "G4 needs F<seconds> or S<revolutions>");
     if (b.s) {
       // G4 S: a dwell of that many revolutions of the running spindle (802D Programming, G4).
       if (next.spindle == SpindleState::Off || next.spindle_rpm <= 0)
@@ -194,7 +202,8 @@ ModalState::Effect ModalState::apply(const Block& block, const DialectLimits& li
       return fail(line, b.f ? b.f.column : b.s.column, GcodeErrorKind::OutOfRange,
                   "value out of range: dwell of " + format_decimal(effect.dwell_s, 3) + " s");
   }
-  if (b.adis && *b.adis < 0) return fail(line, b.adis.column, GcodeErrorKind::OutOfRange, "value out of range: ADIS= below 0");
+  if (b.adis && *b.adis < 0)
+    return fail(line, b.adis.column, GcodeErrorKind::OutOfRange, "value out of range: ADIS= below 0");
   if (b.adispos && *b.adispos < 0)
     return fail(line, b.adispos.column, GcodeErrorKind::OutOfRange, "value out of range: ADISPOS= below 0");
   const auto& comp = b.g_word(GGroup::RadiusComp);
@@ -276,7 +285,8 @@ std::string ModalState::modal_words() const {
   out += feed_mode == FeedMode::PerMinute ? " G94" : " G95";
   out += " G" + std::to_string(work_offset);
   out += path_mode == PathMode::ExactStop ? " G60" : path_mode == PathMode::Continuous ? " G64" : " G641";
-  if (path_mode == PathMode::Smoothed) out += " ADIS=" + format_decimal(adis_mm, 3) + " ADISPOS=" + format_decimal(adispos_mm, 3);
+  if (path_mode == PathMode::Smoothed)
+    out += " ADIS=" + format_decimal(adis_mm, 3) + " ADISPOS=" + format_decimal(adispos_mm, 3);
   if (!fine_stop_window) out += " G602";
   out += acceleration == Acceleration::Soft ? " SOFT" : " BRISK";
   if (tool > 0) out += " T" + std::to_string(tool);

@@ -29,30 +29,30 @@ enum class PathMode : std::uint8_t { ExactStop /*G60*/, Continuous /*G64*/, Smoo
 enum class RadiusComp : std::uint8_t { Off /*G40*/, Left /*G41*/, Right /*G42*/ };
 
 struct ModalState {
-  MotionMode motion = MotionMode::Rapid;          // {G0,G1,G2,G3}, power-on G0
-  Plane plane = Plane::XY;                        // {G17,G18,G19}
-  DistanceMode distance = DistanceMode::Absolute; // {G90,G91}
-  UnitsMode units = UnitsMode::Metric;            // {G70,G71,G700,G710}
-  FeedMode feed_mode = FeedMode::PerMinute;       // {G94,G95}
-  int work_offset = 500;                          // {G500,G54,G55,G56,G57}
-  PathMode path_mode = PathMode::ExactStop;       // {G60,G64,G641}, group 10
-  double adis_mm = 0;                             // ADIS=: G641's smoothing distance for feed moves
-  double adispos_mm = 0;                          // ADISPOS=: the same for rapids
-  bool fine_stop_window = true;                   // G601 (fine) / G602 (coarse), group 12
+  MotionMode motion = MotionMode::Rapid;            // {G0,G1,G2,G3}, power-on G0
+  Plane plane = Plane::XY;                          // {G17,G18,G19}
+  DistanceMode distance = DistanceMode::Absolute;   // {G90,G91}
+  UnitsMode units = UnitsMode::Metric;              // {G70,G71,G700,G710}
+  FeedMode feed_mode = FeedMode::PerMinute;         // {G94,G95}
+  int work_offset = 500;                            // {G500,G54,G55,G56,G57}
+  PathMode path_mode = PathMode::ExactStop;         // {G60,G64,G641}, group 10
+  double adis_mm = 0;                               // ADIS=: G641's smoothing distance for feed moves
+  double adispos_mm = 0;                            // ADISPOS=: the same for rapids
+  bool fine_stop_window = true;                     // G601 (fine) / G602 (coarse), group 12
   Acceleration acceleration = Acceleration::Brisk;  // BRISK / SOFT, group 21
-  RadiusComp radius_comp = RadiusComp::Off;       // {G40,G41,G42}: recorded, the path is not compensated
-  bool corner_arc = true;                         // G450 (arc) / G451 (intersection), group 18
-  std::string message;                            // the last MSG("...") text; MSG() clears it
-  RParameters r{};                                // R0..R299 (the control keeps them through a reset)
-  double feed = 0;                    // F as programmed, in the unit of feed_mode (and G700: inch)
-  double spindle_rpm = 0;             // S
+  RadiusComp radius_comp = RadiusComp::Off;         // {G40,G41,G42}: recorded, the path is not compensated
+  bool corner_arc = true;                           // G450 (arc) / G451 (intersection), group 18
+  std::string message;                              // the last MSG("...") text; MSG() clears it
+  RParameters r{};                                  // R0..R299 (the control keeps them through a reset)
+  double feed = 0;                                  // F as programmed, in the unit of feed_mode (and G700: inch)
+  double spindle_rpm = 0;                           // S
   SpindleState spindle = SpindleState::Off;
-  long tool = 0;                      // T (0: none selected)
-  long offset = 0;                    // D
-  bool coolant = false;               // M7/M8 on, M9 off
-  Vec3 position_tip_mm;               // tool tip after the last block, absolute mm
-  long last_block_number = -1;        // last N word seen (-1: none yet)
-  bool program_ended = false;         // M2/M30 seen; further motion blocks are refused
+  long tool = 0;                // T (0: none selected)
+  long offset = 0;              // D
+  bool coolant = false;         // M7/M8 on, M9 off
+  Vec3 position_tip_mm;         // tool tip after the last block, absolute mm
+  long last_block_number = -1;  // last N word seen (-1: none yet)
+  bool program_ended = false;   // M2/M30 seen; further motion blocks are refused
 
   /// Feed in mm/min in force now (G94: F converted from inch under G700; G95: F * S). 0 when undefined.
   double feed_mm_per_min() const;

@@ -124,7 +124,8 @@ class WordLexer {
       ++pos_;
     }
     const char after = pos_ < text_.size() ? text_[pos_] : ' ';
-    if (name.size() > limits_.program_name_max_chars || !(after == ' ' || after == '\t' || after == ';' || is_control(after)))
+    if (name.size() > limits_.program_name_max_chars ||
+        !(after == ' ' || after == '\t' || after == ';' || is_control(after)))
       return fail(start + 1, GcodeErrorKind::UnknownWord, "unknown word '" + token_at(start) + "'");
     return put_call(std::move(name), start, true);
   }
@@ -147,7 +148,8 @@ class WordLexer {
   // A call stands alone in its block but for N and P [P&O 2005, subroutines]; P is the call's passes only.
   bool call_stands_alone() {
     if (block_.p && !block_.call)
-      return fail(block_.p.column, GcodeErrorKind::MissingValue, "P (number of passes) needs a subprogram call in the block");
+      return fail(block_.p.column, GcodeErrorKind::MissingValue,
+                  "P (number of passes) needs a subprogram call in the block");
     if (!block_.call) return true;
     Block words_only = block_;
     words_only.n = {};
@@ -157,9 +159,11 @@ class WordLexer {
     const SubprogramCall& call = *block_.call;
     if (call.by_name)
       return fail(call.column, GcodeErrorKind::UnknownWord,
-                  "unknown word '" + call.name + "' (as a subprogram call it must stand alone in its block, with N and P only)");
-    return fail(call.column, GcodeErrorKind::ModalGroupConflict,
-                "the subprogram call " + call.name + " must stand alone in its block (N and P only) [P&O 2005, subroutines]");
+                  "unknown word '" + call.name +
+                      "' (as a subprogram call it must stand alone in its block, with N and P only)");
+    return fail(
+        call.column, GcodeErrorKind::ModalGroupConflict,
+        "the subprogram call " + call.name + " must stand alone in its block (N and P only) [P&O 2005, subroutines]");
   }
   bool acceleration(Acceleration mode, std::size_t start) {
     if (block_.acceleration) {
@@ -193,8 +197,9 @@ class WordLexer {
   bool word() {
     const std::size_t start = pos_;
     const char letter = upper(text_[pos_]);
-    if (std::isalpha(static_cast<unsigned char>(letter)) != 0 && std::isalpha(static_cast<unsigned char>(peek(1))) != 0 &&
-        !(letter == 'C' && upper(peek(1)) == 'R') && !(letter == 'S' && upper(peek(1)) == 'U'))
+    if (std::isalpha(static_cast<unsigned char>(letter)) != 0 &&
+        std::isalpha(static_cast<unsigned char>(peek(1))) != 0 && !(letter == 'C' && upper(peek(1)) == 'R') &&
+        !(letter == 'S' && upper(peek(1)) == 'U'))
       return keyword_word();
     if (letter == 'C' && upper(peek(1)) == 'R' && peek(2) == '=') {
       advance(3);
@@ -210,7 +215,8 @@ class WordLexer {
     if (letter == 'P' && is_digit(peek(1))) {
       advance(1);
       if (!int_word(block_.p, "P", start, 9999)) return false;
-      if (*block_.p == 0) return fail(start + 1, GcodeErrorKind::OutOfRange, "value out of range: P0 (passes are 1 to 9999)");
+      if (*block_.p == 0)
+        return fail(start + 1, GcodeErrorKind::OutOfRange, "value out of range: P0 (passes are 1 to 9999)");
       return true;
     }
     const bool letter_ok = std::string_view("NGMXYZIJKFSTD").find(letter) != std::string_view::npos;
@@ -219,19 +225,32 @@ class WordLexer {
     }
     advance(1);
     switch (letter) {
-      case 'X': return real_word(RealAddress::X, "X", start);
-      case 'Y': return real_word(RealAddress::Y, "Y", start);
-      case 'Z': return real_word(RealAddress::Z, "Z", start);
-      case 'I': return real_word(RealAddress::I, "I", start);
-      case 'J': return real_word(RealAddress::J, "J", start);
-      case 'K': return real_word(RealAddress::K, "K", start);
-      case 'F': return real_word(RealAddress::F, "F", start);
-      case 'S': return real_word(RealAddress::S, "S", start);
-      case 'N': return int_word(block_.n, "N", start, limits_.block_number_max);
-      case 'T': return int_word(block_.t, "T", start, limits_.tool_number_max);
-      case 'D': return int_word(block_.d, "D", start, limits_.offset_number_max);
-      case 'G': return g_word(start);
-      default: return m_word(start);
+      case 'X':
+        return real_word(RealAddress::X, "X", start);
+      case 'Y':
+        return real_word(RealAddress::Y, "Y", start);
+      case 'Z':
+        return real_word(RealAddress::Z, "Z", start);
+      case 'I':
+        return real_word(RealAddress::I, "I", start);
+      case 'J':
+        return real_word(RealAddress::J, "J", start);
+      case 'K':
+        return real_word(RealAddress::K, "K", start);
+      case 'F':
+        return real_word(RealAddress::F, "F", start);
+      case 'S':
+        return real_word(RealAddress::S, "S", start);
+      case 'N':
+        return int_word(block_.n, "N", start, limits_.block_number_max);
+      case 'T':
+        return int_word(block_.t, "T", start, limits_.tool_number_max);
+      case 'D':
+        return int_word(block_.d, "D", start, limits_.offset_number_max);
+      case 'G':
+        return g_word(start);
+      default:
+        return m_word(start);
     }
   }
   void advance(std::size_t chars) {
@@ -245,7 +264,10 @@ class WordLexer {
     std::string s;
     while (pos_ < text_.size()) {
       const char c = text_[pos_];
-      if (is_control(c)) { ++pos_; continue; }
+      if (is_control(c)) {
+        ++pos_;
+        continue;
+      }
       if (is_digit(c) || c == '.' || ((c == '-' || c == '+') && s.empty())) {
         s.push_back(c);
         ++pos_;
@@ -297,8 +319,10 @@ class WordLexer {
       return fail(start + 1, GcodeErrorKind::MissingValue, std::string("missing value after ") + name);
     const RExpressionScan scan = parse_r_expression(text_, pos_);
     if (!scan.error.empty())
-      return fail(scan.error_at + 1, GcodeErrorKind::BadNumber, std::string(name) + (name[1] ? "" : "=") + ": " + scan.error);
-    block_.expressions.push_back({address, ExpressionWord{std::string(text_.substr(pos_, scan.end - pos_)), start + 1}});
+      return fail(scan.error_at + 1, GcodeErrorKind::BadNumber,
+                  std::string(name) + (name[1] ? "" : "=") + ": " + scan.error);
+    block_.expressions.push_back(
+        {address, ExpressionWord{std::string(text_.substr(pos_, scan.end - pos_)), start + 1}});
     pos_ = scan.end;
     return true;
   }
@@ -325,7 +349,8 @@ class WordLexer {
     const std::string s = number_text();
     if (s.empty()) return fail(start + 1, GcodeErrorKind::MissingValue, std::string("missing value after ") + name);
     if (s.find_first_not_of("0123456789") != std::string::npos) {
-      return fail(start + 1, GcodeErrorKind::BadNumber, std::string("bad number ") + name + s + ": an integer is required");
+      return fail(start + 1, GcodeErrorKind::BadNumber,
+                  std::string("bad number ") + name + s + ": an integer is required");
     }
     long v = 0;
     const auto [ptr, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
@@ -366,16 +391,56 @@ class WordLexer {
     if (code == 53) return non_modal(NonModal::MachineCoords, "G53", start);
     GGroup group;
     switch (code) {
-      case 0: case 1: case 2: case 3: group = GGroup::Motion; break;
-      case 17: case 18: case 19: group = GGroup::Plane; break;
-      case 90: case 91: group = GGroup::Distance; break;
-      case 70: case 71: case 700: case 710: group = GGroup::Units; break;
-      case 94: case 95: group = GGroup::FeedMode; break;
-      case 500: case 54: case 55: case 56: case 57: group = GGroup::WorkOffset; break;
-      case 60: case 64: case 641: group = GGroup::PathMode; break;
-      case 601: case 602: group = GGroup::StopWindow; break;
-      case 40: case 41: case 42: group = GGroup::RadiusComp; break;
-      case 450: case 451: group = GGroup::CornerMode; break;
+      case 0:
+      case 1:
+      case 2:
+      case 3:
+        group = GGroup::Motion;
+        break;
+      case 17:
+      case 18:
+      case 19:
+        group = GGroup::Plane;
+        break;
+      case 90:
+      case 91:
+        group = GGroup::Distance;
+        break;
+      case 70:
+      case 71:
+      case 700:
+      case 710:
+        group = GGroup::Units;
+        break;
+      case 94:
+      case 95:
+        group = GGroup::FeedMode;
+        break;
+      case 500:
+      case 54:
+      case 55:
+      case 56:
+      case 57:
+        group = GGroup::WorkOffset;
+        break;
+      case 60:
+      case 64:
+      case 641:
+        group = GGroup::PathMode;
+        break;
+      case 601:
+      case 602:
+        group = GGroup::StopWindow;
+        break;
+      case 40:
+      case 41:
+      case 42:
+        group = GGroup::RadiusComp;
+        break;
+      case 450:
+      case 451:
+        group = GGroup::CornerMode;
+        break;
       default:
         return fail(start + 1, GcodeErrorKind::UnknownWord, "unknown word 'G" + std::to_string(code) + "'");
     }
@@ -386,10 +451,26 @@ class WordLexer {
     if (!unsigned_int("M", start, 9999, code)) return false;
     MGroup group;
     switch (code) {
-      case 3: case 4: case 5: group = MGroup::Spindle; break;
-      case 0: case 1: case 2: case 17: case 30: group = MGroup::Stop; break;
-      case 7: case 8: case 9: group = MGroup::Coolant; break;
-      case 6: group = MGroup::ToolChange; break;
+      case 3:
+      case 4:
+      case 5:
+        group = MGroup::Spindle;
+        break;
+      case 0:
+      case 1:
+      case 2:
+      case 17:
+      case 30:
+        group = MGroup::Stop;
+        break;
+      case 7:
+      case 8:
+      case 9:
+        group = MGroup::Coolant;
+        break;
+      case 6:
+        group = MGroup::ToolChange;
+        break;
       default:
         return fail(start + 1, GcodeErrorKind::UnknownWord, "unknown word 'M" + std::to_string(code) + "'");
     }

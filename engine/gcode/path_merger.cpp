@@ -186,8 +186,9 @@ void PathMerger::flush_run() {
       const std::size_t arc_last = longest_arc_end(first, fit);
       if (arc_last > last) {
         ++stats_.guard_checks;
-        const bool clear = !options_.guard || options_.guard->arc_clear(run_[first].end_tip_mm,
-                                                   run_[arc_last].end_tip_mm, fit.centre, fit.clockwise, tol);
+        const bool clear =
+            !options_.guard || options_.guard->arc_clear(run_[first].end_tip_mm, run_[arc_last].end_tip_mm, fit.centre,
+                                                         fit.clockwise, tol);
         if (clear) {
           emit_from_run(first, arc_last, &fit);
           first = arc_last;

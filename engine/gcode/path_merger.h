@@ -22,11 +22,11 @@ namespace engine {
 struct MergeOptions {
   double chord_tolerance_mm = 0.002;
   bool fit_arcs = false;
-  double arc_radius_min_mm = 0.5;      // smaller fitted circles are refused (noise, not geometry)
-  double arc_radius_max_mm = 5000;     // larger ones are left as lines (I J K would lose precision)
+  double arc_radius_min_mm = 0.5;   // smaller fitted circles are refused (noise, not geometry)
+  double arc_radius_max_mm = 5000;  // larger ones are left as lines (I J K would lose precision)
   std::size_t max_run_points = 4096;
-  std::size_t max_span_points = 400;   // points one merged segment or arc may replace (bounds the O(n*span) cost)
-  const SegmentGuard* guard = nullptr; // nullptr: no gouge re-check (only for paths with no surface)
+  std::size_t max_span_points = 400;    // points one merged segment or arc may replace (bounds the O(n*span) cost)
+  const SegmentGuard* guard = nullptr;  // nullptr: no gouge re-check (only for paths with no surface)
 };
 
 struct MergeStats {
@@ -34,7 +34,7 @@ struct MergeStats {
   std::size_t moves_out = 0;
   std::size_t arcs_out = 0;
   std::size_t guard_checks = 0;
-  std::size_t guard_refusals = 0;      // merges refused by the guard (then split)
+  std::size_t guard_refusals = 0;  // merges refused by the guard (then split)
 };
 
 class PathMerger : public MoveSink {
@@ -64,8 +64,8 @@ class PathMerger : public MoveSink {
   MoveSink& downstream_;
   MergeOptions options_;
   MergeStats stats_;
-  Vec3 position_;                      // tip at the end of the last move received
-  std::vector<Move> run_;              // run_[0] is the anchor (its end_tip_mm is the run's start point)
+  Vec3 position_;          // tip at the end of the last move received
+  std::vector<Move> run_;  // run_[0] is the anchor (its end_tip_mm is the run's start point)
 };
 
 /// Distance from `p` to the segment a-b (mm).

@@ -114,9 +114,9 @@ std::optional<GcodeError> ProgramFlow::open_call(const Block& call) {
   const SubprogramCall& c = *call.call;
   std::shared_ptr<const Subprogram> program = library_.find(c.name);
   if (!program) {
-    return flow_error(call.line_number, c.column, GcodeErrorKind::StateError,
-                      "subprogram " + c.name + " is not stored: send %_N_" + c.name +
-                          "_SPF before the program that calls it");
+    return flow_error(
+        call.line_number, c.column, GcodeErrorKind::StateError,
+        "subprogram " + c.name + " is not stored: send %_N_" + c.name + "_SPF before the program that calls it");
   }
   if (frames_.size() + 1 >= kMaxProgramLevels) {
     return flow_error(call.line_number, c.column, GcodeErrorKind::StateError,

@@ -34,8 +34,8 @@ namespace engine {
 
 /// A stored subprogram: its blocks with words, the end block's M17 / M2 / M30 / RET taken out.
 struct Subprogram {
-  std::string name;            // NAME of %_N_NAME_SPF, upper case
-  std::size_t header_line = 0; // line of its header in the transfer
+  std::string name;             // NAME of %_N_NAME_SPF, upper case
+  std::size_t header_line = 0;  // line of its header in the transfer
   std::vector<Block> blocks;
 };
 
@@ -54,11 +54,11 @@ class SubprogramLibrary {
 
 /// One block to run, as next() hands it out.
 struct FlowStep {
-  const Block* block = nullptr;       // the block to apply to the modal state (null when `error` is set)
-  std::size_t depth = 0;              // 0: a line of the main program; n: inside n nested calls
-  std::optional<GcodeError> error;    // a call that cannot run (not stored, nested too deep)
-  std::string subprogram;             // depth > 0: the program the block is in
-  std::size_t call_line = 0;          // depth > 0: the main-program line whose call led here
+  const Block* block = nullptr;     // the block to apply to the modal state (null when `error` is set)
+  std::size_t depth = 0;            // 0: a line of the main program; n: inside n nested calls
+  std::optional<GcodeError> error;  // a call that cannot run (not stored, nested too deep)
+  std::string subprogram;           // depth > 0: the program the block is in
+  std::size_t call_line = 0;        // depth > 0: the main-program line whose call led here
 };
 
 class ProgramFlow {

@@ -15,8 +15,8 @@ bool name_char(char c) {
 std::string program_name_problem(std::string_view name, std::size_t max_chars) {
   if (name.empty()) return "program name is empty";
   if (name.size() > max_chars) {
-    return "program name '" + std::string(name) + "' has " + std::to_string(name.size()) +
-           " characters: at most " + std::to_string(max_chars) + " are allowed";
+    return "program name '" + std::string(name) + "' has " + std::to_string(name.size()) + " characters: at most " +
+           std::to_string(max_chars) + " are allowed";
   }
   for (std::size_t i = 0; i < name.size(); ++i) {
     if (i < 2 && std::isalpha(static_cast<unsigned char>(name[i])) == 0 && name_char(name[i])) {
@@ -41,7 +41,9 @@ std::string program_name_from_stem(std::string_view stem, std::size_t max_chars)
   }
   if (name.empty()) name = "PROGRAM";
   // The first two characters must be letters: "3D_PART" -> "PR3D_PART", "A1" -> "PRA1".
-  const auto letter = [&](std::size_t i) { return i < name.size() && std::isalpha(static_cast<unsigned char>(name[i])) != 0; };
+  const auto letter = [&](std::size_t i) {
+    return i < name.size() && std::isalpha(static_cast<unsigned char>(name[i])) != 0;
+  };
   if (!letter(0) || !letter(1)) name = "PR" + name;
   if (max_chars < 2) max_chars = 2;
   if (name.size() > max_chars) name.resize(max_chars);

@@ -34,7 +34,8 @@ class ReadLoop {
     if (std::optional<GcodeError> e = flow_.take(block, state_)) return error(std::move(*e));
     if (block.kind == BlockKind::Header && block.program_suffix != "SPF") result_.program_name = block.program_name;
     const std::size_t offset = splitter.line_offset();
-    std::optional<GcodeError> e = flow_.run_all([&](const FlowStep& step) { return run(*step.block, step.depth, offset); });
+    std::optional<GcodeError> e =
+        flow_.run_all([&](const FlowStep& step) { return run(*step.block, step.depth, offset); });
     return e ? error(std::move(*e)) : true;
   }
 

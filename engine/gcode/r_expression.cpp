@@ -131,7 +131,8 @@ class Evaluator {
   double function() {
     const std::size_t start = pos_;
     std::string name;
-    while (pos_ < text_.size() && std::isalnum(static_cast<unsigned char>(text_[pos_])) != 0) name += upper(text_[pos_++]);
+    while (pos_ < text_.size() && std::isalnum(static_cast<unsigned char>(text_[pos_])) != 0)
+      name += upper(text_[pos_++]);
     if (pos_ >= text_.size() || text_[pos_] != '(') {
       pos_ = start;
       return fail("unknown name '" + name + "' in an expression");

@@ -24,8 +24,8 @@ using RParameters = std::array<double, kRParameterCount>;
 
 /// Where an expression ends in `text` from `start`, or why it is malformed.
 struct RExpressionScan {
-  std::size_t end = 0;     // index just past the expression (at a blank, ';' or the end of the line)
-  std::string error;       // empty: well formed
+  std::size_t end = 0;       // index just past the expression (at a blank, ';' or the end of the line)
+  std::string error;         // empty: well formed
   std::size_t error_at = 0;  // index of the offending character
 };
 

@@ -18,7 +18,7 @@
 namespace engine {
 
 struct ResumeSidecar {
-  std::string program;                        // file name of the program (no folder)
+  std::string program;  // file name of the program (no folder)
   std::size_t program_bytes = 0;
   std::vector<WrittenResumePoint> resume_points;
 };

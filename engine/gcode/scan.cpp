@@ -30,9 +30,9 @@ class ScanLoop {
     const bool words = block.has_words();
     // Lines of a subprogram's definition are stored, not run: no target, no resume point among them.
     const bool defining = flow_.storing() || (block.kind == BlockKind::Header && block.program_suffix == "SPF");
-    const bool is_target = !defining && (target_.by == BlockTarget::By::Line
-                                             ? static_cast<long>(number) == target_.value
-                                             : (block.n && *block.n == target_.value));
+    const bool is_target =
+        !defining && (target_.by == BlockTarget::By::Line ? static_cast<long>(number) == target_.value
+                                                          : (block.n && *block.n == target_.value));
     if (block.kind == BlockKind::Header && !defining && !result_.main_header_offset) {
       result_.main_header_offset = splitter.line_offset();
     }

@@ -7,8 +7,8 @@
 //     positioning there) is a resume point: re-entering it needs no move through material.
 // Calls (L12 P3 / NAME) are run through the subprograms stored before the main program, so the state after a
 // call is where the subprogram left it; lines inside a subprogram's definition are never targets.
-// The streamer resends the subprograms and the header, the resume point's modal_words(), a retract to safe Z, an XY positioning
-// above state_before.position_tip_mm, and then the program from the resume point's line.
+// The streamer resends the subprograms and the header, the resume point's modal_words(), a retract to safe Z, an XY
+// positioning above state_before.position_tip_mm, and then the program from the resume point's line.
 #include <cmath>
 #include <cstddef>
 #include <filesystem>
@@ -29,21 +29,21 @@ struct BlockTarget {
 };
 
 struct ResumePoint {
-  long resume_index = -1;        // k of ";RESUME k"; -1 when found by the safe-height rule
-  long block_number = -1;        // N word of the resume block (-1: the block has none)
-  std::size_t line = 0;          // 1-based line of the resume block
-  std::size_t byte_offset = 0;   // offset of that line's first byte: resend from here
-  ModalState state_before;       // state in force before the resume block (position = its start point)
+  long resume_index = -1;       // k of ";RESUME k"; -1 when found by the safe-height rule
+  long block_number = -1;       // N word of the resume block (-1: the block has none)
+  std::size_t line = 0;         // 1-based line of the resume block
+  std::size_t byte_offset = 0;  // offset of that line's first byte: resend from here
+  ModalState state_before;      // state in force before the resume block (position = its start point)
 };
 
 struct ScanResult {
-  bool found = false;            // the target block exists (when false the other fields describe the end)
-  std::size_t line = 0;          // line of the target block
-  std::size_t byte_offset = 0;   // offset of the target block's first byte
-  ModalState state_before;       // state in force just before the target block
+  bool found = false;                       // the target block exists (when false the other fields describe the end)
+  std::size_t line = 0;                     // line of the target block
+  std::size_t byte_offset = 0;              // offset of the target block's first byte
+  ModalState state_before;                  // state in force just before the target block
   std::optional<ResumePoint> resume_point;  // last resume point at or before the target
   std::size_t blocks_scanned = 0;
-  double highest_tip_z_mm = -INFINITY;      // highest absolute tip Z a scanned block moved to (-inf: none)
+  double highest_tip_z_mm = -INFINITY;  // highest absolute tip Z a scanned block moved to (-inf: none)
   // Offset of the main program's header line when one was scanned. Subprograms stored before it (the bytes
   // before this offset) are sent again before a resumed main program, so its calls find them.
   std::optional<std::size_t> main_header_offset;
@@ -51,8 +51,8 @@ struct ScanResult {
 
 struct ScanOptions {
   DialectLimits limits;
-  double safe_z_mm = 10;         // MachineProfile::safe_z_mm: a block starting at or above is re-enterable
-  Vec3 start_tip_mm;             // tip before the first block
+  double safe_z_mm = 10;  // MachineProfile::safe_z_mm: a block starting at or above is re-enterable
+  Vec3 start_tip_mm;      // tip before the first block
 };
 
 /// Scans `program` up to the target in constant memory. Throws GcodeInputError (exit 2) when a block before

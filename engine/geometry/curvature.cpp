@@ -13,7 +13,7 @@ namespace {
 struct Accumulator {
   OpenMesh::Vec3d laplacian{0, 0, 0};  // sum_j (cot a_j + cot b_j) (Vj - Vi)
   double mixed_area = 0;
-  double angle_sum = 0;                // corner angles at the vertex (the angle deficit's sum)
+  double angle_sum = 0;  // corner angles at the vertex (the angle deficit's sum)
 };
 
 // Phase 1: one pass over the faces adds each corner's cotangent terms and mixed Voronoi area.

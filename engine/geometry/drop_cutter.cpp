@@ -45,14 +45,14 @@ LargeArray<DropTriangle> prepare_triangles(const TriMesh& mesh) {
       triangles[i] = make_drop_triangle(corner[0], corner[1], corner[2], faces[i].idx());
     }
   };
-  common::parallel_for(faces.size(), [&](std::size_t i, unsigned) { prepare(i, i + 1); }, 4096);
+  common::parallel_for(
+      faces.size(), [&](std::size_t i, unsigned) { prepare(i, i + 1); }, 4096);
   return triangles;
 }
 
 void check_radius(double radius_mm) {
   if (!(radius_mm > 0) || !std::isfinite(radius_mm))
-    throw common::InputError("drop-cutter radius must be a positive number of mm, got " +
-                             std::to_string(radius_mm));
+    throw common::InputError("drop-cutter radius must be a positive number of mm, got " + std::to_string(radius_mm));
 }
 
 DropResult finish(double best_centre_z, const CCPoint& contact, double radius_mm) {
@@ -73,8 +73,13 @@ DropCutter::DropCutter(const TriMesh& design_mesh, double radius_mm)
   bounds_.reserve(triangles_.size());
   const double r = radius_mm_;
   for (const DropTriangle& t : triangles_) {
-    Bound b{std::numeric_limits<double>::infinity(), 0, 0, 0, (t.v[0].x + t.v[1].x + t.v[2].x) / 3,
-            (t.v[0].y + t.v[1].y + t.v[2].y) / 3, {t.v[0], t.v[1], t.v[2]}};
+    Bound b{std::numeric_limits<double>::infinity(),
+            0,
+            0,
+            0,
+            (t.v[0].x + t.v[1].x + t.v[2].x) / 3,
+            (t.v[0].y + t.v[1].y + t.v[2].y) / 3,
+            {t.v[0], t.v[1], t.v[2]}};
     if (t.has_plane) {
       b.plane_centre_z0 = t.plane_z0 + r * t.inv_normal_z;
       b.plane_gx = t.plane_gx;
@@ -205,8 +210,7 @@ double DropCutter::tangent_bound(const Bound& tri, double x_mm, double y_mm, dou
 // (x, y) in XY, so inside its box clipped to the square of side 2r round (x, y). Its plane's highest value over
 // that clipped box (at one of its corners), lifted by the reach at the box's distance, bounds the contact. The
 // top of the whole box can lie far along a 25 mm needle; this one lies within r.
-double DropCutter::window_bound(const Bound& tri, const PackedBox& box, double x_mm, double y_mm,
-                                double reach2) const {
+double DropCutter::window_bound(const Bound& tri, const PackedBox& box, double x_mm, double y_mm, double reach2) const {
   const double r = radius_mm_;
   const double x0 = std::max<double>(box.x_min, x_mm - r), x1 = std::min<double>(box.x_max, x_mm + r);
   const double y0 = std::max<double>(box.y_min, y_mm - r), y1 = std::min<double>(box.y_max, y_mm + r);
@@ -216,7 +220,7 @@ double DropCutter::window_bound(const Bound& tri, const PackedBox& box, double x
 }
 
 LargeArray<DropResult> drop_grid(const DropCutter& cutter, const std::vector<double>& xs_mm,
-                                  const std::vector<double>& ys_mm) {
+                                 const std::vector<double>& ys_mm) {
   LargeArray<DropResult> results(xs_mm.size() * ys_mm.size());
   // A row at a time (the pool balances steep rows against flat ones); each result slot is written once.
   common::parallel_for(

@@ -121,11 +121,10 @@ DropTriangle make_drop_triangle(Vec3 a, Vec3 b, Vec3 c, std::int64_t face) {
   return tri;
 }
 
-bool drop_on_triangle(const DropTriangle& tri, double x_mm, double y_mm, double radius_mm,
-                      double& best_centre_z, CCPoint& contact) {
+bool drop_on_triangle(const DropTriangle& tri, double x_mm, double y_mm, double radius_mm, double& best_centre_z,
+                      CCPoint& contact) {
   const double r = radius_mm;
-  if (x_mm < tri.x_min - r || x_mm > tri.x_max + r || y_mm < tri.y_min - r || y_mm > tri.y_max + r)
-    return false;
+  if (x_mm < tri.x_min - r || x_mm > tri.x_max + r || y_mm < tri.y_min - r || y_mm > tri.y_max + r) return false;
   // Bound from the plane: every contact with the triangle is a contact with its plane, and the ball
   // resting on the plane is the highest of those. So if that is not above the best, nothing here is.
   if (tri.has_plane &&

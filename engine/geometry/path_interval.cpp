@@ -16,9 +16,12 @@ IntervalModel parse_interval_model(const std::string& name) {
 
 std::string interval_model_name(IntervalModel model) {
   switch (model) {
-    case IntervalModel::exact_eq2: return "eq2";
-    case IntervalModel::flat_eq3: return "eq3";
-    case IntervalModel::small_scallop_eq4: return "eq4";
+    case IntervalModel::exact_eq2:
+      return "eq2";
+    case IntervalModel::flat_eq3:
+      return "eq3";
+    case IntervalModel::small_scallop_eq4:
+      return "eq4";
   }
   return "eq2";
 }
@@ -31,8 +34,8 @@ void validate_interval_inputs(double radius_mm, double scallop_mm) {
   }
   if (!std::isfinite(scallop_mm) || scallop_mm <= 0 || scallop_mm >= radius_mm) {
     std::ostringstream message;
-    message << "scallop height must be greater than 0 and less than the ball radius (" << radius_mm
-            << " mm), got " << scallop_mm;
+    message << "scallop height must be greater than 0 and less than the ball radius (" << radius_mm << " mm), got "
+            << scallop_mm;
     throw common::InputError(message.str());
   }
 }

@@ -63,7 +63,8 @@ class TriangleBins {
   /// The column and row of the bin holding (x, y), clamped to the grid; of bin number k.
   BinCell cell_at(double x_mm, double y_mm) const { return {cell_x(x_mm), cell_y(y_mm)}; }
   BinCell cell_of(std::size_t bin) const {
-    return {static_cast<int>(bin % static_cast<std::size_t>(bins_x_)), static_cast<int>(bin / static_cast<std::size_t>(bins_x_))};
+    return {static_cast<int>(bin % static_cast<std::size_t>(bins_x_)),
+            static_cast<int>(bin / static_cast<std::size_t>(bins_x_))};
   }
   /// The bins a box is filed in: columns x0..x1, rows y0..y1. The box's point nearest a query q lies in the
   /// bin (clamp(q.column, x0, x1), clamp(q.row, y0, y1)) (the bin of a point is monotone in it): its home.
@@ -98,7 +99,7 @@ class TriangleBins {
   int bins_x_ = 0, bins_y_ = 0;
   LargeArray<std::uint32_t> starts_;  // bins_x_ * bins_y_ + 1 offsets into items_ (CSR layout)
   LargeArray<std::uint32_t> items_;
-  LargeArray<double> top_z_mm_;       // per bin: highest z_max (-inf when empty)
+  LargeArray<double> top_z_mm_;  // per bin: highest z_max (-inf when empty)
 };
 
 template <class Visit>

@@ -12,9 +12,9 @@
 
 namespace engine {
 
-/// Reads the triangles of the binary STL held in `bytes` (file `name`, for messages) (validated by check_stl_bytes: size and finite
-/// corners) into `soup`: corners with identical coordinates (+0 and -0 alike) share one point, points numbered
-/// in order of first appearance. A triangle with two identical corners keeps its points but is skipped, as
+/// Reads the triangles of the binary STL held in `bytes` (file `name`, for messages) (validated by check_stl_bytes:
+/// size and finite corners) into `soup`: corners with identical coordinates (+0 and -0 alike) share one point, points
+/// numbered in order of first appearance. A triangle with two identical corners keeps its points but is skipped, as
 /// OpenMesh's reader does; the return value counts those.
 std::int64_t read_binary_stl(std::string_view bytes, const std::string& name, TriangleSoup& soup);
 

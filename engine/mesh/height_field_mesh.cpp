@@ -74,10 +74,9 @@ TriMesh make_height_field_mesh(const HeightFunction& height, const GridSpec& gri
 }
 
 const std::vector<std::string>& named_surfaces() {
-  static const std::vector<std::string> names = {"dome",     "bowl",       "saddle",   "two-areas",
-                                                 "holed",    "face",       "jittered", "long-thin",
-                                                 "steep-bowl", "dumbbell", "scan",     "cad-boss",
-                                                 "closed-figure"};
+  static const std::vector<std::string> names = {"dome", "bowl",     "saddle",       "two-areas",  "holed",
+                                                 "face", "jittered", "long-thin",    "steep-bowl", "dumbbell",
+                                                 "scan", "cad-boss", "closed-figure"};
   return names;
 }
 
@@ -90,8 +89,7 @@ TriMesh make_named_surface(const std::string& name, int cells) {
     return make_height_field_mesh([](double x, double y) { return -sphere_cap(x, y, kSphereRadiusMm); }, grid);
   if (name == "saddle")
     return make_height_field_mesh([](double x, double y) { return (x * x - y * y) / (2 * kSphereRadiusMm); }, grid);
-  if (name == "two-areas")
-    return make_height_field_mesh(dome, grid, [](double x, double) { return std::abs(x) > 10; });
+  if (name == "two-areas") return make_height_field_mesh(dome, grid, [](double x, double) { return std::abs(x) > 10; });
   if (name == "holed")
     return make_height_field_mesh(dome, grid, [](double x, double y) { return x * x + y * y > 15.0 * 15.0; });
   if (name == "face") return make_height_field_mesh(face_like, grid);

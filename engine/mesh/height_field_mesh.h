@@ -19,8 +19,8 @@ struct GridSpec {
   double x_min_mm = -50, x_max_mm = 50;
   double y_min_mm = -50, y_max_mm = 50;
   int cells_x = 100, cells_y = 100;  // faces = 2 * cells_x * cells_y (fewer with `keep`)
-  double jitter = 0;                  // interior vertices moved by up to jitter * cell size in x and y
-  std::uint32_t seed = 1;             // jitter is reproducible
+  double jitter = 0;                 // interior vertices moved by up to jitter * cell size in x and y
+  std::uint32_t seed = 1;            // jitter is reproducible
 };
 
 using HeightFunction = std::function<double(double x_mm, double y_mm)>;

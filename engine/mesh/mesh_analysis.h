@@ -14,9 +14,9 @@ struct MeshAnalysis {
   std::int64_t boundary_loops = 0;
   std::int64_t non_manifold_vertices = 0;  // vertices with more than one face fan
   Vec3 first_non_manifold_vertex_mm;
-  std::int64_t faces_facing_down = 0;      // n.z < -1e-9: the face looks away from the spindle
+  std::int64_t faces_facing_down = 0;        // n.z < -1e-9: the face looks away from the spindle
   std::int64_t faces_under_other_faces = 0;  // facing up, but another face lies above its centroid
-  Vec3 first_hidden_face_mm;               // centroid of the first face of either kind
+  Vec3 first_hidden_face_mm;                 // centroid of the first face of either kind
 };
 
 /// Component number (0 .. count-1) of every face, by edge adjacency; deleted faces get -1.

@@ -10,8 +10,8 @@
 namespace engine {
 
 struct AssembledMesh {
-  TriMesh mesh;                     // face and vertex normals updated
-  std::int64_t faces_split_off = 0; // faces added on copied corners
+  TriMesh mesh;                      // face and vertex normals updated
+  std::int64_t faces_split_off = 0;  // faces added on copied corners
 };
 
 /// Builds the mesh; face i of the result is soup triangle i.

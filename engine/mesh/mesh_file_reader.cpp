@@ -30,8 +30,8 @@ std::string lower_extension(const std::filesystem::path& path) {
 bool is_non_finite_word(std::string word) {
   if (!word.empty() && (word[0] == '+' || word[0] == '-')) word.erase(0, 1);
   std::transform(word.begin(), word.end(), word.begin(), [](unsigned char c) { return std::tolower(c); });
-  return word == "nan" || word.starts_with("nan(") || word == "inf" || word == "infinity" ||
-         word == "1.#inf" || word == "1.#qnan" || word == "1.#ind";
+  return word == "nan" || word.starts_with("nan(") || word == "inf" || word == "infinity" || word == "1.#inf" ||
+         word == "1.#qnan" || word == "1.#ind";
 }
 
 // Text readers stop or read zeros at "nan"/"inf", so such words are caught before parsing (line named).
@@ -47,8 +47,8 @@ void reject_non_finite_words(const std::filesystem::path& path, const std::strin
     std::istringstream words(line.substr(0, line.find('#')));
     for (std::string word; words >> word;) {
       if (is_non_finite_word(word))
-        throw common::InputError(path.string() + ":" + std::to_string(number) + ": non-finite coordinate '" +
-                                 word + "'");
+        throw common::InputError(path.string() + ":" + std::to_string(number) + ": non-finite coordinate '" + word +
+                                 "'");
     }
     if (ext == ".ply" && line.starts_with("format binary")) return;
   }
@@ -99,7 +99,8 @@ SoupFile read_mesh_file(const std::filesystem::path& path, std::size_t vertex_li
       SoupFile file;
       file.dropped_by_reader = read_binary_stl(bytes, name, file.soup);
       const auto kept = static_cast<std::int64_t>(file.soup.triangles.size());
-      file.merged_by_reader = std::max<std::int64_t>(0, 3 * kept - static_cast<std::int64_t>(file.soup.points_mm.size()));
+      file.merged_by_reader =
+          std::max<std::int64_t>(0, 3 * kept - static_cast<std::int64_t>(file.soup.points_mm.size()));
       file.triangles_in = stl_triangles;
       if (file.triangles_in == 0) throw common::InputError(name + ": empty mesh (no triangles)");
       return file;

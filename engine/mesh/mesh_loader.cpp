@@ -48,8 +48,8 @@ class PhaseClock {
   void lap(const char* phase) {
     const auto now = std::chrono::steady_clock::now();
     const double cpu = cpu_seconds();
-    spdlog::debug("{}: {} {:.3f} s (cpu {:.3f} s)", source_, phase,
-                  std::chrono::duration<double>(now - last_).count(), cpu - last_cpu_);
+    spdlog::debug("{}: {} {:.3f} s (cpu {:.3f} s)", source_, phase, std::chrono::duration<double>(now - last_).count(),
+                  cpu - last_cpu_);
     last_ = now;
     last_cpu_ = cpu;
   }
@@ -118,16 +118,18 @@ LoadedMesh prepare_soup(TriangleSoup soup, std::int64_t triangles_in, std::int64
                analysis.first_non_manifold_vertex_mm);
   warnings.add(report.faces_not_visible_from_top,
                "faces not visible from +Z (" + std::to_string(analysis.faces_facing_down) + " facing down, " +
-                   std::to_string(analysis.faces_under_other_faces) + " under other faces): a 3-axis cutter cannot reach them",
+                   std::to_string(analysis.faces_under_other_faces) +
+                   " under other faces): a 3-axis cutter cannot reach them",
                analysis.first_hidden_face_mm);
 
   report.triangles_kept = static_cast<std::int64_t>(loaded.mesh.n_faces());
   report.vertices = static_cast<std::int64_t>(loaded.mesh.n_vertices());
   if (options.log_warnings) {
-    spdlog::info("{}: {} triangles in, {} kept, {} vertices ({} welded within {:.3g} mm), {} components, "
-                 "{} boundary loops, {} faces flipped",
-                 source, report.triangles_in, report.triangles_kept, report.vertices, report.welded_vertices,
-                 report.weld_tolerance_mm, report.components, report.boundary_loops, report.faces_flipped);
+    spdlog::info(
+        "{}: {} triangles in, {} kept, {} vertices ({} welded within {:.3g} mm), {} components, "
+        "{} boundary loops, {} faces flipped",
+        source, report.triangles_in, report.triangles_kept, report.vertices, report.welded_vertices,
+        report.weld_tolerance_mm, report.components, report.boundary_loops, report.faces_flipped);
   }
   return loaded;
 }

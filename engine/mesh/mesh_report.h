@@ -22,21 +22,21 @@ struct MeshLoadOptions {
 };
 
 struct MeshReport {
-  std::int64_t triangles_in = 0;              // faces read (polygons count as their fan triangles)
-  std::int64_t triangles_kept = 0;            // faces in the loaded mesh
-  std::int64_t vertices = 0;                  // vertices in the loaded mesh
-  std::int64_t welded_vertices = 0;           // input vertices merged into another one
-  double weld_tolerance_mm = 0;               // absolute weld distance used
-  std::int64_t degenerate_dropped = 0;        // zero-area or repeated-vertex triangles removed
-  std::int64_t non_manifold_edges = 0;        // edges shared by more than two triangles (split apart)
-  std::int64_t non_manifold_vertices = 0;     // vertices whose faces form more than one fan (reported)
-  std::int64_t faces_flipped = 0;             // faces reversed to orient consistently, normals up on average
-  std::int64_t components = 0;                // edge-connected areas of the surface
-  std::int64_t boundary_loops = 0;            // closed chains of boundary edges (outer rims and holes)
+  std::int64_t triangles_in = 0;                // faces read (polygons count as their fan triangles)
+  std::int64_t triangles_kept = 0;              // faces in the loaded mesh
+  std::int64_t vertices = 0;                    // vertices in the loaded mesh
+  std::int64_t welded_vertices = 0;             // input vertices merged into another one
+  double weld_tolerance_mm = 0;                 // absolute weld distance used
+  std::int64_t degenerate_dropped = 0;          // zero-area or repeated-vertex triangles removed
+  std::int64_t non_manifold_edges = 0;          // edges shared by more than two triangles (split apart)
+  std::int64_t non_manifold_vertices = 0;       // vertices whose faces form more than one fan (reported)
+  std::int64_t faces_flipped = 0;               // faces reversed to orient consistently, normals up on average
+  std::int64_t components = 0;                  // edge-connected areas of the surface
+  std::int64_t boundary_loops = 0;              // closed chains of boundary edges (outer rims and holes)
   std::int64_t faces_not_visible_from_top = 0;  // facing down, or under another face: 3-axis cannot reach
   Vec3 bbox_min_mm;
   Vec3 bbox_max_mm;
-  std::vector<std::string> warnings;          // one line each: what, how many, one example location
+  std::vector<std::string> warnings;  // one line each: what, how many, one example location
 };
 
 struct LoadedMesh {

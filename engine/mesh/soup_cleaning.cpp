@@ -32,9 +32,8 @@ std::vector<char> crowded_points(const LargeArray<Vec3>& points, const LargeArra
   auto less = [](const CellKey& a, const CellKey& b) {
     return a.x != b.x ? a.x < b.x : a.y != b.y ? a.y < b.y : a.z < b.z;
   };
-  std::sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) {
-    return less(keys[a], keys[b]) || (keys[a] == keys[b] && a < b);
-  });
+  std::sort(order.begin(), order.end(),
+            [&](std::uint32_t a, std::uint32_t b) { return less(keys[a], keys[b]) || (keys[a] == keys[b] && a < b); });
   LargeArray<std::size_t> cell_start;  // runs of equal keys in `order`
   for (std::size_t k = 0; k < order.size(); ++k)
     if (k == 0 || !(keys[order[k]] == keys[order[k - 1]])) cell_start.push_back(k);
@@ -166,8 +165,9 @@ CleaningResult clean_soup(TriangleSoup& soup, double tolerance_mm) {
     const auto last = by_corner.begin() + static_cast<std::ptrdiff_t>(bucket_start[v + 1]);
     if (last - first < 2) continue;
     std::sort(first, last, [&](std::uint32_t x, std::uint32_t y) {
-      return sorted[x][1] != sorted[y][1] ? sorted[x][1] < sorted[y][1]
-             : sorted[x][2] != sorted[y][2] ? sorted[x][2] < sorted[y][2] : x < y;
+      return sorted[x][1] != sorted[y][1]   ? sorted[x][1] < sorted[y][1]
+             : sorted[x][2] != sorted[y][2] ? sorted[x][2] < sorted[y][2]
+                                            : x < y;
     });
     for (auto it = first + 1; it != last; ++it)
       if (sorted[*it][1] == sorted[*(it - 1)][1] && sorted[*it][2] == sorted[*(it - 1)][2]) status[*it] = 2;
@@ -199,7 +199,8 @@ CleaningResult clean_soup(TriangleSoup& soup, double tolerance_mm) {
       corner = slot;
     }
   for (std::size_t i = 0; i < representative.size(); ++i)
-    if (new_index[static_cast<std::size_t>(representative[i])] >= 0 && representative[i] != static_cast<std::int64_t>(i))
+    if (new_index[static_cast<std::size_t>(representative[i])] >= 0 &&
+        representative[i] != static_cast<std::int64_t>(i))
       ++result.welded_vertices;
   soup.points_mm = std::move(points);
   soup.triangles = std::move(kept);

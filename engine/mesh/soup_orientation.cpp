@@ -21,8 +21,7 @@ LargeArray<EdgeUse> sorted_edge_uses(const TriangleSoup& soup) {
   // same order as one std::sort of all uses by (low, high, triangle), without its n log n.
   LargeArray<std::uint64_t> start(soup.points_mm.size() + 1, 0);
   for (const auto& triangle : soup.triangles)
-    for (int k = 0; k < 3; ++k)
-      ++start[static_cast<std::size_t>(std::min(triangle[k], triangle[(k + 1) % 3])) + 1];
+    for (int k = 0; k < 3; ++k) ++start[static_cast<std::size_t>(std::min(triangle[k], triangle[(k + 1) % 3])) + 1];
   for (std::size_t v = 1; v < start.size(); ++v) start[v] += start[v - 1];
   LargeArray<EdgeUse> uses(soup.triangles.size() * 3);
   {

@@ -10,10 +10,10 @@
 namespace engine {
 
 struct OrientationResult {
-  std::int64_t faces_flipped = 0;          // triangles whose corner order was reversed
-  std::int64_t non_manifold_edges = 0;     // edges used by more than two triangles
-  std::int64_t non_orientable_edges = 0;   // manifold edges left inconsistent (Moebius-like patches)
-  Vec3 first_non_manifold_mm;              // an endpoint of the first non-manifold edge
+  std::int64_t faces_flipped = 0;         // triangles whose corner order was reversed
+  std::int64_t non_manifold_edges = 0;    // edges used by more than two triangles
+  std::int64_t non_orientable_edges = 0;  // manifold edges left inconsistent (Moebius-like patches)
+  Vec3 first_non_manifold_mm;             // an endpoint of the first non-manifold edge
   Vec3 first_non_orientable_mm;
 };
 

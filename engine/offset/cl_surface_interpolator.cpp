@@ -12,7 +12,8 @@ LargeArray<TriangleBox> cl_boxes(const TriangleList& list) {
   LargeArray<TriangleBox> boxes;
   boxes.reserve(list.triangles.size());
   for (const auto& tri : list.triangles)
-    boxes.push_back(box_of(to_vec3(list.cl_points[tri[0]]), to_vec3(list.cl_points[tri[1]]), to_vec3(list.cl_points[tri[2]])));
+    boxes.push_back(
+        box_of(to_vec3(list.cl_points[tri[0]]), to_vec3(list.cl_points[tri[1]]), to_vec3(list.cl_points[tri[2]])));
   return boxes;
 }
 

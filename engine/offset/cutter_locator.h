@@ -1,7 +1,7 @@
 #pragma once
 // CutterLocator: where a ball of radius r rests on the design mesh at a given (x, y). The exact mode of the
-// refinement needs only this, so it can be fed by the exact drop-cutter (engine::DropCutter, engine/geometry/drop_cutter.h,
-// through drop_cutter_locator) or, in tests, by an analytic surface.
+// refinement needs only this, so it can be fed by the exact drop-cutter (engine::DropCutter,
+// engine/geometry/drop_cutter.h, through drop_cutter_locator) or, in tests, by an analytic surface.
 #include <cstdint>
 #include <optional>
 
@@ -10,9 +10,9 @@
 namespace engine {
 
 struct CutterLocation {
-  Vec3 cl_point;          // ball centre (tip + r z)
-  Vec3 contact;           // CC point: where the ball touches the mesh
-  std::int64_t face = -1; // design face touched (-1: not known, e.g. an analytic surface)
+  Vec3 cl_point;           // ball centre (tip + r z)
+  Vec3 contact;            // CC point: where the ball touches the mesh
+  std::int64_t face = -1;  // design face touched (-1: not known, e.g. an analytic surface)
 };
 
 class CutterLocator {

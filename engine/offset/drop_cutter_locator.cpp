@@ -24,7 +24,8 @@ std::optional<CutterLocation> DropCutterLocator::locate_above(double x_mm, doubl
 
 RefinedOffset refine_offset_mesh(const TriMesh& design_mesh, const RefineOptions& options,
                                  const DropCutter* drop_cutter) {
-  if (drop_cutter == nullptr) return refine_offset_mesh(design_mesh, options, static_cast<const CutterLocator*>(nullptr));
+  if (drop_cutter == nullptr)
+    return refine_offset_mesh(design_mesh, options, static_cast<const CutterLocator*>(nullptr));
   if (std::abs(drop_cutter->radius_mm() - options.radius_mm) > 1e-9) {
     std::ostringstream message;
     message << "the drop-cutter was built for a ball of radius " << drop_cutter->radius_mm() << " mm, the refinement "

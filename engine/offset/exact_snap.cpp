@@ -11,15 +11,15 @@ namespace {
 OpenMesh::Vec3d to_om(Vec3 v) { return {v.x, v.y, v.z}; }
 
 // Snaps vertex v (if `only` selects it) into `stats`, the calling worker's own.
-void snap_vertex(TriangleList& list, const CutterLocator& locator, const std::vector<std::uint8_t>* only,
-                 bool floor, std::size_t v, SnapStats& stats) {
+void snap_vertex(TriangleList& list, const CutterLocator& locator, const std::vector<std::uint8_t>* only, bool floor,
+                 std::size_t v, SnapStats& stats) {
   if (only != nullptr && (*only)[v] == 0) return;
   const OpenMesh::Vec3d old_cl = list.cl_points[v];
   // The ball at vertex + r n touches the vertex; with n pointing up that point is on its lower half, so the
   // ball cannot sit lower there without penetrating it.
   const bool use_floor = floor && old_cl[2] > list.contacts[v][2];
-  const auto location = use_floor ? locator.locate_above(old_cl[0], old_cl[1], old_cl[2] - 1e-6)
-                                  : locator.locate(old_cl[0], old_cl[1]);
+  const auto location =
+      use_floor ? locator.locate_above(old_cl[0], old_cl[1], old_cl[2] - 1e-6) : locator.locate(old_cl[0], old_cl[1]);
   if (!location) {
     ++stats.unreachable;
     return;
@@ -52,7 +52,8 @@ SnapStats resample(TriangleList& list, const GuidedSampler& sampler, const std::
   const std::size_t n = list.vertex_count();
   std::vector<std::optional<SurfaceSample>> samples(n);
   common::parallel_for(n, [&](std::size_t v, unsigned) {
-    if (only == nullptr || (*only)[v] != 0) samples[v] = sampler(list.cl_points[v][0], list.cl_points[v][1], list.cl_points[v][2]);
+    if (only == nullptr || (*only)[v] != 0)
+      samples[v] = sampler(list.cl_points[v][0], list.cl_points[v][1], list.cl_points[v][2]);
   });
   SnapStats stats;
   for (std::size_t v = 0; v < n; ++v) {

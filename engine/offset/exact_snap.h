@@ -28,8 +28,7 @@ SnapStats snap_to_exact(TriangleList& list, const CutterLocator& locator, std::v
 
 /// A SurfaceSampler that is also given a guess of the answer's CL height (a sampler may search less with it;
 /// the answer must not depend on it). Must be safe to call from several threads at once.
-using GuidedSampler =
-    std::function<std::optional<SurfaceSample>(double x_mm, double y_mm, double guess_cl_z_mm)>;
+using GuidedSampler = std::function<std::optional<SurfaceSample>(double x_mm, double y_mm, double guess_cl_z_mm)>;
 
 /// Re-samples every vertex v with (*only)[v] != 0 (every vertex when only is null) at its (x, y), its present
 /// CL height as the guess: CL point, contact, interval, curvature and flag all from `sampler`; a vertex the

@@ -14,10 +14,10 @@ namespace engine {
 
 struct VertexIntervals {
   std::vector<OpenMesh::Vec3d> normals;
-  std::vector<double> curvature_radius_mm;  // signed R the interval is judged by (curvature.h), +inf flat
-  std::vector<double> interval_mm;          // L(h, r, R) under the chosen model
+  std::vector<double> curvature_radius_mm;        // signed R the interval is judged by (curvature.h), +inf flat
+  std::vector<double> interval_mm;                // L(h, r, R) under the chosen model
   std::vector<std::uint8_t> concave_unreachable;  // the most concave radius is within r (the ball cannot fit)
-  std::size_t concave_flags = 0;            // vertices flagged concave_unreachable
+  std::size_t concave_flags = 0;                  // vertices flagged concave_unreachable
 };
 
 /// Normals, curvature and interval of every design vertex; `measure` picks the curvature the interval is

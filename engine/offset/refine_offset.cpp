@@ -32,9 +32,7 @@ constexpr std::size_t kMaxExactGenerations = 48;
 // CL surface sags e^2 / 8 R above it): the guided drop searches from there.
 constexpr double kGuessMarginMm = 0.05;
 
-double seconds_since(Clock::time_point start) {
-  return std::chrono::duration<double>(Clock::now() - start).count();
-}
+double seconds_since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
 
 void check_options(const RefineOptions& options, const CutterLocator* locator) {
   validate_interval_inputs(options.radius_mm, options.scallop_mm);
@@ -48,7 +46,8 @@ void check_options(const RefineOptions& options, const CutterLocator* locator) {
 // design face (the smallest of its three vertices', so a required interval is never overstated). A guessed CL
 // height lets the drop skip every triangle that cannot lift the ball above the guess less a margin; where the
 // answer is lower still, the locator falls back to the full drop, so the answer is exact either way.
-GuidedSampler exact_sampler(const CutterLocator& locator, const TriMesh& design_mesh, const VertexIntervals& intervals) {
+GuidedSampler exact_sampler(const CutterLocator& locator, const TriMesh& design_mesh,
+                            const VertexIntervals& intervals) {
   return [&locator, &design_mesh, &intervals](double x_mm, double y_mm,
                                               double guess_cl_z_mm) -> std::optional<SurfaceSample> {
     const auto location = locator.locate_above(x_mm, y_mm, guess_cl_z_mm - kGuessMarginMm);
@@ -104,10 +103,11 @@ void remesh_exact(TriangleList& list, const CutterLocator& locator, const TriMes
     const RingAlignResult rings = align_to_boundary_rings(list, RingAlignOptions{});
     stats->ring_levels = rings.levels;
     stats->ring_off_level_left = rings.off_level_left;
-    spdlog::debug("ring alignment: {} -> {} vertices by splits, -> {} on {} levels ({} crossings, {} left between "
-                  "levels, {} faces refused)",
-                  split.vertices_before, split.vertices_after, rings.vertices_after, rings.levels, rings.crossings,
-                  rings.off_level_left, rings.faces_refused);
+    spdlog::debug(
+        "ring alignment: {} -> {} vertices by splits, -> {} on {} levels ({} crossings, {} left between "
+        "levels, {} faces refused)",
+        split.vertices_before, split.vertices_after, rings.vertices_after, rings.levels, rings.crossings,
+        rings.off_level_left, rings.faces_refused);
   } else {
     const RemeshResult remeshed = remesh_towards_interval(list, interpolated, remesh_options);
     spdlog::debug("remesh: {} -> {} vertices in {} passes ({} splits, {} collapses, {} flips, {} moves)",
@@ -119,7 +119,8 @@ void remesh_exact(TriangleList& list, const CutterLocator& locator, const TriMes
   // Vertices the remeshing never moved are still where the drop-cutter put them: only the others are dropped.
   const auto drop_stage = Clock::now();
   std::vector<std::uint8_t> moved(list.vertex_count(), 1);
-  for (std::size_t v = 0; v < list.vertex_count(); ++v) moved[v] = exact_points.count(point_key(list.cl_points[v])) ? 0 : 1;
+  for (std::size_t v = 0; v < list.vertex_count(); ++v)
+    moved[v] = exact_points.count(point_key(list.cl_points[v])) ? 0 : 1;
   const SnapStats snap = resample(list, exact_sampler(locator, design_mesh, intervals), &moved);
   stats->unreachable_vertices += snap.unreachable;
   stats->exact_s += seconds_since(drop_stage);

@@ -42,9 +42,8 @@ void fill_edge_stats(const TriangleList& list, const TriMesh& offset_mesh, Refin
     stats->p99_edge_over_interval = at(0.99);
     stats->max_edge_over_interval = *std::max_element(ratios.begin(), ratios.end());
   }
-  stats->min_interval_mm = list.interval_mm.empty()
-                               ? 0
-                               : *std::min_element(list.interval_mm.begin(), list.interval_mm.end());
+  stats->min_interval_mm =
+      list.interval_mm.empty() ? 0 : *std::min_element(list.interval_mm.begin(), list.interval_mm.end());
 }
 
 double peak_memory_mb() {
@@ -62,37 +61,36 @@ double peak_memory_mb() {
 }
 
 std::string refine_stats_json(const RefineStats& s) {
-  const nlohmann::ordered_json json = {
-      {"triangles_in", s.triangles_in},
-      {"offset_vertices", s.offset_vertices},
-      {"offset_edges", s.offset_edges},
-      {"offset_triangles", s.offset_triangles},
-      {"max_edge_over_interval", s.max_edge_over_interval},
-      {"p99_edge_over_interval", s.p99_edge_over_interval},
-      {"median_edge_over_interval", s.median_edge_over_interval},
-      {"min_interval_mm", s.min_interval_mm},
-      {"normals_curvature_s", s.normals_curvature_s},
-      {"offset_s", s.offset_s},
-      {"coarsen_s", s.coarsen_s},
-      {"remesh_s", s.remesh_s},
-      {"subdivide_s", s.subdivide_s},
-      {"exact_s", s.exact_s},
-      {"mesh_and_stats_s", s.mesh_and_stats_s},
-      {"total_s", s.total_s},
-      {"peak_memory_mb", s.peak_memory_mb},
-      {"paper_vs_exact_max_mm", s.paper_vs_exact_max_mm},
-      {"offset_vs_exact_max_mm", s.offset_vs_exact_max_mm},
-      {"concave_flags", s.concave_flags},
-      {"vertices_added", s.vertices_added},
-      {"vertices_removed", s.vertices_removed},
-      {"remesh_vertices_in", s.remesh_vertices_in},
-      {"remesh_vertices_out", s.remesh_vertices_out},
-      {"ring_levels", s.ring_levels},
-      {"ring_off_level_left", s.ring_off_level_left},
-      {"generations", s.generations},
-      {"unreachable_vertices", s.unreachable_vertices},
-      {"contact_jump_edges", s.contact_jump_edges},
-      {"long_edges_left", s.long_edges_left}};
+  const nlohmann::ordered_json json = {{"triangles_in", s.triangles_in},
+                                       {"offset_vertices", s.offset_vertices},
+                                       {"offset_edges", s.offset_edges},
+                                       {"offset_triangles", s.offset_triangles},
+                                       {"max_edge_over_interval", s.max_edge_over_interval},
+                                       {"p99_edge_over_interval", s.p99_edge_over_interval},
+                                       {"median_edge_over_interval", s.median_edge_over_interval},
+                                       {"min_interval_mm", s.min_interval_mm},
+                                       {"normals_curvature_s", s.normals_curvature_s},
+                                       {"offset_s", s.offset_s},
+                                       {"coarsen_s", s.coarsen_s},
+                                       {"remesh_s", s.remesh_s},
+                                       {"subdivide_s", s.subdivide_s},
+                                       {"exact_s", s.exact_s},
+                                       {"mesh_and_stats_s", s.mesh_and_stats_s},
+                                       {"total_s", s.total_s},
+                                       {"peak_memory_mb", s.peak_memory_mb},
+                                       {"paper_vs_exact_max_mm", s.paper_vs_exact_max_mm},
+                                       {"offset_vs_exact_max_mm", s.offset_vs_exact_max_mm},
+                                       {"concave_flags", s.concave_flags},
+                                       {"vertices_added", s.vertices_added},
+                                       {"vertices_removed", s.vertices_removed},
+                                       {"remesh_vertices_in", s.remesh_vertices_in},
+                                       {"remesh_vertices_out", s.remesh_vertices_out},
+                                       {"ring_levels", s.ring_levels},
+                                       {"ring_off_level_left", s.ring_off_level_left},
+                                       {"generations", s.generations},
+                                       {"unreachable_vertices", s.unreachable_vertices},
+                                       {"contact_jump_edges", s.contact_jump_edges},
+                                       {"long_edges_left", s.long_edges_left}};
   return json.dump();
 }
 

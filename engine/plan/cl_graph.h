@@ -18,7 +18,8 @@ using VertexId = std::uint32_t;
 class CLGraph {
  public:
   /// Builds the graph of `offset_mesh` (vertex positions are CL points). Isolated vertices (no face) are kept
-  /// as areas of one vertex; deleted vertices, edges and faces (status flag) are left out, indices unchanged. Known limit: non-manifold input is taken as OpenMesh stored it.
+  /// as areas of one vertex; deleted vertices, edges and faces (status flag) are left out, indices unchanged. Known
+  /// limit: non-manifold input is taken as OpenMesh stored it.
   explicit CLGraph(const TriMesh& offset_mesh);
 
   std::size_t vertex_count() const { return cl_mm_.size(); }

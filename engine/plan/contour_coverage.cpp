@@ -9,15 +9,15 @@
 namespace engine {
 namespace {
 
-constexpr int kCoarseSamplesPerEdge = 6;  // on an edge half an interval long or longer; shorter edges get
-constexpr int kFineSamplesPerEdge = 16;   // fewer, as far apart (a finely refined face needs no more)
+constexpr int kCoarseSamplesPerEdge = 6;       // on an edge half an interval long or longer; shorter edges get
+constexpr int kFineSamplesPerEdge = 16;        // fewer, as far apart (a finely refined face needs no more)
 constexpr double kFineShare = 0.8;             // of the allowance: a face with a coarse sample left more is
                                                // sampled finely
 constexpr double kSpurAim = 0.7;               // a spur ends this fraction of the limit short of its point
 constexpr double kAnchorSlackIntervals = 0.3;  // row points this much farther than the nearest may start a spur
 constexpr double kSpurStepIntervals = 0.9;     // the longest step of a spur
 
-constexpr double kLeastNormalZ = 0.2;          // steeper corners are taken as this steep (the slack's bound)
+constexpr double kLeastNormalZ = 0.2;  // steeper corners are taken as this steep (the slack's bound)
 
 struct FaceCorners {
   ContourPoint corner[3];

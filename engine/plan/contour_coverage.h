@@ -25,16 +25,16 @@ CutStepBins row_step_bins(const std::vector<ContourRow>& rows, double max_interv
 
 /// What the coverage test allows and how spurs are placed.
 struct CoverageLimits {
-  double allowed_mm = 0;      // the most material a point may keep
-  double radius_mm = 0;       // of the ball
-  double spur_limit = 0;      // intervals of contact distance: where a spur's end is placed (kSpurAim)
-  double chord_sag_mm = 0;    // a spur is split until no piece's chord sags more (the gouge guard lifts it)
+  double allowed_mm = 0;    // the most material a point may keep
+  double radius_mm = 0;     // of the ball
+  double spur_limit = 0;    // intervals of contact distance: where a spur's end is placed (kSpurAim)
+  double chord_sag_mm = 0;  // a spur is split until no piece's chord sags more (the gouge guard lifts it)
 };
 
 /// The samples of `refined`'s faces (contact on the design by `probe` where it knows the surface) left with
 /// more than limits.allowed_mm by every step in `bins`, with that material, most first (ties in face order:
-/// the result does not depend on how the faces were shared out). Samples the ball cannot reach at all (a ball at their own CL
-/// point leaves them over the allowance: a hollow narrower than the ball) are left out and counted in
+/// the result does not depend on how the faces were shared out). Samples the ball cannot reach at all (a ball at their
+/// own CL point leaves them over the allowance: a hollow narrower than the ball) are left out and counted in
 /// *unreachable when given.
 std::vector<std::pair<double, ContourPoint>> uncovered_points(const RefinedOffset& refined, const CutStepBins& bins,
                                                               const CoverageLimits& limits, const TipProbe& probe,

@@ -164,9 +164,10 @@ std::vector<ContourRow> level_rows(const RefinedOffset& refined, double spacing,
   const double most_levels = 4 * distance(lo, hi) / (spacing * least_interval_mm) + 16;
   for (std::uint32_t level = 1; first < rows.size(); ++level) {
     if (level > most_levels)
-      throw common::RuntimeError(fmt::format("the levels stopped advancing after {} levels (a surface whose contact "
-                                             "distance does not measure it): plan it with --strategy vertex-spiral",
-                                             level - 1));
+      throw common::RuntimeError(
+          fmt::format("the levels stopped advancing after {} levels (a surface whose contact "
+                      "distance does not measure it): plan it with --strategy vertex-spiral",
+                      level - 1));
     CutStepBins level_before(cell_mm);
     add_loop_steps(level_before, rows, first);
     const std::vector<double> field = distance_from_level(refined, rows, first, level_before, inner);

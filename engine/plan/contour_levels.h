@@ -19,7 +19,6 @@ namespace engine {
 /// without boundary (a closed surface). With `thinning`, each level is thinned (thin_path) before the next is
 /// measured from it.
 std::vector<ContourRow> level_rows(const RefinedOffset& refined, double spacing, double limit, const TipProbe& probe,
-                                   double cell_mm, std::size_t* areas,
-                                   const PathThinning* thinning = nullptr);
+                                   double cell_mm, std::size_t* areas, const PathThinning* thinning = nullptr);
 
 }  // namespace engine

@@ -36,8 +36,7 @@ ContourToolPath plan_contour(const RefinedOffset& refined, const TipProbe& probe
   double max_interval = 0;
   for (const OffsetVertexData& d : refined.vertex_data) max_interval = std::max(max_interval, d.interval_mm);
   const double limit = options.coverage_ratio * 0.5;
-  std::vector<ContourRow> rows =
-      level_rows(refined, options.level_spacing, limit, probe, max_interval, &out.areas);
+  std::vector<ContourRow> rows = level_rows(refined, options.level_spacing, limit, probe, max_interval, &out.areas);
   for (ContourRow& r : rows) {
     out.levels = std::max<std::size_t>(out.levels, r.level + 1);
     split_bent_steps(r, settings.radius_mm, settings.gouge.tolerance_mm, probe);

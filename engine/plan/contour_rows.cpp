@@ -193,8 +193,8 @@ std::pair<double, const CutStepBins::Step*> CutStepBins::nearest(const ContourPo
   return best;
 }
 
-const CutStepBins::Step* CutStepBins::first_leaving_at_most(const ContourPoint& p, double radius_mm,
-                                                             double allowed_mm, long rings) const {
+const CutStepBins::Step* CutStepBins::first_leaving_at_most(const ContourPoint& p, double radius_mm, double allowed_mm,
+                                                            long rings) const {
   const Step* found = nullptr;
   for_each_near(p, rings, [&](const Step& s) {
     if (residue_mm(p.contact, s.a, s.b, radius_mm) <= allowed_mm) found = &s;

@@ -37,7 +37,8 @@ double refine(const TipProbe& probe, const Vec3& a, const Vec3& b, const GougeGu
               std::vector<Vec3>& inserted) {
   const Deepest d = deepest_sample(probe, a, b, o, 0);
   const double xy = std::hypot(b.x - a.x, b.y - a.y);
-  if (d.depth_mm <= o.refine_fraction * o.tolerance_mm || depth >= o.max_depth || xy < o.min_segment_mm) return d.depth_mm;
+  if (d.depth_mm <= o.refine_fraction * o.tolerance_mm || depth >= o.max_depth || xy < o.min_segment_mm)
+    return d.depth_mm;
   refine(probe, a, d.drop_tip, o, depth + 1, inserted);
   inserted.push_back(d.drop_tip);
   refine(probe, d.drop_tip, b, o, depth + 1, inserted);
@@ -51,8 +52,7 @@ double sample_spacing_mm(const GougeGuardOptions& o, double radius_mm) {
   return std::max(1e-3, std::sqrt(8 * radius_mm * (1 - o.refine_fraction) * o.tolerance_mm));
 }
 
-double segment_gouge_mm(const TipProbe& probe, const Vec3& a_tip, const Vec3& b_tip,
-                        const GougeGuardOptions& options) {
+double segment_gouge_mm(const TipProbe& probe, const Vec3& a_tip, const Vec3& b_tip, const GougeGuardOptions& options) {
   return deepest_sample(probe, a_tip, b_tip, options, 0).depth_mm;
 }
 
@@ -60,7 +60,8 @@ bool segment_dips_below(const TipProbe& probe, const Vec3& a, const Vec3& b, con
                         double depth_mm) {
   const double xy = std::hypot(b.x - a.x, b.y - a.y);
   if (xy < 1e-9) return false;
-  const int n = std::max(o.samples_per_segment, static_cast<int>(std::ceil(xy / sample_spacing_mm(o, probe.radius_mm()))) - 1);
+  const int n =
+      std::max(o.samples_per_segment, static_cast<int>(std::ceil(xy / sample_spacing_mm(o, probe.radius_mm()))) - 1);
   for (int k = 1; k <= n; ++k) {
     const Vec3 p = a + (b - a) * (static_cast<double>(k) / (n + 1));
     if (probe.tip_z_above_mm(p.x, p.y, p.z + depth_mm)) return true;

@@ -15,13 +15,13 @@
 namespace engine {
 
 struct GougeGuardOptions {
-  double tolerance_mm = 0.002;          // MachineProfile::gouge_tolerance_mm
-  int samples_per_segment = 3;          // at least this many interior samples on every segment
-  double max_sample_spacing_mm = 0;     // and no farther apart than this in XY; 0: automatic, see below
-  double refine_fraction = 0.5;         // refine until sampled depths <= this fraction of the tolerance (the
-                                        // margin covers dips between samples)
-  double min_segment_mm = 0.005;        // segments shorter than this in XY are not split further
-  int max_depth = 16;                   // recursion limit per branch
+  double tolerance_mm = 0.002;       // MachineProfile::gouge_tolerance_mm
+  int samples_per_segment = 3;       // at least this many interior samples on every segment
+  double max_sample_spacing_mm = 0;  // and no farther apart than this in XY; 0: automatic, see below
+  double refine_fraction = 0.5;      // refine until sampled depths <= this fraction of the tolerance (the
+                                     // margin covers dips between samples)
+  double min_segment_mm = 0.005;     // segments shorter than this in XY are not split further
+  int max_depth = 16;                // recursion limit per branch
 };
 
 /// The automatic sample spacing s = sqrt(8 r (1 - refine_fraction) tol): between two samples a tip-height
@@ -32,16 +32,15 @@ struct GougeGuardOptions {
 double sample_spacing_mm(const GougeGuardOptions& options, double radius_mm);
 
 /// Deepest amount (mm, >= 0) by which the tip segment a -> b runs below the probe's height at its samples.
-double segment_gouge_mm(const TipProbe& probe, const Vec3& a_tip, const Vec3& b_tip,
-                        const GougeGuardOptions& options);
+double segment_gouge_mm(const TipProbe& probe, const Vec3& a_tip, const Vec3& b_tip, const GougeGuardOptions& options);
 
 /// True when some sample of a -> b lies more than `depth_mm` below the probe (stops at the first one).
 bool segment_dips_below(const TipProbe& probe, const Vec3& a_tip, const Vec3& b_tip, const GougeGuardOptions& options,
                         double depth_mm);
 
 /// Appends to `inserted` (in order from a to b) the drop points that bring every sampled depth of the polyline
-/// a -> ... -> b to refine_fraction * tolerance or below. Returns the depth found before refinement. Known limit: when an end
-/// itself lies below the probe the depth next to it cannot be removed; lift the ends first.
+/// a -> ... -> b to refine_fraction * tolerance or below. Returns the depth found before refinement. Known limit: when
+/// an end itself lies below the probe the depth next to it cannot be removed; lift the ends first.
 double refine_segment(const TipProbe& probe, const Vec3& a_tip, const Vec3& b_tip, const GougeGuardOptions& options,
                       std::vector<Vec3>& inserted);
 

@@ -175,7 +175,7 @@ ContourToolPath plan_level_spiral(const RefinedOffset& refined, const TipProbe& 
   for (const OffsetVertexData& d : refined.vertex_data) max_interval = std::max(max_interval, d.interval_mm);
   const double limit = options.coverage_ratio * 0.5;
   const PathThinning thinning{kThinRise * settings.gouge.tolerance_mm, kThinSideIntervals * max_interval,
-                               kThinStepIntervals};
+                              kThinStepIntervals};
   // The levels themselves are not thinned: measured from thinned levels, the next ones left the bundled sample
   // 0.0507 mm of its 0.05 (on its seam) where unthinned ones leave 0.0496.
   const std::vector<ContourRow> levels =
@@ -185,8 +185,7 @@ ContourToolPath plan_level_spiral(const RefinedOffset& refined, const TipProbe& 
   const LevelTree tree = level_tree(levels, max_interval);
   const auto chains = level_chains(tree);
   out.chains = chains.size();
-  std::vector<ContourRow> paths =
-      ChainOrder(levels, tree, chains, max_interval, thinning, probe).paths();
+  std::vector<ContourRow> paths = ChainOrder(levels, tree, chains, max_interval, thinning, probe).paths();
   clock.done("revolutions");
   for (ContourRow& p : paths) {
     thin_path(p, thinning);

@@ -14,18 +14,18 @@
 namespace engine {
 
 struct ParallelOptions {
-  double spacing_mm = 1;       // between drive planes (> 0)
-  double sampling_mm = 0.1;    // drop-cutter step along a plane (> 0)
-  Vec3 bounds_min_mm;          // region the ball centre covers (the pipeline: the design mesh's XY bounds
-                               // grown by the overrun)
+  double spacing_mm = 1;     // between drive planes (> 0)
+  double sampling_mm = 0.1;  // drop-cutter step along a plane (> 0)
+  Vec3 bounds_min_mm;        // region the ball centre covers (the pipeline: the design mesh's XY bounds
+                             // grown by the overrun)
   Vec3 bounds_max_mm;
 };
 
 struct ParallelToolPath {
   ToolPath path;
   PathStats stats;
-  std::size_t passes = 0;      // drive planes with at least one contact
-  std::size_t cl_points = 0;   // sampled positions that touch the part
+  std::size_t passes = 0;     // drive planes with at least one contact
+  std::size_t cl_points = 0;  // sampled positions that touch the part
 };
 
 /// Plans the zig-zag over `probe` (passes along X, planes at constant Y). Throws InputError for a spacing or

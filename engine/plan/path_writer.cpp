@@ -57,8 +57,7 @@ Vec3 PathWriter::tip_of(const Vec3& cl_mm, TipSource source) {
 void PathWriter::push(Move m, bool resume_here) {
   // Feed time since the last mark, this move included: a mark goes on the first vertex reached after the
   // interval, so no stretch between marks is longer than the interval plus one step.
-  const double seconds =
-      m.kind == MoveKind::Feed ? distance(at_tip_, m.end_tip_mm) / m.feed_mm_per_min * 60.0 : 0.0;
+  const double seconds = m.kind == MoveKind::Feed ? distance(at_tip_, m.end_tip_mm) / m.feed_mm_per_min * 60.0 : 0.0;
   if (m.kind == MoveKind::Feed && m.cl_index >= 0 && feed_s_since_resume_ + seconds > settings_.resume_interval_s)
     resume_here = true;
   if (resume_here) {
@@ -75,9 +74,8 @@ void PathWriter::check_rapid(const Vec3& from, const Vec3& to, const std::string
   GougeGuardOptions check = settings_.gouge;
   check.max_sample_spacing_mm = std::max(0.05, settings_.radius_mm / 4);
   if (segment_dips_below(*settings_.probe, from, to, check, 0))
-    throw common::InputError(blame + ": the rapid from (" +
-                             mm(from.x) + ", " + mm(from.y) + ", " + mm(from.z) + ") to (" + mm(to.x) + ", " +
-                             mm(to.y) + ", " + mm(to.z) + ") would pass through the part");
+    throw common::InputError(blame + ": the rapid from (" + mm(from.x) + ", " + mm(from.y) + ", " + mm(from.z) +
+                             ") to (" + mm(to.x) + ", " + mm(to.y) + ", " + mm(to.z) + ") would pass through the part");
 }
 
 void PathWriter::rapid_at_safe_height_to(const Vec3& tip) {

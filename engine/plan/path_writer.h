@@ -28,20 +28,20 @@ inline constexpr double kDefaultLinkMaxRadii = 4;
 
 struct PathSettings {
   double radius_mm = 4;
-  double safe_z_mm = 10;                // tip height of retracts and of the rapids between rows
+  double safe_z_mm = 10;  // tip height of retracts and of the rapids between rows
   double feed_mm_per_min = 1500;
   double plunge_feed_mm_per_min = 300;
-  std::optional<double> stock_top_z_mm; // tip Z of the stock's top (at or above the part); unset: unknown
-  double approach_clearance_mm = 1;     // entries rapid down to stock top + this, then plunge
-  double resume_interval_s = 5;         // at most this much feed time between resume marks
-  bool exact = true;                    // gouge guard on feed moves (needs `probe`)
+  std::optional<double> stock_top_z_mm;  // tip Z of the stock's top (at or above the part); unset: unknown
+  double approach_clearance_mm = 1;      // entries rapid down to stock top + this, then plunge
+  double resume_interval_s = 5;          // at most this much feed time between resume marks
+  bool exact = true;                     // gouge guard on feed moves (needs `probe`)
   GougeGuardOptions gouge;
-  const TipProbe* probe = nullptr;      // exact mode; also checks the rapids at the safe height when given
-  bool surface_links = false;           // spiral: corner escapes feed over the cut surface where a short chain
-                                        // of cut vertices reaches the new row (surface_link.h), else retract
-  std::optional<double> link_max_mm;    // longest such link (CL length); none: kDefaultLinkMaxRadii x radius_mm.
-                                        // Also no longer than the feed covers while the plunge it saves would
-                                        // take (link_length_limit_mm)
+  const TipProbe* probe = nullptr;    // exact mode; also checks the rapids at the safe height when given
+  bool surface_links = false;         // spiral: corner escapes feed over the cut surface where a short chain
+                                      // of cut vertices reaches the new row (surface_link.h), else retract
+  std::optional<double> link_max_mm;  // longest such link (CL length); none: kDefaultLinkMaxRadii x radius_mm.
+                                      // Also no longer than the feed covers while the plunge it saves would
+                                      // take (link_length_limit_mm)
 
   /// Sets the stock top `stock_mm` above the part's highest point `part_top_z_mm` (verify's --stock convention)
   /// and the clearance entries keep above it.
@@ -57,12 +57,12 @@ struct PathSettings {
 };
 
 struct PathStats {
-  std::size_t retracts = 0;             // climbs to the safe height inside the job (not the final one)
-  std::size_t surface_links = 0;        // corner escapes joined over the cut surface instead (no retract)
-  double surface_link_mm = 0;           // their feed length
-  std::size_t inserted_points = 0;      // exact mode: drop points added inside segments
-  std::size_t lifted_points = 0;        // exact mode: CL tips raised onto the probe by more than the tolerance
-  double max_gouge_found_mm = 0;        // deepest chord dip found before refinement
+  std::size_t retracts = 0;         // climbs to the safe height inside the job (not the final one)
+  std::size_t surface_links = 0;    // corner escapes joined over the cut surface instead (no retract)
+  double surface_link_mm = 0;       // their feed length
+  std::size_t inserted_points = 0;  // exact mode: drop points added inside segments
+  std::size_t lifted_points = 0;    // exact mode: CL tips raised onto the probe by more than the tolerance
+  double max_gouge_found_mm = 0;    // deepest chord dip found before refinement
 };
 
 /// Where a CL point handed to the writer comes from: a drop-cutter result (its tip is exact as it is) or

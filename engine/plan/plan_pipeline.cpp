@@ -54,10 +54,14 @@ PlanStrategy parse_plan_strategy(const std::string& name) {
 
 const char* plan_strategy_name(PlanStrategy strategy) {
   switch (strategy) {
-    case PlanStrategy::spiral: return "spiral";
-    case PlanStrategy::vertex_spiral: return "vertex-spiral";
-    case PlanStrategy::parallel: return "parallel";
-    case PlanStrategy::contour: return "contour";
+    case PlanStrategy::spiral:
+      return "spiral";
+    case PlanStrategy::vertex_spiral:
+      return "vertex-spiral";
+    case PlanStrategy::parallel:
+      return "parallel";
+    case PlanStrategy::contour:
+      return "contour";
   }
   return "spiral";
 }
@@ -68,9 +72,10 @@ PlanResult run_plan_pipeline(const TriMesh& design_mesh, const PlanRequest& requ
   PlanSummary& s = result.summary;
   s.strategy = plan_strategy_name(request.strategy);
   if (plans_along_levels(request.strategy) && request.mode != RefineMode::exact)
-    throw common::InputError(fmt::format("--strategy {} needs --mode exact (its rows are re-dropped onto the part); "
-                                         "the paper's positions are --strategy vertex-spiral --mode paper",
-                                         s.strategy));
+    throw common::InputError(
+        fmt::format("--strategy {} needs --mode exact (its rows are re-dropped onto the part); "
+                    "the paper's positions are --strategy vertex-spiral --mode paper",
+                    s.strategy));
   s.mode = request.mode == RefineMode::exact ? "exact" : "paper";
   s.radius_mm = request.radius_mm;
   s.scallop_mm = request.scallop_mm;
@@ -103,9 +108,11 @@ PlanResult run_plan_pipeline(const TriMesh& design_mesh, const PlanRequest& requ
     const double max_overrun = kDefaultOverrunOfRadius * request.radius_mm;
     const double overrun = request.parallel_overrun_mm.value_or(max_overrun);
     if (!(overrun >= 0 && overrun <= max_overrun))
-      throw common::InputError(fmt::format("--overrun {:g} mm: must lie between 0 and {:g} mm (0.9 x the radius: "
-                                           "nearer r the ball only grazes the outline, too steeply for the gouge "
-                                           "check)", overrun, max_overrun));
+      throw common::InputError(
+          fmt::format("--overrun {:g} mm: must lie between 0 and {:g} mm (0.9 x the radius: "
+                      "nearer r the ball only grazes the outline, too steeply for the gouge "
+                      "check)",
+                      overrun, max_overrun));
     o.bounds_min_mm = drop_cutter.bounds_min_mm() - Vec3{overrun, overrun, 0};
     o.bounds_max_mm = drop_cutter.bounds_max_mm() + Vec3{overrun, overrun, 0};
     ParallelToolPath planned = plan_parallel(probe, o, settings);
@@ -164,8 +171,7 @@ PlanResult run_plan_pipeline(const TriMesh& design_mesh, const PlanRequest& requ
   s.rows = rows.rows.size();
   s.corner_escapes = rows.corner_escapes;
   s.areas = rows.areas;
-  s.max_step_over_interval =
-      max_step_over_interval(planned.path, result.refined->vertex_data, &s.contact_jump_steps);
+  s.max_step_over_interval = max_step_over_interval(planned.path, result.refined->vertex_data, &s.contact_jump_steps);
   add_totals(s, planned.path, planned.stats, request.rapid_mm_per_min);
   result.path = std::move(planned.path);
   s.sharp_turns = count_sharp_turns(result.path, kSharpTurnDegrees);

@@ -34,26 +34,26 @@ struct PlanRequest {
   double radius_mm = 4;
   double scallop_mm = 0.01;
   PlanStrategy strategy = PlanStrategy::spiral;
-  RefineMode mode = RefineMode::exact;         // exact: CL points exact and every segment gouge-guarded
+  RefineMode mode = RefineMode::exact;  // exact: CL points exact and every segment gouge-guarded
   IntervalModel model = IntervalModel::exact_eq2;
   CurvatureMeasure curvature = CurvatureMeasure::principal;  // the radius the spiral's interval is judged by
   std::size_t vertex_limit = 5000000;
   bool coarsen = true;
-  bool ring_align = false;                     // vertex spiral: rows along rings from the boundary (ring_align.h)
-  PathSettings path;                           // feeds, safe Z, resume interval, gouge tolerance
-  double rapid_mm_per_min = 10000;             // for the machining time estimate
-  double parallel_spacing_mm = 0;              // 0: Eq. 3 flat interval
-  double parallel_sampling_mm = 0;             // 0: a quarter of the spacing
-  std::optional<double> parallel_overrun_mm;   // ball centre beyond the outline, 0 to kDefaultOverrunOfRadius r
-                                               // (InputError otherwise); none: kDefaultOverrunOfRadius r
-  ContourOptions contour;                      // spiral and contour strategies: level spacing and coverage
-  bool stop_after_subdivide = false;           // refined offset mesh only, no tool path
+  bool ring_align = false;                    // vertex spiral: rows along rings from the boundary (ring_align.h)
+  PathSettings path;                          // feeds, safe Z, resume interval, gouge tolerance
+  double rapid_mm_per_min = 10000;            // for the machining time estimate
+  double parallel_spacing_mm = 0;             // 0: Eq. 3 flat interval
+  double parallel_sampling_mm = 0;            // 0: a quarter of the spacing
+  std::optional<double> parallel_overrun_mm;  // ball centre beyond the outline, 0 to kDefaultOverrunOfRadius r
+                                              // (InputError otherwise); none: kDefaultOverrunOfRadius r
+  ContourOptions contour;                     // spiral and contour strategies: level spacing and coverage
+  bool stop_after_subdivide = false;          // refined offset mesh only, no tool path
 };
 
 struct PlanResult {
-  ToolPath path;                               // empty when stopped after subdivision
-  PlanSummary summary;                         // triangles_in, seconds and memory filled by the caller too
-  std::optional<RefinedOffset> refined;        // all but parallel: the refined offset mesh planned on
+  ToolPath path;                                  // empty when stopped after subdivision
+  PlanSummary summary;                            // triangles_in, seconds and memory filled by the caller too
+  std::optional<RefinedOffset> refined;           // all but parallel: the refined offset mesh planned on
   std::shared_ptr<const DropCutter> drop_cutter;  // over the visible design region, for the post's gouge guard
 };
 

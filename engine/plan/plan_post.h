@@ -12,7 +12,7 @@
 namespace engine {
 
 struct PlanPostOptions {
-  std::string program_name;          // [0-9A-Za-z_]; InputError otherwise (from the writer)
+  std::string program_name;  // [0-9A-Za-z_]; InputError otherwise (from the writer)
   double spindle_rpm = 12000;
   double safe_z_mm = 10;
   bool fit_arcs = false;

@@ -139,8 +139,10 @@ SpiralRing inherit_ring(const SpiralRing& outer, const std::vector<ContourPoint>
     std::vector<std::uint32_t> corners;
     for (std::uint32_t i = (a.step + 1) % n; i != (b.step + 1) % n && corners.size() < n / 2; i = (i + 1) % n) {
       corners.push_back(i);
-      if (corners.size() == 1) skipped_mm += distance(a.point.cl, outer.points[i].cl);
-      else skipped_mm += distance(outer.points[corners[corners.size() - 2]].cl, outer.points[i].cl);
+      if (corners.size() == 1)
+        skipped_mm += distance(a.point.cl, outer.points[i].cl);
+      else
+        skipped_mm += distance(outer.points[corners[corners.size() - 2]].cl, outer.points[i].cl);
     }
     if (corners.empty() || corners.size() >= n / 2) continue;
     skipped_mm += distance(outer.points[corners.back()].cl, b.point.cl);

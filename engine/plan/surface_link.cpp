@@ -20,7 +20,7 @@ std::vector<VertexId> find_surface_link(const CLGraph& graph, const std::vector<
     const auto [d, v] = open.top();
     open.pop();
     if (d > best[v]) continue;  // a stale entry
-    if (v == to) break;  // every other vertex queued is cut (the neighbour filter below)
+    if (v == to) break;         // every other vertex queued is cut (the neighbour filter below)
     for (const VertexId* w = graph.neighbours_begin(v); w != graph.neighbours_end(v); ++w) {
       if (!graph.present(*w) || (*w != to && cut[*w] == 0)) continue;
       const double dw = d + distance(graph.cl_mm(v), graph.cl_mm(*w));

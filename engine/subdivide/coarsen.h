@@ -13,7 +13,7 @@ namespace engine {
 
 struct CoarsenOptions {
   double short_edge_ratio = 0.5;
-  double target_ratio = 0.9;            // margin below 1 for later exact re-drops
+  double target_ratio = 0.9;  // margin below 1 for later exact re-drops
   double max_normal_change_deg = 20;
   double boundary_tolerance_mm = 0.002;
   int max_passes = 8;
@@ -28,7 +28,6 @@ struct CoarsenResult {
 /// cannot take as a manifold mesh is left as it is (0 removed). `same_topology`, when given, is a mesh whose
 /// vertex i and face j are the list's (the design mesh the list was offset from): it is copied instead of
 /// rebuilding the connectivity face by face, which is several times faster.
-CoarsenResult coarsen_offset(TriangleList& list, const CoarsenOptions& options,
-                             const TriMesh* same_topology = nullptr);
+CoarsenResult coarsen_offset(TriangleList& list, const CoarsenOptions& options, const TriMesh* same_topology = nullptr);
 
 }  // namespace engine

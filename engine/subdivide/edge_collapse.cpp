@@ -100,7 +100,6 @@ bool EdgeCollapser::boundary_move_ok(HalfedgeHandle h) const {
   return (p - (a + t * ab)).norm() <= rules_.boundary_tolerance_mm;
 }
 
-
 // Renumbers the surviving vertices and keeps the surviving triangles in their order.
 std::size_t rebuild_list(const TriMesh& mesh, TriangleList& list) {
   TriangleList out;
@@ -112,9 +111,9 @@ std::size_t rebuild_list(const TriMesh& mesh, TriangleList& list) {
       if (k >= 3) break;
       const auto old_index = static_cast<std::uint32_t>(corner.idx());
       if (new_index[old_index] == 0xffffffffu) {
-        new_index[old_index] = out.add_vertex(list.cl_points[old_index], list.contacts[old_index],
-                                              list.interval_mm[old_index], list.curvature_radius_mm[old_index],
-                                              list.concave_unreachable[old_index] != 0);
+        new_index[old_index] =
+            out.add_vertex(list.cl_points[old_index], list.contacts[old_index], list.interval_mm[old_index],
+                           list.curvature_radius_mm[old_index], list.concave_unreachable[old_index] != 0);
       }
       triangle[k++] = new_index[old_index];
     }

@@ -42,10 +42,10 @@ std::vector<std::uint32_t> add_odd_vertices(TriangleList& list, const VertexTria
       const std::uint32_t a = tri[k], b = tri[(k + 1) % 3], c = tri[(k + 2) % 3];
       if (!is_long(a, b)) continue;
       if (list.vertex_count() >= options.vertex_limit) {
-        throw common::InputError("local subdivision needs more than vertex_limit = " +
-                                 std::to_string(options.vertex_limit) +
-                                 " offset vertices (machine profile [job] vertex_limit): raise it, or use a larger "
-                                 "scallop height or a smaller ball");
+        throw common::InputError(
+            "local subdivision needs more than vertex_limit = " + std::to_string(options.vertex_limit) +
+            " offset vertices (machine profile [job] vertex_limit): raise it, or use a larger "
+            "scallop height or a smaller ball");
       }
       int nb_edge = 0;
       const std::uint32_t nb = neighbour_across(list, rows, t, a, b, &nb_edge);
@@ -57,9 +57,8 @@ std::vector<std::uint32_t> add_odd_vertices(TriangleList& list, const VertexTria
         cc = 0.375 * (list.contacts[a] + list.contacts[b]) + 0.125 * (list.contacts[c] + list.contacts[d]);
       }
       const std::uint32_t parent = list.interval_mm[a] <= list.interval_mm[b] ? a : b;
-      const std::uint32_t id =
-          list.add_vertex(cl, cc, list.interval_mm[parent], list.curvature_radius_mm[parent],
-                          list.concave_unreachable[a] != 0 || list.concave_unreachable[b] != 0);
+      const std::uint32_t id = list.add_vertex(cl, cc, list.interval_mm[parent], list.curvature_radius_mm[parent],
+                                               list.concave_unreachable[a] != 0 || list.concave_unreachable[b] != 0);
       odd[t * 3 + k] = id;
       if (nb != kNone) odd[nb * 3 + nb_edge] = id;
     }
@@ -147,11 +146,11 @@ void update_even_vertices(TriangleList& list, const std::vector<Triangle>& old_t
       const double n = static_cast<double>(ring.size());
       const double inner = 0.375 + 0.25 * std::cos(2 * M_PI / n);
       const double beta = (0.625 - inner * inner) / n;
-      updates.push_back({v, {(1 - n * beta) * list.cl_points[v] + beta * sum_cl,
-                             (1 - n * beta) * list.contacts[v] + beta * sum_cc}});
+      updates.push_back(
+          {v, {(1 - n * beta) * list.cl_points[v] + beta * sum_cl, (1 - n * beta) * list.contacts[v] + beta * sum_cc}});
     } else if (boundary == 2) {
-      updates.push_back({v, {0.75 * list.cl_points[v] + 0.125 * boundary_cl,
-                             0.75 * list.contacts[v] + 0.125 * boundary_cc}});
+      updates.push_back(
+          {v, {0.75 * list.cl_points[v] + 0.125 * boundary_cl, 0.75 * list.contacts[v] + 0.125 * boundary_cc}});
     }
   }
   for (const auto& [v, position] : updates) {
@@ -191,8 +190,8 @@ LocalLoopResult local_loop_subdivide(TriangleList& list, const LocalLoopOptions&
     if (added == 0) return result;
     result.vertices_added += added;
     if (++result.generations >= options.max_generations) {
-      throw common::InputError("local subdivision did not converge within " +
-                               std::to_string(options.max_generations) + " generations");
+      throw common::InputError("local subdivision did not converge within " + std::to_string(options.max_generations) +
+                               " generations");
     }
   }
 }

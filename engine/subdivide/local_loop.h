@@ -35,16 +35,16 @@ namespace engine {
 using LongEdgeTest = std::function<bool(std::uint32_t a, std::uint32_t b)>;
 
 struct LocalLoopOptions {
-  std::size_t vertex_limit = 5000000;    // InputError when a generation would pass it
-  std::size_t max_generations = 200;     // a second guard against non-termination (InputError)
-  bool update_even_vertices = true;      // Eq. 6; false leaves existing vertices where they are
-  bool midpoint_odd_vertices = false;    // odd vertex at the edge's midpoint instead of Eq. 5 (exact mode: the
-                                         // vertex is dropped right after, and on slivers Loop's 1/8 c + 1/8 d
-                                         // would put it beside its edge in XY, folding the mesh)
+  std::size_t vertex_limit = 5000000;  // InputError when a generation would pass it
+  std::size_t max_generations = 200;   // a second guard against non-termination (InputError)
+  bool update_even_vertices = true;    // Eq. 6; false leaves existing vertices where they are
+  bool midpoint_odd_vertices = false;  // odd vertex at the edge's midpoint instead of Eq. 5 (exact mode: the
+                                       // vertex is dropped right after, and on slivers Loop's 1/8 c + 1/8 d
+                                       // would put it beside its edge in XY, folding the mesh)
 };
 
 struct LocalLoopResult {
-  std::size_t generations = 0;      // generations that split at least one edge
+  std::size_t generations = 0;  // generations that split at least one edge
   std::size_t vertices_added = 0;
 };
 

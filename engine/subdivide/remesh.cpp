@@ -15,12 +15,13 @@ using VertexHandle = TriMesh::VertexHandle;
 using EdgeHandle = TriMesh::EdgeHandle;
 using Point = OpenMesh::Vec3d;
 
-constexpr double kNegligibleMove = 0.02;   // of the vertex's interval
+constexpr double kNegligibleMove = 0.02;    // of the vertex's interval
 constexpr double kClearlyOver = 1.05;       // of max_ratio: the midpoint estimate's margin for a sample's shift
 constexpr double kSettledFraction = 0.005;  // of the vertices: splits + collapses of a settled pass
 
 // Samples at many (x, y) at once, in parallel (a drop on a dense mesh costs microseconds).
-std::vector<std::optional<SurfaceSample>> sample_all(const SurfaceSampler& sampler, const std::vector<Point>& requests) {
+std::vector<std::optional<SurfaceSample>> sample_all(const SurfaceSampler& sampler,
+                                                     const std::vector<Point>& requests) {
   std::vector<std::optional<SurfaceSample>> out(requests.size());
   common::parallel_for(
       requests.size(), [&](std::size_t i, unsigned) { out[i] = sampler(requests[i][0], requests[i][1]); }, 64);
@@ -38,7 +39,10 @@ bool turned_too_far(const Point& before, const Point& after, double min_dot) {
 class Remesher {
  public:
   Remesher(TriMesh& mesh, TriangleList& list, const SurfaceSampler& sampler, const RemeshOptions& options)
-      : mesh_(mesh), list_(list), sampler_(sampler), options_(options),
+      : mesh_(mesh),
+        list_(list),
+        sampler_(sampler),
+        options_(options),
         min_normal_dot_(std::cos(options.max_normal_change_deg * M_PI / 180)) {}
 
   // STEP 1: every edge over split_ratio is split at a sample below its XY midpoint.
@@ -307,8 +311,7 @@ class Remesher {
 
 }  // namespace
 
-RemeshResult remesh_towards_interval(TriangleList& list, const SurfaceSampler& sampler,
-                                     const RemeshOptions& options) {
+RemeshResult remesh_towards_interval(TriangleList& list, const SurfaceSampler& sampler, const RemeshOptions& options) {
   RemeshResult result;
   TriMesh mesh;
   if (build_tri_mesh(list, &mesh) > 0) return result;
@@ -324,7 +327,8 @@ RemeshResult remesh_towards_interval(TriangleList& list, const SurfaceSampler& s
     ++result.passes;
     // A dense start needs a pass per halving of its density; once the counts barely change, relaxing more
     // only costs drops.
-    if (pass >= 2 && static_cast<double>(splits + collapses) < kSettledFraction * static_cast<double>(list.vertex_count()))
+    if (pass >= 2 &&
+        static_cast<double>(splits + collapses) < kSettledFraction * static_cast<double>(list.vertex_count()))
       break;
   }
   result.splits += remesher.split_long_edges();  // relaxation may leave a few edges just over the interval

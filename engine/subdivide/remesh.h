@@ -13,8 +13,8 @@
 //              the surface; kept only if no ring edge gets worse than max_ratio and no face folds
 //
 // Every vertex is a sample of the SurfaceSampler or an unmoved input vertex (for the planner: a linear stand-in
-// of the exact CL mesh, after which the offset stage re-drops every vertex; see refine_offset.cpp). Boundary vertices never
-// move (splits and boundary collapses keep the outline within boundary_tolerance_mm). Known limits: edges left
+// of the exact CL mesh, after which the offset stage re-drops every vertex; see refine_offset.cpp). Boundary vertices
+// never move (splits and boundary collapses keep the outline within boundary_tolerance_mm). Known limits: edges left
 // over split_ratio where a sample fails (no contact) are left to the caller's local subdivision.
 #include <cstddef>
 #include <functional>
@@ -32,18 +32,19 @@ struct SurfaceSample {
   bool concave_unreachable = false;
 };
 
-/// The CL surface at (x, y), or nothing where the ball touches nothing. Must be safe to call from several threads at once.
+/// The CL surface at (x, y), or nothing where the ball touches nothing. Must be safe to call from several threads at
+/// once.
 using SurfaceSampler = std::function<std::optional<SurfaceSample>(double x_mm, double y_mm)>;
 
 struct RemeshOptions {
   double split_ratio = 1.0;
   double collapse_ratio = 0.7;
-  double max_ratio = 0.93;             // below 1: where the rows pass a triangle only at its corners, its centre
-                                       // (0.58 side away) keeps more than h; 0.93 held the Table 1 surfaces'
-                                       // worst spots within their allowance where 1.0 did not
+  double max_ratio = 0.93;  // below 1: where the rows pass a triangle only at its corners, its centre
+                            // (0.58 side away) keeps more than h; 0.93 held the Table 1 surfaces'
+                            // worst spots within their allowance where 1.0 did not
   double max_normal_change_deg = 20;
   double boundary_tolerance_mm = 0.002;
-  double relax_step = 0.5;             // fraction of the way to the tangential centroid
+  double relax_step = 0.5;  // fraction of the way to the tangential centroid
   int max_passes = 12;
   std::size_t vertex_limit = 5000000;  // InputError when splits would pass it
 };
@@ -56,7 +57,6 @@ struct RemeshResult {
 
 /// Remeshes `list` in place (renumbered; the mesh must be manifold, else it is left as it is and the result is
 /// all zeros). Every vertex of the result is a sampler output or an unmoved input vertex.
-RemeshResult remesh_towards_interval(TriangleList& list, const SurfaceSampler& sampler,
-                                     const RemeshOptions& options);
+RemeshResult remesh_towards_interval(TriangleList& list, const SurfaceSampler& sampler, const RemeshOptions& options);
 
 }  // namespace engine

@@ -13,13 +13,13 @@ namespace engine {
 namespace {
 
 using VertexHandle = TriMesh::VertexHandle;
-constexpr int kOffLevel = -1;   // between two levels
-constexpr int kNoField = -2;    // in an area without boundary: never touched
+constexpr int kOffLevel = -1;             // between two levels
+constexpr int kNoField = -2;              // in an area without boundary: never touched
 constexpr double kLevelTolerance = 1e-9;  // of the spacing: a value this close to a level is on it
 
 struct Levels {
-  std::vector<double> value;    // T, snapped onto a level where within the snap distance
-  std::vector<int> level;       // level index, kOffLevel or kNoField
+  std::vector<double> value;  // T, snapped onto a level where within the snap distance
+  std::vector<int> level;     // level index, kOffLevel or kNoField
 };
 
 // STEP 1: the field, and which vertices lie on a level.
@@ -228,8 +228,7 @@ class OffLevelRemover {
 };
 
 // Returns how many new faces OpenMesh refused (a hole; none expected: new diagonals are never existing edges).
-std::size_t remove_off_level(TriMesh& mesh, const TriangleList& list, const Levels& levels,
-                             const RingAlignOptions& o) {
+std::size_t remove_off_level(TriMesh& mesh, const TriangleList& list, const Levels& levels, const RingAlignOptions& o) {
   OffLevelRemover remover(mesh, list, o);
   for (int pass = 0; pass < 2; ++pass) {
     for (const auto v : mesh.vertices()) {

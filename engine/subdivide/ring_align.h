@@ -43,10 +43,10 @@ struct RingAlignOptions {
 
 struct RingAlignResult {
   std::size_t vertices_before = 0, vertices_after = 0;
-  std::size_t levels = 0;             // highest level index + 1
-  std::size_t crossings = 0;          // vertices added on edges by slicing
-  std::size_t off_level_left = 0;     // vertices no rule let onto a level
-  std::size_t faces_refused = 0;      // re-triangulation faces OpenMesh refused (a hole; 0 expected)
+  std::size_t levels = 0;          // highest level index + 1
+  std::size_t crossings = 0;       // vertices added on edges by slicing
+  std::size_t off_level_left = 0;  // vertices no rule let onto a level
+  std::size_t faces_refused = 0;   // re-triangulation faces OpenMesh refused (a hole; 0 expected)
 };
 
 /// Aligns `list` (manifold; else left unchanged with an all-zero result) to the levels; renumbers it.

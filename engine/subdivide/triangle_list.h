@@ -10,17 +10,17 @@
 namespace engine {
 
 struct TriangleList {
-  std::vector<OpenMesh::Vec3d> cl_points;       // ball centres, mm
-  std::vector<OpenMesh::Vec3d> contacts;        // CC points on the design surface, mm
-  std::vector<double> interval_mm;              // required interval L at the contact
-  std::vector<double> curvature_radius_mm;      // signed R at the contact (+inf flat)
+  std::vector<OpenMesh::Vec3d> cl_points;   // ball centres, mm
+  std::vector<OpenMesh::Vec3d> contacts;    // CC points on the design surface, mm
+  std::vector<double> interval_mm;          // required interval L at the contact
+  std::vector<double> curvature_radius_mm;  // signed R at the contact (+inf flat)
   std::vector<std::uint8_t> concave_unreachable;
   std::vector<std::array<std::uint32_t, 3>> triangles;
 
   std::size_t vertex_count() const { return cl_points.size(); }
   /// Appends a vertex with all its attributes; returns its index.
-  std::uint32_t add_vertex(const OpenMesh::Vec3d& cl, const OpenMesh::Vec3d& contact, double interval,
-                           double radius, bool unreachable);
+  std::uint32_t add_vertex(const OpenMesh::Vec3d& cl, const OpenMesh::Vec3d& contact, double interval, double radius,
+                           bool unreachable);
 };
 
 /// Length measure of the edge (a, b) against the required interval: contact distance / min(L_a, L_b).

@@ -105,8 +105,7 @@ double exit_speed_mm_per_s(const MotionSegment& current, double entry_mm_per_s, 
     if (j > 0) entry = std::min(entry, junction_speed_mm_per_s(ahead[j - 1], s, dynamics));
     v_after = entry;
   }
-  const double reachable =
-      std::sqrt(entry_mm_per_s * entry_mm_per_s + 2 * current.accel_mm_per_s2 * current.length_mm);
+  const double reachable = std::sqrt(entry_mm_per_s * entry_mm_per_s + 2 * current.accel_mm_per_s2 * current.length_mm);
   return std::min({v_after, reachable, junction_speed_mm_per_s(current, ahead[0], dynamics)});
 }
 

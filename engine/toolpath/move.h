@@ -17,11 +17,11 @@ enum class MoveKind : std::uint8_t {
 
 struct Move {
   MoveKind kind = MoveKind::Feed;
-  Vec3 end_tip_mm;                  // tool tip at the end of the move
-  double feed_mm_per_min = 0;       // programmed feed; 0 for rapids
-  Vec3 arc_centre_mm;               // arcs only: absolute centre (its z is ignored)
-  std::int64_t cl_index = -1;       // offset-mesh vertex this end came from; -1 for inserted points
-  bool resume_point = false;        // the job may be re-entered safely before this move (row starts etc.)
+  Vec3 end_tip_mm;             // tool tip at the end of the move
+  double feed_mm_per_min = 0;  // programmed feed; 0 for rapids
+  Vec3 arc_centre_mm;          // arcs only: absolute centre (its z is ignored)
+  std::int64_t cl_index = -1;  // offset-mesh vertex this end came from; -1 for inserted points
+  bool resume_point = false;   // the job may be re-entered safely before this move (row starts etc.)
 };
 
 /// A G0 to `end_tip_mm`.

@@ -24,7 +24,10 @@ class ToolPath : public MoveSink {
   explicit ToolPath(Vec3 start_tip_mm) : start_tip_mm_(start_tip_mm) {}
 
   // From MoveSink
-  void begin(const Vec3& start_tip_mm) override { start_tip_mm_ = start_tip_mm; moves_.clear(); }
+  void begin(const Vec3& start_tip_mm) override {
+    start_tip_mm_ = start_tip_mm;
+    moves_.clear();
+  }
   void move(const Move& m) override { moves_.push_back(m); }
 
   /// Feeds begin(), every move and end() into `sink`.

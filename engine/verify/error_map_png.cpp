@@ -21,20 +21,28 @@ std::string fixed(double value, int decimals) {
 
 int severity(CellVerdict v) {
   switch (v) {
-    case CellVerdict::Gouge: return 3;
-    case CellVerdict::Undercut: return 2;
-    case CellVerdict::Within: return 1;
-    case CellVerdict::Outside: return 0;
+    case CellVerdict::Gouge:
+      return 3;
+    case CellVerdict::Undercut:
+      return 2;
+    case CellVerdict::Within:
+      return 1;
+    case CellVerdict::Outside:
+      return 0;
   }
   return 0;
 }
 
 Rgb colour_of(CellVerdict v) {
   switch (v) {
-    case CellVerdict::Gouge: return kGougeColour;
-    case CellVerdict::Undercut: return kUndercutColour;
-    case CellVerdict::Within: return kWithinColour;
-    case CellVerdict::Outside: return kOutsideColour;
+    case CellVerdict::Gouge:
+      return kGougeColour;
+    case CellVerdict::Undercut:
+      return kUndercutColour;
+    case CellVerdict::Within:
+      return kWithinColour;
+    case CellVerdict::Outside:
+      return kOutsideColour;
   }
   return kOutsideColour;
 }
@@ -78,7 +86,11 @@ void draw_map(RgbImage& img, const ErrorMapLayout& l, const ZMap& m, const std::
       for (int j = jt; j < std::min(g.cells_y, jt + l.cells_per_px); ++j) {
         for (int i = i0; i < std::min(g.cells_x, i0 + l.cells_per_px); ++i) {
           const CellVerdict v = classify_error(error_mm[g.index(i, j)], s.allowance_mm, s.gouge_tolerance_mm);
-          if (severity(v) > severity(worst)) { worst = v; wi = i; wj = j; }
+          if (severity(v) > severity(worst)) {
+            worst = v;
+            wi = i;
+            wj = j;
+          }
           rapid = rapid || (v != CellVerdict::Outside && m.rapid_cut()[g.index(i, j)] != 0);
         }
       }
@@ -156,8 +168,8 @@ RgbImage render_error_map(const ZMap& machined, const std::vector<double>& error
   return img;
 }
 
-void write_error_map_png(const std::filesystem::path& path, const ZMap& machined,
-                         const std::vector<double>& error_mm, const ErrorStats& stats, const std::string& title) {
+void write_error_map_png(const std::filesystem::path& path, const ZMap& machined, const std::vector<double>& error_mm,
+                         const ErrorStats& stats, const std::string& title) {
   write_png(path, render_error_map(machined, error_mm, stats, title));
 }
 

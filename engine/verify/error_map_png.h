@@ -44,7 +44,7 @@ RgbImage render_error_map(const ZMap& machined, const std::vector<double>& error
                           const std::string& title);
 
 /// render_error_map written as a PNG file (atomically).
-void write_error_map_png(const std::filesystem::path& path, const ZMap& machined,
-                         const std::vector<double>& error_mm, const ErrorStats& stats, const std::string& title);
+void write_error_map_png(const std::filesystem::path& path, const ZMap& machined, const std::vector<double>& error_mm,
+                         const ErrorStats& stats, const std::string& title);
 
 }  // namespace engine

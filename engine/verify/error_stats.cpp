@@ -56,10 +56,17 @@ ErrorStats error_stats(const ZMap& machined, const std::vector<double>& error_mm
     if (heights[k] < machined.stock_top_mm()) ++s.reached_cells;
     if (machined.rapid_cut()[k]) ++s.rapid_cut_cells;
     switch (classify_error(e, allowance_mm, gouge_tolerance_mm)) {
-      case CellVerdict::Within: ++within; break;
-      case CellVerdict::Undercut: ++under; break;
-      case CellVerdict::Gouge: ++gouge; break;
-      case CellVerdict::Outside: break;
+      case CellVerdict::Within:
+        ++within;
+        break;
+      case CellVerdict::Undercut:
+        ++under;
+        break;
+      case CellVerdict::Gouge:
+        ++gouge;
+        break;
+      case CellVerdict::Outside:
+        break;
     }
     const double u = std::max(0.0, e);
     s.max_undercut_mm = std::max(s.max_undercut_mm, u);

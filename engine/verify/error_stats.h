@@ -28,7 +28,7 @@ inline CellVerdict classify_error(double error_mm, double allowance_mm, double g
 
 struct ErrorStats {
   double allowance_mm = 0, gouge_tolerance_mm = 0;
-  double max_undercut_mm = 0;   // largest positive error (0 if none)
+  double max_undercut_mm = 0;  // largest positive error (0 if none)
   // The same under-cut along the design's normal (vertical error x cos slope): the direction the scallop height
   // is defined in. On a flank of slope a a scallop of h shows as h / cos a along Z. Equal to the vertical
   // figures when no normals were given.
@@ -37,7 +37,7 @@ struct ErrorStats {
   double mean_undercut_mm = 0;  // mean of max(error, 0) over the part's cells
   double max_overcut_mm = 0;    // largest gouge depth, as a positive number (0 if none)
   double within_allowance_pct = 0, undercut_pct = 0, gouge_pct = 0;
-  double coverage_pct = 0;      // part cells the cutter reached (went below the stock top)
+  double coverage_pct = 0;  // part cells the cutter reached (went below the stock top)
   std::size_t part_cells = 0, reached_cells = 0, rapid_cut_cells = 0;
   // Where the worst cells are (cell centre X, Y; NaN when there is no under-cut / over-cut): a machinist
   // inspects or re-cuts there.

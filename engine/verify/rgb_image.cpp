@@ -13,8 +13,7 @@
 namespace engine {
 
 RgbImage::RgbImage(int width, int height, Rgb background)
-    : width_(std::max(1, width)), height_(std::max(1, height)),
-      rgb_(static_cast<std::size_t>(width_) * height_ * 3) {
+    : width_(std::max(1, width)), height_(std::max(1, height)), rgb_(static_cast<std::size_t>(width_) * height_ * 3) {
   fill_rect(0, 0, width_, height_, background);
 }
 

@@ -18,11 +18,17 @@ double convex_minimum(F f, double lo, double hi) {
   double f1 = f(x1), f2 = f(x2);
   for (int i = 0; i < 200 && hi - lo > 1e-13; ++i) {
     if (f1 <= f2) {
-      hi = x2; x2 = x1; f2 = f1;
-      x1 = hi - kGolden * (hi - lo); f1 = f(x1);
+      hi = x2;
+      x2 = x1;
+      f2 = f1;
+      x1 = hi - kGolden * (hi - lo);
+      f1 = f(x1);
     } else {
-      lo = x1; x1 = x2; f1 = f2;
-      x2 = lo + kGolden * (hi - lo); f2 = f(x2);
+      lo = x1;
+      x1 = x2;
+      f1 = f2;
+      x2 = lo + kGolden * (hi - lo);
+      f2 = f(x2);
     }
   }
   return std::min({best, f1, f2});
@@ -117,7 +123,10 @@ double arc_envelope_mm(const CutterProfile& profile, double qx_mm, double qy_mm,
     double local = kNotReached;
     for (int k = 0; k <= samples; ++k) {
       const double value = f(u_lo + (u_hi - u_lo) * k / samples);
-      if (value < local) { local = value; best_k = k; }
+      if (value < local) {
+        local = value;
+        best_k = k;
+      }
     }
     if (best_k < 0) return;
     const double lo = u_lo + (u_hi - u_lo) * std::max(0, best_k - 1) / samples;

@@ -84,11 +84,11 @@ class BallLineSweep {
   double ball_mm(const Vec3& c, double qx_mm, double qy_mm) const;
   double r_;
   Vec3 c0_, c1_;
-  double a_, b_, e_;      // D = C1 - C0
+  double a_, b_, e_;  // D = C1 - C0
   double dxy2_, dxy_, dlen_;
-  bool has_cylinder_;     // false below 1e-6 mm of xy travel (plunge, retract): the balls alone, within 1e-6 mm
-  double t_slope_;        // Dz / (|D| |D_xy|): t = s - t_slope_ k
-  double z_slope_;        // |D| / |D_xy|:      z = C0z + s Dz - z_slope_ k
+  bool has_cylinder_;  // false below 1e-6 mm of xy travel (plunge, retract): the balls alone, within 1e-6 mm
+  double t_slope_;     // Dz / (|D| |D_xy|): t = s - t_slope_ k
+  double z_slope_;     // |D| / |D_xy|:      z = C0z + s Dz - z_slope_ k
 };
 
 }  // namespace engine

@@ -24,13 +24,17 @@ ColumnRanges columns_of(const ZMapGrid& g, const double* lo, const double* hi, i
 }
 
 // Intersection of two sorted lists of disjoint intervals (at most 3 each), into out (at most 3 kept).
-int intersect(const double* alo, const double* ahi, int na, const double* blo, const double* bhi, int nb,
-              double* olo, double* ohi) {
+int intersect(const double* alo, const double* ahi, int na, const double* blo, const double* bhi, int nb, double* olo,
+              double* ohi) {
   int n = 0;
   for (int i = 0; i < na; ++i) {
     for (int j = 0; j < nb; ++j) {
       const double lo = std::max(alo[i], blo[j]), hi = std::min(ahi[i], bhi[j]);
-      if (lo <= hi && n < 3) { olo[n] = lo; ohi[n] = hi; ++n; }
+      if (lo <= hi && n < 3) {
+        olo[n] = lo;
+        ohi[n] = hi;
+        ++n;
+      }
     }
   }
   return n;

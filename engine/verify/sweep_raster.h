@@ -28,7 +28,7 @@ inline constexpr int kRowChunk = 8;
 struct SweepPrimitive {
   enum class Shape { Line, Arc } shape = Shape::Line;
   Vec3 from_tip_mm, to_tip_mm;
-  ArcSweep arc;               // Shape::Arc only
+  ArcSweep arc;  // Shape::Arc only
   bool rapid = false;
   bool starts_chain = false;  // the start position was not the end of a cut primitive: cut its start too
 };

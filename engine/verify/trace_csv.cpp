@@ -44,8 +44,8 @@ std::size_t read_trace_csv(const std::filesystem::path& path, MoveSink& sink) {
   if (!in) throw common::InputError(path.string() + ": cannot open the trace file");
   std::string line;
   if (!std::getline(in, line) || strip(line) != kHeader) {
-    throw common::InputError(path.string() + ":1: not a simulator trace (expected header '" +
-                             std::string(kHeader) + "')");
+    throw common::InputError(path.string() + ":1: not a simulator trace (expected header '" + std::string(kHeader) +
+                             "')");
   }
   std::size_t line_no = 1, rows = 0;
   while (std::getline(in, line)) {

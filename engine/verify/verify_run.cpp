@@ -15,7 +15,8 @@ void check_verify_request(const VerifyRequest& r) {
     throw common::InputError(s.str());
   };
   if (!(r.allowance_mm >= 0) || !std::isfinite(r.allowance_mm)) bad("--allowance", r.allowance_mm);
-  if (!(r.gouge_tolerance_mm >= 0) || !std::isfinite(r.gouge_tolerance_mm)) bad("--gouge-tolerance", r.gouge_tolerance_mm);
+  if (!(r.gouge_tolerance_mm >= 0) || !std::isfinite(r.gouge_tolerance_mm))
+    bad("--gouge-tolerance", r.gouge_tolerance_mm);
   if (!(r.grid_mm >= 0) || !std::isfinite(r.grid_mm)) bad("--grid", r.grid_mm);
   if (!(r.stock_mm >= 0) || !std::isfinite(r.stock_mm)) bad("--stock", r.stock_mm);
   make_cutter(r.cutter, r.radius_mm, r.corner_radius_mm);  // throws for a bad cutter

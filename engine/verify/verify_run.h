@@ -20,23 +20,23 @@
 namespace engine {
 
 struct VerifyRequest {
-  std::string cutter = "ball";         // ball | flat | bull
+  std::string cutter = "ball";  // ball | flat | bull
   double radius_mm = 0;
-  double corner_radius_mm = 0;         // bull-nose only
+  double corner_radius_mm = 0;  // bull-nose only
   double allowance_mm = 0.05;
-  double gouge_tolerance_mm = 0.002;   // coordinate rounding of 0.001 mm words, not machining error
-  double grid_mm = 0;                  // 0: the longer side of the part / 1000, at least 0.01 mm
-  double stock_mm = 0.5;               // stock top above the part's highest point
+  double gouge_tolerance_mm = 0.002;  // coordinate rounding of 0.001 mm words, not machining error
+  double grid_mm = 0;                 // 0: the longer side of the part / 1000, at least 0.01 mm
+  double stock_mm = 0.5;              // stock top above the part's highest point
 };
 
 struct VerifyResult {
-  ZMap machined{ZMapGrid{}, 0.0};   // empty until verify_moves fills it
+  ZMap machined{ZMapGrid{}, 0.0};  // empty until verify_moves fills it
   std::vector<double> design_top_mm;
   std::vector<float> design_normal_z;  // cos of the slope of the triangle giving each cell its top
   std::vector<double> error_mm;
   ErrorStats stats;
   ZMapCutTotals totals;
-  double seconds = 0;                  // grid, rasterising, cutting and statistics (wall)
+  double seconds = 0;  // grid, rasterising, cutting and statistics (wall)
 };
 
 /// Feeds a program's moves into the sink it is given (begin(), moves, end()); throws on bad input.

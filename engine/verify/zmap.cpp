@@ -36,8 +36,8 @@ ZMapGrid ZMapGrid::covering(double x_min_mm, double x_max_mm, double y_min_mm, d
   const double ny = std::max(1.0, std::ceil((y_max_mm - y_min_mm) / cell_mm - 1e-9));
   if (!(nx * ny <= static_cast<double>(max_cells))) {
     std::ostringstream s;
-    s << "grid of " << cell_mm << " mm over " << (x_max_mm - x_min_mm) << " x " << (y_max_mm - y_min_mm)
-      << " mm needs " << nx * ny << " cells (at most " << max_cells << "): use a larger --grid";
+    s << "grid of " << cell_mm << " mm over " << (x_max_mm - x_min_mm) << " x " << (y_max_mm - y_min_mm) << " mm needs "
+      << nx * ny << " cells (at most " << max_cells << "): use a larger --grid";
     throw common::InputError(s.str());
   }
   g.cells_x = static_cast<int>(nx);

@@ -22,7 +22,7 @@ struct ZMapCutTotals {
   double feed_length_mm = 0;   // G1 and G2/G3, along the arc
   double rapid_length_mm = 0;  // G0
   std::size_t moves = 0;
-  std::size_t retracts = 0;    // rapids that rise right after cutting moves (the tool leaves the surface)
+  std::size_t retracts = 0;  // rapids that rise right after cutting moves (the tool leaves the surface)
 };
 
 class ZMapCutter : public MoveSink {

@@ -7,12 +7,18 @@ namespace simulator {
 
 const char* to_string(AlarmKind kind) {
   switch (kind) {
-    case AlarmKind::SyntaxError: return "syntax_error";
-    case AlarmKind::BufferOverflow: return "buffer_overflow";
-    case AlarmKind::DataTimeout: return "data_timeout";
-    case AlarmKind::EndOfFile: return "end_of_file";
-    case AlarmKind::AxisLimit: return "axis_limit";
-    case AlarmKind::LineError: return "line_error";
+    case AlarmKind::SyntaxError:
+      return "syntax_error";
+    case AlarmKind::BufferOverflow:
+      return "buffer_overflow";
+    case AlarmKind::DataTimeout:
+      return "data_timeout";
+    case AlarmKind::EndOfFile:
+      return "end_of_file";
+    case AlarmKind::AxisLimit:
+      return "axis_limit";
+    case AlarmKind::LineError:
+      return "line_error";
   }
   return "?";
 }
@@ -26,8 +32,8 @@ AlarmTable AlarmTable::load(const std::filesystem::path& path) {
     def.number = static_cast<int>(r.integer(section + ".number", 1, 999999));
     def.text = r.string(section + ".text");
     if (def.text.empty()) r.fail(section + ".text", "must not be empty");
-    def.stops = r.choice(section + ".stops", {"program", "reading"}) == "reading" ? AlarmStops::Reading
-                                                                                  : AlarmStops::Program;
+    def.stops =
+        r.choice(section + ".stops", {"program", "reading"}) == "reading" ? AlarmStops::Reading : AlarmStops::Program;
   }
   r.finish();
   return table;

@@ -24,8 +24,8 @@ struct RaisedAlarm {
   AlarmKind kind = AlarmKind::SyntaxError;
   int number = 0;
   std::string text;
-  std::size_t block = 0;   // program block (line) number, 0 when no block applies
-  std::string reason;      // e.g. the parser's message, the axis and value
+  std::size_t block = 0;  // program block (line) number, 0 when no block applies
+  std::string reason;     // e.g. the parser's message, the axis and value
   double simulated_time_s = 0;
 };
 

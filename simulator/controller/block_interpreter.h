@@ -21,13 +21,13 @@ struct BlockOutcome {
   std::optional<std::string> error;  // the parser's / modal state's reason ("3:5: unknown word ..."); else ok
   std::optional<engine::Move> move;  // when the block moves the tool (absolute tip, mm)
   std::optional<engine::MotionSegment> motion;  // the move as the interpolator times it (group 10 applied)
-  double dwell_s = 0;                // G4
-  bool program_end = false;          // M2 / M30
-  bool stop = false;                 // M0 / M1: the path stops here
-  bool exact_stop = false;           // the move ends at standstill (G60 in force, or G9)
-  std::optional<long> n_number;      // the block's N word
-  bool calls_follow = false;         // a call: its blocks come from interpret_called() before the next line
-  std::string key;                   // the line's text, or "\x01<n>" for the n-th called block (look-ahead)
+  double dwell_s = 0;                           // G4
+  bool program_end = false;                     // M2 / M30
+  bool stop = false;                            // M0 / M1: the path stops here
+  bool exact_stop = false;                      // the move ends at standstill (G60 in force, or G9)
+  std::optional<long> n_number;                 // the block's N word
+  bool calls_follow = false;                    // a call: its blocks come from interpret_called() before the next line
+  std::string key;                              // the line's text, or "\x01<n>" for the n-th called block (look-ahead)
 };
 
 class BlockInterpreter {

@@ -101,8 +101,10 @@ void Controller::take_byte(char c, double now_s) {
       start_program();
     } else {
       ++bytes_discarded_;
-      if (c == '\n') at_line_start_ = true;
-      else if (u >= 0x20) at_line_start_ = false;
+      if (c == '\n')
+        at_line_start_ = true;
+      else if (u >= 0x20)
+        at_line_start_ = false;
       return;
     }
   }
@@ -120,8 +122,8 @@ void Controller::store(char c, double now_s) {
   if (!buffer_.push(c, now_s)) {
     ++overflows_;
     raise(AlarmKind::BufferOverflow, received_lines_ + 1,
-          "byte " + std::to_string(bytes_received_) + " arrived with the " +
-              std::to_string(buffer_.capacity_bytes()) + "-byte buffer full",
+          "byte " + std::to_string(bytes_received_) + " arrived with the " + std::to_string(buffer_.capacity_bytes()) +
+              "-byte buffer full",
           now_s);
     return;
   }

@@ -36,7 +36,7 @@ struct ControllerConfig {
   common::MachineProfile machine;
   common::PortProfile port;
   FaultPlan faults;
-  double speed = 1;  // simulated seconds per real second: hold-xoff-ms and data_timeout_s are real time
+  double speed = 1;           // simulated seconds per real second: hold-xoff-ms and data_timeout_s are real time
   engine::Vec3 start_tip_mm;  // where the tool tip stands at power on (a resumed job: where it stopped)
   double override_pct = 100;  // the feed override switch at power on (0-120 %)
 };
@@ -119,14 +119,14 @@ class Controller {
   std::uint64_t bytes_discarded_ = 0;
   std::size_t overflows_ = 0;
   std::size_t resets_ = 0;
-  bool accepting_ = true;          // false after an abort/reset/EOT: discard until a '%' line
+  bool accepting_ = true;  // false after an abort/reset/EOT: discard until a '%' line
   bool at_line_start_ = true;
   bool transmission_ended_ = false;
   bool program_end_seen_ = false;
   bool line_dead_ = false;
-  bool reading_stopped_ = false;   // an alarm that stops reading only: buffered blocks still run
-  std::size_t received_lines_ = 0;   // LFs stored in this program
-  std::size_t executed_lines_ = 0;   // blocks taken from the buffer in this program
+  bool reading_stopped_ = false;         // an alarm that stops reading only: buffered blocks still run
+  std::size_t received_lines_ = 0;       // LFs stored in this program
+  std::size_t executed_lines_ = 0;       // blocks taken from the buffer in this program
   std::deque<double> block_arrivals_s_;  // simulated time each buffered whole block was complete
   std::vector<bool> holds_done_;
   std::optional<double> hold_end_s_;

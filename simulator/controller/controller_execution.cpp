@@ -32,7 +32,8 @@ void Controller::run_blocks(double now_s) {
     if (state_ != ControlState::Receiving && state_ != ControlState::Running) return;
     if (interpreter_.calls_open()) {  // a called block runs before the next buffered line, without a wait:
       // the control holds the subprogram in its memory
-      const std::optional<BlockOutcome> checked = checked_outcome(interpreter_.interpret_called(), executed_lines_, now_s);
+      const std::optional<BlockOutcome> checked =
+          checked_outcome(interpreter_.interpret_called(), executed_lines_, now_s);
       if (!checked || !start_block(*checked, executor_.free_at_s(), now_s)) return;
       continue;
     }
@@ -164,8 +165,9 @@ HmiState Controller::snapshot(double now_s) const {
   s.cycle_stopped = executor_.cycle_stopped();
   s.override_pct = std::round(executor_.override_fraction() * 1000) / 10;  // the switch in 0.1 % steps
   s.spindle_rpm = modal.spindle_rpm;
-  s.spindle = modal.spindle == engine::SpindleState::Cw ? "cw" : modal.spindle == engine::SpindleState::Ccw ? "ccw"
-                                                                                                          : "off";
+  s.spindle = modal.spindle == engine::SpindleState::Cw    ? "cw"
+              : modal.spindle == engine::SpindleState::Ccw ? "ccw"
+                                                           : "off";
   s.buffer_level_bytes = buffer_.level_bytes();
   s.buffer_capacity_bytes = buffer_.capacity_bytes();
   s.buffer_max_level_bytes = buffer_.max_level_bytes();

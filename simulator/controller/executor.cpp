@@ -95,8 +95,8 @@ bool Executor::busy(double now_s) const { return (pending_ || holding_) && end_s
 std::optional<std::string> Executor::outside_travel(const engine::Move& move) const {
   const auto check = [](const char* axis, double v, const common::AxisLimits& lim) -> std::optional<std::string> {
     if (v < lim.min_mm || v > lim.max_mm)
-      return std::string(axis) + "=" + std::to_string(v) + " outside travel [" + std::to_string(lim.min_mm) +
-             ", " + std::to_string(lim.max_mm) + "]";
+      return std::string(axis) + "=" + std::to_string(v) + " outside travel [" + std::to_string(lim.min_mm) + ", " +
+             std::to_string(lim.max_mm) + "]";
     return std::nullopt;
   };
   if (auto e = check("X", move.end_tip_mm.x, machine_.x)) return e;
@@ -128,12 +128,12 @@ void Executor::start(std::size_t block, const BlockOutcome& outcome, const std::
     pending_ = outcome.move;
     if (!motion_began_s_) motion_began_s_ = end_s_;
     const engine::MotionSegment motion =
-        outcome.motion ? *outcome.motion
-                       : engine::motion_segment(position_mm_, *outcome.move,
-                                                outcome.move->kind == engine::MoveKind::Rapid
-                                                    ? machine_.rapid_mm_per_min
-                                                    : outcome.move->feed_mm_per_min,
-                                                outcome.exact_stop, 0, machine_.dynamics);
+        outcome.motion
+            ? *outcome.motion
+            : engine::motion_segment(position_mm_, *outcome.move,
+                                     outcome.move->kind == engine::MoveKind::Rapid ? machine_.rapid_mm_per_min
+                                                                                   : outcome.move->feed_mm_per_min,
+                                     outcome.exact_stop, 0, machine_.dynamics);
     work_s_ = work_s(*outcome.move, motion, ahead);
     work_done_s_ = 0;
     work_at_s_ = end_s_;  // after the block's dwell
@@ -143,7 +143,6 @@ void Executor::start(std::size_t block, const BlockOutcome& outcome, const std::
   holding_ = outcome.dwell_s > 0;
   free_at_s_ = end_s_;
 }
-
 
 void Executor::hold(double now_s, double duration_s) {
   const double begin_s = std::max(free_at_s_, now_s);

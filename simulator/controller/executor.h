@@ -27,9 +27,9 @@
 namespace simulator {
 
 struct Starvation {
-  std::size_t block = 0;      // the block that came late
-  engine::Vec3 position_mm;   // where the axes stood
-  double start_s = 0;         // simulated time it began
+  std::size_t block = 0;     // the block that came late
+  engine::Vec3 position_mm;  // where the axes stood
+  double start_s = 0;        // simulated time it began
   double duration_s = 0;
 };
 
@@ -92,9 +92,8 @@ class Executor {
   double work_s(const engine::Move& move, const engine::MotionSegment& motion,
                 const std::vector<engine::MotionSegment>& ahead);  // at 100 %; sets entry_mm_per_s_
   double rate_of(const engine::Move& move) const;  // the override's factor on this move's time (0: stopped)
-  void fold_work(double now_s);                     // work done by now at the rate in force
-  void retime(double now_s);                        // end_s_ of the running move from its work left
-
+  void fold_work(double now_s);                    // work done by now at the rate in force
+  void retime(double now_s);                       // end_s_ of the running move from its work left
 
   common::MachineProfile machine_;
   TraceWriter* trace_;

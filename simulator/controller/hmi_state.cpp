@@ -6,12 +6,18 @@ namespace simulator {
 
 const char* to_string(ControlState state) {
   switch (state) {
-    case ControlState::Idle: return "idle";
-    case ControlState::Receiving: return "receiving";
-    case ControlState::Running: return "running";
-    case ControlState::Alarm: return "alarm";
-    case ControlState::Done: return "done";
-    case ControlState::Off: return "off";
+    case ControlState::Idle:
+      return "idle";
+    case ControlState::Receiving:
+      return "receiving";
+    case ControlState::Running:
+      return "running";
+    case ControlState::Alarm:
+      return "alarm";
+    case ControlState::Done:
+      return "done";
+    case ControlState::Off:
+      return "off";
   }
   return "?";
 }
@@ -53,13 +59,14 @@ std::string to_json_line(const HmiState& s, bool with_events) {
   j["blocks_executed"] = s.blocks_executed;
   j["motion_blocks"] = s.motion_blocks;
   j["machining_s"] = s.machining_s;
-  nlohmann::json starvation = {{"count", s.starvation_count},
-                               {"total_dwell_s", s.starvation_total_s},
-                               {"now_s", s.starved_now_s}};
+  nlohmann::json starvation = {
+      {"count", s.starvation_count}, {"total_dwell_s", s.starvation_total_s}, {"now_s", s.starved_now_s}};
   if (with_events) {
     nlohmann::json events = nlohmann::json::array();
     for (const auto& e : s.starvations)
-      events.push_back({{"block", e.block}, {"position_mm", point(e.position_mm)}, {"start_s", e.start_s},
+      events.push_back({{"block", e.block},
+                        {"position_mm", point(e.position_mm)},
+                        {"start_s", e.start_s},
                         {"duration_s", e.duration_s}});
     starvation["events"] = events;
   }
@@ -68,8 +75,12 @@ std::string to_json_line(const HmiState& s, bool with_events) {
   j["transmission_ended"] = s.transmission_ended;
   nlohmann::json alarms = nlohmann::json::array();
   for (const auto& a : s.alarms)
-    alarms.push_back({{"number", a.number}, {"kind", to_string(a.kind)}, {"text", a.text}, {"block", a.block},
-                      {"reason", a.reason}, {"simulated_time_s", a.simulated_time_s}});
+    alarms.push_back({{"number", a.number},
+                      {"kind", to_string(a.kind)},
+                      {"text", a.text},
+                      {"block", a.block},
+                      {"reason", a.reason},
+                      {"simulated_time_s", a.simulated_time_s}});
   j["alarms"] = alarms;
   j["simulated_time_s"] = s.simulated_time_s;
   j["speed"] = s.speed;

@@ -20,38 +20,38 @@ const char* to_string(SimMode mode);
 struct HmiState {
   ControlState state = ControlState::Idle;
   SimMode mode = SimMode::Execute;
-  std::size_t block = 0;                  // block (line) being executed (execute) or last received (receive)
-  long n_number = -1;                     // its N word, -1 when it has none
-  engine::Vec3 position_mm;               // tool tip
-  double feed_mm_per_min = 0;             // feed in force
-  double override_pct = 100;              // the feed override switch
-  bool cycle_stopped = false;             // NC Stop pressed (until NC Start)
+  std::size_t block = 0;       // block (line) being executed (execute) or last received (receive)
+  long n_number = -1;          // its N word, -1 when it has none
+  engine::Vec3 position_mm;    // tool tip
+  double feed_mm_per_min = 0;  // feed in force
+  double override_pct = 100;   // the feed override switch
+  bool cycle_stopped = false;  // NC Stop pressed (until NC Start)
   double spindle_rpm = 0;
-  std::string spindle = "off";            // off / cw / ccw
+  std::string spindle = "off";  // off / cw / ccw
   std::size_t buffer_level_bytes = 0;
   std::size_t buffer_capacity_bytes = 0;
   std::size_t buffer_max_level_bytes = 0;
   bool xoff_in_force = false;
-  bool sender_held = false;               // the sender's kernel obeyed our XOFF (TIOCPKT / IXON on the slave)
-  bool line_dead = false;                 // drop-at-byte or power-off closed the line
-  std::size_t bytes_received = 0;         // every byte taken off the wire, leader and discarded ones too
-  std::size_t bytes_discarded = 0;        // after an abort or reset, until a new program's '%'
-  std::size_t bytes_corrupted = 0;        // noise fault
-  std::size_t bytes_after_xoff_max = 0;   // longest run of bytes after one XOFF left
+  bool sender_held = false;              // the sender's kernel obeyed our XOFF (TIOCPKT / IXON on the slave)
+  bool line_dead = false;                // drop-at-byte or power-off closed the line
+  std::size_t bytes_received = 0;        // every byte taken off the wire, leader and discarded ones too
+  std::size_t bytes_discarded = 0;       // after an abort or reset, until a new program's '%'
+  std::size_t bytes_corrupted = 0;       // noise fault
+  std::size_t bytes_after_xoff_max = 0;  // longest run of bytes after one XOFF left
   std::size_t bytes_after_xoff_total = 0;
   std::size_t bytes_before_xoff_left_total = 0;  // delivered after an XOFF fell due, before we sent it
   std::size_t xoff_sent = 0;
   std::size_t overflows = 0;
   std::size_t resets = 0;
-  std::size_t blocks_executed = 0;        // blocks taken by the interpreter (receive: blocks checked)
-  std::size_t motion_blocks = 0;          // executed motion blocks (trace rows)
+  std::size_t blocks_executed = 0;  // blocks taken by the interpreter (receive: blocks checked)
+  std::size_t motion_blocks = 0;    // executed motion blocks (trace rows)
   std::size_t starvation_count = 0;
   double starvation_total_s = 0;
-  double starved_now_s = 0;               // starvation going on now
-  double machining_s = 0;                 // simulated, from the first move's start to the last block's end
-  std::vector<Starvation> starvations;    // the first few (report only)
-  bool program_end_seen = false;          // M30/M02 executed (execute) or received (receive)
-  bool transmission_ended = false;        // end-of-transmission char seen or sender hung up after data
+  double starved_now_s = 0;             // starvation going on now
+  double machining_s = 0;               // simulated, from the first move's start to the last block's end
+  std::vector<Starvation> starvations;  // the first few (report only)
+  bool program_end_seen = false;        // M30/M02 executed (execute) or received (receive)
+  bool transmission_ended = false;      // end-of-transmission char seen or sender hung up after data
   std::vector<RaisedAlarm> alarms;
   double simulated_time_s = 0;
   double speed = 1;

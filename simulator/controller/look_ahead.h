@@ -26,20 +26,26 @@ class LookAhead {
   explicit LookAhead(std::size_t depth_blocks) : depth_(depth_blocks) {}
 
   /// The window after the block just taken (`taken_key`: BlockOutcome::key; line `taken_line`), which
-  /// `after` has just interpreted. `arrivals_s[i]` is when the buffer's block i was complete; only blocks complete by `by_s`
-  /// (the taken block's start) are in the window.
+  /// `after` has just interpreted. `arrivals_s[i]` is when the buffer's block i was complete; only blocks complete by
+  /// `by_s` (the taken block's start) are in the window.
   const std::vector<engine::MotionSegment>& window(const std::string& taken_key, std::size_t taken_line,
                                                    const BlockInterpreter& after, const ReceiveBuffer& buffer,
                                                    const std::deque<double>& arrivals_s, double by_s);
   /// Forgets what was decoded (the buffer was cleared: reset, abort, a new program).
-  void clear() { ahead_.reset(); decoded_.clear(); moving_ = 0; from_buffer_ = 0; ended_ = false; }
+  void clear() {
+    ahead_.reset();
+    decoded_.clear();
+    moving_ = 0;
+    from_buffer_ = 0;
+    ended_ = false;
+  }
 
  private:
   struct Decoded {
-    std::string key;                               // BlockOutcome::key
-    bool from_buffer = true;                       // a buffered line (else a block a call runs)
+    std::string key;                              // BlockOutcome::key
+    bool from_buffer = true;                      // a buffered line (else a block a call runs)
     std::optional<engine::MotionSegment> motion;  // a move of some length
-    bool ends_path = false;                        // dwell, M0/M1, program end, refused
+    bool ends_path = false;                       // dwell, M0/M1, program end, refused
   };
   void restart(const BlockInterpreter& after, std::size_t taken_line);
   void decode_more(const ReceiveBuffer& buffer);
@@ -48,11 +54,11 @@ class LookAhead {
 
   std::size_t depth_;
   std::optional<BlockInterpreter> ahead_;  // state after the last decoded block
-  std::size_t next_line_ = 0;             // line number of the next block to decode
+  std::size_t next_line_ = 0;              // line number of the next block to decode
   std::deque<Decoded> decoded_;
-  std::size_t moving_ = 0;                // entries of decoded_ with a motion
-  std::size_t from_buffer_ = 0;           // entries of decoded_ that are buffered lines
-  bool ended_ = false;                    // decoded_ holds an entry that ends the path
+  std::size_t moving_ = 0;       // entries of decoded_ with a motion
+  std::size_t from_buffer_ = 0;  // entries of decoded_ that are buffered lines
+  bool ended_ = false;           // decoded_ holds an entry that ends the path
   std::vector<engine::MotionSegment> window_;
 };
 

@@ -75,7 +75,8 @@ std::vector<std::string> ReceiveBuffer::peek_blocks(std::size_t skip, std::size_
   const std::size_t wanted = std::min(max_blocks, complete_blocks_ - skip);
   std::size_t seen = 0;  // whole blocks passed so far
   std::string block;
-  for (std::size_t i = 0, at = head_; i < size_ && blocks.size() < wanted; ++i, at = (at + 1) % config_.capacity_bytes) {
+  for (std::size_t i = 0, at = head_; i < size_ && blocks.size() < wanted;
+       ++i, at = (at + 1) % config_.capacity_bytes) {
     const char c = ring_[at];
     if (c == '\n') {
       if (seen++ >= skip) blocks.push_back(std::move(block));

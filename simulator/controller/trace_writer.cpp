@@ -23,8 +23,7 @@ void TraceWriter::row(std::size_t block, const engine::Vec3& p, double feed_mm_p
 }
 
 void TraceWriter::flush() {
-  if (std::fflush(file_) != 0)
-    throw common::RuntimeError("--trace " + path_.string() + ": " + std::strerror(errno));
+  if (std::fflush(file_) != 0) throw common::RuntimeError("--trace " + path_.string() + ": " + std::strerror(errno));
 }
 
 }  // namespace simulator

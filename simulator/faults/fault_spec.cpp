@@ -8,8 +8,7 @@
 namespace simulator {
 namespace {
 
-const char* kForms =
-    "drop-at-byte=N, reset-at-block=N, noise=P[@seed=S], hold-xoff-ms=T@block=N, power-off-at-block=N";
+const char* kForms = "drop-at-byte=N, reset-at-block=N, noise=P[@seed=S], hold-xoff-ms=T@block=N, power-off-at-block=N";
 
 [[noreturn]] void bad(const std::string& spec, const std::string& why) {
   throw common::InputError("--fault '" + spec + "': " + why + " (forms: " + kForms + ")");

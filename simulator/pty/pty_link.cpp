@@ -6,8 +6,7 @@
 
 namespace simulator {
 
-PtyLink::PtyLink(std::filesystem::path link, const std::string& target)
-    : link_(std::move(link)), target_(target) {
+PtyLink::PtyLink(std::filesystem::path link, const std::string& target) : link_(std::move(link)), target_(target) {
   std::error_code ec;
   const auto status = std::filesystem::symlink_status(link_, ec);
   if (!ec && std::filesystem::exists(status)) {

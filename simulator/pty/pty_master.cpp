@@ -44,10 +44,21 @@ void configure_slave(int master_fd, const common::PortProfile& port, int baud) {
 
 }  // namespace
 
-constexpr std::array<std::pair<int, speed_t>, 15> kSpeeds{{
-    {50, B50}, {75, B75}, {110, B110}, {150, B150}, {300, B300}, {600, B600}, {1200, B1200},
-    {2400, B2400}, {4800, B4800}, {9600, B9600}, {19200, B19200}, {38400, B38400}, {57600, B57600},
-    {115200, B115200}, {230400, B230400}}};
+constexpr std::array<std::pair<int, speed_t>, 15> kSpeeds{{{50, B50},
+                                                           {75, B75},
+                                                           {110, B110},
+                                                           {150, B150},
+                                                           {300, B300},
+                                                           {600, B600},
+                                                           {1200, B1200},
+                                                           {2400, B2400},
+                                                           {4800, B4800},
+                                                           {9600, B9600},
+                                                           {19200, B19200},
+                                                           {38400, B38400},
+                                                           {57600, B57600},
+                                                           {115200, B115200},
+                                                           {230400, B230400}}};
 
 unsigned int termios_speed_for(int baud) {
   speed_t best = B50;

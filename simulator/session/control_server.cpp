@@ -14,7 +14,8 @@ using boost::asio::local::stream_protocol;
 // One client: read a line, write the answer, repeat until the client closes.
 class ControlClient : public std::enable_shared_from_this<ControlClient> {
  public:
-  ControlClient(stream_protocol::socket socket, const PanelActions& panel) : socket_(std::move(socket)), panel_(panel) {}
+  ControlClient(stream_protocol::socket socket, const PanelActions& panel)
+      : socket_(std::move(socket)), panel_(panel) {}
   void start() { do_read(); }
 
  private:
@@ -76,8 +77,7 @@ std::string answer_request(const std::string& line, const PanelActions& panel) {
   return "{\"error\":\"unknown request '" + quoted + "' (state, report, override PCT, stop, start, reset)\"}";
 }
 
-ControlServer::ControlServer(boost::asio::io_context& io, std::filesystem::path path,
-                             PanelActions panel)
+ControlServer::ControlServer(boost::asio::io_context& io, std::filesystem::path path, PanelActions panel)
     : path_(std::move(path)), panel_(std::move(panel)), acceptor_(io) {
   std::error_code ec;
   if (std::filesystem::is_socket(path_, ec)) std::filesystem::remove(path_, ec);

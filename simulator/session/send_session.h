@@ -27,9 +27,9 @@ struct SendOptions {
 
 struct SendResult {
   std::size_t bytes_sent = 0;
-  double seconds = 0;        // first byte to last byte written
+  double seconds = 0;  // first byte to last byte written
   std::size_t xoff_holds = 0;
-  int exit_code = 0;         // 0 sent; 1 the receiver closed the line midway
+  int exit_code = 0;  // 0 sent; 1 the receiver closed the line midway
 };
 
 /// What goes on the wire for `program`: leader, lines with the profile's line end, trailer, EOT.

@@ -51,8 +51,8 @@ class Session {
     if (o.trace) trace_ = std::make_unique<TraceWriter>(*o.trace);
     if (o.receive_to) program_ = std::make_unique<common::AtomicFileWriter>(*o.receive_to);
     ControllerConfig cc{o.mode, o.machine, o.port, o.faults, o.speed, o.start_tip_mm, o.override_pct};
-    controller_ = std::make_unique<Controller>(
-        cc, o.alarms ? AlarmTable::load(*o.alarms) : AlarmTable::load_default(), trace_.get(), program_.get());
+    controller_ = std::make_unique<Controller>(cc, o.alarms ? AlarmTable::load(*o.alarms) : AlarmTable::load_default(),
+                                               trace_.get(), program_.get());
     if (o.control) {
       PanelActions panel;
       panel.answer = [this](bool events) { return to_json_line(snapshot(), events); };
@@ -129,8 +129,9 @@ class Session {
       if (master_.is_open()) master_.release();
       wire_->close();
     }
-    if (controller_->power_off() || (options_.once && (controller_->finished() ||
-        (controller_->program_done() && real - last_data_real_ > kQuietAfterEndS)))) {
+    if (controller_->power_off() ||
+        (options_.once &&
+         (controller_->finished() || (controller_->program_done() && real - last_data_real_ > kQuietAfterEndS)))) {
       stop();
       return;
     }

@@ -24,8 +24,8 @@ namespace simulator {
 struct SessionOptions {
   common::MachineProfile machine;
   common::PortProfile port;
-  int baud = 19200;                        // the wire's rate (the profile's unless --baud)
-  double speed = 1;                        // simulated seconds per real second
+  int baud = 19200;  // the wire's rate (the profile's unless --baud)
+  double speed = 1;  // simulated seconds per real second
   SimMode mode = SimMode::Execute;
   FaultPlan faults;
   std::optional<std::filesystem::path> link;        // symlink to the slave
@@ -35,14 +35,14 @@ struct SessionOptions {
   std::optional<std::filesystem::path> report;      // JSON at exit
   std::optional<std::filesystem::path> control;     // Unix socket of the HMI
   std::optional<std::filesystem::path> alarms;      // alarm table (default config/alarms.toml)
-  bool once = false;                       // exit after program end, alarm, reset or power off
-  engine::Vec3 start_tip_mm;               // tool tip at power on (--start X,Y,Z)
-  double override_pct = 100;               // feed override at power on (--override PCT, 0-120)
+  bool once = false;                                // exit after program end, alarm, reset or power off
+  engine::Vec3 start_tip_mm;                        // tool tip at power on (--start X,Y,Z)
+  double override_pct = 100;                        // feed override at power on (--override PCT, 0-120)
 };
 
 struct SessionResult {
   HmiState final_state;
-  int exit_code = 0;                       // 0 clean; 1 alarm or power off (common::kExitRuntime)
+  int exit_code = 0;  // 0 clean; 1 alarm or power off (common::kExitRuntime)
 };
 
 /// Opens the pty (or the TCP port), prints "port: /dev/pts/N" ("port: tcp://HOST:PORT") (flushed) as the

@@ -15,8 +15,8 @@ namespace simulator {
 struct WireRead {
   enum class Kind { Data, Status, WouldBlock, NoSender };
   Kind kind = Kind::WouldBlock;
-  std::size_t bytes = 0;      // Data: bytes stored in the caller's buffer
-  unsigned char status = 0;   // Status (pty packet mode only): TIOCPKT_* flags
+  std::size_t bytes = 0;     // Data: bytes stored in the caller's buffer
+  unsigned char status = 0;  // Status (pty packet mode only): TIOCPKT_* flags
 };
 
 class WireEnd {

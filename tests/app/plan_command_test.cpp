@@ -38,8 +38,8 @@ class PlanCommand : public ::testing::Test {
 
 TEST_F(PlanCommand, WritesAnMpfProgramAndAJsonReport) {
   const auto program = dir_.path() / "dome_part.mpf", report = dir_.path() / "plan.json";
-  const auto r = run_command(plan("-o " + program.string() + " --radius 4 --scallop 0.3 --report " +
-                                  report.string() + " --feed 1200 --spindle 9000 --safe-z 15"));
+  const auto r = run_command(plan("-o " + program.string() + " --radius 4 --scallop 0.3 --report " + report.string() +
+                                  " --feed 1200 --spindle 9000 --safe-z 15"));
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const std::string text = slurp(program);
   EXPECT_EQ(text.rfind("%_N_DOME_PART_MPF\n;$PATH=/_N_MPF_DIR\n", 0), 0u) << text.substr(0, 80);
@@ -48,9 +48,9 @@ TEST_F(PlanCommand, WritesAnMpfProgramAndAJsonReport) {
   EXPECT_NE(text.find(";RESUME 0"), std::string::npos);
   EXPECT_NE(text.find("M30"), std::string::npos);
   const auto j = nlohmann::json::parse(slurp(report));
-  for (const char* key : {"triangles_in", "cl_points", "feed_length_mm", "rapid_length_mm", "retracts",
-                          "corner_escapes", "max_step_over_interval", "machining_time_s", "seconds",
-                          "peak_memory_mb", "rows", "area_left_out_mm2"})
+  for (const char* key :
+       {"triangles_in", "cl_points", "feed_length_mm", "rapid_length_mm", "retracts", "corner_escapes",
+        "max_step_over_interval", "machining_time_s", "seconds", "peak_memory_mb", "rows", "area_left_out_mm2"})
     EXPECT_TRUE(j.contains(key)) << key;
   EXPECT_EQ(j["triangles_in"], 512);
   EXPECT_GT(j["cl_points"].get<int>(), 100);
@@ -71,9 +71,9 @@ TEST(PlanThreads, TheProgramIsTheSameOnAnyNumberOfThreads) {
   for (const char* threads : {"1", "2", "2", "3"}) {
     const auto out = dir.path() / threads;
     std::filesystem::create_directories(out);
-    const auto r = run_command(spiraldnc_binary() + " -q plan " + stl.string() + " -o " + (out / "p.mpf").string() +
-                               " --radius 4 --scallop 0.05 --threads " + threads + " --report " +
-                               (out / "r.json").string());
+    const auto r =
+        run_command(spiraldnc_binary() + " -q plan " + stl.string() + " -o " + (out / "p.mpf").string() +
+                    " --radius 4 --scallop 0.05 --threads " + threads + " --report " + (out / "r.json").string());
     ASSERT_EQ(r.exit_code, 0) << r.err;
     const auto report = nlohmann::json::parse(slurp(out / "r.json"));
     ASSERT_GT(report["coverage_spurs"].get<int>(), 0);
@@ -107,8 +107,8 @@ TEST_F(PlanCommand, ATallPartPlansWithDefaultOptionsAndItsSafeHeightClearsItsTop
 
 TEST_F(PlanCommand, ParallelStrategy) {
   const auto program = dir_.path() / "p.mpf", report = dir_.path() / "p.json";
-  const auto r = run_command(plan("-o " + program.string() + " --radius 4 --scallop 0.3 --strategy parallel --report " +
-                                  report.string()));
+  const auto r = run_command(
+      plan("-o " + program.string() + " --radius 4 --scallop 0.3 --strategy parallel --report " + report.string()));
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto j = nlohmann::json::parse(slurp(report));
   EXPECT_EQ(j["strategy"], "parallel");
@@ -117,8 +117,8 @@ TEST_F(PlanCommand, ParallelStrategy) {
 
 TEST_F(PlanCommand, ContourStrategyReportsItsLevelsAndSpurs) {
   const auto program = dir_.path() / "c.mpf", report = dir_.path() / "c.json";
-  const auto r = run_command(plan("-o " + program.string() + " --radius 4 --scallop 0.3 --strategy contour --report " +
-                                  report.string()));
+  const auto r = run_command(
+      plan("-o " + program.string() + " --radius 4 --scallop 0.3 --strategy contour --report " + report.string()));
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto j = nlohmann::json::parse(slurp(report));
   EXPECT_EQ(j["strategy"], "contour");
@@ -156,8 +156,8 @@ TEST_F(PlanCommand, BadArgumentsExitTwoWithOneLine) {
   expect_one_line_exit_2(run_command(plan(out + " --radius 4 --scallop 0.1 --safe-z -30")), "--safe-z");
   expect_one_line_exit_2(run_command(plan(out + " --radius 4 --scallop 0.1 --feed 99999")), "--feed");
   expect_one_line_exit_2(run_command(plan("--radius 4 --scallop 0.1")), "-o");
-  expect_one_line_exit_2(run_command(spiraldnc_binary() + " plan /nonexistent/mesh.stl" + out + " --radius 4 --scallop 0.1"),
-                         "mesh.stl");
+  expect_one_line_exit_2(
+      run_command(spiraldnc_binary() + " plan /nonexistent/mesh.stl" + out + " --radius 4 --scallop 0.1"), "mesh.stl");
   EXPECT_FALSE(std::filesystem::exists(dir_.path() / "x.mpf"));
 }
 
@@ -178,8 +178,8 @@ TEST_F(PlanCommand, VertexLimitOfTheProfileIsAnInputError) {
   ASSERT_NE(at, std::string::npos);
   profile.replace(at, profile.find('\n', at) - at, "vertex_limit = 100");
   const auto path = dir_.write("tiny.toml", profile);
-  const auto r = run_command(plan("-o " + (dir_.path() / "x.mpf").string() + " --radius 4 --scallop 0.05 --profile " +
-                                  path.string()));
+  const auto r = run_command(
+      plan("-o " + (dir_.path() / "x.mpf").string() + " --radius 4 --scallop 0.05 --profile " + path.string()));
   expect_one_line_exit_2(r, "100");
 }
 

@@ -55,8 +55,10 @@ TEST(PostCommand, RepostWithOtherSettingsKeepsTheMoves) {
   engine::read_program_file_or_throw(kGolden, a);
   engine::read_program_file_or_throw(out, b);
   std::vector<engine::Vec3> feeds_a, feeds_b;
-  for (const auto& m : a.moves()) if (m.kind != engine::MoveKind::Rapid) feeds_a.push_back(m.end_tip_mm);
-  for (const auto& m : b.moves()) if (m.kind != engine::MoveKind::Rapid) feeds_b.push_back(m.end_tip_mm);
+  for (const auto& m : a.moves())
+    if (m.kind != engine::MoveKind::Rapid) feeds_a.push_back(m.end_tip_mm);
+  for (const auto& m : b.moves())
+    if (m.kind != engine::MoveKind::Rapid) feeds_b.push_back(m.end_tip_mm);
   EXPECT_EQ(feeds_a, feeds_b);
   const engine::ResumeSidecar sidecar = engine::read_resume_sidecar(engine::resume_sidecar_path(out));
   EXPECT_EQ(sidecar.program, "REPOST.MPF");
@@ -72,8 +74,8 @@ TEST(PostCommand, MergingAtATolerance) {
   text += "G0 Z5\nM30\n";
   const auto program = dir.write("line.mpf", text);
   const auto out = dir.path() / "LINE_OUT.MPF";
-  const auto r = run_command(spiraldnc_binary() + " post " + program.string() + " -o " + out.string() +
-                             " --tolerance 0.002");
+  const auto r =
+      run_command(spiraldnc_binary() + " post " + program.string() + " -o " + out.string() + " --tolerance 0.002");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find("moves -> "), std::string::npos);
   EXPECT_NE(r.err.find("not re-checked against a surface"), std::string::npos) << r.err;

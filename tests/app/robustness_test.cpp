@@ -19,7 +19,8 @@ using test_support::TempDir;
 
 void expect_one_line_exit_2(const test_support::CommandResult& r, const std::string& names) {
   EXPECT_EQ(r.exit_code, 2) << r.err;
-  const std::string last = r.err.substr(r.err.rfind("spiraldnc: ") == std::string::npos ? 0 : r.err.rfind("spiraldnc: "));
+  const std::string last =
+      r.err.substr(r.err.rfind("spiraldnc: ") == std::string::npos ? 0 : r.err.rfind("spiraldnc: "));
   EXPECT_EQ(std::count(last.begin(), last.end(), '\n'), 1) << r.err;
   EXPECT_NE(last.find(names), std::string::npos) << "expected '" << names << "' in: " << r.err;
 }
@@ -33,9 +34,9 @@ TEST(Robustness, BinaryGarbageMeshIsRejected) {
   for (auto& c : bytes) c = static_cast<char>(rng());
   const auto mesh = dir.write("garbage.stl", bytes);
   const auto program = dir.path() / "out.mpf";
-  expect_one_line_exit_2(run_command(spiraldnc_binary() + " -q plan " + mesh.string() + " -o " + program.string() +
-                                     " --scallop 0.05"),
-                         "garbage.stl");
+  expect_one_line_exit_2(
+      run_command(spiraldnc_binary() + " -q plan " + mesh.string() + " -o " + program.string() + " --scallop 0.05"),
+      "garbage.stl");
   EXPECT_FALSE(std::filesystem::exists(program)) << "no program may be written for a bad mesh";
 }
 
@@ -62,12 +63,12 @@ TEST(Robustness, TenMillionTriangleMeshIsRejectedByTheVertexLimit) {
 
 TEST(Robustness, HugeCoordinatesAreRejectedAgainstTheMachineTravel) {
   TempDir dir;
-  const auto mesh = dir.write("huge.stl", "solid s\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 3e30 0 0\n"
-                                          "vertex 0 3e30 0\nendloop\nendfacet\nendsolid s\n");
-  expect_one_line_exit_2(
-      run_command(spiraldnc_binary() + " -q plan " + mesh.string() + " -o " + (dir.path() / "o.mpf").string() +
-                  " --scallop 0.05"),
-      "more than the machine's");
+  const auto mesh = dir.write("huge.stl",
+                              "solid s\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 3e30 0 0\n"
+                              "vertex 0 3e30 0\nendloop\nendfacet\nendsolid s\n");
+  expect_one_line_exit_2(run_command(spiraldnc_binary() + " -q plan " + mesh.string() + " -o " +
+                                     (dir.path() / "o.mpf").string() + " --scallop 0.05"),
+                         "more than the machine's");
 }
 
 TEST(Robustness, AbsurdRadiusAndScallopAreRejected) {
@@ -82,7 +83,8 @@ TEST(Robustness, AbsurdRadiusAndScallopAreRejected) {
 
 TEST(Robustness, ProgramWithoutM30IsRejectedByTheCheck) {
   TempDir dir;
-  const auto program = dir.write("nom30.mpf", "%_N_NOM30_MPF\n;$PATH=/_N_MPF_DIR\nG90 G17 G71 G94\nG0 Z10\nG1 X1 F100\n");
+  const auto program =
+      dir.write("nom30.mpf", "%_N_NOM30_MPF\n;$PATH=/_N_MPF_DIR\nG90 G17 G71 G94\nG0 Z10\nG1 X1 F100\n");
   expect_one_line_exit_2(run_command(spiraldnc_binary() + " post --check " + program.string()), "without M30");
 }
 

@@ -1,6 +1,7 @@
 // A program as a CAM system's Sinumerik post writes it, with the words of the 802D dialect we do not write
-// ourselves, and two subprograms sent along before it (one calls the other): post --check and stream --check strict accept it, and the simulator (its own process, on a pty)
-// executes it to the end point an independent reader (tests/support/interpret_802d.py) computes.
+// ourselves, and two subprograms sent along before it (one calls the other): post --check and stream --check strict
+// accept it, and the simulator (its own process, on a pty) executes it to the end point an independent reader
+// (tests/support/interpret_802d.py) computes.
 #include <gtest/gtest.h>
 
 #include <fstream>
@@ -57,9 +58,9 @@ TEST(ThirdPartyProgram, IsAcceptedAndRunsToTheEndPointAnIndependentReaderFinds) 
 
   const auto report = dir.path() / "sim.json";
   test_support::SimProcess sim({"--once", "--baud", "115200", "--speed", "50", "--report", report.string()});
-  const auto streamed = test_support::run_command(test_support::spiraldnc_binary() + " stream " + program.string() +
-                                                  " --port " + sim.port() +
-                                                  " --baud 115200 --check strict --progress none");
+  const auto streamed =
+      test_support::run_command(test_support::spiraldnc_binary() + " stream " + program.string() + " --port " +
+                                sim.port() + " --baud 115200 --check strict --progress none");
   ASSERT_EQ(streamed.exit_code, 0) << streamed.err;
   ASSERT_EQ(sim.wait(30), 0) << sim.stderr_text();
   std::ifstream in(report);

@@ -60,13 +60,13 @@ nlohmann::json read_json(const std::filesystem::path& path) {
 TEST(VerifyCommand, ParallelPassesOnAPlaneReportTheirScallopAndConsistentFields) {
   const PlaneJob job(1.2);
   const auto report = job.dir.path() / "verify.json";
-  const auto r = run_command(job.command("--radius 4 --scallop 0.05 --allowance 0.03 --grid 0.02 --report " +
-                                         report.string()));
+  const auto r =
+      run_command(job.command("--radius 4 --scallop 0.05 --allowance 0.03 --grid 0.02 --report " + report.string()));
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const nlohmann::json j = read_json(report);
-  for (const char* key : {"max_undercut_mm", "p99_undercut_mm", "mean_undercut_mm", "max_overcut_mm",
-                          "within_allowance_pct", "coverage_pct", "feed_length_mm", "rapid_length_mm", "retracts",
-                          "grid_mm", "seconds"}) {
+  for (const char* key :
+       {"max_undercut_mm", "p99_undercut_mm", "mean_undercut_mm", "max_overcut_mm", "within_allowance_pct",
+        "coverage_pct", "feed_length_mm", "rapid_length_mm", "retracts", "grid_mm", "seconds"}) {
     EXPECT_TRUE(j.contains(key)) << key;
   }
   const double h = 4 - std::sqrt(16 - 0.36);  // scallop of 1.2 mm passes: 0.0454 mm
@@ -166,13 +166,15 @@ TEST(VerifyCommand, BadInputsExitTwoWithTheReason) {
   EXPECT_EQ(trace.exit_code, 2);
   EXPECT_NE(trace.err.find("bad.csv:2"), std::string::npos) << trace.err;
 
-  for (const std::string flags : {"--allowance 0.05", "--radius 4", "--radius -1 --allowance 0.05",
-                                  "--radius 4 --allowance 0.05 --grid -0.1", "--radius 4 --allowance 0.05 --cutter cone"}) {
+  for (const std::string flags :
+       {"--allowance 0.05", "--radius 4", "--radius -1 --allowance 0.05", "--radius 4 --allowance 0.05 --grid -0.1",
+        "--radius 4 --allowance 0.05 --cutter cone"}) {
     const auto r = run_command(job.command(flags));
     EXPECT_EQ(r.exit_code, 2) << flags << ": " << r.err;
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << flags << ": " << r.err;
   }
-  const auto no_program = run_command(spiraldnc_binary() + " verify " + job.mesh.string() + " /nope.mpf --radius 4 --allowance 0.05");
+  const auto no_program =
+      run_command(spiraldnc_binary() + " verify " + job.mesh.string() + " /nope.mpf --radius 4 --allowance 0.05");
   EXPECT_EQ(no_program.exit_code, 2);
 }
 

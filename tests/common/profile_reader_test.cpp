@@ -62,7 +62,9 @@ TEST(ProfileReader, RejectsMissingRequiredKey) {
 
 TEST(ProfileReader, RejectsChoiceOutsideList) {
   ProfileReader r("parity = \"mark\"\n", "t.toml");
-  EXPECT_EQ(message_of([&] { r.choice("parity", {"none", "even", "odd"}); }),
+  EXPECT_EQ(message_of([&] {
+              r.choice("parity", {"none", "even", "odd"});
+            }),
             "t.toml: parity: 'mark' is not one of: none, even, odd");
 }
 

@@ -13,9 +13,7 @@ namespace {
 
 using namespace common;
 
-std::string read_bundled(ProfileKind kind, const std::string& name) {
-  return read_file(locate_profile(kind, name));
-}
+std::string read_bundled(ProfileKind kind, const std::string& name) { return read_file(locate_profile(kind, name)); }
 
 std::string replace_once(std::string text, const std::string& from, const std::string& to) {
   const auto at = text.find(from);
@@ -40,7 +38,7 @@ TEST(Profiles, BundledMachineProfileLoads) {
   const auto m = default_machine_profile();
   EXPECT_EQ(m.program_name_max_chars, 16u);  // 802D Programming and Operating, 08/2005
   EXPECT_EQ(m.block_length_max_chars, 200u);
-  EXPECT_EQ(m.buffer_size_bytes, 30720u);     // the family's largest documented (828D): safe for resume
+  EXPECT_EQ(m.buffer_size_bytes, 30720u);  // the family's largest documented (828D): safe for resume
   EXPECT_EQ(m.path_mode, "G64");
   EXPECT_EQ(m.xoff_free_below_bytes, 120u);
   EXPECT_GT(m.x.max_mm, m.x.min_mm);
@@ -100,19 +98,18 @@ TEST(Profiles, BundledToolProfilesLoad) {
 
 TEST(Profiles, PortRejectsNonStandardBaud) {
   const auto text = replace_once(read_bundled(ProfileKind::Port, "802d-default"), "baud = 19200", "baud = 12345");
-  EXPECT_NE(rejection(load_port_profile, text).find("line.baud: 12345 is not a standard baud rate"),
-            std::string::npos);
+  EXPECT_NE(rejection(load_port_profile, text).find("line.baud: 12345 is not a standard baud rate"), std::string::npos);
 }
 
 TEST(Profiles, PortRejectsUnknownHandshake) {
-  const auto text = replace_once(read_bundled(ProfileKind::Port, "802d-default"), "handshake = \"xonxoff\"",
-                                 "handshake = \"dtr\"");
+  const auto text =
+      replace_once(read_bundled(ProfileKind::Port, "802d-default"), "handshake = \"xonxoff\"", "handshake = \"dtr\"");
   EXPECT_NE(rejection(load_port_profile, text).find("line.handshake: 'dtr' is not one of"), std::string::npos);
 }
 
 TEST(Profiles, PortRejectsEqualXonXoff) {
-  const auto text = replace_once(read_bundled(ProfileKind::Port, "802d-default"), "xoff_char = 0x13",
-                                 "xoff_char = 0x11");
+  const auto text =
+      replace_once(read_bundled(ProfileKind::Port, "802d-default"), "xoff_char = 0x13", "xoff_char = 0x11");
   EXPECT_NE(rejection(load_port_profile, text).find("xonxoff.xoff_char: must differ"), std::string::npos);
 }
 
@@ -122,8 +119,8 @@ TEST(Profiles, PortRejectsUnknownKey) {
 }
 
 TEST(Profiles, MachineRejectsInvertedAxis) {
-  const auto text = replace_once(read_bundled(ProfileKind::Machine, "siemens-802d"), "x_max_mm = 300.0",
-                                 "x_max_mm = -400.0");
+  const auto text =
+      replace_once(read_bundled(ProfileKind::Machine, "siemens-802d"), "x_max_mm = 300.0", "x_max_mm = -400.0");
   EXPECT_NE(rejection(load_machine_profile, text).find("axes.x_max_mm: must be greater than x_min_mm"),
             std::string::npos);
 }
@@ -153,10 +150,9 @@ TEST(Profiles, ToolRejectsNegativeRadius) {
 }
 
 TEST(Profiles, ToolRejectsBullNoseWithoutCorner) {
-  const auto text = replace_once(read_bundled(ProfileKind::Tool, "ball-r4"), "shape = \"ball\"",
-                                 "shape = \"bullnose\"");
-  EXPECT_NE(rejection(load_tool_profile, text).find("corner_radius_mm: a bull-nose cutter needs"),
-            std::string::npos);
+  const auto text =
+      replace_once(read_bundled(ProfileKind::Tool, "ball-r4"), "shape = \"ball\"", "shape = \"bullnose\"");
+  EXPECT_NE(rejection(load_tool_profile, text).find("corner_radius_mm: a bull-nose cutter needs"), std::string::npos);
 }
 
 TEST(Profiles, LocatorRejectsUnknownName) {

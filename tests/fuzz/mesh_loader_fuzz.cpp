@@ -12,8 +12,8 @@
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   static const char* const kExtensions[] = {".stl", ".obj", ".ply", ".off"};
-  const std::string path = "/tmp/spiraldnc-fuzz-" + std::to_string(::getpid()) +
-                           kExtensions[size > 0 ? data[0] % 4 : 0];
+  const std::string path =
+      "/tmp/spiraldnc-fuzz-" + std::to_string(::getpid()) + kExtensions[size > 0 ? data[0] % 4 : 0];
   {
     std::ofstream out(path, std::ios::binary);
     out.write(reinterpret_cast<const char*>(data), static_cast<std::streamsize>(size));

@@ -24,9 +24,10 @@ struct Shop {
   std::unique_ptr<ShopService> shop;
   std::unique_ptr<HttpApi> api;
   Shop() {
-    dir.write("shop.toml", "[service]\nlisten = \"127.0.0.1:0\"\ntoken_file = \"t\"\ndata_dir = \"var\"\n"
-                           "max_upload_mb = 0.001\n[[machine]]\nname = \"mill-1\"\nport = \"" +
-                               (dir.path() / "no-such-tty").string() + "\"\n");
+    dir.write("shop.toml",
+              "[service]\nlisten = \"127.0.0.1:0\"\ntoken_file = \"t\"\ndata_dir = \"var\"\n"
+              "max_upload_mb = 0.001\n[[machine]]\nname = \"mill-1\"\nport = \"" +
+                  (dir.path() / "no-such-tty").string() + "\"\n");
     shop = std::make_unique<ShopService>(load_shop_config(dir.path() / "shop.toml"));
     api = std::make_unique<HttpApi>(*shop, kToken);
   }
@@ -59,13 +60,14 @@ TEST(HttpApi, UploadsAreCheckedLimitedAndQueued) {
   std::string state;
   for (int i = 0; i < 100 && state != "interrupted"; ++i) {
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
-    state = nlohmann::json::parse(http_request(s.port(), "GET", "/api/jobs/" + std::to_string(id), kToken).body)["state"];
+    state =
+        nlohmann::json::parse(http_request(s.port(), "GET", "/api/jobs/" + std::to_string(id), kToken).body)["state"];
   }
   EXPECT_EQ(state, "interrupted");
   EXPECT_EQ(nlohmann::json::parse(http_request(s.port(), "GET", "/api/machines", kToken).body)[0]["state"], "offline");
 
-  const auto refused = http_request(s.port(), "POST", "/api/machines/mill-1/jobs", kToken,
-                                    "%_N_BAD_MPF\nN10 G1 X1 Q5 F100\nM30\n");
+  const auto refused =
+      http_request(s.port(), "POST", "/api/machines/mill-1/jobs", kToken, "%_N_BAD_MPF\nN10 G1 X1 Q5 F100\nM30\n");
   EXPECT_EQ(refused.status, 422);
   EXPECT_NE(refused.body.find("2:11: unknown word 'Q5'"), std::string::npos) << refused.body;
   EXPECT_EQ(http_request(s.port(), "POST", "/api/machines/mill-1/jobs", kToken, std::string(2000, ';')).status, 413);

@@ -61,16 +61,17 @@ TEST(JobStore, AnOlderDatabaseGainsTheDryRunColumns) {
   const auto file = dir.path() / "jobs.db";
   sqlite3* db = nullptr;
   ASSERT_EQ(sqlite3_open(file.c_str(), &db), SQLITE_OK);
-  ASSERT_EQ(sqlite3_exec(db,
-                         "CREATE TABLE jobs (id INTEGER PRIMARY KEY AUTOINCREMENT, machine TEXT NOT NULL, "
-                         "state TEXT NOT NULL, program TEXT NOT NULL, journal TEXT NOT NULL, created_utc TEXT NOT NULL, "
-                         "updated_utc TEXT NOT NULL, blocks_sent INTEGER NOT NULL DEFAULT 0, bytes_sent INTEGER NOT "
-                         "NULL DEFAULT 0, xoff_holds INTEGER NOT NULL DEFAULT 0, interruptions INTEGER NOT NULL DEFAULT "
-                         "0, restart_line INTEGER, reason TEXT NOT NULL DEFAULT '', line_fraction REAL);"
-                         "INSERT INTO jobs (machine, state, program, journal, created_utc, updated_utc) VALUES "
-                         "('mill-1', 'completed', 'a.mpf', 'a.journal', 'x', 'x');",
-                         nullptr, nullptr, nullptr),
-            SQLITE_OK);
+  ASSERT_EQ(
+      sqlite3_exec(db,
+                   "CREATE TABLE jobs (id INTEGER PRIMARY KEY AUTOINCREMENT, machine TEXT NOT NULL, "
+                   "state TEXT NOT NULL, program TEXT NOT NULL, journal TEXT NOT NULL, created_utc TEXT NOT NULL, "
+                   "updated_utc TEXT NOT NULL, blocks_sent INTEGER NOT NULL DEFAULT 0, bytes_sent INTEGER NOT "
+                   "NULL DEFAULT 0, xoff_holds INTEGER NOT NULL DEFAULT 0, interruptions INTEGER NOT NULL DEFAULT "
+                   "0, restart_line INTEGER, reason TEXT NOT NULL DEFAULT '', line_fraction REAL);"
+                   "INSERT INTO jobs (machine, state, program, journal, created_utc, updated_utc) VALUES "
+                   "('mill-1', 'completed', 'a.mpf', 'a.journal', 'x', 'x');",
+                   nullptr, nullptr, nullptr),
+      SQLITE_OK);
   sqlite3_close(db);
   JobStore store(file);
   const auto old = store.get(1);
@@ -86,8 +87,8 @@ TEST(JobStore, AnOlderDatabaseGainsTheDryRunColumns) {
 }
 
 TEST(JobStore, StateNamesReadBack) {
-  for (JobState s : {JobState::Queued, JobState::Streaming, JobState::Held, JobState::Completed,
-                     JobState::Interrupted, JobState::Cancelled, JobState::Failed}) {
+  for (JobState s : {JobState::Queued, JobState::Streaming, JobState::Held, JobState::Completed, JobState::Interrupted,
+                     JobState::Cancelled, JobState::Failed}) {
     EXPECT_EQ(job_state_from(to_string(s)), s);
   }
   EXPECT_FALSE(job_state_from("running"));

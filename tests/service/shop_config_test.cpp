@@ -66,12 +66,15 @@ TEST(ShopConfig, EachWrongKeyIsOneLineNamingIt) {
   EXPECT_NE(error_of(dir, replace("port_profile = \"802d-default\"", "port_profile = \"nope\""))
                 .find("machine[1].port_profile"),
             std::string::npos);
-  EXPECT_NE(error_of(dir, replace("baud = 38400", "baud = 38400\nspeed = 2")).find(":10: machine[0].speed: unknown key"),
-            std::string::npos)
+  EXPECT_NE(
+      error_of(dir, replace("baud = 38400", "baud = 38400\nspeed = 2")).find(":10: machine[0].speed: unknown key"),
+      std::string::npos)
       << error_of(dir, replace("baud = 38400", "baud = 38400\nspeed = 2"));
-  EXPECT_NE(error_of(dir, "[service]\ntoken_file = \"t\"\ndata_dir = \"d\"\n").find("no [[machine]]"), std::string::npos);
-  EXPECT_NE(error_of(dir, "machine = 3\n[service]\ntoken_file = \"t\"\ndata_dir = \"d\"\n").find("machine: must be tables"),
+  EXPECT_NE(error_of(dir, "[service]\ntoken_file = \"t\"\ndata_dir = \"d\"\n").find("no [[machine]]"),
             std::string::npos);
+  EXPECT_NE(
+      error_of(dir, "machine = 3\n[service]\ntoken_file = \"t\"\ndata_dir = \"d\"\n").find("machine: must be tables"),
+      std::string::npos);
 }
 
 TEST(ShopConfig, TheTokenFileMustBeTheOwnersAlone) {

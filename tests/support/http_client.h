@@ -6,7 +6,7 @@
 namespace test_support {
 
 struct HttpReply {
-  int status = 0;      // 0: no answer (refused, closed)
+  int status = 0;  // 0: no answer (refused, closed)
   std::string body;
 };
 

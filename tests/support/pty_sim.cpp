@@ -179,8 +179,10 @@ std::string PtySender::read_for(double wait_s) {
   while (since(start) < wait_s) {
     char in[64];
     const ssize_t r = ::read(fd_, in, sizeof in);
-    if (r > 0) got.append(in, static_cast<std::size_t>(r));
-    else std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    if (r > 0)
+      got.append(in, static_cast<std::size_t>(r));
+    else
+      std::this_thread::sleep_for(std::chrono::milliseconds(2));
   }
   return got;
 }
@@ -195,10 +197,18 @@ std::string make_test_program(std::size_t segments, double step_mm, double feed_
     // A square spiral: direction turns every few segments, so consecutive blocks differ.
     const std::size_t leg = i / 5;
     switch (leg % 4) {
-      case 0: x += step_mm; break;
-      case 1: y += step_mm; break;
-      case 2: x -= step_mm * 0.9; break;
-      default: y -= step_mm * 0.9; break;
+      case 0:
+        x += step_mm;
+        break;
+      case 1:
+        y += step_mm;
+        break;
+      case 2:
+        x -= step_mm * 0.9;
+        break;
+      default:
+        y -= step_mm * 0.9;
+        break;
     }
     std::snprintf(line, sizeof line, "X%.3f Y%.3f\n", x, y);
     p += line;

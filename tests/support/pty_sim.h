@@ -45,8 +45,8 @@ struct SendStats {
   std::size_t bytes_written = 0;
   std::size_t xoff_seen = 0;
   std::size_t xon_seen = 0;
-  double longest_hold_s = 0;   // longest time between an XOFF and the next XON (userland sender)
-  bool line_lost = false;      // a write failed (EIO, hang-up) or made no progress for the timeout
+  double longest_hold_s = 0;  // longest time between an XOFF and the next XON (userland sender)
+  bool line_lost = false;     // a write failed (EIO, hang-up) or made no progress for the timeout
 };
 
 class PtySender {

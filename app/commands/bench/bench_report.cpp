@@ -33,7 +33,8 @@ void print_bench_line(const nlohmann::json& figures) { std::cout << figures.dump
 void print_bench_line(const nlohmann::ordered_json& figures) { std::cout << figures.dump() << std::endl; }
 
 std::string bench_program_of(std::size_t bytes) {
-  std::string p = "%_N_BENCH_MPF\n;$PATH=/_N_MPF_DIR\nG90 G17 G71 G94\nT1 D1\nS12000 M3\nG0 Z10\nG0 X0 Y0\nG1 Z0 F300\n";
+  std::string p =
+      "%_N_BENCH_MPF\n;$PATH=/_N_MPF_DIR\nG90 G17 G71 G94\nT1 D1\nS12000 M3\nG0 Z10\nG0 X0 Y0\nG1 Z0 F300\n";
   char line[64];
   for (int i = 0; p.size() < bytes; ++i) {
     std::snprintf(line, sizeof line, "X%.3f Y%.3f Z%.3f\n", (i % 50) * 0.2, (i / 50) * 0.2, -0.1 * (i % 3));

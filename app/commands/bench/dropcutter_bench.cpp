@@ -1,6 +1,7 @@
 // `spiraldnc bench dropcutter MESH --radius R --grid G [--threads N] [--dump FILE]`: drops the ball on the
 // regular XY grid x = xmin + i*G (up to xmax), y likewise, over the mesh's bounding box and prints one JSON
-// line {points, hits, seconds, points_per_s, cpu_seconds, points_per_cpu_s, ...}; --dump writes "x y z" (tool tip) for each hit.
+// line {points, hits, seconds, points_per_s, cpu_seconds, points_per_cpu_s, ...}; --dump writes "x y z" (tool tip) for
+// each hit.
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -69,12 +70,19 @@ int run_dropcutter(const DropcutterOptions& options) {
     dump.commit();
   }
 
-  const nlohmann::json figures = {
-      {"bench", "dropcutter"}, {"mesh", options.mesh_path}, {"triangles", cutter.triangle_count()},
-      {"radius_mm", options.radius_mm}, {"grid_mm", options.grid_mm}, {"threads", common::worker_threads()},
-      {"points", points}, {"hits", hits}, {"index_seconds", index_seconds}, {"seconds", seconds},
-      {"points_per_s", per_second(static_cast<double>(points), seconds)}, {"cpu_seconds", cpu_seconds},
-      {"points_per_cpu_s", per_second(static_cast<double>(points), cpu_seconds)}};
+  const nlohmann::json figures = {{"bench", "dropcutter"},
+                                  {"mesh", options.mesh_path},
+                                  {"triangles", cutter.triangle_count()},
+                                  {"radius_mm", options.radius_mm},
+                                  {"grid_mm", options.grid_mm},
+                                  {"threads", common::worker_threads()},
+                                  {"points", points},
+                                  {"hits", hits},
+                                  {"index_seconds", index_seconds},
+                                  {"seconds", seconds},
+                                  {"points_per_s", per_second(static_cast<double>(points), seconds)},
+                                  {"cpu_seconds", cpu_seconds},
+                                  {"points_per_cpu_s", per_second(static_cast<double>(points), cpu_seconds)}};
   print_bench_line(figures);
   return common::kExitOk;
 }

@@ -61,8 +61,7 @@ int run_plan_bench(const PlanBenchArgs& a) {
   request.strategy = engine::parse_plan_strategy(a.strategy);
   request.mode = engine::parse_refine_mode(a.mode);
   request.curvature = engine::parse_curvature_measure(a.curvature);
-  if (a.rings &&
-      (request.strategy != engine::PlanStrategy::vertex_spiral || request.mode != engine::RefineMode::exact))
+  if (a.rings && (request.strategy != engine::PlanStrategy::vertex_spiral || request.mode != engine::RefineMode::exact))
     throw common::InputError("--rings needs --strategy vertex-spiral and --mode exact");
   request.ring_align = a.rings;
   request.vertex_limit = machine.vertex_limit;
@@ -83,8 +82,7 @@ int run_plan_bench(const PlanBenchArgs& a) {
   post.program_name = "BENCH";
   post.spindle_rpm = machine.spindle_rpm;
   post.safe_z_mm = request.path.safe_z_mm;
-  const engine::PostResult posted =
-      engine::post_planned_program(result, machine, tool, post, program_file);
+  const engine::PostResult posted = engine::post_planned_program(result, machine, tool, post, program_file);
   const double write_s = since(t_write), total_s = since(t0);
 
   const engine::PlanSummary& s = result.summary;

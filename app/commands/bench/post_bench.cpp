@@ -74,7 +74,8 @@ int run_post_bench(const PostBenchOptions& o) {
   engine::PostSettings settings;
   settings.program_name = "BENCH_SPIRAL";
   engine::PostResult before, after;
-  const std::string plain = engine::post_to_string(path, settings, engine::MergeOptions{.chord_tolerance_mm = 0}, &before);
+  const std::string plain =
+      engine::post_to_string(path, settings, engine::MergeOptions{.chord_tolerance_mm = 0}, &before);
   engine::MergeOptions merge;
   merge.chord_tolerance_mm = o.tolerance_mm;
   merge.fit_arcs = o.arcs;
@@ -87,7 +88,8 @@ int run_post_bench(const PostBenchOptions& o) {
     path.replay(merger);
     stats = merger.stats();
   }
-  const std::string compact = engine::post_to_string(merged, settings, engine::MergeOptions{.chord_tolerance_mm = 0}, &after);
+  const std::string compact =
+      engine::post_to_string(merged, settings, engine::MergeOptions{.chord_tolerance_mm = 0}, &after);
   const double seconds = timer.wall_s();
   // Independent check of the result: the deepest cut of any written move (arcs: 256 sub-chords each).
   double max_gouge_mm = 0;
@@ -112,30 +114,31 @@ int run_post_bench(const PostBenchOptions& o) {
     }
     from = m.end_tip_mm;
   }
-  const nlohmann::json j{{"bench", "post"},
-                   {"path", "spiral on a dome R50, ball R4, 0.1 mm samples"},
-                   {"moves_in", path.moves().size()},
-                   {"tolerance_mm", o.tolerance_mm},
-                   {"arcs", o.arcs},
-                   {"blocks_before", before.report.blocks},
-                   {"blocks_after", after.report.blocks},
-                   {"motion_blocks_before", before.report.motion_blocks},
-                   {"motion_blocks_after", after.report.motion_blocks},
-                   {"merge_factor", static_cast<double>(before.report.motion_blocks) / after.report.motion_blocks},
-                   {"bytes_before", plain.size()},
-                   {"bytes_after", compact.size()},
-                   {"arcs_out", stats.arcs_out},
-                   {"guard_checks", stats.guard_checks},
-                   {"guard_refusals", stats.guard_refusals},
-                   {"max_gouge_mm", max_gouge_mm},
-                   {"gouge_free", max_gouge_mm <= o.tolerance_mm + 1e-12},
-                   {"feed_mm_per_min", o.feed_mm_per_min},
-                   {"machining_time_s", after.report.machining_time_s},
-                   {"mean_bytes_per_s_before", before.report.mean_bytes_per_s},
-                   {"mean_bytes_per_s_after", after.report.mean_bytes_per_s},
-                   {"peak_bytes_per_s_before", before.report.peak_bytes_per_s},
-                   {"peak_bytes_per_s_after", after.report.peak_bytes_per_s},
-                   {"merge_and_write_s", seconds}};
+  const nlohmann::json j{
+      {"bench", "post"},
+      {"path", "spiral on a dome R50, ball R4, 0.1 mm samples"},
+      {"moves_in", path.moves().size()},
+      {"tolerance_mm", o.tolerance_mm},
+      {"arcs", o.arcs},
+      {"blocks_before", before.report.blocks},
+      {"blocks_after", after.report.blocks},
+      {"motion_blocks_before", before.report.motion_blocks},
+      {"motion_blocks_after", after.report.motion_blocks},
+      {"merge_factor", static_cast<double>(before.report.motion_blocks) / after.report.motion_blocks},
+      {"bytes_before", plain.size()},
+      {"bytes_after", compact.size()},
+      {"arcs_out", stats.arcs_out},
+      {"guard_checks", stats.guard_checks},
+      {"guard_refusals", stats.guard_refusals},
+      {"max_gouge_mm", max_gouge_mm},
+      {"gouge_free", max_gouge_mm <= o.tolerance_mm + 1e-12},
+      {"feed_mm_per_min", o.feed_mm_per_min},
+      {"machining_time_s", after.report.machining_time_s},
+      {"mean_bytes_per_s_before", before.report.mean_bytes_per_s},
+      {"mean_bytes_per_s_after", after.report.mean_bytes_per_s},
+      {"peak_bytes_per_s_before", before.report.peak_bytes_per_s},
+      {"peak_bytes_per_s_after", after.report.peak_bytes_per_s},
+      {"merge_and_write_s", seconds}};
   print_bench_line(j);
   return max_gouge_mm <= o.tolerance_mm + 1e-12 ? common::kExitOk : common::kExitRuntime;
 }

@@ -24,14 +24,15 @@ struct BenchOptions {
 };
 
 int run(const BenchOptions& o) {
-  if (!common::is_standard_baud(o.baud)) throw common::InputError("--baud " + std::to_string(o.baud) + ": not a standard rate");
+  if (!common::is_standard_baud(o.baud))
+    throw common::InputError("--baud " + std::to_string(o.baud) + ": not a standard rate");
   const auto dir = std::filesystem::temp_directory_path() / ("spiraldnc-bench-receive-" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
   const auto sent = dir / "SENT.MPF", got = dir / "GOT.MPF";
   const std::string program = bench_program_of(o.bytes);
   std::ofstream(sent, std::ios::binary) << program;
-  common::ChildProcess sim(common::ChildProcess::self_binary(),
-                   {"-q", "sim", "--mode", "send", "--program", sent.string(), "--baud", std::to_string(o.baud)});
+  common::ChildProcess sim(common::ChildProcess::self_binary(), {"-q", "sim", "--mode", "send", "--program",
+                                                                 sent.string(), "--baud", std::to_string(o.baud)});
   const std::string line = sim.read_line(10);
   if (line.rfind("port: ", 0) != 0) throw common::RuntimeError("bench receive: the simulator printed '" + line + "'");
   dnc::ReceiveRequest request;
@@ -44,11 +45,17 @@ int run(const BenchOptions& o) {
   const dnc::ReceiveResult r = dnc::receive_program(request);
   const int sim_status = sim.wait(10);
   const bool identical = common::read_file(got) == program;
-  const nlohmann::ordered_json j = {
-      {"baud", o.baud}, {"bytes", r.wire_bytes}, {"program_bytes", r.program_bytes}, {"seconds", r.seconds},
-      {"line_bytes_per_s", request.port.line_bytes_per_s()}, {"line_fraction", r.line_fraction},
-      {"identical", identical}, {"errors", r.errors.size()}, {"xoff", r.xoff_sent},
-      {"cpu_s", clock.cpu_s()}, {"sim_exit", sim_status}};
+  const nlohmann::ordered_json j = {{"baud", o.baud},
+                                    {"bytes", r.wire_bytes},
+                                    {"program_bytes", r.program_bytes},
+                                    {"seconds", r.seconds},
+                                    {"line_bytes_per_s", request.port.line_bytes_per_s()},
+                                    {"line_fraction", r.line_fraction},
+                                    {"identical", identical},
+                                    {"errors", r.errors.size()},
+                                    {"xoff", r.xoff_sent},
+                                    {"cpu_s", clock.cpu_s()},
+                                    {"sim_exit", sim_status}};
   print_bench_line(j);
   std::filesystem::remove_all(dir);
   return identical && r.errors.empty() ? common::kExitOk : common::kExitRuntime;

@@ -40,7 +40,9 @@ int run_refine_bench(const RefineBenchOptions& options) {
   grid.cells_x = grid.cells_y = std::max(cells, 1);
   const double sphere_mm = 0.8 * options.span_mm;
   const engine::TriMesh design = engine::make_height_field_mesh(
-      [sphere_mm](double x, double y) { return std::sqrt(std::max(sphere_mm * sphere_mm - x * x - y * y, 0.0)) - sphere_mm; },
+      [sphere_mm](double x, double y) {
+        return std::sqrt(std::max(sphere_mm * sphere_mm - x * x - y * y, 0.0)) - sphere_mm;
+      },
       grid);
 
   engine::RefineOptions refine;
@@ -52,7 +54,8 @@ int run_refine_bench(const RefineBenchOptions& options) {
   refine.vertex_limit = options.vertex_limit;
   std::unique_ptr<engine::DropCutter> drop_cutter;
   const BenchClock build_timer;
-  if (refine.mode == engine::RefineMode::exact) drop_cutter = std::make_unique<engine::DropCutter>(design, refine.radius_mm);
+  if (refine.mode == engine::RefineMode::exact)
+    drop_cutter = std::make_unique<engine::DropCutter>(design, refine.radius_mm);
   const double dropcutter_build_cpu_s = build_timer.cpu_s();
   const BenchClock stage_timer;
   const engine::RefinedOffset refined = engine::refine_offset_mesh(design, refine, drop_cutter.get());

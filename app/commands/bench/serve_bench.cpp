@@ -39,13 +39,16 @@ struct BenchOptions {
 fs::path small_buffer_profile(const fs::path& dir) {
   const std::string text = common::read_file(common::locate_profile(common::ProfileKind::Machine, "siemens-802d"));
   const fs::path out = dir / "machine.toml";
-  common::write_file_atomically(out, std::regex_replace(text, std::regex("\nsize_bytes = [0-9]+"), "\nsize_bytes = 4096"));
+  common::write_file_atomically(out,
+                                std::regex_replace(text, std::regex("\nsize_bytes = [0-9]+"), "\nsize_bytes = 4096"));
   return out;
 }
 
 int run(const BenchOptions& o) {
-  if (o.machines < 1 || o.machines > 256) throw common::InputError("--machines " + std::to_string(o.machines) + ": 1..256");
-  if (!common::is_standard_baud(o.baud)) throw common::InputError("--baud " + std::to_string(o.baud) + ": not a standard rate");
+  if (o.machines < 1 || o.machines > 256)
+    throw common::InputError("--machines " + std::to_string(o.machines) + ": 1..256");
+  if (!common::is_standard_baud(o.baud))
+    throw common::InputError("--baud " + std::to_string(o.baud) + ": not a standard rate");
   const fs::path dir = fs::temp_directory_path() / ("spiraldnc-bench-serve-" + std::to_string(::getpid()));
   fs::create_directories(dir);
   const fs::path profile = small_buffer_profile(dir);
@@ -59,13 +62,15 @@ int run(const BenchOptions& o) {
                                  "--speed", std::to_string(o.speed), "--profile", profile.string(), "--report",
                                  (dir / ("m" + std::to_string(m) + ".json")).string()}));
     sims.back()->read_line(10);
-    machines += "[[machine]]\nname = \"m" + std::to_string(m) + "\"\nport = \"" + tty.string() + "\"\nbaud = " +
-                std::to_string(o.baud) + "\nprofile = \"" + profile.string() + "\"\n";
+    machines += "[[machine]]\nname = \"m" + std::to_string(m) + "\"\nport = \"" + tty.string() +
+                "\"\nbaud = " + std::to_string(o.baud) + "\nprofile = \"" + profile.string() + "\"\n";
   }
   common::write_file_atomically(dir / "shop.token", "bench-serve-token-0123456789\n");
   ::chmod((dir / "shop.token").c_str(), 0600);
-  common::write_file_atomically(dir / "shop.toml", "[service]\nlisten = \"127.0.0.1:0\"\ntoken_file = \"shop.token\"\n"
-                                                   "data_dir = \"var\"\n" + machines);
+  common::write_file_atomically(dir / "shop.toml",
+                                "[service]\nlisten = \"127.0.0.1:0\"\ntoken_file = \"shop.token\"\n"
+                                "data_dir = \"var\"\n" +
+                                    machines);
   const std::string program = bench_program_of(o.bytes);
   service::ShopService shop(service::load_shop_config(dir / "shop.toml"), o.threads);
   const BenchClock clock;
@@ -105,12 +110,18 @@ int run(const BenchOptions& o) {
     xoff += report["xoff_sent"].get<long>();
     overflows += report["overflows"].get<long>();
   }
-  const nlohmann::ordered_json j = {{"machines", o.machines}, {"baud", o.baud},
-                                    {"loop_threads", shop.loop().threads()}, {"program_bytes", program.size()},
-                                    {"completed", completed}, {"min_line_fraction", min_fraction},
+  const nlohmann::ordered_json j = {{"machines", o.machines},
+                                    {"baud", o.baud},
+                                    {"loop_threads", shop.loop().threads()},
+                                    {"program_bytes", program.size()},
+                                    {"completed", completed},
+                                    {"min_line_fraction", min_fraction},
                                     {"mean_line_fraction", sum_fraction / static_cast<double>(done.size())},
-                                    {"max_bytes_after_xoff", after_max}, {"xoff_total", xoff}, {"overflows", overflows},
-                                    {"seconds", wall_s}, {"service_cpu_s", cpu_s},
+                                    {"max_bytes_after_xoff", after_max},
+                                    {"xoff_total", xoff},
+                                    {"overflows", overflows},
+                                    {"seconds", wall_s},
+                                    {"service_cpu_s", cpu_s},
                                     {"service_cpu_of_one_core", cpu_s / wall_s}};
   print_bench_line(j);
   sims.clear();
@@ -128,7 +139,8 @@ void add_serve_bench(CLI::App& bench, CommandTable& table) {
         c.add_option("--baud", o.baud, "Line rate of every machine (default 38400)");
         c.add_option("--bytes", o.bytes, "Program size per machine (default 24000)");
         c.add_option("--speed", o.speed, "Each simulator's execution speed (default 6: slower than the line)");
-        c.add_option("--threads", o.threads, "Threads of the service's event loop (default: one per 16 machines, at most one per core)");
+        c.add_option("--threads", o.threads,
+                     "Threads of the service's event loop (default: one per 16 machines, at most one per core)");
       },
       run);
 }

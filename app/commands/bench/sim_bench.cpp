@@ -26,9 +26,9 @@ namespace {
 
 struct SimBenchArgs {
   double megabytes = 200;
-  int baud = 100000000;      // the wire model's rate: high, so the run measures the simulator, not the line
+  int baud = 100000000;          // the wire model's rate: high, so the run measures the simulator, not the line
   std::string mode = "execute";  // receive: blocks checked, not timed (no flow control needed)
-  double speed = 1000;      // 0.2 mm blocks at F3000 run at about 7.5 MB/s: the buffer stays full
+  double speed = 1000;           // 0.2 mm blocks at F3000 run at about 7.5 MB/s: the buffer stays full
 };
 
 // A dense finishing-like path: a spiral of 0.2 mm segments on a dome, one G1 block per point.
@@ -74,8 +74,8 @@ int run_sim_bench(const SimBenchArgs& a) {
   std::filesystem::create_directories(dir);
   const auto report = dir / "report.json";
   common::ChildProcess sim(common::ChildProcess::self_binary(),
-                           {"-q", "sim", "--once", "--any-baud", "--mode", a.mode, "--baud", std::to_string(a.baud), "--speed",
-                            std::to_string(a.speed), "--report", report.string()});
+                           {"-q", "sim", "--once", "--any-baud", "--mode", a.mode, "--baud", std::to_string(a.baud),
+                            "--speed", std::to_string(a.speed), "--report", report.string()});
   const std::string line = sim.read_line(10);
   sim.close_stdout();
   if (line.rfind("port: ", 0) != 0) throw common::RuntimeError("bench sim: no port line from the simulator");
@@ -110,21 +110,21 @@ int run_sim_bench(const SimBenchArgs& a) {
   const auto r = nlohmann::json::parse(common::read_file(report));
   std::filesystem::remove_all(dir);
   const nlohmann::json j = {{"bench", "sim"},
-                      {"mode", a.mode},
-                      {"program_bytes", sent},
-                      {"blocks", gen.blocks()},
-                      {"seconds", seconds},
-                      {"bytes_per_s", per_second(static_cast<double>(sent), seconds)},
-                      {"sim_peak_rss_kb", sim.usage().peak_rss_kb},
-                      {"sim_cpu_s", sim.usage().cpu_s},
-                      {"sim_exit", sim_exit},
-                      {"state", r["state"]},
-                      {"bytes_received", r["bytes_received"]},
-                      {"motion_blocks", r["motion_blocks"]},
-                      {"overflows", r["overflows"]},
-                      {"alarms", r["alarms"]},
-                      {"buffer_max_level_bytes", r["buffer"]["max_level_bytes"]},
-                      {"line_lost", lost}};
+                            {"mode", a.mode},
+                            {"program_bytes", sent},
+                            {"blocks", gen.blocks()},
+                            {"seconds", seconds},
+                            {"bytes_per_s", per_second(static_cast<double>(sent), seconds)},
+                            {"sim_peak_rss_kb", sim.usage().peak_rss_kb},
+                            {"sim_cpu_s", sim.usage().cpu_s},
+                            {"sim_exit", sim_exit},
+                            {"state", r["state"]},
+                            {"bytes_received", r["bytes_received"]},
+                            {"motion_blocks", r["motion_blocks"]},
+                            {"overflows", r["overflows"]},
+                            {"alarms", r["alarms"]},
+                            {"buffer_max_level_bytes", r["buffer"]["max_level_bytes"]},
+                            {"line_lost", lost}};
   print_bench_line(j);
   return r["state"] == "done" && !lost ? common::kExitOk : common::kExitRuntime;
 }

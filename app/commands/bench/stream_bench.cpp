@@ -34,7 +34,8 @@ int run(const BenchOptions& o) {
     request.port.baud = baud;
     request.machine = common::default_machine_profile();
     request.program = dir / ("BENCH" + std::to_string(baud) + ".MPF");
-    std::ofstream(request.program) << bench_program_of(static_cast<std::size_t>(request.port.line_bytes_per_s() * o.seconds));
+    std::ofstream(request.program) << bench_program_of(
+        static_cast<std::size_t>(request.port.line_bytes_per_s() * o.seconds));
     request.journal = request.program.string() + ".journal";
     std::filesystem::remove(request.journal);
     request.progress = dnc::ProgressStyle::None;
@@ -46,11 +47,16 @@ int run(const BenchOptions& o) {
     request.device = port_line.substr(6);
     const dnc::StreamOutcome out = dnc::run_stream(request);
     sim.wait(10);
-    const nlohmann::json j = {{"baud", baud}, {"status", dnc::to_string(out.status)}, {"bytes", out.wire_bytes},
-                        {"seconds", out.seconds}, {"line_bytes_per_s", request.port.line_bytes_per_s()},
-                        {"bytes_per_s", out.bytes_per_s}, {"line_efficiency", out.line_efficiency},
-                        {"cpu_s", out.cpu_s}, {"cpu_percent", 100.0 * per_second(out.cpu_s, out.seconds)},
-                        {"xoff", out.xoff_count}};
+    const nlohmann::json j = {{"baud", baud},
+                              {"status", dnc::to_string(out.status)},
+                              {"bytes", out.wire_bytes},
+                              {"seconds", out.seconds},
+                              {"line_bytes_per_s", request.port.line_bytes_per_s()},
+                              {"bytes_per_s", out.bytes_per_s},
+                              {"line_efficiency", out.line_efficiency},
+                              {"cpu_s", out.cpu_s},
+                              {"cpu_percent", 100.0 * per_second(out.cpu_s, out.seconds)},
+                              {"xoff", out.xoff_count}};
     print_bench_line(j);
   }
   std::filesystem::remove_all(dir);

@@ -43,16 +43,17 @@ struct Table1Options {
 };
 
 struct Case {
-  const char* surface;   // data/<surface>.stl
-  const char* named;     // make_named_surface name it is generated from
+  const char* surface;  // data/<surface>.stl
+  const char* named;    // make_named_surface name it is generated from
   const char* label;
   double radius_mm, scallop_mm, allowance_mm;
-  const char* paper;     // the paper's Table 1 row, for comparison
+  const char* paper;  // the paper's Table 1 row, for comparison
 };
 
 constexpr Case kCases[] = {
     {"concave", "bowl", "Concave surface", 4, 0.05, 0.08, "drive plane 2,112.19 mm: 0~0.208; proposed 2,098.12 mm: -"},
-    {"face", "face", "Face surface (cutter R1)", 1, 0.2, 0.2, "drive plane 6,609.86 mm: 0~0.449; proposed 6,591.49 mm: -"},
+    {"face", "face", "Face surface (cutter R1)", 1, 0.2, 0.2,
+     "drive plane 6,609.86 mm: 0~0.449; proposed 6,591.49 mm: -"},
     {"convex", "dome", "Convex surface", 4, 0.01, 0.019, "drive plane 2,010.45 mm: 0~0.601; proposed 2,007.69 mm: -"},
 };
 
@@ -271,7 +272,8 @@ std::string table_markdown(const std::vector<std::pair<const Case*, std::vector<
      << o.grid_mm << " mm cells (engine/verify, exact swept-ball envelope).\n"
      << "Regenerate: `spiraldnc bench table1` (from the repository root; writes this file and docs/table1/*.png).\n\n"
      << "Under-cut = machined - design where positive (material left), over-cut = its negative part (gouge), "
-        "within = cells with -0.002 <= error <= allowance. Planning time is wall time on the machine that ran the bench.\n\n"
+        "within = cells with -0.002 <= error <= allowance. Planning time is wall time on the machine that ran the "
+        "bench.\n\n"
      << "Every path starts from the Z-map's stock, " << kStockMm << " mm above the part, with "
      << "rapids at 5 mm above the part; entries rapid down to " << kApproachClearanceMm
      << " mm above the stock and plunge from there (`plan --stock`); the plunges count as path length.\n\n";
@@ -285,11 +287,10 @@ std::string table_markdown(const std::vector<std::pair<const Case*, std::vector<
     for (const Row& r : rows) {
       md << "| " << r.method << " | "
          << (r.spacing_mm > 0 ? fixed(r.spacing_mm, 3) : (r.scallop_mm > 0 ? "h = " + fixed(r.scallop_mm, 4) : "-"))
-         << " | "
-         << fixed(r.plan.feed_length_mm, 1) << " | " << fixed(r.verify.stats.max_undercut_mm, 4) << " | "
-         << fixed(r.verify.stats.max_overcut_mm, 4) << " | " << fixed(r.verify.stats.within_allowance_pct, 2)
-         << " | " << fixed(r.verify.stats.coverage_pct, 2) << " | " << r.plan.retracts << " | "
-         << fixed(r.plan_seconds, 2) << " | [png](" << r.png << ") |\n";
+         << " | " << fixed(r.plan.feed_length_mm, 1) << " | " << fixed(r.verify.stats.max_undercut_mm, 4) << " | "
+         << fixed(r.verify.stats.max_overcut_mm, 4) << " | " << fixed(r.verify.stats.within_allowance_pct, 2) << " | "
+         << fixed(r.verify.stats.coverage_pct, 2) << " | " << r.plan.retracts << " | " << fixed(r.plan_seconds, 2)
+         << " | [png](" << r.png << ") |\n";
     }
     // The goal, judged from the rows above: spiral exact meets the allowance with zero gouge and is
     // no longer than the widest parallel path that meets it. Also said of the ring-aligned spiral (row 2) and
@@ -297,7 +298,8 @@ std::string table_markdown(const std::vector<std::pair<const Case*, std::vector<
     // counterparts).
     const Row& widest = rows.back();
     md << "\n";
-    for (const Row* spiral : {&rows[0], &rows[1], &rows[2], &rows[3]}) md << goal_line(*spiral, widest, c->allowance_mm);
+    for (const Row* spiral : {&rows[0], &rows[1], &rows[2], &rows[3]})
+      md << goal_line(*spiral, widest, c->allowance_mm);
     md << "\n";
   }
   return md.str();
@@ -311,7 +313,8 @@ int run_table1(const Table1Options& o) {
   std::vector<std::pair<const Case*, std::vector<Row>>> all;
   for (const Case& c : kCases) {
     if (!o.only.empty() && ("," + o.only + ",").find("," + std::string(c.surface) + ",") == std::string::npos) continue;
-    const engine::LoadedMesh design = engine::load_mesh(std::filesystem::path(o.data_dir) / (std::string(c.surface) + ".stl"));
+    const engine::LoadedMesh design =
+        engine::load_mesh(std::filesystem::path(o.data_dir) / (std::string(c.surface) + ".stl"));
     std::vector<Row> rows = run_case(design.mesh, c, o);
     for (Row& r : rows) {
       std::string slug = std::string(c.surface) + "-" + r.method;
@@ -320,14 +323,17 @@ int run_table1(const Table1Options& o) {
       r.png = (out.stem() / (slug + ".png")).string();
       const std::string title = std::string(c.surface) + ": " + r.method + " r" + fixed(c.radius_mm, 0) + " h" +
                                 fixed(r.scallop_mm > 0 ? r.scallop_mm : c.scallop_mm, 3);
-      engine::write_error_map_png(png_dir / (slug + ".png"), r.verify.machined, r.verify.error_mm,
-                                  r.verify.stats, title);
-      const nlohmann::json line = {{"bench", "table1"}, {"surface", c.surface}, {"method", r.method},
+      engine::write_error_map_png(png_dir / (slug + ".png"), r.verify.machined, r.verify.error_mm, r.verify.stats,
+                                  title);
+      const nlohmann::json line = {{"bench", "table1"},
+                                   {"surface", c.surface},
+                                   {"method", r.method},
                                    {"path_length_mm", r.plan.feed_length_mm},
                                    {"max_undercut_mm", r.verify.stats.max_undercut_mm},
                                    {"max_overcut_mm", r.verify.stats.max_overcut_mm},
                                    {"within_allowance_pct", r.verify.stats.within_allowance_pct},
-                                   {"retracts", r.plan.retracts}, {"planning_seconds", r.plan_seconds},
+                                   {"retracts", r.plan.retracts},
+                                   {"planning_seconds", r.plan_seconds},
                                    {"verify_seconds", r.verify.seconds}};
       print_bench_line(line);
     }

@@ -50,18 +50,17 @@ int run_zmap_bench(const ZMapBenchOptions& o) {
   for (int j = 0; j < map.grid().cells_y; ++j) {
     for (int i = 0; i < map.grid().cells_x; ++i) reached += map.reached(i, j) ? 1 : 0;
   }
-  const nlohmann::json figures = {
-      {"bench", "zmap"},
-      {"moves", cutter.totals().moves},
-      {"cells", map.grid().cell_count()},
-      {"grid_mm", map.grid().cell_mm},
-      {"radius_mm", o.radius_mm},
-      {"threads", common::worker_threads()},
-      {"feed_length_mm", cutter.totals().feed_length_mm},
-      {"reached_pct", 100.0 * reached / map.grid().cell_count()},
-      {"seconds", seconds},
-      {"cpu_seconds", cpu_seconds},
-      {"moves_per_s", per_second(static_cast<double>(cutter.totals().moves), seconds)}};
+  const nlohmann::json figures = {{"bench", "zmap"},
+                                  {"moves", cutter.totals().moves},
+                                  {"cells", map.grid().cell_count()},
+                                  {"grid_mm", map.grid().cell_mm},
+                                  {"radius_mm", o.radius_mm},
+                                  {"threads", common::worker_threads()},
+                                  {"feed_length_mm", cutter.totals().feed_length_mm},
+                                  {"reached_pct", 100.0 * reached / map.grid().cell_count()},
+                                  {"seconds", seconds},
+                                  {"cpu_seconds", cpu_seconds},
+                                  {"moves_per_s", per_second(static_cast<double>(cutter.totals().moves), seconds)}};
   print_bench_line(figures);
   return common::kExitOk;
 }

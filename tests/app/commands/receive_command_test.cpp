@@ -25,7 +25,8 @@ TEST(ReceiveCommand, StoresWhatTheSimulatorSendsIdenticallyAtTheLineRate) {
   const std::string sent = write_file(dir.path() / "sent.mpf", program);
   test_support::SimProcess sim({"--mode", "send", "--program", sent, "--baud", "115200"});
   const auto got = dir.path() / "got.mpf";
-  const auto r = run_command(spiraldnc_binary() + " receive --port " + sim.port() + " --baud 115200 -o " + got.string());
+  const auto r =
+      run_command(spiraldnc_binary() + " receive --port " + sim.port() + " --baud 115200 -o " + got.string());
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(test_support::slurp(got.string()), program) << "CR LF and the leader are gone, nothing else";
   EXPECT_NE(r.out.find("ended by the end-of-transmission character"), std::string::npos) << r.out;
@@ -52,9 +53,9 @@ TEST(ReceiveCommand, StoresWhatAPyserialSenderSendsAndEndsByTheIdleTimeout) {
                                         "time.sleep(3)\n");
   test_support::NullModem cable;
   const auto sender = dir.path() / "sender.log";
-  ASSERT_EQ(std::system(("/usr/bin/python3 " + script + " " + cable.end_a() + " " + sent + " > " + sender.string() +
-                         " 2>&1 &")
-                            .c_str()),
+  ASSERT_EQ(std::system(
+                ("/usr/bin/python3 " + script + " " + cable.end_a() + " " + sent + " > " + sender.string() + " 2>&1 &")
+                    .c_str()),
             0);
   const auto got = dir.path() / "got.mpf";
   const auto r = run_command(spiraldnc_binary() + " receive --port " + cable.end_b() + " --timeout 1 --wait 20 -o " +
@@ -66,11 +67,11 @@ TEST(ReceiveCommand, StoresWhatAPyserialSenderSendsAndEndsByTheIdleTimeout) {
 
 TEST(ReceiveCommand, AProgramTheDialectRefusesIsStoredAndNamedWithLineAndColumn) {
   test_support::TempDir dir;
-  const std::string sent =
-      write_file(dir.path() / "bad.mpf", "%_N_BAD_MPF\nN10 G90\nN20 G1 X1 Q5 F100\nM30\n");
+  const std::string sent = write_file(dir.path() / "bad.mpf", "%_N_BAD_MPF\nN10 G90\nN20 G1 X1 Q5 F100\nM30\n");
   test_support::SimProcess sim({"--mode", "send", "--program", sent, "--baud", "115200"});
   const auto got = dir.path() / "got.mpf";
-  const auto r = run_command(spiraldnc_binary() + " receive --port " + sim.port() + " --baud 115200 -o " + got.string());
+  const auto r =
+      run_command(spiraldnc_binary() + " receive --port " + sim.port() + " --baud 115200 -o " + got.string());
   EXPECT_EQ(r.exit_code, 2) << r.out << r.err;
   EXPECT_NE(r.err.find(got.string() + ":3:"), std::string::npos) << r.err;
   EXPECT_EQ(test_support::slurp(got.string()), "%_N_BAD_MPF\nN10 G90\nN20 G1 X1 Q5 F100\nM30\n");

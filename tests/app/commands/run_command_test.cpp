@@ -22,8 +22,8 @@ TEST(RunCommand, PlansAndStreamsToTheControlWithAJournal) {
   engine::write_mesh(engine::make_height_field_mesh([](double x, double) { return 0.05 * x; }, grid), mesh);
   const auto program = dir.path() / "plate.mpf", report = dir.path() / "sim.json";
   test_support::SimProcess sim({"--once", "--baud", "38400", "--speed", "50", "--report", report.string()});
-  const auto r = test_support::run_command(test_support::spiraldnc_binary() + " -q run " + mesh.string() +
-                                           " --port " + sim.port() + " --baud 38400 --radius 3 --scallop 0.05 -o " +
+  const auto r = test_support::run_command(test_support::spiraldnc_binary() + " -q run " + mesh.string() + " --port " +
+                                           sim.port() + " --baud 38400 --radius 3 --scallop 0.05 -o " +
                                            program.string() + " --progress none --parity none --check strict");
   EXPECT_EQ(r.exit_code, 0) << r.err;
   ASSERT_EQ(sim.wait(60), 0) << sim.stderr_text();

@@ -102,7 +102,8 @@ struct Shop {
       std::string name(1, 'm');
       name.append(std::to_string(m));
       names.push_back(name);
-      text += "[[machine]]\nname = \"" + names.back() + "\"\nport = \"" + tty(names.back()) + "\"\nbaud = " + std::to_string(baud) + "\n";
+      text += "[[machine]]\nname = \"" + names.back() + "\"\nport = \"" + tty(names.back()) +
+              "\"\nbaud = " + std::to_string(baud) + "\n";
     }
     config = dir.write("shop.toml", text).string();
     program_text = dnc_test::finishing_program(500, 20);  // ~11 KB: about 6 s at 19200
@@ -120,7 +121,8 @@ TEST(Serve, KilledWhileStreamingTheJobsAreInterruptedAndResumeToTheEnd) {
   const auto trace = [&](const std::string& m, const char* run) { return (shop.dir.path() / (m + run)).string(); };
   {
     std::vector<std::unique_ptr<test_support::SimProcess>> sims;
-    for (const auto& m : shop.names) sims.push_back(std::make_unique<test_support::SimProcess>(shop.sim_args(m, trace(m, "a.csv"))));
+    for (const auto& m : shop.names)
+      sims.push_back(std::make_unique<test_support::SimProcess>(shop.sim_args(m, trace(m, "a.csv"))));
     ServeProcess serve(shop.config, (shop.dir.path() / "serve1.out").string());
     ASSERT_GT(serve.port(), 0);
     ids = submit_each(serve.port(), shop.names, shop.program_text);
@@ -138,7 +140,8 @@ TEST(Serve, KilledWhileStreamingTheJobsAreInterruptedAndResumeToTheEnd) {
   }  // the simulators go with their line
   // Started again: every job interrupted, each with a restart point; nothing runs until a person asks.
   std::vector<std::unique_ptr<test_support::SimProcess>> sims;
-  for (const auto& m : shop.names) sims.push_back(std::make_unique<test_support::SimProcess>(shop.sim_args(m, trace(m, "b.csv"))));
+  for (const auto& m : shop.names)
+    sims.push_back(std::make_unique<test_support::SimProcess>(shop.sim_args(m, trace(m, "b.csv"))));
   ServeProcess serve(shop.config, (shop.dir.path() / "serve2.out").string());
   ASSERT_GT(serve.port(), 0);
   for (std::size_t k = 0; k < ids.size(); ++k) {
@@ -149,7 +152,8 @@ TEST(Serve, KilledWhileStreamingTheJobsAreInterruptedAndResumeToTheEnd) {
     // No block skipped: the restart is at or before the first line the control had not run.
     std::ifstream first_run(trace(shop.names[k], "a.csv"));
     std::size_t last_run = 0;
-    for (std::string row; std::getline(first_run, row);) last_run = std::max<std::size_t>(last_run, std::atol(row.c_str()));
+    for (std::string row; std::getline(first_run, row);)
+      last_run = std::max<std::size_t>(last_run, std::atol(row.c_str()));
     EXPECT_LE(j["restart_line"].get<std::size_t>(), last_run + 1) << shop.names[k];
     // The block the view marks is one the control had reached: never ahead of it.
     EXPECT_GT(executing[shop.names[k]], 0u);
@@ -229,9 +233,9 @@ TEST(Serve, AControlHoldingTheLinePastTheLimitPutsItsMachineInAlarm) {
   const json holding = wait_for(serve.port(), "/api/jobs/" + std::to_string(ids[1]),
                                 [](const json& j) { return j["state"] == "held" || j["state"] == "interrupted"; });
   EXPECT_EQ(holding["state"], "held") << "while its control holds the line: " << holding.dump();
-  const json held = wait_for(serve.port(), "/api/jobs/" + std::to_string(ids[1]),
-                             [](const json& j) { return j["state"] != "queued" && j["state"] != "streaming" &&
-                                                        j["state"] != "held"; });
+  const json held = wait_for(serve.port(), "/api/jobs/" + std::to_string(ids[1]), [](const json& j) {
+    return j["state"] != "queued" && j["state"] != "streaming" && j["state"] != "held";
+  });
   EXPECT_EQ(held["state"], "interrupted") << held.dump();
   EXPECT_TRUE(held["restart_line"].is_number()) << held.dump();
   EXPECT_NE(held["reason"].get<std::string>().find("XOFF"), std::string::npos) << held.dump();
@@ -248,8 +252,8 @@ TEST(Serve, AControlHoldingTheLinePastTheLimitPutsItsMachineInAlarm) {
 // A loop thread count out of range is refused on one line, exit 2, before anything starts.
 TEST(Serve, AThreadCountOutOfRangeIsAUsageError) {
   Shop shop;
-  const auto r = test_support::run_command(test_support::spiraldnc_binary() + " serve --config " + shop.config +
-                                           " --threads 0");
+  const auto r =
+      test_support::run_command(test_support::spiraldnc_binary() + " serve --config " + shop.config + " --threads 0");
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("--threads"), std::string::npos) << r.err;
   EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
@@ -272,10 +276,12 @@ TEST(Serve, AMeshUploadIsPlannedAndQueued) {
   const auto bad = http_request(serve.port(), "POST", "/api/machines/m1/jobs?plan&scallop=big", kToken, mesh);
   EXPECT_EQ(bad.status, 422);
   EXPECT_NE(bad.body.find("scallop=big: not a number"), std::string::npos) << bad.body;
-  const auto unknown = http_request(serve.port(), "POST", "/api/machines/m1/jobs?plan&scallop=0.05&speed=2", kToken, mesh);
+  const auto unknown =
+      http_request(serve.port(), "POST", "/api/machines/m1/jobs?plan&scallop=0.05&speed=2", kToken, mesh);
   EXPECT_EQ(unknown.status, 422);
   EXPECT_NE(unknown.body.find("'speed'"), std::string::npos) << unknown.body;
-  EXPECT_EQ(http_request(serve.port(), "POST", "/api/machines/m1/jobs?plan&scallop=0.05", kToken, "solid x\n").status, 422);
+  EXPECT_EQ(http_request(serve.port(), "POST", "/api/machines/m1/jobs?plan&scallop=0.05", kToken, "solid x\n").status,
+            422);
   EXPECT_EQ(http_request(serve.port(), "GET", "/api/jobs?plan", kToken).status, 400);
 }
 
@@ -291,7 +297,8 @@ TEST(Serve, AMeshUploadWithADryRunCarriesItsVerdictAndErrorMap) {
   const auto plain = http_request(serve.port(), "POST", "/api/machines/m1/jobs?plan&scallop=0.2", kToken, mesh);
   ASSERT_EQ(plain.status, 201) << plain.body;
   const std::string plain_id = std::to_string(json::parse(plain.body)["id"].get<std::int64_t>());
-  const auto checked = http_request(serve.port(), "POST", "/api/machines/m1/jobs?plan&scallop=0.2&dryrun", kToken, mesh);
+  const auto checked =
+      http_request(serve.port(), "POST", "/api/machines/m1/jobs?plan&scallop=0.2&dryrun", kToken, mesh);
   ASSERT_EQ(checked.status, 201) << checked.body;
   const std::string id = std::to_string(json::parse(checked.body)["id"].get<std::int64_t>());
   const json job = get(serve.port(), "/api/jobs/" + id);
@@ -303,15 +310,16 @@ TEST(Serve, AMeshUploadWithADryRunCarriesItsVerdictAndErrorMap) {
   EXPECT_EQ(png.body.substr(0, 8), std::string("\x89PNG\r\n\x1a\n", 8));
   // The program queued is the one the dry run ran, byte for byte.
   const auto program = http_request(serve.port(), "GET", "/api/jobs/" + id + "/program", kToken);
-  std::ifstream ran(shop.dir.path() / "var" / "programs" / ("J" + id + ".mpf.dryrun") / "program.mpf", std::ios::binary);
+  std::ifstream ran(shop.dir.path() / "var" / "programs" / ("J" + id + ".mpf.dryrun") / "program.mpf",
+                    std::ios::binary);
   EXPECT_EQ(program.body, std::string((std::istreambuf_iterator<char>(ran)), std::istreambuf_iterator<char>()));
   const json plain_job = get(serve.port(), "/api/jobs/" + plain_id);
   EXPECT_TRUE(plain_job["dryrun"].is_null());
   EXPECT_EQ(http_request(serve.port(), "GET", "/api/jobs/" + plain_id + "/errormap", kToken).status, 404);
   // In the browser: the newest job (this one) picked, its error map drawn below the tool path.
   const std::string script = std::string(SPIRALDNC_SOURCE_DIR) + "/tests/support/browser_check.py";
-  const auto r = test_support::run_command("/usr/bin/python3 " + script + " http://127.0.0.1:" +
-                                           std::to_string(serve.port()) + " " + kToken + " 1");
+  const auto r = test_support::run_command("/usr/bin/python3 " + script +
+                                           " http://127.0.0.1:" + std::to_string(serve.port()) + " " + kToken + " 1");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const json seen = json::parse(r.out);
   EXPECT_GT(seen["errormap_width"].get<int>(), 100) << seen.dump();
@@ -329,8 +337,8 @@ TEST(Serve, TheBrowserViewShowsTheMachinesTheirJobsAndAToolPath) {
   ASSERT_GT(serve.port(), 0);
   ASSERT_EQ(submit_each(serve.port(), shop.names, shop.program_text).size(), 2u);
   const std::string script = std::string(SPIRALDNC_SOURCE_DIR) + "/tests/support/browser_check.py";
-  const auto r = test_support::run_command("/usr/bin/python3 " + script + " http://127.0.0.1:" +
-                                           std::to_string(serve.port()) + " " + kToken + " 2");
+  const auto r = test_support::run_command("/usr/bin/python3 " + script +
+                                           " http://127.0.0.1:" + std::to_string(serve.port()) + " " + kToken + " 2");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const json seen = json::parse(r.out);
   ASSERT_EQ(seen["cards"].size(), 2u) << seen.dump();

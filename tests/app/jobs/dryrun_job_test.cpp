@@ -44,8 +44,9 @@ std::filesystem::path write_dome(const test_support::TempDir& dir) {
 
 // A 40 mm saddle with a round hole: concave and convex at once, and an inner boundary.
 std::filesystem::path write_holed_saddle(const test_support::TempDir& dir) {
-  return write_part(dir, "holed-saddle", 20, 30, [](double x, double y) { return (x * x - y * y) / 160.0; },
-                    [](double x, double y) { return x * x + y * y > 36.0; });
+  return write_part(
+      dir, "holed-saddle", 20, 30, [](double x, double y) { return (x * x - y * y) / 160.0; },
+      [](double x, double y) { return x * x + y * y > 36.0; });
 }
 
 // A 40 mm wave z = 3 sin(x/7) cos(y/9): crests, troughs and saddles, nothing like the dome or the saddle.
@@ -81,8 +82,8 @@ TEST(DryrunJob, UninterruptedJobVerifies) {
   test_support::TempDir dir;
   const auto mesh = write_dome(dir);
   const auto out = dir.path() / "out";
-  const auto r = run_command(spiraldnc_binary() + " -q dryrun " + mesh.string() + " --radius 3 --scallop 0.05 --baud 38400 --out " +
-                             out.string());
+  const auto r = run_command(spiraldnc_binary() + " -q dryrun " + mesh.string() +
+                             " --radius 3 --scallop 0.05 --baud 38400 --out " + out.string());
   ASSERT_TRUE(std::filesystem::exists(out / "dryrun.json")) << r.err;
   const json report = read_json(out / "dryrun.json");
   EXPECT_EQ(report.at("stream").at("sends").get<int>(), 1);
@@ -120,9 +121,10 @@ TEST(DryrunJob, ControllerResetIsResumedAndThePartStillVerifies) {
   test_support::TempDir dir;
   const auto mesh = write_wave(dir);
   const auto out = dir.path() / "out";
-  const auto r = run_command(spiraldnc_binary() + " -q dryrun " + mesh.string() +
-                             " --radius 3 --scallop 0.05 --baud 57600 --fault reset-at-block=" +
-                             std::to_string(kResetBlock) + " --out " + out.string());
+  const auto r =
+      run_command(spiraldnc_binary() + " -q dryrun " + mesh.string() +
+                  " --radius 3 --scallop 0.05 --baud 57600 --fault reset-at-block=" + std::to_string(kResetBlock) +
+                  " --out " + out.string());
   ASSERT_TRUE(std::filesystem::exists(out / "dryrun.json")) << r.err;
   EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
   const json report = read_json(out / "dryrun.json");
@@ -132,9 +134,10 @@ TEST(DryrunJob, ControllerResetIsResumedAndThePartStillVerifies) {
   // material and cuts no deeper than what the reset and resumed controller executed.
   const json& v = report.at("verify");
   const auto planned_report = dir.path() / "planned-verify.json";
-  const auto planned = run_command(spiraldnc_binary() + " -q verify " + mesh.string() + " " + (out / "program.mpf").string() +
-                                   " --radius 3 --scallop 0.05 --grid " + std::to_string(v.at("grid_mm").get<double>()) +
-                                   " --report " + planned_report.string());
+  const auto planned =
+      run_command(spiraldnc_binary() + " -q verify " + mesh.string() + " " + (out / "program.mpf").string() +
+                  " --radius 3 --scallop 0.05 --grid " + std::to_string(v.at("grid_mm").get<double>()) + " --report " +
+                  planned_report.string());
   ASSERT_EQ(planned.exit_code, 0) << planned.err;
   const json p = read_json(planned_report);
   EXPECT_LE(v.at("max_undercut_mm").get<double>(), p.at("max_undercut_mm").get<double>() + 0.001) << v.dump(2);

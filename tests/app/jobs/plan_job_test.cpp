@@ -75,7 +75,8 @@ TEST(PlanJob, NonStandardBaudIsInputError) {
   EXPECT_FALSE(std::filesystem::exists(args.output)) << "nothing is planned after a bad argument";
 }
 
-// Each bad use of --rings, --overrun, --links and the contour strategy is refused with one line naming the flag, before anything is written.
+// Each bad use of --rings, --overrun, --links and the contour strategy is refused with one line naming the flag, before
+// anything is written.
 TEST(PlanJob, RingsOverrunAndLinksOutsideTheirStrategyOrRangeAreInputErrors) {
   test_support::TempDir dir;
   struct Case {
@@ -87,11 +88,11 @@ TEST(PlanJob, RingsOverrunAndLinksOutsideTheirStrategyOrRangeAreInputErrors) {
       {"rings with paper mode",
        [](app::PlanJobArgs& a) { a.strategy = "vertex-spiral", a.rings = true, a.mode = "paper"; }, "--rings needs"},
       {"rings without coarsening",
-       [](app::PlanJobArgs& a) { a.strategy = "vertex-spiral", a.rings = true, a.no_coarsen = true; },
-       "--rings needs"},
+       [](app::PlanJobArgs& a) { a.strategy = "vertex-spiral", a.rings = true, a.no_coarsen = true; }, "--rings needs"},
       {"rings with parallel", [](app::PlanJobArgs& a) { a.rings = true, a.strategy = "parallel"; }, "--rings needs"},
       {"overrun with spiral", [](app::PlanJobArgs& a) { a.overrun_mm = 1.0; }, "--overrun needs"},
-      {"negative overrun", [](app::PlanJobArgs& a) { a.strategy = "parallel", a.overrun_mm = -1.0; }, "--overrun -1 mm"},
+      {"negative overrun", [](app::PlanJobArgs& a) { a.strategy = "parallel", a.overrun_mm = -1.0; },
+       "--overrun -1 mm"},
       {"overrun at r", [](app::PlanJobArgs& a) { a.strategy = "parallel", a.overrun_mm = 3.0; }, "--overrun 3 mm"},
       {"unknown link style", [](app::PlanJobArgs& a) { a.links = "hop"; }, "--links 'hop'"},
       {"surface links with parallel", [](app::PlanJobArgs& a) { a.links = "surface", a.strategy = "parallel"; },

@@ -65,8 +65,8 @@ TEST(StreamOverTcp, XoffHoldsWithin32BytesAndTheWholeProgramArrives) {
   const std::string profile = small_buffer_profile(dir);
   const std::string report = (dir.path() / "report.json").string();
   // 19200: the reaction to XOFF has 4 ms of slack within the 32 bytes (bench serve measures 38400).
-  test_support::SimProcess sim({"--once", "--listen", "127.0.0.1:0", "--baud", "19200", "--speed", "4",
-                                "--report", report, "--profile", profile});
+  test_support::SimProcess sim({"--once", "--listen", "127.0.0.1:0", "--baud", "19200", "--speed", "4", "--report",
+                                report, "--profile", profile});
   ASSERT_EQ(sim.port().rfind("tcp://127.0.0.1:", 0), 0u) << sim.port();
   const auto r = run_command(test_support::spiraldnc_binary() + " stream " + program + " --port " + sim.port() +
                              " --baud 19200 --progress none --profile " + profile);
@@ -86,8 +86,7 @@ TEST(StreamOverRfc2217, ThroughAnIndependentServerTheProgramArrivesWhole) {
   const std::string program = dir.write("PART.MPF", text).string();
   const std::string profile = small_buffer_profile(dir);
   const std::string report = (dir.path() / "report.json").string();
-  test_support::SimProcess sim(
-      {"--once", "--baud", "19200", "--speed", "4", "--report", report, "--profile", profile});
+  test_support::SimProcess sim({"--once", "--baud", "19200", "--speed", "4", "--report", report, "--profile", profile});
   const Rfc2217Server server(sim.port(), dir);
   ASSERT_EQ(server.address.rfind("rfc2217://127.0.0.1:", 0), 0u) << server.address;
   const auto r = run_command(test_support::spiraldnc_binary() + " stream " + program + " --port " + server.address +
@@ -127,8 +126,8 @@ TEST(StreamOverTcp, ARefusedPortIsARuntimeFaultAndABadAddressAnInputError) {
                                    " --port tcp://127.0.0.1:1 --progress none");
   EXPECT_EQ(refused.exit_code, 1);
   EXPECT_NE(refused.err.find("tcp://127.0.0.1:1: cannot connect"), std::string::npos) << refused.err;
-  const auto bad = run_command(test_support::spiraldnc_binary() + " stream " + program +
-                               " --port tcp://controller --progress none");
+  const auto bad =
+      run_command(test_support::spiraldnc_binary() + " stream " + program + " --port tcp://controller --progress none");
   EXPECT_EQ(bad.exit_code, 2);
   EXPECT_NE(bad.err.find("tcp://controller: no host or no port"), std::string::npos) << bad.err;
   const auto sim = run_command(test_support::spiraldnc_binary() + " sim --listen 127.0.0.1 --once");

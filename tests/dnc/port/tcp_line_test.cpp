@@ -63,8 +63,7 @@ TEST(TcpLine, ARefusedConnectionIsARuntimeFaultNamingTheAddress) {
 
 TEST(TcpLine, CarriesBytesBothWaysAndReportsNothingQueuedWhenTheServerReads) {
   Listener server;
-  const std::unique_ptr<Line> line =
-      open_line("tcp://127.0.0.1:" + std::to_string(server.port), common::PortProfile{});
+  const std::unique_ptr<Line> line = open_line("tcp://127.0.0.1:" + std::to_string(server.port), common::PortProfile{});
   EXPECT_FALSE(line->has_modem_lines());
   const int peer = ::accept(server.fd, nullptr, nullptr);
   ASSERT_GE(peer, 0);

@@ -21,7 +21,9 @@ TEST(PunchFramer, DropsTheLeaderCrAndTrailerAndEndsAtEot) {
 
 TEST(PunchFramer, WithoutAnEotCharacterOnlyTheIdleTimeEndsIt) {
   PunchFramer f(std::nullopt);
-  const std::string wire = "%MPF12\nX1\n\x1a" "X2\n";
+  const std::string wire =
+      "%MPF12\nX1\n\x1a"
+      "X2\n";
   f.feed(wire.data(), wire.size());
   EXPECT_FALSE(f.ended());
   EXPECT_EQ(f.text(), "%MPF12\nX1\nX2\n") << "0x1A is just a control character here";

@@ -81,7 +81,8 @@ void expect_resumed_run_matches(const std::vector<Row>& reference, const std::ve
   EXPECT_DOUBLE_EQ(resumed[0].z, safe_z);
   EXPECT_EQ(resumed[0].feed, 0.0);
   std::optional<Row> before;
-  for (const Row& row : reference) if (row.block < restart_line) before = row;
+  for (const Row& row : reference)
+    if (row.block < restart_line) before = row;
   std::size_t preamble_moves = 1;  // restart before the program's first move: the retract only
   if (before) {
     preamble_moves = 3;
@@ -89,12 +90,13 @@ void expect_resumed_run_matches(const std::vector<Row>& reference, const std::ve
     EXPECT_NEAR(resumed[1].x, before->x, 1e-3);  // then XY above the re-entry point
     EXPECT_NEAR(resumed[1].y, before->y, 1e-3);
     EXPECT_DOUBLE_EQ(resumed[1].z, safe_z);
-    EXPECT_NEAR(resumed[2].z, before->z, 1e-3);   // then the plunge at the plunge feed
+    EXPECT_NEAR(resumed[2].z, before->z, 1e-3);  // then the plunge at the plunge feed
     EXPECT_NEAR(resumed[2].x, before->x, 1e-3);
     EXPECT_EQ(resumed[2].feed, plunge_feed);
   }
   std::vector<Row> expected;
-  for (const Row& row : reference) if (row.block >= restart_line) expected.push_back(row);
+  for (const Row& row : reference)
+    if (row.block >= restart_line) expected.push_back(row);
   ASSERT_EQ(resumed.size() - preamble_moves, expected.size()) << "restart line " << restart_line;
   for (std::size_t i = 0; i < expected.size(); ++i) {
     const Row& got = resumed[i + preamble_moves];
@@ -189,7 +191,8 @@ TEST(ResumeAgainstSim, WithTheDefaultBufferNoBlockIsSkipped) {
 std::string program_with_subprogram(int rows) {
   std::ostringstream p;
   p << "%_N_ROW_SPF\n;$PATH=/_N_SPF_DIR\nN5 G0 Z1\nN10 G1 Z-1 F300\nN15 G91\n";
-  for (int i = 0; i < 5; ++i) p << "N" << 20 + 20 * i << " X4 F1500\nN" << 30 + 20 * i << " Y" << (i % 2 ? "" : "-") << "0.5\n";
+  for (int i = 0; i < 5; ++i)
+    p << "N" << 20 + 20 * i << " X4 F1500\nN" << 30 + 20 * i << " Y" << (i % 2 ? "" : "-") << "0.5\n";
   p << "N190 G90\nN200 G0 Z10\nN210 M17\n";
   p << "%_N_PART_MPF\n;$PATH=/_N_MPF_DIR\nN10 G90 G17 G71 G94 G64 T1 D1 S8000 M3\nN20 G0 X0 Y0 Z10\n";
   long n = 30;
@@ -213,9 +216,9 @@ TEST(ResumeAgainstSim, AProgramCallingASubprogramResumesAtACallAndRunsItAgain) {
   const std::string reference_trace = (dir.path() / "reference.csv").string();
   {
     SimProcess sim(sim_args(reference_trace, "", profile));
-    const auto r = run_command(bin() + " stream " + program + " --journal " + (dir.path() / "ref.journal").string() +
-                               " --port " + sim.port() + " --baud 115200 --progress none --check strict --profile " +
-                               profile);
+    const auto r =
+        run_command(bin() + " stream " + program + " --journal " + (dir.path() / "ref.journal").string() + " --port " +
+                    sim.port() + " --baud 115200 --progress none --check strict --profile " + profile);
     ASSERT_EQ(r.exit_code, 0) << r.err;
     ASSERT_EQ(sim.wait(20), 0) << sim.stderr_text();
   }
@@ -315,9 +318,8 @@ XoffStream stream_against_pacing_sim(int baud) {
   XoffStream a;
   a.why = "stream exit " + std::to_string(stream_exit) + ", sim exit " + std::to_string(sim_exit) + ", " +
           std::to_string(xoff) + " XOFF, at most " + std::to_string(after) + " bytes after one (" +
-          std::to_string(number("bytes_before_xoff_left_total")) + " before it left), " +
-          std::to_string(overflows) + " overflows, " + std::to_string(received) + " of " +
-          std::to_string(expected) + " bytes";
+          std::to_string(number("bytes_before_xoff_left_total")) + " before it left), " + std::to_string(overflows) +
+          " overflows, " + std::to_string(received) + " of " + std::to_string(expected) + " bytes";
   if (stream_exit != 0) a.why += "; streamer: " + stream_err;
   if (sim_exit != 0) a.why += "; sim: " + sim_err;
   a.held = stream_exit == 0 && sim_exit == 0 && xoff >= 2 && overflows == 0 && received == expected && after >= 0 &&

@@ -28,7 +28,7 @@ TEST(ProgressDisplay, LinesAreRateLimitedButLogEveryStateChange) {
   ProgressDisplay lines(ProgressDisplay::Style::Lines, out);
   const auto t0 = std::chrono::steady_clock::now();
   lines.update({10, 1000, 1, 50, FlowState::Released, 0}, t0);
-  lines.update({20, 1000, 2, 50, FlowState::Released, 0}, t0 + std::chrono::seconds(1));  // too soon
+  lines.update({20, 1000, 2, 50, FlowState::Released, 0}, t0 + std::chrono::seconds(1));       // too soon
   lines.update({30, 1000, 3, 50, FlowState::WaitingForXon, 0}, t0 + std::chrono::seconds(2));  // state change
   const std::string s = out.str();
   EXPECT_EQ(std::count(s.begin(), s.end(), '\n'), 2) << s;

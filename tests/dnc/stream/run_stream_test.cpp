@@ -61,8 +61,11 @@ TEST(RunStream, XoffHoldsWithAtMost32BytesAfterIt) {
     const int moves = std::max(12, static_cast<int>(rate * 1.0 / 24));  // about 1 s of line time
     const std::string text = dnc_test::finishing_program(moves);
     const auto program = dir.write("PART.MPF", text);
-    PtyController controller({.line_bytes_per_s = rate, .buffer_bytes = 256, .xoff_free_below = 120,
-                              .xon_free_above = 200, .execute_bytes_per_s = rate * 0.4});
+    PtyController controller({.line_bytes_per_s = rate,
+                              .buffer_bytes = 256,
+                              .xoff_free_below = 120,
+                              .xon_free_above = 200,
+                              .execute_bytes_per_s = rate * 0.4});
     const StreamOutcome outcome = run_stream(dnc_test::test_request(program, controller.port(), baud));
     ASSERT_EQ(outcome.status, StreamStatus::Completed) << baud << ": " << outcome.reason;
     ASSERT_TRUE(controller.wait_done(10));
@@ -88,8 +91,7 @@ TEST(RunStream, KeepsAtLeast97PercentOfTheLineRateWithoutXoff) {
     ASSERT_TRUE(controller.wait_done(5));
     EXPECT_EQ(controller.received(), text + "\x1A") << baud;
     const double measured = double(controller.received().size() - 1) / controller.receive_seconds();
-    std::printf("%d baud: %.0f B/s at the controller, line efficiency %.4f\n", baud, measured,
-                outcome.line_efficiency);
+    std::printf("%d baud: %.0f B/s at the controller, line efficiency %.4f\n", baud, measured, outcome.line_efficiency);
     EXPECT_GE(measured / rate, 0.97) << baud << " baud: " << measured << " B/s at the controller";
     EXPECT_GE(outcome.line_efficiency, 0.97) << baud;
   }

@@ -20,8 +20,8 @@ TEST(StreamCommand, SigintStopsAtABlockBoundaryWithTheJournalOnDisk) {
   test_support::TempDir dir;
   const auto program = dir.write("PART.MPF", dnc_test::finishing_program(400));
   // 9600 baud and a slow control: the job is still running when the signal arrives.
-  dnc_test::PtyController controller({.line_bytes_per_s = 960, .buffer_bytes = 1024, .xon_free_above = 600,
-                                      .execute_bytes_per_s = 600});
+  dnc_test::PtyController controller(
+      {.line_bytes_per_s = 960, .buffer_bytes = 1024, .xon_free_above = 600, .execute_bytes_per_s = 600});
   std::string line = "(";
   line.append(stream_cmd(program, controller.port(), "--baud 9600 --progress lines"));
   line.append(" & pid=$!; sleep 1; kill -INT $pid; wait $pid)");

@@ -31,11 +31,11 @@ struct ControllerSettings {
   std::size_t buffer_bytes = 4096;
   std::size_t xoff_free_below = 120;
   std::size_t xon_free_above = 1024;
-  double execute_bytes_per_s = 1e12;     // drain rate of the buffer
+  double execute_bytes_per_s = 1e12;  // drain rate of the buffer
   bool start_with_xon = false;
-  std::size_t drop_at_byte = 0;          // 0: never
-  double hold_xoff_s = 0;                // >0: XOFF once the first bytes arrived, held this long
-  unsigned char eot = 0x1A;              // stop when it arrives (0: never)
+  std::size_t drop_at_byte = 0;  // 0: never
+  double hold_xoff_s = 0;        // >0: XOFF once the first bytes arrived, held this long
+  unsigned char eot = 0x1A;      // stop when it arrives (0: never)
 };
 
 class PtyController {
@@ -62,11 +62,18 @@ class PtyController {
   /// Waits until the EOT arrived, the line was dropped or `timeout_s` passed; true unless timed out.
   bool wait_done(double timeout_s) {
     const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
-    while (!done_ && std::chrono::steady_clock::now() < until) std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    while (!done_ && std::chrono::steady_clock::now() < until)
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
     return done_;
   }
-  std::string received() const { std::lock_guard lock(m_); return received_; }
-  std::size_t executed_bytes() const { std::lock_guard lock(m_); return executed_; }
+  std::string received() const {
+    std::lock_guard lock(m_);
+    return received_;
+  }
+  std::size_t executed_bytes() const {
+    std::lock_guard lock(m_);
+    return executed_;
+  }
   std::size_t max_after_xoff() const { return max_after_xoff_; }
   std::size_t xoff_sent() const { return xoff_sent_; }
   bool overflow() const { return overflow_; }
@@ -103,7 +110,10 @@ class PtyController {
       exec_credit -= double(drain);
       if (level == 0) exec_credit = std::min(exec_credit, 1.0);
       level -= drain;
-      { std::lock_guard lock(m_); executed_ += drain; }
+      {
+        std::lock_guard lock(m_);
+        executed_ += drain;
+      }
       if (s_.hold_xoff_s > 0 && !held && !received_.empty()) {  // operator feed hold after the first bytes
         send(0x13);
         held = true;
@@ -120,7 +130,10 @@ class PtyController {
         last_start_xon = now;
       }
       const std::size_t free_bytes = s_.buffer_bytes - std::min(level, s_.buffer_bytes);
-      if (held && s_.hold_xoff_s == 0 && free_bytes > s_.xon_free_above) { send(0x11); held = false; }
+      if (held && s_.hold_xoff_s == 0 && free_bytes > s_.xon_free_above) {
+        send(0x11);
+        held = false;
+      }
       const auto may = static_cast<std::size_t>(wire_credit);
       if (may == 0 || !(p.revents & POLLIN)) {
         std::this_thread::sleep_for(std::chrono::microseconds(200));

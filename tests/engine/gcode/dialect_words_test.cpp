@@ -110,7 +110,7 @@ TEST(DialectWords, DwellInSecondsOrSpindleRevolutions) {
   EXPECT_NE(stopped.error->reason.find("spindle stopped"), std::string::npos);
   ASSERT_TRUE(run(s, "S600 M3").ok());
   EXPECT_DOUBLE_EQ(run(s, "G4 S30").dwell_s, 3.0);  // 30 revolutions at 600 rpm
-  EXPECT_DOUBLE_EQ(s.spindle_rpm, 600);              // the dwell's S is not a speed
+  EXPECT_DOUBLE_EQ(s.spindle_rpm, 600);             // the dwell's S is not a speed
   EXPECT_FALSE(run(s, "G4 F1 S1").ok());
 }
 
@@ -136,8 +136,8 @@ TEST(DialectWords, RParametersAreAssignedInOrderAndGiveAddressesTheirValues) {
 }
 
 TEST(DialectWords, RParameterRefusalsNameTheWordAndTheReason) {
-  EXPECT_EQ(parse_fail("R300=1").kind, GcodeErrorKind::OutOfRange);          // R0..R299
-  EXPECT_EQ(parse_fail("R1 X1").kind, GcodeErrorKind::MissingValue);          // needs =
+  EXPECT_EQ(parse_fail("R300=1").kind, GcodeErrorKind::OutOfRange);   // R0..R299
+  EXPECT_EQ(parse_fail("R1 X1").kind, GcodeErrorKind::MissingValue);  // needs =
   EXPECT_NE(parse_fail("R1=(2+3").reason.find("missing ')'"), std::string::npos);
   EXPECT_NE(parse_fail("R1=FOO(2)").reason.find("unknown function 'FOO'"), std::string::npos);
   const GcodeError bad = parse_fail("G1 X=R1+*2");
@@ -192,13 +192,27 @@ TEST(DialectWords, ShortHeadersAreReadAsTheLongOne) {
 }
 
 TEST(DialectWords, AThirdPartyFinishingProgramReadsToItsEnd) {
-  const char* program[] = {"%_N_FINISH_MPF",      ";$PATH=/_N_MPF_DIR", "N10 G90 G17 G71 G94 G40",
-                           "N20 T1 D1",           "N30 M6",             "N40 S8000 M3 M8",
-                           "N50 G64 SOFT",        "N60 MSG(\"FINISHING\")", "N70 G0 X0 Y0 Z5",
-                           "N80 G1 Z0 F300",      "N90 X10 F1500",      "N100 G9 Y10",
-                           "/N120 M0",            ":130 G641 ADIS=.02 X0", "N140 G4 S100",
-                           "N150 G60 G0 Z50",     "N160 MSG()",         "N170 M9 M5",
-                           "N175 R1=2.5 R2=R1*4", "N176 G1 X=R2 Y=-R1 F=R1*200", "N180 M30"};
+  const char* program[] = {"%_N_FINISH_MPF",
+                           ";$PATH=/_N_MPF_DIR",
+                           "N10 G90 G17 G71 G94 G40",
+                           "N20 T1 D1",
+                           "N30 M6",
+                           "N40 S8000 M3 M8",
+                           "N50 G64 SOFT",
+                           "N60 MSG(\"FINISHING\")",
+                           "N70 G0 X0 Y0 Z5",
+                           "N80 G1 Z0 F300",
+                           "N90 X10 F1500",
+                           "N100 G9 Y10",
+                           "/N120 M0",
+                           ":130 G641 ADIS=.02 X0",
+                           "N140 G4 S100",
+                           "N150 G60 G0 Z50",
+                           "N160 MSG()",
+                           "N170 M9 M5",
+                           "N175 R1=2.5 R2=R1*4",
+                           "N176 G1 X=R2 Y=-R1 F=R1*200",
+                           "N180 M30"};
   ModalState s;
   std::size_t line = 0;
   for (const char* text : program) {

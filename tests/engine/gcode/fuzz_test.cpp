@@ -82,10 +82,18 @@ TEST(GcodeFuzz, MutationsOfAValidProgramNeverCrashOrHang) {
     for (int e = 0; e < edits && !text.empty(); ++e) {
       const std::size_t at = where(rng) % text.size();
       switch (op(rng)) {
-        case 0: text[at] = static_cast<char>(byte(rng)); break;           // flip a byte
-        case 1: text.erase(at, 1 + at % 5); break;                         // delete a few
-        case 2: text.insert(at, text.substr(where(rng) % text.size(), 7)); break;  // duplicate a piece
-        default: text.insert(at, 1, "GXZF.-=;\n%"[at % 10]); break;      // insert a dialect character
+        case 0:
+          text[at] = static_cast<char>(byte(rng));
+          break;  // flip a byte
+        case 1:
+          text.erase(at, 1 + at % 5);
+          break;  // delete a few
+        case 2:
+          text.insert(at, text.substr(where(rng) % text.size(), 7));
+          break;  // duplicate a piece
+        default:
+          text.insert(at, 1, "GXZF.-=;\n%"[at % 10]);
+          break;  // insert a dialect character
       }
     }
     feed_everything(text);

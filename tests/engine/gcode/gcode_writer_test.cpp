@@ -76,7 +76,7 @@ TEST(GcodeWriter, RoundTripArcs) {
   path.move(feed_to({10, 0, -1}, 300));
   path.move(arc_to(false, {0, 10, -1}, {0, 0, 0}, 1000));
   path.move(arc_to(true, {-5.25, 4.75, -1.5}, {-2.625, 7.375, 0}, 1000));  // helical, half circle
-  path.move(arc_to(false, {-5.25, 4.75, -1.5}, {-5.25, 0, 0}, 1000));        // full circle: "G3 J-4.75"
+  path.move(arc_to(false, {-5.25, 4.75, -1.5}, {-5.25, 0, 0}, 1000));      // full circle: "G3 J-4.75"
   expect_round_trip(path, PostSettings{});
 }
 

@@ -76,7 +76,7 @@ TEST(ModalState, ACentreWithoutAnEndPointIsAFullCircle) {
   EXPECT_EQ(e.move->kind, MoveKind::ArcCw);
   EXPECT_EQ(e.move->end_tip_mm, (Vec3{10, 0, -1}));
   EXPECT_EQ(e.move->arc_centre_mm.x, 0);
-  EXPECT_FALSE(run(s, "G2").move);  // the mode alone moves nothing
+  EXPECT_FALSE(run(s, "G2").move);                                       // the mode alone moves nothing
   EXPECT_EQ(run(s, "G2 CR=5").error->kind, GcodeErrorKind::StateError);  // CR= needs an end point
 }
 

@@ -177,8 +177,9 @@ TEST(PathMerger, ArcsFittedOnASpiralKeepEveryPointWithinTheTolerance) {
     // Input points up to this move's end lie on it.
     while (k < path.moves().size()) {
       const Vec3& p = path.moves()[k].end_tip_mm;
-      const double d = (m.kind == MoveKind::Feed || m.kind == MoveKind::Rapid) ? distance_to_segment_mm(p, from, m.end_tip_mm)
-                                                                                 : distance_to_arc_mm(p, from, m);
+      const double d = (m.kind == MoveKind::Feed || m.kind == MoveKind::Rapid)
+                           ? distance_to_segment_mm(p, from, m.end_tip_mm)
+                           : distance_to_arc_mm(p, from, m);
       ASSERT_LE(d, 0.002 + 1e-9) << "input point " << k;
       ++k;
       if (p == m.end_tip_mm) break;

@@ -39,7 +39,7 @@ TEST(SubprogramCalls, LNumbersAndNamesWithPasses) {
   EXPECT_TRUE(named.call->by_name);
   EXPECT_FALSE(named.p);
   EXPECT_TRUE(parse_ok("N70 RET").subprogram_return);
-  EXPECT_TRUE(parse_ok("%_N_L12_SPF").kind == BlockKind::Header);  // an L number names a subprogram
+  EXPECT_TRUE(parse_ok("%_N_L12_SPF").kind == BlockKind::Header);        // an L number names a subprogram
   EXPECT_EQ(parse_fail("%_N_L12_MPF").kind, GcodeErrorKind::BadHeader);  // but not a main program
 }
 
@@ -53,7 +53,7 @@ TEST(SubprogramCalls, RefusalsNameTheRule) {
   EXPECT_NE(parse_fail("N10 P3").reason.find("needs a subprogram call"), std::string::npos);
   EXPECT_EQ(parse_fail("N10 L12 P0").kind, GcodeErrorKind::OutOfRange);
   EXPECT_EQ(parse_fail("N10 L12 P10000").kind, GcodeErrorKind::OutOfRange);
-  EXPECT_EQ(parse_fail("N10 L12345678").kind, GcodeErrorKind::BadNumber);  // L1 .. L9999999
+  EXPECT_EQ(parse_fail("N10 L12345678").kind, GcodeErrorKind::BadNumber);            // L1 .. L9999999
   EXPECT_EQ(parse_fail("N10 ABCDEFGHIJKLMNOPQ").kind, GcodeErrorKind::UnknownWord);  // longer than a name
   EXPECT_EQ(parse_fail("N10 L12 L13").kind, GcodeErrorKind::RepeatedWord);
 }
@@ -61,7 +61,7 @@ TEST(SubprogramCalls, RefusalsNameTheRule) {
 const char* kTransfer =
     "%_N_STEP_SPF\n"
     "N10 G91 G1 X1 F600\n"
-    "N20 G90 M17\n"       // the end block's other words stay
+    "N20 G90 M17\n"  // the end block's other words stay
     "%_N_L7_SPF\n"
     "N10 STEP P2\n"
     "N20 G91 Y1\n"
@@ -128,7 +128,8 @@ TEST(ProgramFlow, CallsThatCannotRunAreRefusedWithWhereTheyCameFrom) {
   EXPECT_NE(recursive.errors[0].reason.find("in subprogram LOOP, called at line 5"), std::string::npos)
       << recursive.errors[0].reason;
 
-  const ReadResult bad_block = read_text("%_N_ARC_SPF\nN10 G2 X5 F100\nM17\n%_N_A_MPF\nN10 G0 X0 Y0\nN20 ARC\nM30\n", path);
+  const ReadResult bad_block =
+      read_text("%_N_ARC_SPF\nN10 G2 X5 F100\nM17\n%_N_A_MPF\nN10 G0 X0 Y0\nN20 ARC\nM30\n", path);
   ASSERT_EQ(bad_block.errors.size(), 1u);
   EXPECT_EQ(bad_block.errors[0].line, 2u);  // the subprogram's own line
   EXPECT_NE(bad_block.errors[0].reason.find("(in subprogram ARC, called at line 6)"), std::string::npos);

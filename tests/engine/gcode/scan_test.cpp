@@ -44,18 +44,18 @@ TEST(ScanToBlock, OwnProgramResumePointsMatchTheWriter) {
 
 TEST(ScanToBlock, ForeignProgramResumesAfterARetractToSafeHeight) {
   const std::string program =
-      "G90 G17 G71 G94\n"      // 1
-      "T1 D1 S8000 M3\n"       // 2
-      "G0 Z20\n"               // 3
-      "X5 Y5\n"                // 4  starts at Z20: resume point
-      "G1 Z-1 F300\n"          // 5  starts at Z20: resume point
-      "X10 F1000\n"            // 6
-      "Y10\n"                  // 7
-      "G0 Z15\n"               // 8
-      "X20\n"                  // 9  starts at Z15: resume point
-      "G1 Z-2 F300\n"          // 10 starts at Z15: resume point
-      "X30\n"                  // 11
-      "G91 X1\n";              // 12
+      "G90 G17 G71 G94\n"  // 1
+      "T1 D1 S8000 M3\n"   // 2
+      "G0 Z20\n"           // 3
+      "X5 Y5\n"            // 4  starts at Z20: resume point
+      "G1 Z-1 F300\n"      // 5  starts at Z20: resume point
+      "X10 F1000\n"        // 6
+      "Y10\n"              // 7
+      "G0 Z15\n"           // 8
+      "X20\n"              // 9  starts at Z15: resume point
+      "G1 Z-2 F300\n"      // 10 starts at Z15: resume point
+      "X30\n"              // 11
+      "G91 X1\n";          // 12
   ScanOptions options;
   options.safe_z_mm = 10;
   ScanResult r = scan(program, BlockTarget::line(7), options);

@@ -45,8 +45,8 @@ TEST(VertexNormals, AngleWeightingIgnoresHowAFanIsSplit) {
   TriMesh mesh;
   const auto apex = mesh.add_vertex({0, 0, 0});
   std::vector<TriMesh::VertexHandle> ring;
-  ring.push_back(mesh.add_vertex({1, 0, 0}));   // face 1: in plane z = 0
-  for (int i = 0; i <= 10; ++i) {                // faces 2..: plane z = -y (tilted), split into 10 slivers
+  ring.push_back(mesh.add_vertex({1, 0, 0}));  // face 1: in plane z = 0
+  for (int i = 0; i <= 10; ++i) {              // faces 2..: plane z = -y (tilted), split into 10 slivers
     const double x = 1.0 - 2.0 * i / 10;
     ring.push_back(mesh.add_vertex({x, 1, -1}));
   }

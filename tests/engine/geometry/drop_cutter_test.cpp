@@ -65,8 +65,7 @@ TriMesh random_soup(int triangles, std::uint32_t seed) {
 
 TriMesh single_triangle(Vec3 a, Vec3 b, Vec3 c) {
   TriMesh mesh;
-  mesh.add_face(mesh.add_vertex({a.x, a.y, a.z}), mesh.add_vertex({b.x, b.y, b.z}),
-                mesh.add_vertex({c.x, c.y, c.z}));
+  mesh.add_face(mesh.add_vertex({a.x, a.y, a.z}), mesh.add_vertex({b.x, b.y, b.z}), mesh.add_vertex({c.x, c.y, c.z}));
   return mesh;
 }
 
@@ -231,8 +230,12 @@ TEST(DropCutter, ConcurrentDropsAgreeWithSerialOnes) {
   std::vector<double> serial(400), parallel(400);
   auto point = [](int i) { return std::pair{-50 + (i % 20) * 5.1, -50 + (i / 20) * 5.2}; };
   for (int i = 0; i < 400; ++i) serial[i] = cutter.drop(point(i).first, point(i).second).tip_z_mm;
-  std::thread a([&] { for (int i = 0; i < 400; i += 2) parallel[i] = cutter.drop(point(i).first, point(i).second).tip_z_mm; });
-  std::thread b([&] { for (int i = 1; i < 400; i += 2) parallel[i] = cutter.drop(point(i).first, point(i).second).tip_z_mm; });
+  std::thread a([&] {
+    for (int i = 0; i < 400; i += 2) parallel[i] = cutter.drop(point(i).first, point(i).second).tip_z_mm;
+  });
+  std::thread b([&] {
+    for (int i = 1; i < 400; i += 2) parallel[i] = cutter.drop(point(i).first, point(i).second).tip_z_mm;
+  });
   a.join();
   b.join();
   EXPECT_EQ(serial, parallel);

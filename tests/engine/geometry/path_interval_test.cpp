@@ -15,7 +15,9 @@ using engine::path_interval_mm;
 constexpr double kR = 4, kH = 0.05;
 
 TEST(PathInterval, MatchesTheNotesTable) {
-  struct Row { double surface_radius, eq2, eq3, eq4; };
+  struct Row {
+    double surface_radius, eq2, eq3, eq4;
+  };
   const Row rows[] = {{1e6, 1.2610, 1.2610, 1.2649}, {100, 1.2362, 1.2610, 1.2403}, {20, 1.1495, 1.2610, 1.1547},
                       {8, 1.0258, 1.2610, 1.0328},   {-20, 1.4113, 1.2610, 1.4142}, {-8, 1.7861, 1.2610, 1.7889}};
   for (const Row& row : rows) {

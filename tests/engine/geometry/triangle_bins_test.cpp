@@ -67,24 +67,25 @@ TEST(TriangleBins, BinsNearAQueryHoldEveryTriangleWithinReachAtNoGreaterDistance
     std::vector<double> nearest_bin(triangles.size(), std::numeric_limits<double>::infinity());
     std::vector<std::vector<std::size_t>> bins_listing(triangles.size());
     int visits = 0;
-    bins.for_each_bin_near(x, y, reach, [&](std::span<const std::uint32_t> items, double d2, double top, std::size_t bin) {
-      ++visits;
-      EXPECT_LE(d2, reach * reach);
-      EXPECT_TRUE(std::is_sorted(items.begin(), items.end(), [&](std::uint32_t a, std::uint32_t b) {
-        return triangles[a].z_max > triangles[b].z_max;
-      }));
-      for (const std::uint32_t i : items) {
-        EXPECT_LE(triangles[i].z_max, top);
-        nearest_bin[i] = std::min(nearest_bin[i], d2);
-        bins_listing[i].push_back(bin);
-      }
-    });
+    bins.for_each_bin_near(
+        x, y, reach, [&](std::span<const std::uint32_t> items, double d2, double top, std::size_t bin) {
+          ++visits;
+          EXPECT_LE(d2, reach * reach);
+          EXPECT_TRUE(std::is_sorted(items.begin(), items.end(), [&](std::uint32_t a, std::uint32_t b) {
+            return triangles[a].z_max > triangles[b].z_max;
+          }));
+          for (const std::uint32_t i : items) {
+            EXPECT_LE(triangles[i].z_max, top);
+            nearest_bin[i] = std::min(nearest_bin[i], d2);
+            bins_listing[i].push_back(bin);
+          }
+        });
     EXPECT_LE(visits, 49);
     for (std::uint32_t i = 0; i < triangles.size(); ++i) {
       const double d2 = box_distance2(triangles[i], x, y);
       if (d2 > reach * reach) continue;
-      EXPECT_LE(nearest_bin[i], d2 + 1e-12) << "triangle " << i << " not in a bin as near as its box, query " << x
-                                            << ", " << y;
+      EXPECT_LE(nearest_bin[i], d2 + 1e-12)
+          << "triangle " << i << " not in a bin as near as its box, query " << x << ", " << y;
       // Its home, the bin of its box's point nearest the query, is visited and lists it (solved once there).
       const double px = std::clamp(x, triangles[i].x_min, triangles[i].x_max);
       const double py = std::clamp(y, triangles[i].y_min, triangles[i].y_max);

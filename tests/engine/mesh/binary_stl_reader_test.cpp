@@ -19,7 +19,8 @@ std::string binary_stl(const std::vector<std::array<float, 9>>& triangles) {
   std::string bytes(84 + 50 * triangles.size(), '\0');
   const auto count = static_cast<std::uint32_t>(triangles.size());
   std::memcpy(bytes.data() + 80, &count, 4);
-  for (std::size_t t = 0; t < triangles.size(); ++t) std::memcpy(bytes.data() + 84 + 50 * t + 12, triangles[t].data(), 36);
+  for (std::size_t t = 0; t < triangles.size(); ++t)
+    std::memcpy(bytes.data() + 84 + 50 * t + 12, triangles[t].data(), 36);
   return bytes;
 }
 
@@ -34,11 +35,10 @@ TriangleSoup openmesh_soup(const std::filesystem::path& path) {
 TEST(BinaryStlReader, MergesEqualCornersInFirstAppearanceOrderLikeOpenMesh) {
   const float z = -0.0f;  // the same point as +0
   const std::vector<std::array<float, 9>> triangles = {
-      {0, 0, 0, 1, 0, 0, 1, 1, 0},  //
-      {0, 0, z, 1, 1, 0, 0, 1, 0},  // shares (0,0,0) (as -0) and (1,1,0)
-      {2, 2, 2, 2, 2, 2, 3, 3, 3},  // two equal corners: skipped, its points still made
-      {1, 0, 0, 2, 0, 0, 1, 1, 0.5f},
-      {1, 0, 0, 1, 0, 0, 1, 0, 0},  // all three equal: skipped
+      {0, 0, 0, 1, 0, 0, 1, 1, 0},                                  //
+      {0, 0, z, 1, 1, 0, 0, 1, 0},                                  // shares (0,0,0) (as -0) and (1,1,0)
+      {2, 2, 2, 2, 2, 2, 3, 3, 3},                                  // two equal corners: skipped, its points still made
+      {1, 0, 0, 2, 0, 0, 1, 1, 0.5f}, {1, 0, 0, 1, 0, 0, 1, 0, 0},  // all three equal: skipped
   };
   test_support::TempDir dir;
   const auto path = dir.write("soup.stl", binary_stl(triangles));

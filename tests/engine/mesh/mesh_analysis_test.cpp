@@ -59,8 +59,8 @@ TEST(MeshAnalysis, SoupFileOfTwoAreasIsWeldedBackIntoTwoAreas) {
   write_mesh(source, dir.path() / "two.stl");
   const LoadedMesh loaded = load_mesh(dir.path() / "two.stl", quiet());
   EXPECT_EQ(loaded.report.vertices, static_cast<std::int64_t>(source.n_vertices()));
-  EXPECT_EQ(loaded.report.welded_vertices, 3 * static_cast<std::int64_t>(source.n_faces()) -
-                                               static_cast<std::int64_t>(source.n_vertices()));
+  EXPECT_EQ(loaded.report.welded_vertices,
+            3 * static_cast<std::int64_t>(source.n_faces()) - static_cast<std::int64_t>(source.n_vertices()));
   EXPECT_EQ(loaded.report.components, 2);
   EXPECT_EQ(loaded.report.boundary_loops, 2);
 }
@@ -85,7 +85,8 @@ TEST(MeshAnalysis, DegenerateAndDuplicateTrianglesAreDroppedWithAWarning) {
   EXPECT_EQ(loaded.report.triangles_in, 4);
   EXPECT_EQ(loaded.report.triangles_kept, 2);
   EXPECT_EQ(loaded.report.degenerate_dropped, 2);
-  EXPECT_TRUE(has_warning(loaded.report, "1 degenerate (zero-area) triangles dropped, first at (0.0000, 0.0000, 0.0000)"));
+  EXPECT_TRUE(
+      has_warning(loaded.report, "1 degenerate (zero-area) triangles dropped, first at (0.0000, 0.0000, 0.0000)"));
   EXPECT_TRUE(has_warning(loaded.report, "1 duplicate triangles dropped"));
   EXPECT_EQ(loaded.report.vertices, 4);
 }

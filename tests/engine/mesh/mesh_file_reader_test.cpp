@@ -82,9 +82,10 @@ TEST(MeshRejection, NonFiniteCoordinates) {
   EXPECT_NE(binary.find("triangle 6"), std::string::npos) << binary;
   const std::string obj = rejection(dir.write("nan.obj", "v 0 0 0\nv 1 0 nan\nv 0 1 0\nf 1 2 3\n"));
   EXPECT_NE(obj.find(":2: non-finite"), std::string::npos) << obj;
-  const std::string ascii = rejection(dir.write(
-      "inf.stl", "solid s\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 -inf\nvertex 0 1 0\n"
-                 "endloop\nendfacet\nendsolid s\n"));
+  const std::string ascii =
+      rejection(dir.write("inf.stl",
+                          "solid s\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 -inf\nvertex 0 1 0\n"
+                          "endloop\nendfacet\nendsolid s\n"));
   EXPECT_NE(ascii.find(":5: non-finite"), std::string::npos) << ascii;
   const std::string off = rejection(dir.write("nan.off", "OFF\n3 1 0\n0 0 0\n1 0 0\nNaN 1 0\n3 0 1 2\n"));
   EXPECT_NE(off.find(":5: non-finite"), std::string::npos) << off;

@@ -94,7 +94,8 @@ TEST(MeshLoader, ReadsObjPolygonsAndFlipsADownFacingSurface) {
 TEST(MeshLoader, OrientsAnInconsistentFaceLikeItsNeighbours) {
   test_support::TempDir dir;
   // Strip of three triangles; the middle one is listed the other way round.
-  const auto path = dir.write("strip.off", "OFF\n5 3 0\n0 0 0\n1 0 0\n0 1 0\n1 1 0\n2 1 0\n3 0 1 2\n3 1 2 3\n3 1 4 3\n");
+  const auto path =
+      dir.write("strip.off", "OFF\n5 3 0\n0 0 0\n1 0 0\n0 1 0\n1 1 0\n2 1 0\n3 0 1 2\n3 1 2 3\n3 1 4 3\n");
   const LoadedMesh loaded = load_mesh(path, quiet());
   EXPECT_EQ(loaded.report.faces_flipped, 1);
   EXPECT_EQ(loaded.report.components, 1);
@@ -155,8 +156,8 @@ TEST(MeshLoader, ClosedSolidIsOrientedOutwardsAndItsBottomIsReported) {
 TEST(MeshLoader, ReportsAFaceUnderAnOverhang) {
   test_support::TempDir dir;
   // A small upward triangle 5 mm below a large one: a cutter from +Z cannot reach it.
-  const auto path = dir.write("overhang.obj",
-                              "v -5 -5 10\nv 5 -5 10\nv 0 5 10\nv -1 -1 5\nv 1 -1 5\nv 0 1 5\nf 1 2 3\nf 4 5 6\n");
+  const auto path =
+      dir.write("overhang.obj", "v -5 -5 10\nv 5 -5 10\nv 0 5 10\nv -1 -1 5\nv 1 -1 5\nv 0 1 5\nf 1 2 3\nf 4 5 6\n");
   const LoadedMesh loaded = load_mesh(path, quiet());
   EXPECT_EQ(loaded.report.components, 2);
   EXPECT_EQ(loaded.report.faces_not_visible_from_top, 1);

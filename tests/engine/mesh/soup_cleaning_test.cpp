@@ -47,7 +47,8 @@ Reference reference_clean(const TriangleSoup& soup, double tolerance_mm) {
   for (std::size_t i = 0; i < n; ++i) {
     representative[i] = static_cast<std::int64_t>(i);
     for (std::size_t j = 0; j < i; ++j)
-      if (representative[j] == static_cast<std::int64_t>(j) && distance(soup.points_mm[i], soup.points_mm[j]) <= tolerance_mm) {
+      if (representative[j] == static_cast<std::int64_t>(j) &&
+          distance(soup.points_mm[i], soup.points_mm[j]) <= tolerance_mm) {
         representative[i] = static_cast<std::int64_t>(j);
         break;
       }

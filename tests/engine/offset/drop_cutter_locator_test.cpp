@@ -10,8 +10,7 @@
 namespace {
 
 // Exact-mode refinement of `design` for a ball of radius 4 and a scallop of 0.05 mm.
-engine::RefinedOffset refine_exact(const engine::TriMesh& design, const engine::DropCutter& drop_cutter,
-                                   bool coarsen) {
+engine::RefinedOffset refine_exact(const engine::TriMesh& design, const engine::DropCutter& drop_cutter, bool coarsen) {
   engine::RefineOptions options;
   options.radius_mm = 4;
   options.scallop_mm = 0.05;

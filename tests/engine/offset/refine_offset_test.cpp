@@ -70,7 +70,8 @@ TEST(RefineOffset, ConcaveEdgesAreBoundByContactDistanceNotClLength) {
   for (const auto edge : mesh.edges()) {
     const auto h = mesh.halfedge_handle(edge, 0);
     const auto a = mesh.from_vertex_handle(h), b = mesh.to_vertex_handle(h);
-    const double interval = std::min(refined.vertex_data[a.idx()].interval_mm, refined.vertex_data[b.idx()].interval_mm);
+    const double interval =
+        std::min(refined.vertex_data[a.idx()].interval_mm, refined.vertex_data[b.idx()].interval_mm);
     cl_over_interval.push_back((mesh.point(a) - mesh.point(b)).norm() / interval);
   }
   std::sort(cl_over_interval.begin(), cl_over_interval.end());

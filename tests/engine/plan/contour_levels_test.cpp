@@ -91,7 +91,8 @@ TEST(ContourLevels, OnACylinderNoLevelStandsFartherThanItsSpacingsAndNoneComesCl
   const auto design = engine::make_height_field_mesh(
       [](double x, double) { return std::sqrt(kCylinderMm * kCylinderMm - x * x) - kCylinderMm; }, square(60));
   // The interval across the axis (k_max = 1 / 40) holds everywhere: principal curvature, Eq. 2.
-  const double interval = engine::path_interval_mm(kRadiusMm, kScallopMm, kCylinderMm, engine::IntervalModel::exact_eq2);
+  const double interval =
+      engine::path_interval_mm(kRadiusMm, kScallopMm, kCylinderMm, engine::IntervalModel::exact_eq2);
   const double rim_angle = std::asin(kHalfSideMm / kCylinderMm);
   const auto geodesic = [&](const engine::Vec3& c) {
     const double across = kCylinderMm * (rim_angle - std::asin(std::min(1.0, std::abs(c.x) / kCylinderMm)));

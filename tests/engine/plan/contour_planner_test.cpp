@@ -87,7 +87,7 @@ TEST(ContourPlanner, DomeIsCutWithinTheScallopOnAPathWithin1Point3AreaOverInterv
   EXPECT_GT(s.levels, 10u);
   EXPECT_GT(s.coverage_spurs, 4u);  // at least one per corner of the square
   EXPECT_EQ(s.coverage_left, 0u);
-  EXPECT_EQ(s.retracts, 0u);        // every level is entered by one feed step from the last
+  EXPECT_EQ(s.retracts, 0u);  // every level is entered by one feed step from the last
   EXPECT_LE(s.max_step_over_interval, 1.0 + 1e-9);
   EXPECT_LE(feed_over_area_per_interval(s), 1.3);
   // Within h up to the facets' sag (1 mm facets on R 80: 0.003 mm).

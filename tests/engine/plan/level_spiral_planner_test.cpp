@@ -98,8 +98,8 @@ TEST(LevelSpiral, AHollowNarrowerThanTheBallIsBridgedNotRefused) {
   grid.x_min_mm = grid.y_min_mm = -10;
   grid.x_max_mm = grid.y_max_mm = 10;
   grid.cells_x = grid.cells_y = 40;
-  const auto design = engine::make_height_field_mesh(
-      [](double x, double) { return -2 * std::max(0.0, 1 - std::abs(x) / 1.5); }, grid);
+  const auto design =
+      engine::make_height_field_mesh([](double x, double) { return -2 * std::max(0.0, 1 - std::abs(x) / 1.5); }, grid);
   auto contour = spiral_request();
   contour.strategy = engine::PlanStrategy::contour;
   EXPECT_THROW(engine::run_plan_pipeline(design, contour), common::InputError);

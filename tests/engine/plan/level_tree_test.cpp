@@ -21,8 +21,8 @@ engine::ContourRow circle_row(std::uint32_t level, double cx, double cy, double 
 // An outline, one level inside it, then the field splits round two bosses: two chains more, one per branch.
 TEST(LevelTree, AFieldThatSplitsEndsTheChainAndStartsOneChainPerBranch) {
   const std::vector<engine::ContourRow> rows = {circle_row(0, 0, 0, 10), circle_row(1, 0, 0, 9),
-                                               circle_row(2, -4, 0, 4), circle_row(2, 4, 0, 4),
-                                               circle_row(3, 4, 0, 3)};
+                                                circle_row(2, -4, 0, 4), circle_row(2, 4, 0, 4),
+                                                circle_row(3, 4, 0, 3)};
   const engine::LevelTree tree = engine::level_tree(rows, 1.0);
   EXPECT_EQ(tree.parent[0], -1);
   EXPECT_EQ(tree.parent[1], 0);
@@ -38,7 +38,7 @@ TEST(LevelTree, AFieldThatSplitsEndsTheChainAndStartsOneChainPerBranch) {
 
 TEST(LevelTree, TwoOutlinesAreTwoRoots) {
   const std::vector<engine::ContourRow> rows = {circle_row(0, -20, 0, 5), circle_row(0, 20, 0, 5),
-                                               circle_row(1, 20, 0, 4)};
+                                                circle_row(1, 20, 0, 4)};
   const engine::LevelTree tree = engine::level_tree(rows, 1.0);
   EXPECT_EQ(tree.parent[2], 1);
   EXPECT_EQ(engine::level_chains(tree).size(), 2u);

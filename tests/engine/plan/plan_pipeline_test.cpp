@@ -19,7 +19,7 @@ engine::PlanRequest request(double scallop = 0.2) {
   r.strategy = engine::PlanStrategy::vertex_spiral;
   r.radius_mm = 4;
   r.scallop_mm = scallop;  // L (Eq. 3) = 2.5 mm: small offset meshes, quick tests
-  r.path.safe_z_mm = 60;  // the bowl's corners stand about 43 mm high
+  r.path.safe_z_mm = 60;   // the bowl's corners stand about 43 mm high
   return r;
 }
 

@@ -31,8 +31,8 @@ std::vector<ContourPoint> square(double half_mm, int per_side) {
   for (int s = 0; s < 4; ++s)
     for (int i = 0; i < per_side; ++i) {
       const double t = static_cast<double>(i) / per_side;
-      loop.push_back(at(half_mm * (c[s][0] + (c[s + 1][0] - c[s][0]) * t),
-                        half_mm * (c[s][1] + (c[s + 1][1] - c[s][1]) * t)));
+      loop.push_back(
+          at(half_mm * (c[s][0] + (c[s + 1][0] - c[s][0]) * t), half_mm * (c[s][1] + (c[s + 1][1] - c[s][1]) * t)));
     }
   return loop;
 }
@@ -93,7 +93,8 @@ TEST(SpiralMorph, ARevolutionTurnsTheCornersOfSquareLevels) {
     for (const double sy : {-1.0, 1.0}) {
       double on_diagonal = INFINITY;
       for (const ContourPoint& p : rev)
-        if (p.cl.x * sx > 8.9 && p.cl.y * sy > 8.9) on_diagonal = std::min(on_diagonal, std::abs(p.cl.x * sx - p.cl.y * sy));
+        if (p.cl.x * sx > 8.9 && p.cl.y * sy > 8.9)
+          on_diagonal = std::min(on_diagonal, std::abs(p.cl.x * sx - p.cl.y * sy));
       EXPECT_LT(on_diagonal, 0.05) << sx << " " << sy;
     }
   for (const ContourPoint& p : rev) {

@@ -58,7 +58,8 @@ TEST(SpiralPath, EveryFeedStepIsAnEdgeAndWithinTheLongestEdge) {
       continue;
     }
     if (previous >= 0 && m.cl_index >= 0 && m.feed_mm_per_min == w.settings.feed_mm_per_min) {
-      ASSERT_TRUE(w.graph->adjacent(static_cast<engine::VertexId>(previous), static_cast<engine::VertexId>(m.cl_index)));
+      ASSERT_TRUE(
+          w.graph->adjacent(static_cast<engine::VertexId>(previous), static_cast<engine::VertexId>(m.cl_index)));
       ASSERT_LE(engine::distance(w.graph->cl_mm(previous), w.graph->cl_mm(m.cl_index)), longest + 1e-12);
     }
     if (m.cl_index >= 0) previous = m.cl_index;

@@ -91,7 +91,8 @@ TEST(SpiralPlanner, TwoAreasEachStartFromTheirBoundary) {
 }
 
 TEST(SpiralPlanner, HoledPlateCoversEveryVertex) {
-  const CLGraph g(plan_test::flat_offset_mesh(small_grid(24), 3, [](double x, double y) { return x * x + y * y > 16; }));
+  const CLGraph g(
+      plan_test::flat_offset_mesh(small_grid(24), 3, [](double x, double y) { return x * x + y * y > 16; }));
   ASSERT_EQ(g.boundary_loops().size(), 2u);
   const auto plan = engine::plan_spiral_rows(g);
   for (int visits : row_visits(plan, g.vertex_count())) ASSERT_EQ(visits, 1);
@@ -104,9 +105,8 @@ TEST(SpiralPlanner, HoledPlateCoversEveryVertex) {
 TEST(SpiralPlanner, DumbbellTrapsTheFormerPointAndEscapes) {
   // Two 8 x 8 lobes joined by a neck two cells wide: the rows pinch at the neck, the Former Point is trapped in
   // one lobe while the other still has unused vertices: corner escapes are needed (Fig. 7-8).
-  const CLGraph g(plan_test::flat_offset_mesh(small_grid(20), 3, [](double x, double y) {
-    return std::abs(x) > 4 || std::abs(y) < 1.1;
-  }));
+  const CLGraph g(plan_test::flat_offset_mesh(small_grid(20), 3,
+                                              [](double x, double y) { return std::abs(x) > 4 || std::abs(y) < 1.1; }));
   ASSERT_EQ(g.area_count(), 1u);
   const auto plan = engine::plan_spiral_rows(g);
   for (int visits : row_visits(plan, g.vertex_count())) ASSERT_EQ(visits, 1);

@@ -67,9 +67,9 @@ TEST(VisibleRegion, AFaceUnderAnOverhangIsLeftOut) {
     const auto c = m.add_vertex({x1, 5, z}), d = m.add_vertex({x0, 5, z});
     m.add_face(a, b, c), m.add_face(a, c, d);
   };
-  plate(0, 10, 0);    // lower, two faces centred at x ~ 3.3 and 6.7... both under the upper plate
-  plate(-2, 12, 3);   // upper covers it
-  plate(20, 30, 0);   // lower, not covered
+  plate(0, 10, 0);   // lower, two faces centred at x ~ 3.3 and 6.7... both under the upper plate
+  plate(-2, 12, 3);  // upper covers it
+  plate(20, 30, 0);  // lower, not covered
   const auto r = engine::extract_visible_from_top(m);
   EXPECT_EQ(r.faces_left_out, 2u);
   EXPECT_EQ(r.mesh.n_faces(), 4u);

@@ -15,7 +15,9 @@ namespace {
 
 using engine::TriangleList;
 
-TriangleList list_of(const engine::TriMesh& mesh, double interval_mm) { return engine_test::list_of_mesh(mesh, interval_mm); }
+TriangleList list_of(const engine::TriMesh& mesh, double interval_mm) {
+  return engine_test::list_of_mesh(mesh, interval_mm);
+}
 
 // Index of the vertex of `mesh` at `p` (within 1e-9 mm), or -1.
 int find_vertex(const engine::TriMesh& mesh, const OpenMesh::Vec3d& p) {
@@ -29,12 +31,12 @@ TEST(LocalLoop, EveryEdgeLongIsUniformLoopSubdivision) {
   engine::GridSpec grid;
   grid.cells_x = 4;
   grid.cells_y = 3;
-  engine::TriMesh mesh = engine::make_height_field_mesh([](double x, double y) { return 0.002 * x * x - 0.001 * x * y; },
-                                                        grid);
+  engine::TriMesh mesh =
+      engine::make_height_field_mesh([](double x, double y) { return 0.002 * x * x - 0.001 * x * y; }, grid);
   TriangleList list = list_of(mesh, 1);
   engine::LocalLoopOptions options;
-  const std::size_t added = engine::local_loop_generation(list, [](std::uint32_t, std::uint32_t) { return true; },
-                                                          options, nullptr);
+  const std::size_t added = engine::local_loop_generation(
+      list, [](std::uint32_t, std::uint32_t) { return true; }, options, nullptr);
   EXPECT_EQ(added, mesh.n_edges());
 
   OpenMesh::Subdivider::Uniform::LoopT<engine::TriMesh> loop;
@@ -97,7 +99,7 @@ TEST(LocalLoop, EvenVerticesFollowBoundaryRuleAndBoundaryOddIsMidpoint) {
   EXPECT_NEAR((list.cl_points[4] - OpenMesh::Vec3d(1, 0.5, 0.5)).norm(), 0, 1e-12);  // boundary edge: midpoint
   // a is a boundary vertex with boundary neighbours c and d: 3/4 a + 1/8 (c + d).
   EXPECT_NEAR((list.cl_points[0] - OpenMesh::Vec3d(0.5, 0, 0.125)).norm(), 0, 1e-12);
-  EXPECT_EQ(list.triangles.size(), 3u);                    // abc -> 2, abd untouched
+  EXPECT_EQ(list.triangles.size(), 3u);                                   // abc -> 2, abd untouched
   EXPECT_EQ(list.triangles[0], (std::array<std::uint32_t, 3>{1, 0, 3}));  // unsplit first, new ones appended
   EXPECT_EQ(list.concave_unreachable[4], 1);
 }

@@ -81,7 +81,8 @@ TEST(Remesh, TakesADenseExactMeshTowardsTheIntervalWithEveryVertexOnTheSurface) 
   // Still one disc, every face facing up, the square outline kept.
   engine::TriMesh mesh;
   ASSERT_EQ(engine::build_tri_mesh(list, &mesh), 0u);
-  EXPECT_EQ(static_cast<long>(mesh.n_vertices()) - static_cast<long>(mesh.n_edges()) + static_cast<long>(mesh.n_faces()), 1);
+  EXPECT_EQ(
+      static_cast<long>(mesh.n_vertices()) - static_cast<long>(mesh.n_edges()) + static_cast<long>(mesh.n_faces()), 1);
   for (const auto f : mesh.faces()) EXPECT_GT(mesh.calc_face_normal(f)[2], 0.5);
   for (const auto v : mesh.vertices()) {
     if (!mesh.is_boundary(v)) continue;
@@ -133,7 +134,8 @@ TEST(Remesh, ASamplerThatFindsNothingMovesNoVertex) {
   EXPECT_EQ(result.splits + result.moves, 0u);
   for (std::size_t v = 0; v < list.vertex_count(); ++v) {  // survivors are original vertices, unmoved
     bool found = false;
-    for (std::size_t w = 0; w < original.vertex_count() && !found; ++w) found = list.cl_points[v] == original.cl_points[w];
+    for (std::size_t w = 0; w < original.vertex_count() && !found; ++w)
+      found = list.cl_points[v] == original.cl_points[w];
     EXPECT_TRUE(found);
   }
 }

@@ -20,8 +20,7 @@ engine::TriangleList flat_square(int cells) {
   grid.x_min_mm = grid.y_min_mm = -kHalf;
   grid.x_max_mm = grid.y_max_mm = kHalf;
   grid.cells_x = grid.cells_y = cells;
-  return engine_test::list_of_mesh(engine::make_height_field_mesh([](double, double) { return 0.0; }, grid),
-                                   kInterval);
+  return engine_test::list_of_mesh(engine::make_height_field_mesh([](double, double) { return 0.0; }, grid), kInterval);
 }
 
 // The exact distance from (x, y) to the square's outline.
@@ -70,7 +69,8 @@ TEST(RingAlign, PutsEveryVertexOnARingParallelToTheOutlineAndKeepsTheSurfaceWhol
   // No hole, no fold: every triangle faces +Z and together they tile the square.
   double area = 0;
   for (const auto& t : list.triangles) {
-    const auto n = OpenMesh::cross(list.cl_points[t[1]] - list.cl_points[t[0]], list.cl_points[t[2]] - list.cl_points[t[0]]);
+    const auto n =
+        OpenMesh::cross(list.cl_points[t[1]] - list.cl_points[t[0]], list.cl_points[t[2]] - list.cl_points[t[0]]);
     EXPECT_GT(n[2], 0);
     area += n[2] / 2;
   }

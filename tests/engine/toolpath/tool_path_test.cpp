@@ -64,15 +64,15 @@ TEST(SharpTurns, CornersOfASquareCountAndACircleAndTinyStepsDoNot) {
   EXPECT_EQ(engine::count_sharp_turns(path_through({{0, 0, 0}, {10, 0, 0}, {10, 10, 0}, {0, 10, 0}, {0, 0, 0}}), 45),
             3u);
   std::vector<engine::Vec3> circle;
-  for (int i = 0; i <= 72; ++i) circle.push_back({10 * std::cos(i * std::numbers::pi / 36), 10 * std::sin(i * std::numbers::pi / 36), 0});
+  for (int i = 0; i <= 72; ++i)
+    circle.push_back({10 * std::cos(i * std::numbers::pi / 36), 10 * std::sin(i * std::numbers::pi / 36), 0});
   EXPECT_EQ(engine::count_sharp_turns(path_through(circle), 45), 0u);
   // A 5 um zigzag inside a straight cut is below the chord the directions are judged over.
-  EXPECT_EQ(engine::count_sharp_turns(
-                path_through({{0, 0, 0}, {5, 0, 0}, {5.005, 0.005, 0}, {5.01, 0, 0}, {10, 0, 0}}), 45),
-            0u);
+  EXPECT_EQ(
+      engine::count_sharp_turns(path_through({{0, 0, 0}, {5, 0, 0}, {5.005, 0.005, 0}, {5.01, 0, 0}, {10, 0, 0}}), 45),
+      0u);
   // A spur out and back is a reversal.
-  EXPECT_EQ(engine::count_sharp_turns(path_through({{0, 0, 0}, {5, 0, 0}, {5, 2, 0}, {5, 0, 0}, {10, 0, 0}}), 45),
-            3u);
+  EXPECT_EQ(engine::count_sharp_turns(path_through({{0, 0, 0}, {5, 0, 0}, {5, 2, 0}, {5, 0, 0}, {10, 0, 0}}), 45), 3u);
 }
 
 }  // namespace

@@ -59,8 +59,8 @@ TEST(DesignRasterTest, CellsOffThePartAreNaNAndBoundsAreTheVertices) {
   spec.x_min_mm = 0, spec.x_max_mm = 10, spec.y_min_mm = 0, spec.y_max_mm = 10;
   spec.cells_x = 10, spec.cells_y = 10;
   // A plate with the cells of x > 5 dropped: the right half of a wider grid is off the part.
-  const TriMesh mesh = make_height_field_mesh([](double, double) { return 2.0; }, spec,
-                                              [](double x, double) { return x < 5; });
+  const TriMesh mesh =
+      make_height_field_mesh([](double, double) { return 2.0; }, spec, [](double x, double) { return x < 5; });
   const MeshBounds b = mesh_bounds(mesh);
   EXPECT_EQ(b.x_max_mm, 5);
   EXPECT_EQ(b.z_min_mm, 2);
@@ -89,9 +89,7 @@ TEST(DesignRasterTest, DomeFollowsItsFunctionWithinTheTriangulationError) {
   EXPECT_GT(worst, 0.0005);  // and the rasteriser really samples the triangles, not the function
 }
 
-TEST(DesignRasterTest, AnEmptyMeshIsAnInputError) {
-  EXPECT_THROW(mesh_bounds(TriMesh()), common::InputError);
-}
+TEST(DesignRasterTest, AnEmptyMeshIsAnInputError) { EXPECT_THROW(mesh_bounds(TriMesh()), common::InputError); }
 
 }  // namespace
 }  // namespace engine

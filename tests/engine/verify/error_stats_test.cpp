@@ -52,12 +52,12 @@ TEST(ErrorStatsTest, UnderCutAlongTheNormalIsTheVerticalErrorTimesTheCosineOfThe
   const std::vector<double> error = error_field(machined, design);
 
   const ErrorStats along = error_stats(machined, error, 0.05, 0.002, &normal_z);
-  EXPECT_NEAR(along.max_undercut_mm, 0.08, 1e-12);         // the vertical figures are unchanged
-  EXPECT_NEAR(along.within_allowance_pct, 10.0, 1e-9);     // only the column at 0.03
-  EXPECT_NEAR(along.max_undercut_normal_mm, 0.04, 1e-6);   // 0.08 x 0.5
+  EXPECT_NEAR(along.max_undercut_mm, 0.08, 1e-12);        // the vertical figures are unchanged
+  EXPECT_NEAR(along.within_allowance_pct, 10.0, 1e-9);    // only the column at 0.03
+  EXPECT_NEAR(along.max_undercut_normal_mm, 0.04, 1e-6);  // 0.08 x 0.5
   EXPECT_NEAR(along.p99_undercut_normal_mm, 0.04, 1e-6);
   EXPECT_NEAR(along.within_allowance_normal_pct, 99.0, 1e-9);  // all but the gouged cell
-  EXPECT_NEAR(along.max_overcut_mm, 0.01, 1e-12);          // a gouge is judged along Z either way
+  EXPECT_NEAR(along.max_overcut_mm, 0.01, 1e-12);              // a gouge is judged along Z either way
 
   const ErrorStats vertical = error_stats(machined, error, 0.05, 0.002);
   EXPECT_NEAR(vertical.max_undercut_normal_mm, 0.08, 1e-12);  // no normals: the vertical figures
@@ -76,8 +76,11 @@ TEST(ErrorStatsTest, NamesTheCentresOfTheWorstUnderCutAndOverCutCells) {
   ZMap field(grid, 1.0);
   for (int j = 0; j < grid.cells_y; ++j) {
     for (int i = 0; i < grid.cells_x; ++i) {
-      const double z = i == 5 && j == 2 ? 0.03 : i == 3 && j == 4 ? 0.02 : i == 1 && j == 3 ? -0.004
-                       : i == 6 && j == 0 ? -0.003 : 0.01;
+      const double z = i == 5 && j == 2   ? 0.03
+                       : i == 3 && j == 4 ? 0.02
+                       : i == 1 && j == 3 ? -0.004
+                       : i == 6 && j == 0 ? -0.003
+                                          : 0.01;
       field.lower(grid.index(i, j), z, false);
     }
   }

@@ -82,13 +82,14 @@ TEST(LineEnvelopeTest, FlatAndBullNoseMatchDenseSampling) {
   std::uniform_real_distribution<double> u(-3, 3);
   const FlatCutter flat(1.5);
   const BullNoseCutter bull(2.0, 0.5);
-  for (const CutterProfile* profile : {static_cast<const CutterProfile*>(&flat), static_cast<const CutterProfile*>(&bull)}) {
+  for (const CutterProfile* profile :
+       {static_cast<const CutterProfile*>(&flat), static_cast<const CutterProfile*>(&bull)}) {
     for (int trial = 0; trial < 300; ++trial) {
       const Vec3 a{u(rng), u(rng), u(rng)}, b{u(rng), u(rng), u(rng)};
       const double qx = u(rng), qy = u(rng);
       const double exact = line_envelope_mm(*profile, qx, qy, a, b);
-      const double sampled =
-          sampled_envelope(*profile, qx, qy, [&](double t) { return a + (b - a) * t; }, 20000);
+      const double sampled = sampled_envelope(
+          *profile, qx, qy, [&](double t) { return a + (b - a) * t; }, 20000);
       if (sampled == kNotReached) continue;  // may still be reached between samples
       ASSERT_NE(exact, kNotReached) << profile->name();
       EXPECT_LE(exact, sampled + 1e-9) << profile->name();
@@ -120,7 +121,8 @@ TEST(ArcEnvelopeTest, HelicalArcMatchesDenseSampling) {
   int reached = 0;
   for (int trial = 0; trial < 120; ++trial) {
     const double qx = u(rng), qy = u(rng);
-    const double sampled = sampled_envelope(ball, qx, qy, [&](double t) { return arc.point_mm(t); }, 100000);
+    const double sampled = sampled_envelope(
+        ball, qx, qy, [&](double t) { return arc.point_mm(t); }, 100000);
     const double exact = arc_envelope_mm(ball, qx, qy, arc);
     if (sampled == kNotReached) continue;
     ++reached;

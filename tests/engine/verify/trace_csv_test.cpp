@@ -11,8 +11,9 @@ namespace {
 
 TEST(TraceCsvTest, RowsBecomeRapidsAndFeedsFromTheFirstRow) {
   const test_support::TempDir dir;
-  const auto path = dir.write("t.csv", "block,x,y,z,feed_mm_min\n10,0,0,10,0\n20,5,5,10,0.0\n30,5,5,-1,300\r\n"
-                                       "\n40,9,5,-1,1200.0\n");
+  const auto path = dir.write("t.csv",
+                              "block,x,y,z,feed_mm_min\n10,0,0,10,0\n20,5,5,10,0.0\n30,5,5,-1,300\r\n"
+                              "\n40,9,5,-1,1200.0\n");
   ASSERT_TRUE(is_trace_csv(path));
   ToolPath path_read;
   EXPECT_EQ(read_trace_csv(path, path_read), 4u);
@@ -37,8 +38,7 @@ TEST(TraceCsvTest, AProgramIsNotATraceAndBadRowsNameTheirLine) {
   }
   EXPECT_THROW(read_trace_csv(dir.write("short.csv", "block,x,y,z,feed_mm_min\n1,0,0\n"), sink), common::InputError);
   EXPECT_THROW(read_trace_csv(dir.write("empty.csv", "block,x,y,z,feed_mm_min\n"), sink), common::InputError);
-  EXPECT_THROW(read_trace_csv(dir.write("neg.csv", "block,x,y,z,feed_mm_min\n1,0,0,0,-5\n"), sink),
-               common::InputError);
+  EXPECT_THROW(read_trace_csv(dir.write("neg.csv", "block,x,y,z,feed_mm_min\n1,0,0,0,-5\n"), sink), common::InputError);
 }
 
 }  // namespace

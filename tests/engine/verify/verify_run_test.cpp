@@ -43,7 +43,7 @@ TEST(VerifyMoves, ReportsTheScallopOfAFlankAlongItsNormalAndAlongZ) {
   EXPECT_NEAR(st.max_undercut_normal_mm, h, grid_error);
   EXPECT_NEAR(st.max_undercut_mm, h / std::cos(theta), grid_error);
   EXPECT_DOUBLE_EQ(st.within_allowance_normal_pct, 100.0);  // h < 0.05 along the normal...
-  EXPECT_LT(st.within_allowance_pct, 99.0);                  // ...but 0.059 > 0.05 along Z by every cusp
+  EXPECT_LT(st.within_allowance_pct, 99.0);                 // ...but 0.059 > 0.05 along Z by every cusp
   EXPECT_LT(st.max_overcut_mm, 1e-6);
 }
 

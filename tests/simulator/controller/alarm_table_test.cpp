@@ -29,7 +29,8 @@ TEST(AlarmTable, MissingEntryAndUnknownKeyAreNamed) {
   }
   std::string all;
   for (std::size_t k = 0; k < kAlarmKinds; ++k)  // every kind the table must have
-    all += std::string("[") + to_string(static_cast<AlarmKind>(k)) + "]\nnumber = 5\ntext = \"t\"\nstops = \"reading\"\n";
+    all +=
+        std::string("[") + to_string(static_cast<AlarmKind>(k)) + "]\nnumber = 5\ntext = \"t\"\nstops = \"reading\"\n";
   EXPECT_EQ(AlarmTable::load(dir.write("b.toml", all)).at(AlarmKind::AxisLimit).stops, AlarmStops::Reading);
   EXPECT_THROW(AlarmTable::load(dir.write("c.toml", all + "[extra]\nnumber = 1\n")), common::InputError);
 }

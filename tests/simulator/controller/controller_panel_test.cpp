@@ -21,7 +21,7 @@ TEST(ControllerPanel, CycleStopHoldsTheAxesAndTheLineWithoutATimeoutAndStartGoes
   std::string lines;
   for (int i = 0; i < 70; ++i) lines += i % 2 ? "X10\n" : "X0\n";  // 245 bytes: past XOFF, not full
   feed(c, lines, 1.0);
-  c.tick(100);         // far beyond the 5 s data timeout
+  c.tick(100);  // far beyond the 5 s data timeout
   EXPECT_TRUE(c.snapshot(100).cycle_stopped);
   EXPECT_NEAR(c.snapshot(100).position_mm.x, 0.0, 1e-9) << "the block in motion has not ended";
   EXPECT_TRUE(c.xoff_in_force());

@@ -126,7 +126,8 @@ TEST(Controller, AlarmThatStopsReadingLetsTheBufferedBlocksRunOut) {
   test_support::TempDir dir;
   std::string table;
   for (std::size_t k = 0; k < kAlarmKinds; ++k)  // every kind the table must have
-    table += std::string("[") + to_string(static_cast<AlarmKind>(k)) + "]\nnumber = 1\ntext = \"t\"\nstops = \"reading\"\n";
+    table +=
+        std::string("[") + to_string(static_cast<AlarmKind>(k)) + "]\nnumber = 1\ntext = \"t\"\nstops = \"reading\"\n";
   Controller c(config(), AlarmTable::load(dir.write("alarms.toml", table)), nullptr, nullptr);
   std::string program = kHead + "X50\n";  // 5 s of motion; meanwhile the buffer fills up
   for (int i = 1; i <= 80; ++i) {

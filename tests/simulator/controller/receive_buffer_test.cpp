@@ -43,8 +43,8 @@ TEST(ReceiveBuffer, BytesAfterXoffAreCountedAndTheFullBufferRefusesMore) {
 // lateness and are counted apart; from the moment the XOFF left, every byte is the sender's overrun.
 TEST(ReceiveBuffer, OnlyBytesArrivingAfterTheXoffLeftAreChargedToTheSender) {
   ReceiveBuffer b = small();
-  for (int i = 0; i < 55; ++i) b.push('x', 1.000 + i * 1e-4);  // the 55th byte makes XOFF due at ~1.0054 s
-  ASSERT_EQ(b.flow_request(1.010), FlowRequest::SendXoff);   // ... but it leaves at 1.010 s
+  for (int i = 0; i < 55; ++i) b.push('x', 1.000 + i * 1e-4);              // the 55th byte makes XOFF due at ~1.0054 s
+  ASSERT_EQ(b.flow_request(1.010), FlowRequest::SendXoff);                 // ... but it leaves at 1.010 s
   for (int i = 0; i < 4; ++i) ASSERT_TRUE(b.push('y', 1.006 + i * 1e-3));  // 1.006 .. 1.009: before it left
   EXPECT_EQ(b.bytes_after_xoff_total(), 0u);
   EXPECT_EQ(b.bytes_before_xoff_left_total(), 4u);

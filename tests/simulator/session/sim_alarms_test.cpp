@@ -35,8 +35,8 @@ struct Outcome {
 Outcome run(const std::string& bytes, std::vector<std::string> extra = {}) {
   TempDir dir;
   const auto report = dir.path() / "report.json", trace = dir.path() / "trace.csv";
-  std::vector<std::string> args = {"--once", "--baud", "115200", "--speed", "50", "--report", str(report),
-                                   "--trace", str(trace)};
+  std::vector<std::string> args = {"--once",   "--baud",    "115200",  "--speed", "50",
+                                   "--report", str(report), "--trace", str(trace)};
   args.insert(args.end(), extra.begin(), extra.end());
   SimProcess sim(args);
   PtySender sender(sim.port(), true);
@@ -113,8 +113,8 @@ TEST(SimAlarms, ASenderAtAnotherBaudRaisesTheLineAlarm) {
   const std::string program = dir.write("FAST.MPF", test_support::make_test_program(200, 1.0, 3000)).string();
   SimProcess sim({"--once", "--baud", "19200", "--speed", "50", "--report", str(report)});
   const auto start = std::chrono::steady_clock::now();
-  const auto streamed = test_support::run_command(test_support::spiraldnc_binary() + " stream " + program +
-                                                  " --port " + sim.port() + " --baud 115200 --progress none");
+  const auto streamed = test_support::run_command(test_support::spiraldnc_binary() + " stream " + program + " --port " +
+                                                  sim.port() + " --baud 115200 --progress none");
   sim.wait(20);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   const auto state = sim_test::read_report(str(report));

@@ -83,8 +83,8 @@ TEST(SimFaults, NoiseCorruptsReceivedBytesDeterministically) {
 TEST(SimFaults, HoldXoffHoldsTheSenderForTheGivenTime) {
   TempDir dir;
   const auto report = dir.path() / "report.json";
-  SimProcess sim({"--once", "--baud", "115200", "--speed", "20", "--report", str(report), "--fault",
-                  "hold-xoff-ms=400@block=20"});
+  SimProcess sim(
+      {"--once", "--baud", "115200", "--speed", "20", "--report", str(report), "--fault", "hold-xoff-ms=400@block=20"});
   PtySender sender(sim.port(), false);  // a userland sender that listens for XON/XOFF itself
   const auto sent = sender.write_with_flow(make_test_program(200, 1.0, 3000) + kEot, 11000);
   EXPECT_FALSE(sent.line_lost);
@@ -115,8 +115,8 @@ TEST(SimFaults, PowerOffAtBlockKillsEverything) {
 TEST(SimModes, ReceiveModeStoresAndChecksTheProgram) {
   TempDir dir;
   const auto report = dir.path() / "report.json", stored = dir.path() / "stored.mpf";
-  SimProcess sim({"--once", "--mode", "receive", "--baud", "115200", "--receive-to", str(stored), "--report",
-                  str(report)});
+  SimProcess sim(
+      {"--once", "--mode", "receive", "--baud", "115200", "--receive-to", str(stored), "--report", str(report)});
   PtySender sender(sim.port(), true);
   const std::string program = make_test_program(300, 1.0, 3000);
   sender.write_all(program + kEot);
@@ -151,8 +151,8 @@ TEST(SimHmi, ControlSocketLinkStartXonAndSigtermWriteTheReport) {
   TempDir dir;
   const auto report = dir.path() / "report.json", sock = dir.path() / "hmi.sock", link = dir.path() / "cnc1";
   const std::string port = sim_test::port_profile(dir, true);
-  SimProcess sim({"--port-profile", port, "--baud", "115200", "--report", str(report), "--control", str(sock),
-                  "--link", str(link)});
+  SimProcess sim({"--port-profile", port, "--baud", "115200", "--report", str(report), "--control", str(sock), "--link",
+                  str(link)});
   ASSERT_TRUE(std::filesystem::is_symlink(link));
   EXPECT_EQ(std::filesystem::read_symlink(link).string(), sim.port());
   PtySender sender(str(link), false);
@@ -178,7 +178,6 @@ TEST(SimHmi, ControlSocketLinkStartXonAndSigtermWriteTheReport) {
   EXPECT_FALSE(std::filesystem::exists(sock));
 }
 
-
 // The operator turns the override to 0 %: the axes stand, the buffer fills, XOFF holds the line and the
 // streamer waits without a timeout; turned up again, the job runs to its end with nothing lost.
 TEST(SimHmi, OverrideZeroHoldsTheLineUntilTurnedUp) {
@@ -188,8 +187,8 @@ TEST(SimHmi, OverrideZeroHoldsTheLineUntilTurnedUp) {
   const std::string text = make_test_program(2500, 0.5, 1500);
   ASSERT_GT(text.size(), 4 * 4096u);
   const std::string program = dir.write("HELD.MPF", text).string();
-  SimProcess sim({"--once", "--baud", "115200", "--speed", "50", "--override", "0", "--profile", machine,
-                  "--control", str(sock), "--report", str(report)});
+  SimProcess sim({"--once", "--baud", "115200", "--speed", "50", "--override", "0", "--profile", machine, "--control",
+                  str(sock), "--report", str(report)});
   test_support::CommandResult streamed;
   std::thread streamer([&] {
     streamed = test_support::run_command(test_support::spiraldnc_binary() + " stream " + program + " --port " +
@@ -227,7 +226,8 @@ TEST(SimHmi, CycleStopHoldsTheLineAndCycleStartFinishesTheJob) {
   const std::string program = dir.write("STOPPED.MPF", text).string();
   SimProcess sim({"--once", "--baud", "115200", "--speed", "20", "--profile", machine, "--control", str(sock),
                   "--report", str(report)});
-  for (int i = 0; i < 50 && !std::filesystem::exists(sock); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  for (int i = 0; i < 50 && !std::filesystem::exists(sock); ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
   ASSERT_FALSE(ask(str(sock), "stop").empty());
   test_support::CommandResult streamed;
   std::thread streamer([&] {

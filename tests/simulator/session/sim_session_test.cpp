@@ -60,8 +60,8 @@ TEST(SimSession, CoreutilsSenderWithKernelIxonIsReceivedWholeWithoutOverflow) {
   const std::string program = make_test_program(400, 1.0, 6000);
   const auto file = dir.write("prog.mpf", program);
   const auto report = dir.path() / "report.json", trace = dir.path() / "trace.csv";
-  SimProcess sim({"--once", "--profile", machine, "--baud", "115200", "--speed", "5", "--trace", str(trace),
-                  "--report", str(report)});
+  SimProcess sim({"--once", "--profile", machine, "--baud", "115200", "--speed", "5", "--trace", str(trace), "--report",
+                  str(report)});
   const std::string cmd = "stty -F " + sim.port() + " raw ixon && cat " + str(file) + " > " + sim.port() +
                           " && printf '\\032' > " + sim.port();
   ASSERT_EQ(std::system(cmd.c_str()), 0);
@@ -104,11 +104,12 @@ nlohmann::json run_with_pause(double pause_s) {
   const auto report = dir.path() / "report.json";
   // Axes at the profile's highest acceleration: the square spiral's corners cost no time, so the half
   // buffered before the pause runs for the 3 s its feeds say.
-  const std::string machine = test_support::bundled_profile_with(
-      dir, "machines/siemens-802d.toml",
-      {{"accel_x_mm_per_s2", "1000000.0"}, {"accel_y_mm_per_s2", "1000000.0"}, {"accel_z_mm_per_s2", "1000000.0"},
-       {"corner_jump_ms", "1000.0"}},
-      "machine.toml");
+  const std::string machine = test_support::bundled_profile_with(dir, "machines/siemens-802d.toml",
+                                                                 {{"accel_x_mm_per_s2", "1000000.0"},
+                                                                  {"accel_y_mm_per_s2", "1000000.0"},
+                                                                  {"accel_z_mm_per_s2", "1000000.0"},
+                                                                  {"corner_jump_ms", "1000.0"}},
+                                                                 "machine.toml");
   SimProcess sim({"--once", "--baud", "115200", "--speed", "10", "--profile", machine, "--report", str(report)});
   PtySender sender(sim.port(), true);
   const std::size_t half = program.find("\n", program.size() / 2) + 1;
@@ -143,8 +144,8 @@ TEST(SimSession, StartOptionPlacesTheToolTipAtPowerOn) {
   TempDir dir;
   const auto trace = dir.path() / "trace.csv", report = dir.path() / "report.json";
   const std::string program = "%_N_START_MPF\n;$PATH=/_N_MPF_DIR\nG90 G17 G71 G94\nG0 Z10\nG91 G1 X1 F500\nM30\n";
-  SimProcess sim({"--once", "--baud", "115200", "--speed", "50", "--start", "5,6,-1", "--trace", str(trace),
-                  "--report", str(report)});
+  SimProcess sim({"--once", "--baud", "115200", "--speed", "50", "--start", "5,6,-1", "--trace", str(trace), "--report",
+                  str(report)});
   PtySender sender(sim.port(), true);
   EXPECT_FALSE(sender.write_all(program + kEot).line_lost);
   ASSERT_EQ(sim.wait(20), 0) << sim.stderr_text();

@@ -24,7 +24,6 @@ struct TraceRow {
   double feed = 0;
 };
 
-
 inline std::string machine_profile(const test_support::TempDir& dir, std::size_t size_bytes, std::size_t xoff_below,
                                    std::size_t xon_above, double data_timeout_s) {
   return test_support::bundled_profile_with(dir, "machines/siemens-802d.toml",

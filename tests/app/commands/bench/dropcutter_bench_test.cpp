@@ -31,8 +31,8 @@ TEST(DropcutterBench, PrintsOneJsonLineAndDumpsExactTips) {
   test_support::TempDir dir;
   const engine::TriMesh mesh = engine::make_named_surface("two-areas", 20);
   write_mesh(mesh, dir.path() / "two.stl");
-  const std::string base = spiraldnc_binary() + " -q bench dropcutter " + (dir.path() / "two.stl").string() +
-                           " --radius 3 --grid 5";
+  const std::string base =
+      spiraldnc_binary() + " -q bench dropcutter " + (dir.path() / "two.stl").string() + " --radius 3 --grid 5";
   const auto r = run_command(base + " --threads 3 --dump " + (dir.path() / "tips.txt").string());
   ASSERT_EQ(r.exit_code, 0) << r.err;
   ASSERT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 1) << r.out;
@@ -61,9 +61,9 @@ TEST(DropcutterBench, UsageAndInputErrorsExitTwoOnOneLine) {
   test_support::TempDir dir;
   write_mesh(engine::make_named_surface("dome", 4), dir.path() / "dome.stl");
   const std::string mesh = (dir.path() / "dome.stl").string();
-  for (const std::string& args : {mesh + " --radius 0 --grid 1", mesh + " --radius 3 --grid -1",
-                                 mesh + " --radius 3 --grid 1 --threads 0", mesh + " --grid 1",
-                                 (dir.path() / "none.stl").string() + " --radius 3 --grid 1"}) {
+  for (const std::string& args :
+       {mesh + " --radius 0 --grid 1", mesh + " --radius 3 --grid -1", mesh + " --radius 3 --grid 1 --threads 0",
+        mesh + " --grid 1", (dir.path() / "none.stl").string() + " --radius 3 --grid 1"}) {
     const auto r = run_command(spiraldnc_binary() + " bench dropcutter " + args);
     EXPECT_EQ(r.exit_code, 2) << args;
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << args << ": " << r.err;

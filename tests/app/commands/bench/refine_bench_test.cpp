@@ -28,8 +28,8 @@ TEST(RefineBench, PrintsOneJsonLineWithStatsWithinTheInterval) {
 }
 
 TEST(RefineBench, BadValuesExitTwoWithOneLine) {
-  for (const char* args : {"--scallop 5", "--radius -1", "--mode fast", "--model eq9", "--triangles 1",
-                           "--span 0", "--triangles 20000 --vertex-limit 100"}) {
+  for (const char* args : {"--scallop 5", "--radius -1", "--mode fast", "--model eq9", "--triangles 1", "--span 0",
+                           "--triangles 20000 --vertex-limit 100"}) {
     const auto r = run_command(spiraldnc_binary() + " -q bench refine " + args);
     EXPECT_EQ(r.exit_code, 2) << args << ": " << r.err;
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << args << ": " << r.err;
