@@ -7,9 +7,11 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <chrono>
 #include <cstring>
+#include <filesystem>
 #include <thread>
 
 #include "common/error.h"
@@ -25,12 +27,10 @@ double seconds_since(Clock::time_point start) { return std::chrono::duration<dou
 
 ChildProcess::ChildProcess(const std::string& binary, const std::vector<std::string>& args,
                            const std::string& stderr_path)
-    : command_("spiraldnc" + (args.empty() ? std::string() : " " + args.front())) {
-  for (const std::string& a : args)
-    if (!a.starts_with("-")) {
-      command_ = "spiraldnc " + a;  // the command word, past options such as -q
-      break;
-    }
+    : command_(std::filesystem::path(binary).filename().string()) {
+  // Messages name the program and its command word (past options such as -q): "spiraldnc sim".
+  const auto word = std::find_if(args.begin(), args.end(), [](const std::string& a) { return !a.starts_with("-"); });
+  if (word != args.end()) command_ += " " + *word;
   const int err_fd =
       stderr_path.empty() ? -1 : ::open(stderr_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
   if (!stderr_path.empty() && err_fd < 0)

@@ -49,7 +49,7 @@ class ChildProcess {
  private:
   pid_t pid_ = -1;
   int stdout_fd_ = -1;
-  std::string command_;  // `spiraldnc <first argument>`, for messages
+  std::string command_;  // the binary's name and its command word (`spiraldnc sim`), for messages
   std::string pending_;  // bytes read past the last line returned
   bool exited_ = false;
   int status_ = -1;

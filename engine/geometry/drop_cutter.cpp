@@ -34,19 +34,18 @@ LargeArray<DropTriangle> prepare_triangles(const TriMesh& mesh) {
     if (mesh.valence(face) >= 3) faces.push_back(face);
   }
   LargeArray<DropTriangle> triangles(faces.size());
-  auto prepare = [&](std::size_t first, std::size_t last) {
-    for (std::size_t i = first; i < last; ++i) {
-      Vec3 corner[3];
-      int k = 0;
-      for (const auto vertex : mesh.fv_range(faces[i])) {
-        if (k == 3) break;
-        corner[k++] = to_vec3(mesh.point(vertex));
-      }
-      triangles[i] = make_drop_triangle(corner[0], corner[1], corner[2], faces[i].idx());
-    }
-  };
   common::parallel_for(
-      faces.size(), [&](std::size_t i, unsigned) { prepare(i, i + 1); }, 4096);
+      faces.size(),
+      [&](std::size_t i, unsigned) {
+        Vec3 corner[3];
+        int k = 0;
+        for (const auto vertex : mesh.fv_range(faces[i])) {
+          if (k == 3) break;
+          corner[k++] = to_vec3(mesh.point(vertex));
+        }
+        triangles[i] = make_drop_triangle(corner[0], corner[1], corner[2], faces[i].idx());
+      },
+      4096);
   return triangles;
 }
 
