@@ -20,8 +20,8 @@ struct SimArgs {
   std::string profile = "siemens-802d";
   std::string port_profile = "802d-default";
   std::string link, listen, trace, receive_to, report, control, mode = "execute", program;
-  int baud = 0;
-  bool any_baud = false;  // --any-baud: no 802D rate check (benchmarks of the simulator)
+  std::optional<int> baud;  // unset: the port profile's
+  bool any_baud = false;    // --any-baud: no 802D rate check (benchmarks of the simulator)
   double override_pct = 100;
   double speed = 1;
   bool once = false;
@@ -59,7 +59,7 @@ int run_sim(const SimArgs& a) {
   simulator::SessionOptions o;
   o.machine = common::load_machine_profile(common::locate_profile(common::ProfileKind::Machine, a.profile));
   o.port = common::load_port_profile(common::locate_profile(common::ProfileKind::Port, a.port_profile));
-  o.baud = a.baud > 0 ? a.baud : o.port.baud;
+  o.baud = a.baud.value_or(o.port.baud);
   // The 802D's V24 interface offers the standard rates up to 115200: any other is refused, as its dialog does.
   if (o.baud <= 0 || (!a.any_baud && (!common::is_standard_baud(o.baud) || o.baud < 300 || o.baud > 115200)))
     throw common::InputError("--baud " + std::to_string(o.baud) +

@@ -33,4 +33,14 @@ TEST(SimBench, TheSimulatorAloneStillRefusesARateNo802DOffers) {
   EXPECT_NE(r.err.find("the 802D offers"), std::string::npos) << r.err;
 }
 
+// --any-baud lifts only the 802D's list of rates: a rate that is no rate at all stays one line and exit 2.
+TEST(SimBench, AnyBaudStillRefusesARateOfZeroOrBelow) {
+  for (const char* baud : {"0", "-9600"}) {
+    const auto r = run_command(spiraldnc_binary() + " sim --once --any-baud --baud " + baud);
+    EXPECT_EQ(r.exit_code, 2) << baud;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << baud << ": " << r.err;
+    EXPECT_NE(r.err.find("--baud"), std::string::npos) << r.err;
+  }
+}
+
 }  // namespace
