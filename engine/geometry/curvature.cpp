@@ -5,10 +5,14 @@
 #include <limits>
 
 #include "common/error.h"
+#include "common/parallel_for.h"
 
 namespace engine {
 
 namespace {
+
+// The patch's lazy-walk steps at most (a dense mesh: about 4 edges across, the cost of a few face passes).
+constexpr double kMostSpreadPasses = 32;
 
 struct Accumulator {
   OpenMesh::Vec3d laplacian{0, 0, 0};  // sum_j (cot a_j + cot b_j) (Vj - Vi)
@@ -120,6 +124,71 @@ std::vector<int> fill_from_known_neighbours(const TriMesh& mesh, std::vector<std
   return pending;
 }
 
+// The vertices' neighbours in one flat array (vertex i's are neighbours[first[i] .. first[i + 1])).
+struct Adjacency {
+  std::vector<std::size_t> first;
+  std::vector<int> neighbours;
+  double mean_edge_mm = 0;
+};
+
+Adjacency adjacency(const TriMesh& mesh) {
+  Adjacency out;
+  out.first.reserve(mesh.n_vertices() + 1);
+  out.first.push_back(0);
+  double length_sum = 0;
+  for (const auto vertex : mesh.vertices()) {
+    for (const auto neighbour : mesh.vv_range(vertex)) {
+      out.neighbours.push_back(neighbour.idx());
+      length_sum += (mesh.point(neighbour) - mesh.point(vertex)).norm();
+    }
+    out.first.push_back(out.neighbours.size());
+  }
+  if (!out.neighbours.empty()) out.mean_edge_mm = length_sum / static_cast<double>(out.neighbours.size());
+  return out;
+}
+
+// What a patch sums: the cotangent Laplacian, the mixed area and the angle deficit of its interior vertices.
+struct PatchTerms {
+  OpenMesh::Vec3d laplacian{0, 0, 0};
+  double mixed_area = 0;
+  double deficit = 0;
+};
+
+// Phase 2 at a scale: each vertex's terms spread over its neighbourhood by `passes` steps of a lazy walk
+// (half stays, half goes to the neighbours): a weighted patch of about sqrt(passes) edges across (twice
+// its standard deviation). Within
+// the patch the Laplacians of neighbouring vertices cancel along their shared edges and the angle deficits
+// add up to the turning of the patch's rim (Gauss-Bonnet), so a ripple shorter than the patch cancels
+// while a smooth bend is kept.
+std::vector<PatchTerms> spread_terms(const TriMesh& mesh, const std::vector<Accumulator>& terms, const Adjacency& graph,
+                                     int passes) {
+  const std::size_t n = terms.size();
+  std::vector<PatchTerms> now(n), next(n);
+  for (const auto vertex : mesh.vertices()) {
+    const int i = vertex.idx();
+    if (mesh.is_boundary(vertex)) continue;  // half a ring: its terms are not a curvature
+    now[i] = {terms[i].laplacian, terms[i].mixed_area, 2 * M_PI - terms[i].angle_sum};
+  }
+  for (int pass = 0; pass < passes; ++pass) {
+    common::parallel_for(n, [&](std::size_t i, unsigned) {
+      const std::size_t begin = graph.first[i], end = graph.first[i + 1];
+      PatchTerms sum{now[i].laplacian * 0.5, now[i].mixed_area * 0.5, now[i].deficit * 0.5};
+      if (end > begin) {
+        const double share = 0.5 / static_cast<double>(end - begin);
+        for (std::size_t k = begin; k < end; ++k) {
+          const PatchTerms& q = now[static_cast<std::size_t>(graph.neighbours[k])];
+          sum.laplacian += q.laplacian * share;
+          sum.mixed_area += q.mixed_area * share;
+          sum.deficit += q.deficit * share;
+        }
+      }
+      next[i] = sum;
+    });
+    now.swap(next);
+  }
+  return now;
+}
+
 }  // namespace
 
 double curvature_radius_mm(double mean_curvature_per_mm) {
@@ -154,17 +223,27 @@ std::vector<double> mean_curvature_per_mm(const TriMesh& mesh, const std::vector
 }
 
 std::vector<PrincipalCurvatures> principal_curvatures_per_mm(const TriMesh& mesh,
-                                                             const std::vector<OpenMesh::Vec3d>& normals) {
+                                                             const std::vector<OpenMesh::Vec3d>& normals,
+                                                             double patch_mm) {
   const std::vector<Accumulator> terms = accumulate_cotangent_terms(mesh);
   const std::size_t n = mesh.n_vertices();
   std::vector<double> convex(n, 0), concave(n, 0);
   std::vector<char> known(n, 0);
-  // Phase 2: interior vertices: H by Eq. 1, K = angle deficit / mixed area; noise may make H^2 < K (umbilic).
+  // Phase 2: interior vertices: H by Eq. 1, K = angle deficit / mixed area, both over the vertex's patch
+  // (its own ring when the patch is not wider than an edge); noise may make H^2 < K (umbilic).
+  const Adjacency graph = adjacency(mesh);
+  // A vertex's own ring already spans about one edge, so the walk adds what is missing: passes such that
+  // ring and walk together are patch_mm across (none on a mesh whose edges are near patch_mm already).
+  const double edges_across = graph.mean_edge_mm > 0 ? patch_mm / graph.mean_edge_mm : 0;
+  const double missing = std::floor(edges_across * edges_across - 1);
+  const int passes = static_cast<int>(std::clamp(missing, 0.0, kMostSpreadPasses));
+  const std::vector<PatchTerms> patch = spread_terms(mesh, terms, graph, passes);
   for (const auto vertex : mesh.vertices()) {
     const int i = vertex.idx();
-    double mean = 0;
-    if (!interior_mean(mesh, vertex, terms[i], normals[i], mean)) continue;
-    const double gaussian = (2 * M_PI - terms[i].angle_sum) / terms[i].mixed_area;
+    if (mesh.is_boundary(vertex) || !(patch[i].mixed_area > 0)) continue;
+    const double magnitude = patch[i].laplacian.norm() / (4 * patch[i].mixed_area);
+    const double mean = OpenMesh::dot(patch[i].laplacian, normals[i]) < 0 ? magnitude : -magnitude;
+    const double gaussian = patch[i].deficit / patch[i].mixed_area;
     const double spread = std::sqrt(std::max(0.0, mean * mean - gaussian));
     convex[i] = mean + spread;
     concave[i] = mean - spread;

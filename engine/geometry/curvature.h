@@ -48,8 +48,15 @@ std::vector<double> mean_curvature_per_mm(const TriMesh& mesh, const std::vector
 /// k_max and k_min per vertex index from H (Eq. 1) and the angle-deficit K; boundary (and area-less) vertices
 /// take the mean of their known neighbours ring by ring, as mean_curvature_per_mm does; a part with no interior
 /// vertex uses the largest and smallest normal curvature of its edges.
+///
+/// `patch_mm`: the width over which the curvature is judged. Where it spans more than an edge, H and K are
+/// taken from the sums of the terms over a weighted patch about that wide (at most about 6 edges across on a
+/// dense mesh): the sums telescope, so a ripple shorter than the patch (a scan's noise, which a ball wider than
+/// it cannot follow and which would otherwise read as a tight bend and shrink the interval) cancels, while a
+/// bend as wide as the patch is kept. 0: each vertex's own ring (Eq. 1 as the paper has it).
 std::vector<PrincipalCurvatures> principal_curvatures_per_mm(const TriMesh& mesh,
-                                                             const std::vector<OpenMesh::Vec3d>& normals);
+                                                             const std::vector<OpenMesh::Vec3d>& normals,
+                                                             double patch_mm = 0);
 
 /// R = 1 / H (mm), +inf where |H| < 1e-12 1/mm.
 double curvature_radius_mm(double mean_curvature_per_mm);

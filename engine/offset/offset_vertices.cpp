@@ -3,6 +3,8 @@
 #include "engine/geometry/curvature.h"
 #include "engine/geometry/vertex_normals.h"
 
+#include <limits>
+
 namespace engine {
 
 VertexIntervals compute_vertex_intervals(const TriMesh& design_mesh, double radius_mm, double scallop_mm,
@@ -17,7 +19,10 @@ VertexIntervals compute_vertex_intervals(const TriMesh& design_mesh, double radi
   if (measure == CurvatureMeasure::mean) {
     for (const double h : mean_curvature_per_mm(design_mesh, result.normals)) curvature.push_back({h, h});
   } else {
-    curvature = principal_curvatures_per_mm(design_mesh, result.normals);
+    // Judged over one flat interval: the width between two passes, across which the scallop forms.
+    const double flat_interval =
+        path_interval_mm(radius_mm, scallop_mm, std::numeric_limits<double>::infinity(), model);
+    curvature = principal_curvatures_per_mm(design_mesh, result.normals, flat_interval);
   }
   const std::size_t n = design_mesh.n_vertices();
   result.curvature_radius_mm.resize(n);

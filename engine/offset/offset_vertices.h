@@ -21,7 +21,8 @@ struct VertexIntervals {
 };
 
 /// Normals, curvature and interval of every design vertex; `measure` picks the curvature the interval is
-/// judged by (principal: the most convex direction; mean: Eq. 1 as the paper). Inputs validated by
+/// judged by (principal: the most convex direction, over a patch one flat interval wide, curvature.h; mean:
+/// Eq. 1 at each vertex as the paper). Inputs validated by
 /// validate_interval_inputs.
 VertexIntervals compute_vertex_intervals(const TriMesh& design_mesh, double radius_mm, double scallop_mm,
                                          IntervalModel model, CurvatureMeasure measure = CurvatureMeasure::principal);

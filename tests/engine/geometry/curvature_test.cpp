@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "common/error.h"
+#include "engine/geometry/path_interval.h"
 #include "engine/geometry/vertex_normals.h"
 #include "engine/mesh/height_field_mesh.h"
 
@@ -115,9 +116,9 @@ TEST(Curvature, FlatIsInfiniteRadius) {
 namespace {
 
 // Interior principal curvatures of `mesh` within `radius_mm` of the origin (away from the boundary's effect).
-std::vector<engine::PrincipalCurvatures> central_principal(const TriMesh& mesh, double radius_mm) {
+std::vector<engine::PrincipalCurvatures> central_principal(const TriMesh& mesh, double radius_mm, double patch_mm = 0) {
   const auto normals = engine::angle_weighted_normals(mesh);
-  const auto k = engine::principal_curvatures_per_mm(mesh, normals);
+  const auto k = engine::principal_curvatures_per_mm(mesh, normals, patch_mm);
   std::vector<engine::PrincipalCurvatures> out;
   for (const auto v : mesh.vertices()) {
     const auto p = mesh.point(v);
@@ -160,6 +161,54 @@ TEST(PrincipalCurvature, CylinderHasItsRadiusAcrossAndNoneAlong) {
   for (const auto& k : ks) {
     EXPECT_NEAR(k.most_convex_per_mm, 1.0 / 30, 0.05 / 30);
     EXPECT_NEAR(k.most_concave_per_mm, 0, 0.05 / 30);
+  }
+}
+
+// Sorted path intervals (r 4, h 0.05) by the most convex curvature of `ks`.
+std::vector<double> intervals_mm(const std::vector<engine::PrincipalCurvatures>& ks) {
+  std::vector<double> out;
+  for (const auto& k : ks)
+    out.push_back(engine::path_interval_mm(4, 0.05, engine::curvature_radius_mm(k.most_convex_per_mm),
+                                           engine::IntervalModel::exact_eq2));
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+TEST(PrincipalCurvature, APatchAnIntervalWideSeesThroughAScansNoise) {
+  // The dome as a scanner gives it (0.5 mm triangles, 0.01 mm of noise): vertex by vertex the noise reads as
+  // bends of a few mm, which shrink the interval (r 4, h 0.05) by 15 % or more at one vertex in 20 (by 60 %
+  // at the worst); over a patch one flat interval wide (1.26 mm) 95 % get within 8 % of the sphere's.
+  const TriMesh scan = engine::make_named_surface("scan", 200);
+  const auto own_ring = intervals_mm(central_principal(scan, 40));
+  const auto patch = intervals_mm(central_principal(scan, 40, 1.26));
+  ASSERT_GT(patch.size(), 1000u);
+  const double sphere = engine::path_interval_mm(4, 0.05, 80, engine::IntervalModel::exact_eq2);
+  EXPECT_LT(own_ring[own_ring.size() / 20], 0.85 * sphere);  // the noise
+  EXPECT_GT(patch[patch.size() / 20], 0.92 * sphere);
+  EXPECT_GT(patch[patch.size() / 2], 0.97 * sphere);
+}
+
+TEST(PrincipalCurvature, APatchKeepsSmoothBends) {
+  // A dome and a saddle at 0.5 mm and a cylinder of radius 10 at 0.25 mm, judged over 1.26 mm: as vertex by vertex.
+  for (const auto& k : central_principal(engine::make_named_surface("dome", 200), 40, 1.26)) {
+    EXPECT_NEAR(1 / k.most_convex_per_mm, 80, 80 * 0.05);
+    EXPECT_NEAR(1 / k.most_concave_per_mm, 80, 80 * 0.05);
+  }
+  for (const auto& k : central_principal(engine::make_named_surface("saddle", 200), 8, 1.26)) {
+    EXPECT_NEAR(k.most_convex_per_mm, 1.0 / 80, 0.1 / 80);
+    EXPECT_NEAR(k.most_concave_per_mm, -1.0 / 80, 0.1 / 80);
+  }
+  engine::GridSpec grid;
+  grid.x_min_mm = grid.y_min_mm = -9;
+  grid.x_max_mm = grid.y_max_mm = 9;
+  grid.cells_x = grid.cells_y = 72;
+  const TriMesh cylinder =
+      engine::make_height_field_mesh([](double x, double) { return std::sqrt(100 - x * x); }, grid);
+  const auto ks = central_principal(cylinder, 5, 1.26);
+  ASSERT_GT(ks.size(), 100u);
+  for (const auto& k : ks) {
+    EXPECT_NEAR(k.most_convex_per_mm, 1.0 / 10, 0.05 / 10);
+    EXPECT_NEAR(k.most_concave_per_mm, 0, 0.05 / 10);
   }
 }
 
