@@ -4,6 +4,8 @@
 #include <cmath>
 #include <numbers>
 
+#include "common/parallel_for.h"
+
 namespace engine {
 namespace {
 
@@ -34,48 +36,34 @@ double distance_to_segment_mm(const Vec3& p, const Vec3& a, const Vec3& b) {
   return distance(p, a + ab * t);
 }
 
-PathMerger::PathMerger(MoveSink& downstream, MergeOptions options) : downstream_(downstream), options_(options) {
-  options_.max_run_points = std::max<std::size_t>(options_.max_run_points, 3);
-  options_.max_span_points = std::max<std::size_t>(options_.max_span_points, 2);
-}
+namespace {
 
-void PathMerger::begin(const Vec3& start_tip_mm) {
-  position_ = start_tip_mm;
-  run_.clear();
-  downstream_.begin(start_tip_mm);
-}
+// The merge of one run, apart from the merger's state so that runs can be merged on several threads.
+class RunMerger {
+ public:
+  RunMerger(const std::vector<Move>& run, const MergeOptions& options, std::vector<Move>& out, MergeStats& stats)
+      : run_(run), options_(options), out_(out), stats_(stats) {}
+  /// Appends the run's merged moves to `out` (nothing for a run of fewer than two moves); counts guard calls.
+  void merge();
 
-void PathMerger::emit(const Move& m) {
-  ++stats_.moves_out;
-  if (m.kind == MoveKind::ArcCw || m.kind == MoveKind::ArcCcw) ++stats_.arcs_out;
-  downstream_.move(m);
-}
+ private:
+  struct ArcFit {
+    Vec3 centre;
+    bool clockwise = false;
+  };
+  std::size_t longest_line_end(std::size_t first) const;
+  bool fits_line(std::size_t first, std::size_t last) const;
+  std::size_t longest_arc_end(std::size_t first, ArcFit& fit) const;
+  bool fit_arc(std::size_t first, std::size_t last, ArcFit& fit) const;
+  void emit_from_run(std::size_t first, std::size_t last, const ArcFit* arc);
 
-void PathMerger::move(const Move& m) {
-  ++stats_.moves_in;
-  const bool joins = !run_.empty() && m.kind == MoveKind::Feed && !m.resume_point &&
-                     same_feed(m.feed_mm_per_min, run_.back().feed_mm_per_min) && run_.size() < options_.max_run_points;
-  if (joins) {
-    run_.push_back(m);
-  } else {
-    flush_run();
-    if (m.kind == MoveKind::Feed) {
-      Move anchor = feed_to(position_, m.feed_mm_per_min);
-      run_.push_back(anchor);
-      run_.push_back(m);
-    } else {
-      emit(m);
-    }
-  }
-  position_ = m.end_tip_mm;
-}
+  const std::vector<Move>& run_;
+  const MergeOptions& options_;
+  std::vector<Move>& out_;
+  MergeStats& stats_;
+};
 
-void PathMerger::end() {
-  flush_run();
-  downstream_.end();
-}
-
-bool PathMerger::fits_line(std::size_t first, std::size_t last) const {
+bool RunMerger::fits_line(std::size_t first, std::size_t last) const {
   const Vec3& a = run_[first].end_tip_mm;
   const Vec3& b = run_[last].end_tip_mm;
   for (std::size_t k = first + 1; k < last; ++k) {
@@ -84,7 +72,7 @@ bool PathMerger::fits_line(std::size_t first, std::size_t last) const {
   return true;
 }
 
-std::size_t PathMerger::longest_line_end(std::size_t first) const {
+std::size_t RunMerger::longest_line_end(std::size_t first) const {
   std::size_t last = first + 1;
   const std::size_t limit = std::min(run_.size() - 1, first + options_.max_span_points);
   while (last < limit && fits_line(first, last + 1)) ++last;
@@ -93,7 +81,7 @@ std::size_t PathMerger::longest_line_end(std::size_t first) const {
 
 // Circle through the first, middle and last point in XY; every point within tolerance in XY radius and in Z
 // (linear in angle: a helix), points progressing one way, and each original chord's sagitta within tolerance.
-bool PathMerger::fit_arc(std::size_t first, std::size_t last, ArcFit& fit) const {
+bool RunMerger::fit_arc(std::size_t first, std::size_t last, ArcFit& fit) const {
   const Vec3& p0 = run_[first].end_tip_mm;
   const Vec3& p1 = run_[(first + last) / 2].end_tip_mm;
   const Vec3& p2 = run_[last].end_tip_mm;
@@ -129,7 +117,7 @@ bool PathMerger::fit_arc(std::size_t first, std::size_t last, ArcFit& fit) const
 // Galloping search: spans of 3, 6, 12 ... points until one fails, then bisection between the last fit and
 // the first failure: O(span log span) point checks instead of O(span^2). Fits are nearly monotonic in the
 // span; the arc returned is always one that fit_arc() accepted.
-std::size_t PathMerger::longest_arc_end(std::size_t first, ArcFit& fit) const {
+std::size_t RunMerger::longest_arc_end(std::size_t first, ArcFit& fit) const {
   const std::size_t limit = std::min(run_.size() - 1, first + options_.max_span_points);
   if (first + 3 > limit) return first;
   ArcFit candidate;
@@ -163,20 +151,17 @@ std::size_t PathMerger::longest_arc_end(std::size_t first, ArcFit& fit) const {
   return lo;
 }
 
-void PathMerger::emit_from_run(std::size_t first, std::size_t last, const ArcFit* arc) {
+void RunMerger::emit_from_run(std::size_t first, std::size_t last, const ArcFit* arc) {
   const Move& end = run_[last];
   Move m = arc ? arc_to(arc->clockwise, end.end_tip_mm, arc->centre, end.feed_mm_per_min)
                : feed_to(end.end_tip_mm, end.feed_mm_per_min);
   m.cl_index = end.cl_index;
   m.resume_point = run_[first + 1].resume_point;
-  emit(m);
+  out_.push_back(m);
 }
 
-void PathMerger::flush_run() {
-  if (run_.size() < 2) {
-    run_.clear();
-    return;
-  }
+void RunMerger::merge() {
+  if (run_.size() < 2) return;
   const double tol = options_.chord_tolerance_mm;
   std::size_t first = 0;
   while (first + 1 < run_.size()) {
@@ -208,7 +193,83 @@ void PathMerger::flush_run() {
     emit_from_run(first, last, nullptr);
     first = last;
   }
+}
+
+}  // namespace
+
+PathMerger::PathMerger(MoveSink& downstream, MergeOptions options) : downstream_(downstream), options_(options) {
+  options_.max_run_points = std::max<std::size_t>(options_.max_run_points, 3);
+  options_.max_span_points = std::max<std::size_t>(options_.max_span_points, 2);
+}
+
+void PathMerger::begin(const Vec3& start_tip_mm) {
+  position_ = start_tip_mm;
   run_.clear();
+  batch_.clear();
+  batch_points_ = 0;
+  downstream_.begin(start_tip_mm);
+}
+
+void PathMerger::emit(const Move& m) {
+  ++stats_.moves_out;
+  if (m.kind == MoveKind::ArcCw || m.kind == MoveKind::ArcCcw) ++stats_.arcs_out;
+  downstream_.move(m);
+}
+
+void PathMerger::move(const Move& m) {
+  ++stats_.moves_in;
+  const bool joins = !run_.empty() && m.kind == MoveKind::Feed && !m.resume_point &&
+                     same_feed(m.feed_mm_per_min, run_.back().feed_mm_per_min) && run_.size() < options_.max_run_points;
+  if (joins) {
+    run_.push_back(m);
+  } else {
+    close_run();
+    if (m.kind == MoveKind::Feed) {
+      Move anchor = feed_to(position_, m.feed_mm_per_min);
+      run_.push_back(anchor);
+      run_.push_back(m);
+    } else {
+      batch_.push_back({{}, m});
+    }
+  }
+  position_ = m.end_tip_mm;
+}
+
+void PathMerger::end() {
+  close_run();
+  flush_batch();
+  downstream_.end();
+}
+
+void PathMerger::close_run() {
+  if (run_.empty()) return;
+  batch_points_ += run_.size();
+  batch_.push_back({std::move(run_), Move{}});
+  run_.clear();
+  if (batch_points_ >= options_.max_batch_points) flush_batch();
+}
+
+// Every held run merged on the task pool, each into its own list, then all written in the order received.
+void PathMerger::flush_batch() {
+  std::vector<std::vector<Move>> merged(batch_.size());
+  std::vector<MergeStats> counts(batch_.size());
+  common::parallel_for(
+      batch_.size(),
+      [&](std::size_t i, unsigned) {
+        if (!batch_[i].run.empty()) RunMerger(batch_[i].run, options_, merged[i], counts[i]).merge();
+      },
+      1);
+  for (std::size_t i = 0; i < batch_.size(); ++i) {
+    stats_.guard_checks += counts[i].guard_checks;
+    stats_.guard_refusals += counts[i].guard_refusals;
+    if (batch_[i].run.empty()) {
+      emit(batch_[i].passed);
+    } else {
+      for (const Move& m : merged[i]) emit(m);
+    }
+  }
+  batch_.clear();
+  batch_points_ = 0;
 }
 
 }  // namespace engine

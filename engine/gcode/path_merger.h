@@ -10,7 +10,9 @@
 //     A ------------------------------ Q
 //
 // Moves flagged resume_point, rapids, arcs and feed changes end a run; their start points are kept exactly.
-// Memory: at most `max_run_points` points are held before the run is flushed.
+// Runs are merged independently of each other: finished runs are held in a batch of up to `max_batch_points`
+// points, merged on the task pool (common::parallel_for) and written in order, so the program is the same on
+// any number of threads. Memory: the batch and one run.
 #include <cstddef>
 #include <vector>
 
@@ -25,8 +27,10 @@ struct MergeOptions {
   double arc_radius_min_mm = 0.5;   // smaller fitted circles are refused (noise, not geometry)
   double arc_radius_max_mm = 5000;  // larger ones are left as lines (I J K would lose precision)
   std::size_t max_run_points = 4096;
-  std::size_t max_span_points = 400;    // points one merged segment or arc may replace (bounds the O(n*span) cost)
-  const SegmentGuard* guard = nullptr;  // nullptr: no gouge re-check (only for paths with no surface)
+  std::size_t max_batch_points = 1 << 16;  // points held in finished runs before they are merged and written
+  std::size_t max_span_points = 400;       // points one merged segment or arc may replace (bounds the O(n*span) cost)
+  const SegmentGuard* guard = nullptr;     // nullptr: no gouge re-check (only for paths with no surface); called
+                                           // from several threads at once
 };
 
 struct MergeStats {
@@ -49,23 +53,22 @@ class PathMerger : public MoveSink {
   const MergeStats& stats() const { return stats_; }
 
  private:
-  struct ArcFit {
-    Vec3 centre;
-    bool clockwise = false;
+  // A finished run of feed moves (run[0] its anchor), or one move that passes through unmerged.
+  struct Held {
+    std::vector<Move> run;
+    Move passed;
   };
-  void flush_run();
-  std::size_t longest_line_end(std::size_t first) const;
-  bool fits_line(std::size_t first, std::size_t last) const;
-  std::size_t longest_arc_end(std::size_t first, ArcFit& fit) const;
-  bool fit_arc(std::size_t first, std::size_t last, ArcFit& fit) const;
-  void emit_from_run(std::size_t first, std::size_t last, const ArcFit* arc);
+  void close_run();
+  void flush_batch();
   void emit(const Move& m);
 
   MoveSink& downstream_;
   MergeOptions options_;
   MergeStats stats_;
   Vec3 position_;          // tip at the end of the last move received
-  std::vector<Move> run_;  // run_[0] is the anchor (its end_tip_mm is the run's start point)
+  std::vector<Move> run_;  // the run being filled: run_[0] is the anchor (its end_tip_mm is the run's start)
+  std::vector<Held> batch_;
+  std::size_t batch_points_ = 0;
 };
 
 /// Distance from `p` to the segment a-b (mm).

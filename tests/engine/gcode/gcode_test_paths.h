@@ -37,10 +37,8 @@ class DomeGuard : public SegmentGuard {
  public:
   DomeGuard(Dome dome, double gouge_tolerance_mm) : dome_(dome), tolerance_mm_(gouge_tolerance_mm) {}
   bool segment_clear(const Vec3& from_tip, const Vec3& to_tip) const override {
-    ++checks_;
     return dome_.gouge_mm(from_tip, to_tip) <= tolerance_mm_;
   }
-  mutable long checks_ = 0;
 
  private:
   Dome dome_;

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "common/thread_limit.h"
 #include "engine/gcode/gcode_test_paths.h"
 
 namespace engine {
@@ -79,6 +80,51 @@ TEST(PathMerger, DensePathMergesByAFactorWithoutGouge) {
     from = m.end_tip_mm;
   }
   expect_points_within(path, out, tol);
+}
+
+TEST(PathMerger, TheSameProgramOnAnyNumberOfThreadsAndAnyBatch) {
+  // Many runs (a resume mark every 200 moves, a rapid and a feed change in the middle), merged with arcs and a
+  // strict guard that refuses some merges: one thread and a batch per run against every core and one batch.
+  const test_paths::Dome dome;
+  const ToolPath spiral = test_paths::dome_spiral(dome, 12, 0.5, 0.1, 1500);
+  ToolPath path(spiral.start_tip_mm());
+  for (std::size_t i = 0; i < spiral.moves().size(); ++i) {
+    Move m = spiral.moves()[i];
+    m.resume_point = m.resume_point || i % 200 == 0;
+    if (i == spiral.moves().size() / 2) path.move(rapid_to(m.end_tip_mm + Vec3{0, 0, 5}));
+    if (i > spiral.moves().size() / 2) m.feed_mm_per_min = 1200;
+    path.move(m);
+  }
+  test_paths::DomeGuard strict(dome, 0.0005);
+  MergeOptions options;
+  options.fit_arcs = true;
+  options.guard = &strict;
+  ToolPath serial, parallel;
+  MergeStats serial_stats, parallel_stats;
+  {
+    const common::ThreadLimit one(1);
+    MergeOptions small = options;
+    small.max_batch_points = 1;
+    serial = merge(path, small, &serial_stats);
+  }
+  {
+    const common::ThreadLimit two(2);
+    options.max_batch_points = 1u << 30;
+    parallel = merge(path, options, &parallel_stats);
+  }
+  ASSERT_GT(serial_stats.guard_refusals, 0u);
+  EXPECT_GT(serial_stats.arcs_out, 0u);
+  EXPECT_LT(serial.moves().size(), path.moves().size() / 3);
+  ASSERT_EQ(serial.moves().size(), parallel.moves().size());
+  for (std::size_t i = 0; i < serial.moves().size(); ++i) {
+    const Move &a = serial.moves()[i], &b = parallel.moves()[i];
+    EXPECT_TRUE(a.kind == b.kind && a.end_tip_mm == b.end_tip_mm && a.arc_centre_mm == b.arc_centre_mm &&
+                a.feed_mm_per_min == b.feed_mm_per_min && a.resume_point == b.resume_point)
+        << "move " << i;
+  }
+  EXPECT_EQ(serial_stats.guard_checks, parallel_stats.guard_checks);
+  EXPECT_EQ(serial_stats.guard_refusals, parallel_stats.guard_refusals);
+  EXPECT_EQ(serial_stats.moves_out, parallel_stats.moves_out);
 }
 
 TEST(PathMerger, GuardRefusalSplitsTheMerge) {
