@@ -132,17 +132,34 @@ struct Adjacency {
 };
 
 Adjacency adjacency(const TriMesh& mesh) {
-  Adjacency out;
-  out.first.reserve(mesh.n_vertices() + 1);
-  out.first.push_back(0);
-  double length_sum = 0;
-  for (const auto vertex : mesh.vertices()) {
+  const std::size_t n = mesh.n_vertices();
+  const auto live = [&](std::size_t i) {
+    return !mesh.has_vertex_status() || !mesh.status(TriMesh::VertexHandle(static_cast<int>(i))).deleted();
+  };
+  std::vector<std::size_t> valence(n, 0);
+  std::vector<double> length_mm(n, 0);
+  common::parallel_for(n, [&](std::size_t i, unsigned) {
+    if (!live(i)) return;
+    const TriMesh::VertexHandle vertex(static_cast<int>(i));
     for (const auto neighbour : mesh.vv_range(vertex)) {
-      out.neighbours.push_back(neighbour.idx());
-      length_sum += (mesh.point(neighbour) - mesh.point(vertex)).norm();
+      ++valence[i];
+      length_mm[i] += (mesh.point(neighbour) - mesh.point(vertex)).norm();
     }
-    out.first.push_back(out.neighbours.size());
+  });
+  Adjacency out;
+  out.first.assign(n + 1, 0);
+  double length_sum = 0;  // in vertex order: the same sum on any number of threads
+  for (std::size_t i = 0; i < n; ++i) {
+    out.first[i + 1] = out.first[i] + valence[i];
+    length_sum += length_mm[i];
   }
+  out.neighbours.resize(out.first[n]);
+  common::parallel_for(n, [&](std::size_t i, unsigned) {
+    if (!live(i)) return;
+    std::size_t k = out.first[i];
+    for (const auto neighbour : mesh.vv_range(TriMesh::VertexHandle(static_cast<int>(i))))
+      out.neighbours[k++] = neighbour.idx();
+  });
   if (!out.neighbours.empty()) out.mean_edge_mm = length_sum / static_cast<double>(out.neighbours.size());
   return out;
 }

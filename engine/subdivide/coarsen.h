@@ -5,6 +5,16 @@
 // drop-cutter and runs first, on the paper positions. Passes repeat until one collapses nothing. Result: edges
 // mostly between ~0.5 L and target_ratio L: a collapse roughly doubles its neighbours' edges, so edges already
 // near L / 2 stay (remesh.h takes exact-mode meshes further).
+//
+// The first pass, where nearly every collapse happens, runs on every core: the part is cut into XY tiles 16
+// intervals wide, coloured like a chessboard of four colours so that tiles of one colour never touch,
+//
+//     0 1 0 1      the tiles of colour 0 collapse at the same time, then those of 1, 2, 3; a collapse
+//     2 3 2 3      whose ring leaves its tile is left for later. The grid is then shifted by half a tile
+//     0 1 0 1      (its seams now inside tiles) and the pass repeated; whole passes in edge order finish.
+//
+// Tiles depend on the mesh alone, each is worked in its edges' order, and a collapse inside a tile reads and
+// writes only that tile's elements, so the result is the same on any number of threads.
 #include <cstddef>
 
 #include "engine/subdivide/triangle_list.h"

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 
+#include "common/thread_limit.h"
 #include "engine/mesh/height_field_mesh.h"
 #include "engine/subdivide/list_of_mesh.h"
 
@@ -38,6 +39,46 @@ TEST(Coarsen, CollapsesShortEdgesBelowTheTargetAndKeepsTheOutline) {
     EXPECT_LE(std::max(std::abs(p[0]), std::abs(p[1])), 50 + 1e-9);
   }
   EXPECT_EQ(corners, 4);
+}
+
+// Edge ratios of `list`: the largest and the median.
+std::pair<double, double> largest_and_median_ratio(const engine::TriangleList& list) {
+  std::vector<double> ratios;
+  for (const auto& t : list.triangles)
+    for (int k = 0; k < 3; ++k) ratios.push_back(engine::edge_over_interval(list, t[k], t[(k + 1) % 3]));
+  const double largest = *std::max_element(ratios.begin(), ratios.end());
+  std::nth_element(ratios.begin(), ratios.begin() + ratios.size() / 2, ratios.end());
+  return {largest, ratios[ratios.size() / 2]};
+}
+
+TEST(Coarsen, TheSameMeshOnAnyNumberOfThreadsAndNoDenseSeamsBetweenTiles) {
+  // 0.5 mm cells, L = 1 mm: about forty tiles of 16 L, collapsed four colours at a time.
+  const engine::TriangleList dense = dense_plate(200, 1.0);
+  std::vector<engine::TriangleList> results;
+  for (const unsigned threads : {1u, 2u, 3u}) {
+    const common::ThreadLimit limit(threads);
+    engine::TriangleList list = dense;
+    engine::coarsen_offset(list, engine::CoarsenOptions{});
+    results.push_back(std::move(list));
+  }
+  for (std::size_t k = 1; k < results.size(); ++k) {
+    EXPECT_EQ(results[k].cl_points, results[0].cl_points) << k;
+    EXPECT_EQ(results[k].triangles, results[0].triangles) << k;
+    EXPECT_EQ(results[k].interval_mm, results[0].interval_mm) << k;
+  }
+  const auto [largest, median] = largest_and_median_ratio(results[0]);
+  EXPECT_LE(largest, 0.9 + 1e-12);
+  EXPECT_GT(median, 0.4);
+  // The seams of the tiles are collapsed as far as the insides: every 10 mm square keeps about as many
+  // vertices as any other.
+  std::vector<int> per_square(100, 0);
+  for (const auto& p : results[0].cl_points) {
+    const int i = std::clamp(static_cast<int>((p[0] + 50) / 10), 0, 9),
+              j = std::clamp(static_cast<int>((p[1] + 50) / 10), 0, 9);
+    ++per_square[j * 10 + i];
+  }
+  const auto [fewest, most] = std::minmax_element(per_square.begin() + 11, per_square.end() - 11);
+  EXPECT_LT(*most, 2 * *fewest) << "a tile seam was left dense";
 }
 
 TEST(Coarsen, LeavesEdgesNearTheIntervalAlone) {
