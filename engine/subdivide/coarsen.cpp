@@ -68,10 +68,12 @@ class TileGrid {
   std::vector<std::vector<TriMesh::EdgeHandle>> edges_;
 };
 
-// One pass over every edge in index order (either direction), as the rules allow; returns the collapses.
-std::size_t serial_pass(TriMesh& mesh, EdgeCollapser& collapser) {
+// One pass over `edges` in their order (either direction), as the rules allow; returns the collapses. The
+// edges a collapse deletes leave the list (no collapse makes an edge).
+std::size_t serial_pass(TriMesh& mesh, EdgeCollapser& collapser, std::vector<TriMesh::EdgeHandle>& edges) {
+  std::erase_if(edges, [&](TriMesh::EdgeHandle edge) { return mesh.status(edge).deleted(); });
   std::size_t collapsed = 0;
-  for (const auto edge : mesh.edges()) {
+  for (const auto edge : edges) {
     if (mesh.status(edge).deleted()) continue;
     for (int side = 0; side < 2; ++side) {
       if (collapser.try_collapse(mesh.halfedge_handle(edge, side))) {
@@ -95,10 +97,11 @@ std::size_t tiled_pass(TriMesh& mesh, EdgeCollapser& collapser, const TileGrid& 
         [&](std::size_t k, unsigned) {
           for (const auto edge : grid.edges_of(tiles[k])) {
             if (mesh.status(edge).deleted()) continue;
+            const auto inside = [&](TriMesh::VertexHandle v, TriMesh::VertexHandle u) {
+              return grid.ring_inside(mesh, v, u, tiles[k]);
+            };
             for (int side = 0; side < 2; ++side) {
-              const auto h = mesh.halfedge_handle(edge, side);
-              if (!grid.ring_inside(mesh, mesh.from_vertex_handle(h), mesh.to_vertex_handle(h), tiles[k])) break;
-              if (collapser.try_collapse(h)) {
+              if (collapser.try_collapse_where(mesh.halfedge_handle(edge, side), inside)) {
                 ++count[k];
                 break;
               }
@@ -135,11 +138,12 @@ CoarsenResult coarsen_offset(TriangleList& list, const CoarsenOptions& options, 
     for (const double shift : {0.0, 0.5})
       collapsed += tiled_pass(mesh, collapser, TileGrid(mesh, kTileIntervals * max_interval, shift));
   }
+  std::vector<TriMesh::EdgeHandle> edges(mesh.edges_begin(), mesh.edges_end());
   result.passes = 1;
-  collapsed += serial_pass(mesh, collapser);
+  collapsed += serial_pass(mesh, collapser, edges);
   while (collapsed > 0 && result.passes < options.max_passes) {
     ++result.passes;
-    collapsed = serial_pass(mesh, collapser);
+    collapsed = serial_pass(mesh, collapser, edges);
   }
   result.vertices_removed = rebuild_list(mesh, list);
   return result;

@@ -18,11 +18,16 @@ double edge_measure(const TriangleList& list, std::uint32_t a, std::uint32_t b, 
 EdgeCollapser::EdgeCollapser(TriMesh& mesh, TriangleList& list, const CollapseRules& rules)
     : mesh_(mesh), list_(list), rules_(rules), min_normal_dot_(std::cos(rules.max_normal_change_deg * M_PI / 180)) {}
 
-bool EdgeCollapser::try_collapse(HalfedgeHandle h) {
+bool EdgeCollapser::is_short(HalfedgeHandle h) const {
   if (mesh_.status(mesh_.edge_handle(h)).deleted()) return false;
+  const auto iv = static_cast<std::uint32_t>(mesh_.from_vertex_handle(h).idx());
+  const auto iu = static_cast<std::uint32_t>(mesh_.to_vertex_handle(h).idx());
+  return edge_over_interval(list_, iu, iv) < rules_.short_edge_ratio;
+}
+
+bool EdgeCollapser::collapse_if_allowed(HalfedgeHandle h) {
   const VertexHandle v = mesh_.from_vertex_handle(h), u = mesh_.to_vertex_handle(h);
   const auto iv = static_cast<std::uint32_t>(v.idx()), iu = static_cast<std::uint32_t>(u.idx());
-  if (edge_over_interval(list_, iu, iv) >= rules_.short_edge_ratio) return false;
   if (mesh_.is_boundary(v) && !boundary_move_ok(h)) return false;
   const double new_interval = std::min(list_.interval_mm[iu], list_.interval_mm[iv]);
   if (!ring_edges_ok(v, u, new_interval) || !faces_ok(v, u)) return false;

@@ -44,9 +44,16 @@ class EdgeCollapser {
  public:
   EdgeCollapser(TriMesh& mesh, TriangleList& list, const CollapseRules& rules);
   /// Collapses h (from v into u) when every rule above allows it; true if it did.
-  bool try_collapse(TriMesh::HalfedgeHandle h);
+  bool try_collapse(TriMesh::HalfedgeHandle h) { return is_short(h) && collapse_if_allowed(h); }
+  /// The same, and only where `allowed(v, u)` also holds (asked after the cheap length test).
+  template <class Allowed>
+  bool try_collapse_where(TriMesh::HalfedgeHandle h, Allowed&& allowed) {
+    return is_short(h) && allowed(mesh_.from_vertex_handle(h), mesh_.to_vertex_handle(h)) && collapse_if_allowed(h);
+  }
 
  private:
+  bool is_short(TriMesh::HalfedgeHandle h) const;
+  bool collapse_if_allowed(TriMesh::HalfedgeHandle h);
   bool ring_edges_ok(TriMesh::VertexHandle v, TriMesh::VertexHandle u, double new_interval) const;
   bool faces_ok(TriMesh::VertexHandle v, TriMesh::VertexHandle u) const;
   bool boundary_move_ok(TriMesh::HalfedgeHandle h) const;
