@@ -9,6 +9,8 @@
 #include <random>
 #include <sstream>
 
+#include "common/child_process.h"
+#include "common/error.h"
 #include "dnc/journal/journal_reader.h"
 #include "dnc/support/test_programs.h"
 #include "support/profile_files.h"
@@ -243,6 +245,79 @@ TEST(ResumeAgainstSim, AProgramCallingASubprogramResumesAtACallAndRunsItAgain) {
     // The trace numbers a called block by its call's line: a call cut short is run again whole.
     EXPECT_LE(restart, last_executed + 1);
     EXPECT_GT(restart, 30u);  // inside the main program, not from its start
+    expect_resumed_run_matches(reference, read_trace(trace2), restart, 10.0, 300.0);
+  }
+}
+
+// The journal's last progress record, or none yet (the journal missing or still empty).
+std::optional<ProgressRecord> last_progress(const std::string& journal) {
+  try {
+    return read_journal(journal).progress;
+  } catch (const common::InputError&) {
+    return std::nullopt;
+  }
+}
+
+// The streamer killed outright (SIGKILL: no handler runs, no end record, the journal's writer thread gone
+// mid-record perhaps) once it has journalled `after_bytes` bytes; the control then runs its buffer dry and
+// stops as a control does when its data stops. `resume` on a fresh control must restart at or before the
+// first line that control had not run, enter from the safe height, and run the rest exactly as an
+// uninterrupted run does.
+TEST(ResumeAgainstSim, AStreamerKilledBySigkillIsResumedWithNoBlockLost) {
+  test_support::TempDir dir;
+  const std::string text = dnc_test::finishing_program(520, 20);
+  const std::string program = dir.write("PART.MPF", text).string();
+  const std::string profile = machine_profile_with_buffer(dir, 4096);
+  const std::string reference_trace = (dir.path() / "reference.csv").string();
+  {
+    SimProcess sim(sim_args(reference_trace, "", profile));
+    const auto r = run_command(bin() + " stream " + program + " --journal " + (dir.path() / "ref.journal").string() +
+                               " --port " + sim.port() + " --baud 115200 --progress none --profile " + profile);
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    ASSERT_EQ(sim.wait(20), 0) << sim.stderr_text();
+  }
+  const std::vector<Row> reference = read_trace(reference_trace);
+  for (const std::uintmax_t after_bytes : {std::uintmax_t{2000}, text.size() / 2, text.size() - 2500}) {
+    SCOPED_TRACE("killed after " + std::to_string(after_bytes) + " bytes");
+    const std::string journal = (dir.path() / ("job" + std::to_string(after_bytes) + ".journal")).string();
+    const std::string trace1 = (dir.path() / ("t1-" + std::to_string(after_bytes) + ".csv")).string();
+    const std::string trace2 = (dir.path() / ("t2-" + std::to_string(after_bytes) + ".csv")).string();
+    std::size_t last_executed = 0;
+    {
+      SimProcess sim(sim_args(trace1, "", profile));
+      common::ChildProcess streamer(bin(),
+                                    {"stream", program, "--journal", journal, "--port", sim.port(), "--baud", "115200",
+                                     "--progress", "none", "--profile", profile},
+                                    (dir.path() / "stream.err").string());
+      const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(20);
+      for (;;) {
+        const auto progress = last_progress(journal);
+        if (progress && progress->written_bytes >= after_bytes) break;
+        ASSERT_LT(std::chrono::steady_clock::now(), deadline) << "the streamer never got that far";
+        std::this_thread::sleep_for(std::chrono::milliseconds(5));
+      }
+      streamer.signal(SIGKILL);
+      ASSERT_EQ(streamer.wait(10), 128 + SIGKILL);
+      std::this_thread::sleep_for(std::chrono::milliseconds(300));  // the control runs its buffer dry
+      sim.send_signal(SIGTERM);
+      sim.wait(10);
+    }
+    for (const Row& row : read_trace(trace1)) last_executed = std::max(last_executed, row.block);
+    ASSERT_FALSE(read_journal(journal).completed());
+    {
+      SimProcess sim(sim_args(trace2, "", profile));
+      const auto r = run_command(bin() + " resume --journal " + journal + " --port " + sim.port() +
+                                 " --progress none --profile " + profile);
+      ASSERT_EQ(r.exit_code, 0) << r.err;
+      ASSERT_EQ(sim.wait(20), 0) << sim.stderr_text();
+    }
+    const JournalState state = read_journal(journal);
+    EXPECT_TRUE(state.completed());
+    const std::size_t restart = state.segment.restart_block;
+    EXPECT_LE(restart, last_executed + 1);
+    if (after_bytes > 2000) {
+      EXPECT_GT(restart, 10u);  // inside the program, not from its start
+    }
     expect_resumed_run_matches(reference, read_trace(trace2), restart, 10.0, 300.0);
   }
 }
