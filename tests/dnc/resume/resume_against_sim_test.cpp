@@ -60,6 +60,29 @@ const std::string& bin() {
   return b;
 }
 
+// The trace of `program` streamed without a fault: what a resumed run is compared with.
+std::vector<Row> uninterrupted_run(const test_support::TempDir& dir, const std::string& program,
+                                   const std::string& profile) {
+  const std::string trace = (dir.path() / "reference.csv").string();
+  SimProcess sim(sim_args(trace, "", profile));
+  const auto r = run_command(bin() + " stream " + program + " --journal " + (dir.path() / "ref.journal").string() +
+                             " --port " + sim.port() + " --baud 115200 --progress none --profile " + profile);
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(sim.wait(20), 0) << sim.stderr_text();
+  return read_trace(trace);
+}
+
+// `spiraldnc resume --journal` against a fresh control writing `trace`; true when both end well.
+bool resume_on_a_fresh_control(const std::string& journal, const std::string& trace, const std::string& profile) {
+  SimProcess sim(sim_args(trace, "", profile));
+  const auto r = run_command(bin() + " resume --journal " + journal + " --port " + sim.port() +
+                             " --progress none --profile " + profile);
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  const int sim_exit = sim.wait(20);
+  EXPECT_EQ(sim_exit, 0) << sim.stderr_text();
+  return r.exit_code == 0 && sim_exit == 0;
+}
+
 // Runs the first send with the line dropped after `drop_at` bytes; returns the last executed line.
 std::size_t stream_and_drop(const std::string& program, const std::string& journal, std::size_t drop_at,
                             const std::string& trace, const std::string& profile = "") {
@@ -115,15 +138,7 @@ TEST(ResumeAgainstSim, LineDroppedAt20SeededPositionsAndResumedEachTime) {
   const std::string text = dnc_test::finishing_program(520, 20);  // ~12 KB: 3x this control's 4 KB buffer
   const std::string program = dir.write("PART.MPF", text).string();
   const std::string profile = machine_profile_with_buffer(dir, 4096);
-  const std::string reference_trace = (dir.path() / "reference.csv").string();
-  {
-    SimProcess sim(sim_args(reference_trace, "", profile));
-    const auto r = run_command(bin() + " stream " + program + " --journal " + (dir.path() / "ref.journal").string() +
-                               " --port " + sim.port() + " --baud 115200 --progress none --profile " + profile);
-    ASSERT_EQ(r.exit_code, 0) << r.err;
-    ASSERT_EQ(sim.wait(20), 0) << sim.stderr_text();
-  }
-  const std::vector<Row> reference = read_trace(reference_trace);
+  const std::vector<Row> reference = uninterrupted_run(dir, program, profile);
   ASSERT_GT(reference.size(), 510u);
   int mid_program = 0;  // restarts at a resume point inside the program (not the whole program again)
 
@@ -232,13 +247,7 @@ TEST(ResumeAgainstSim, AProgramCallingASubprogramResumesAtACallAndRunsItAgain) {
     const std::string trace1 = (dir.path() / ("t1-" + std::to_string(drop_at) + ".csv")).string();
     const std::string trace2 = (dir.path() / ("t2-" + std::to_string(drop_at) + ".csv")).string();
     const std::size_t last_executed = stream_and_drop(program, journal, drop_at, trace1, profile);
-    {
-      SimProcess sim(sim_args(trace2, "", profile));
-      const auto r = run_command(bin() + " resume --journal " + journal + " --port " + sim.port() +
-                                 " --progress none --profile " + profile);
-      ASSERT_EQ(r.exit_code, 0) << r.err;
-      ASSERT_EQ(sim.wait(20), 0) << sim.stderr_text();
-    }
+    ASSERT_TRUE(resume_on_a_fresh_control(journal, trace2, profile));
     const JournalState state = read_journal(journal);
     EXPECT_TRUE(state.completed());
     const std::size_t restart = state.segment.restart_block;
@@ -268,15 +277,7 @@ TEST(ResumeAgainstSim, AStreamerKilledBySigkillIsResumedWithNoBlockLost) {
   const std::string text = dnc_test::finishing_program(520, 20);
   const std::string program = dir.write("PART.MPF", text).string();
   const std::string profile = machine_profile_with_buffer(dir, 4096);
-  const std::string reference_trace = (dir.path() / "reference.csv").string();
-  {
-    SimProcess sim(sim_args(reference_trace, "", profile));
-    const auto r = run_command(bin() + " stream " + program + " --journal " + (dir.path() / "ref.journal").string() +
-                               " --port " + sim.port() + " --baud 115200 --progress none --profile " + profile);
-    ASSERT_EQ(r.exit_code, 0) << r.err;
-    ASSERT_EQ(sim.wait(20), 0) << sim.stderr_text();
-  }
-  const std::vector<Row> reference = read_trace(reference_trace);
+  const std::vector<Row> reference = uninterrupted_run(dir, program, profile);
   for (const std::uintmax_t after_bytes : {std::uintmax_t{2000}, text.size() / 2, text.size() - 2500}) {
     SCOPED_TRACE("killed after " + std::to_string(after_bytes) + " bytes");
     const std::string journal = (dir.path() / ("job" + std::to_string(after_bytes) + ".journal")).string();
@@ -304,13 +305,7 @@ TEST(ResumeAgainstSim, AStreamerKilledBySigkillIsResumedWithNoBlockLost) {
     }
     for (const Row& row : read_trace(trace1)) last_executed = std::max(last_executed, row.block);
     ASSERT_FALSE(read_journal(journal).completed());
-    {
-      SimProcess sim(sim_args(trace2, "", profile));
-      const auto r = run_command(bin() + " resume --journal " + journal + " --port " + sim.port() +
-                                 " --progress none --profile " + profile);
-      ASSERT_EQ(r.exit_code, 0) << r.err;
-      ASSERT_EQ(sim.wait(20), 0) << sim.stderr_text();
-    }
+    ASSERT_TRUE(resume_on_a_fresh_control(journal, trace2, profile));
     const JournalState state = read_journal(journal);
     EXPECT_TRUE(state.completed());
     const std::size_t restart = state.segment.restart_block;
