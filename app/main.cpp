@@ -1,6 +1,7 @@
 // spiraldnc: spiral finishing tool paths from triangle meshes, drip-fed to a SINUMERIK 802D-class control.
 // Exit status: 0 success, 1 runtime failure (line lost, controller alarm), 2 bad usage or bad input.
 #include <CLI/CLI.hpp>
+#include <csignal>
 #include <exception>
 #include <iostream>
 
@@ -61,6 +62,9 @@ int run(int argc, char** argv) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // A file size limit (ulimit -f) then fails the write that passes it (EFBIG), which the journal answers by
+  // stopping at a block boundary, instead of killing the process mid-block.
+  std::signal(SIGXFSZ, SIG_IGN);
   try {
     return run(argc, argv);
   } catch (const common::InputError& e) {

@@ -1,15 +1,35 @@
 #include "dnc/journal/journal_writer.h"
 
 #include <fcntl.h>
+#include <sys/resource.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cerrno>
 #include <cstring>
+#include <limits>
+
+#include <spdlog/spdlog.h>
 
 #include "common/atomic_file.h"
 #include "common/error.h"
 
 namespace dnc {
+namespace {
+
+// The reservation is kept at least kReserveLow ahead of the end, topped up by kReserveChunk (halved down to
+// kReserveLeast when the disk or a size limit allows no more): about 250 and 60 records.
+constexpr std::uint64_t kReserveChunk = 64 * 1024, kReserveLow = 16 * 1024, kReserveLeast = 512;
+
+// The process's file size limit (ulimit -f): fallocate reserves past it, but no write there would succeed.
+std::uint64_t file_size_limit() {
+  rlimit limit{};
+  if (::getrlimit(RLIMIT_FSIZE, &limit) != 0 || limit.rlim_cur == RLIM_INFINITY)
+    return std::numeric_limits<std::uint64_t>::max();
+  return limit.rlim_cur;
+}
+
+}  // namespace
 
 std::unique_ptr<JournalWriter> JournalWriter::create(const std::filesystem::path& path, const JobRecord& job,
                                                      const SegmentRecord& first) {
@@ -26,8 +46,48 @@ std::unique_ptr<JournalWriter> JournalWriter::append_to(const std::filesystem::p
   return std::make_unique<JournalWriter>(path, fd);
 }
 
-JournalWriter::JournalWriter(std::filesystem::path path, int fd)
-    : path_(std::move(path)), fd_(fd), writer_([this] { writer_loop(); }) {}
+JournalWriter::JournalWriter(std::filesystem::path path, int fd) : path_(std::move(path)), fd_(fd) {
+  struct stat st {};
+  if (::fstat(fd_, &st) == 0) queued_end_ = reserved_end_ = static_cast<std::uint64_t>(st.st_size);
+  reserve_ahead();  // before the first block is sent
+  writer_ = std::thread([this] { writer_loop(); });
+}
+
+std::uint64_t JournalWriter::room_bytes() const {
+  std::lock_guard lock(mutex_);
+  if (!can_reserve_) return std::numeric_limits<std::uint64_t>::max();
+  return reserved_end_ > queued_end_ ? reserved_end_ - queued_end_ : 0;
+}
+
+void JournalWriter::reserve_ahead() {
+  std::uint64_t from = 0, want = 0;
+  {
+    std::lock_guard lock(mutex_);
+    if (!can_reserve_ || reserved_end_ >= queued_end_ + kReserveLow) return;
+    from = std::max(reserved_end_, queued_end_);
+    want = queued_end_ + kReserveChunk - from;
+  }
+  const std::uint64_t limit = file_size_limit();
+  if (from >= limit) return;
+  want = std::min(want, limit - from);
+  for (std::uint64_t length = want; length > 0; length = length > kReserveLeast ? length / 2 : 0) {
+    if (::fallocate(fd_, FALLOC_FL_KEEP_SIZE, static_cast<off_t>(from), static_cast<off_t>(length)) == 0) {
+      std::lock_guard lock(mutex_);
+      reserved_end_ = std::max(reserved_end_, from + length);
+      return;
+    }
+    if (errno == EOPNOTSUPP || errno == ENOSYS) {
+      spdlog::warn(
+          "{}: the file system cannot reserve journal space: a full disk would be found only when a "
+          "record fails",
+          path_.string());
+      std::lock_guard lock(mutex_);
+      can_reserve_ = false;
+      return;
+    }
+    if (errno != ENOSPC && errno != EFBIG && errno != EINTR) return;  // kept as it is: room tells the streamer
+  }
+}
 
 JournalWriter::~JournalWriter() {
   try {
@@ -52,6 +112,7 @@ void JournalWriter::append(std::string encoded_record, bool durable) {
   {
     std::lock_guard lock(mutex_);
     if (errno_ != 0) fail_with(errno_, failed_op_);
+    queued_end_ += encoded_record.size();
     queue_.push_back(std::move(encoded_record));
     sync_wanted_ = sync_wanted_ || durable;
   }
@@ -97,6 +158,7 @@ void JournalWriter::writer_loop() {
       err = errno;
       op = "fsync";
     }
+    if (err == 0) reserve_ahead();
     lock.lock();
     busy_ = false;
     if (err != 0 && errno_ == 0) {

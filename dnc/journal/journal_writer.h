@@ -6,7 +6,14 @@
 // writes it and, when asked, fdatasyncs. A journal that lags the wire by a few records is safe: resume
 // then restarts earlier, never later. sync() waits until everything queued is written and on disk (end
 // records, before a job reports how it ended); the destructor does the same.
+//
+// Write-ahead: the journal's disk space is reserved ahead of its end (fallocate, the file's size unchanged),
+// 64 KiB at a time and topped up by the background thread, so a record the streamer queues never finds the
+// disk full. room_bytes() says how much is reserved and not yet used: the streamer sends no further block
+// when that is too little to record it (a full disk, a file size limit), and stops at a block boundary with
+// a resumable journal. On a file system that cannot reserve (no fallocate) room is unlimited, as before.
 #include <chrono>
+#include <cstdint>
 #include <condition_variable>
 #include <deque>
 #include <filesystem>
@@ -39,15 +46,18 @@ class JournalWriter {
   void append(std::string encoded_record, bool durable);
   /// Waits until everything queued is written and fdatasynced; throws RuntimeError on failure.
   void sync();
+  /// Bytes reserved on disk beyond the records queued so far (UINT64_MAX where nothing can be reserved).
+  std::uint64_t room_bytes() const;
   const std::filesystem::path& path() const { return path_; }
 
  private:
   void writer_loop();
+  void reserve_ahead();                     // tops the reservation up to kReserveChunk ahead of the end; no lock held
   int write_all(const std::string& bytes);  // 0 or errno
   [[noreturn]] void fail_with(int err, const char* what) const;
   std::filesystem::path path_;
   int fd_ = -1;
-  std::mutex mutex_;
+  mutable std::mutex mutex_;
   std::condition_variable wake_;
   std::condition_variable idle_;
   std::deque<std::string> queue_;
@@ -56,6 +66,9 @@ class JournalWriter {
   bool stopping_ = false;
   int errno_ = 0;
   const char* failed_op_ = "";
+  std::uint64_t queued_end_ = 0;    // the file's size once every queued record is written
+  std::uint64_t reserved_end_ = 0;  // disk reserved up to this offset
+  bool can_reserve_ = true;
   std::thread writer_;
 };
 

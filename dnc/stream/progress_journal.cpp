@@ -3,6 +3,13 @@
 #include "dnc/journal/journal_record.h"
 
 namespace dnc {
+namespace {
+
+// A progress record is about 200 bytes and an end record about as long: room for a block's record, the last
+// progress record and the end record, with a margin.
+constexpr std::uint64_t kRoomForNextBlock = 2048;
+
+}  // namespace
 
 ProgressJournal::ProgressJournal(JournalWriter& journal, int segment) : journal_(journal), segment_(segment) {}
 
@@ -23,6 +30,8 @@ void ProgressJournal::record(const SendLedger& ledger, double elapsed_s, bool du
 bool ProgressJournal::due(const SendLedger& ledger, Clock::time_point now) const {
   return now - last_durable_ >= std::chrono::seconds(1) && ledger.drained_bytes() + ledger.written_bytes() != mark_;
 }
+
+bool ProgressJournal::has_room() const { return journal_.room_bytes() >= kRoomForNextBlock; }
 
 void ProgressJournal::close(const SendLedger& ledger, double elapsed_s, bool completed, const std::string& reason) {
   record(ledger, elapsed_s, false);

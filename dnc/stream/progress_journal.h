@@ -22,6 +22,9 @@ class ProgressJournal {
   void record(const SendLedger& ledger, double elapsed_s, bool durable);
   /// True when a second has passed since the last durable record and something has moved since the last one.
   bool due(const SendLedger& ledger, Clock::time_point now) const;
+  /// True while the journal has disk reserved for the records of one more block and for the send's end
+  /// (JournalWriter::room_bytes): the write-ahead rule, asked before every block.
+  bool has_room() const;
   /// The last progress record and the end record, synced. Throws what the journal throws.
   void close(const SendLedger& ledger, double elapsed_s, bool completed, const std::string& reason);
 

@@ -172,6 +172,12 @@ bool StreamJob::next_piece() {
                                                      : "interrupted by signal at a block boundary");
     return false;
   }
+  if (!journal_.has_room()) {
+    drain_then_finish(StreamStatus::WriteError, parts_->journal_path.string() +
+                                                    ": no disk left to journal the next block (a full disk or a file "
+                                                    "size limit): stopped at a block boundary");
+    return false;
+  }
   try {
     write_.piece = parts_->feed->next();
   } catch (const std::exception& e) {
@@ -215,7 +221,19 @@ void StreamJob::on_written(std::size_t bytes) {
   ledger_.on_block_written(write_.piece->line, write_.piece->resume_point);
   if (write_.piece->resume_point) {
     update_drained(now);
-    journal_.record(ledger_, elapsed_s(now), true);  // durable at every resume point
+    if (!record_progress(now)) return;  // durable at every resume point
+  }
+}
+
+// A progress record, durable; a journal that fails (a write refused by the disk) ends the send at once:
+// nothing more is sent that the journal could not record.
+bool StreamJob::record_progress(Clock::time_point now) {
+  try {
+    journal_.record(ledger_, elapsed_s(now), true);
+    return true;
+  } catch (const std::exception& e) {
+    finish(StreamStatus::WriteError, std::string("journal: ") + e.what());
+    return false;
   }
 }
 
@@ -251,7 +269,7 @@ void StreamJob::on_tick() {
     return;
   }
   // At least once a second: a progress record, fsynced (only when something moved since the last one).
-  if (journal_.due(ledger_, now)) journal_.record(ledger_, elapsed_s(now), true);
+  if (journal_.due(ledger_, now) && !record_progress(now)) return;
   const double rate = ledger_.smoothed_rate(dt);
   parts_->display->update(
       {ledger_.written_bytes(), parts_->total_wire_bytes, ledger_.last_line_written(), rate, flow_.state(), in_state},

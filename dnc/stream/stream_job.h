@@ -84,6 +84,7 @@ class StreamJob : public std::enable_shared_from_this<StreamJob> {
   void do_write();
   bool next_piece();  // false: nothing to write now (the end, a stop, or a refused block)
   void on_written(std::size_t bytes);
+  bool record_progress(Clock::time_point now);  // false: the journal failed and the send has ended
   void arm_tick();
   void on_tick();
   void on_signal(int signal_number);

@@ -63,6 +63,8 @@ void StreamJob::finish(StreamStatus status, const std::string& reason) {
   try {
     journal_.close(ledger_, elapsed_s(now), status == StreamStatus::Completed, reason);
   } catch (const std::exception& e) {
+    // The journal could not record how the send ended: not a completed job, whatever went down the line.
+    if (outcome_.status == StreamStatus::Completed) outcome_.status = StreamStatus::WriteError;
     outcome_.reason += "; journal: " + std::string(e.what());
   }
   boost::system::error_code ignored;

@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <limits>
 
 #include "common/error.h"
 #include "dnc/journal/journal_reader.h"
@@ -142,6 +143,37 @@ TEST_F(JournalFixture, UnfinishedJobBlocksANewStreamOnTheSameJournal) {
   EXPECT_THROW(require_free_for_new_job(journal), common::InputError);
   write_job(1, true);
   EXPECT_NO_THROW(require_free_for_new_job(journal));
+}
+
+// Write-ahead: disk is reserved ahead of the records (16 KiB at least, topped up as they come), and the
+// reservation neither changes the file's size nor leaves anything a reader would take for a record.
+TEST_F(JournalFixture, DiskIsReservedAheadOfTheRecordsAndToppedUp) {
+  write_job(0, false);
+  auto writer = JournalWriter::append_to(journal);
+  if (writer->room_bytes() == std::numeric_limits<std::uint64_t>::max())
+    GTEST_SKIP() << "this file system cannot reserve space (no fallocate)";
+  EXPECT_GE(writer->room_bytes(), 16u * 1024);
+  const std::uintmax_t size_before = std::filesystem::file_size(journal);
+  std::uintmax_t appended = 0;
+  for (int i = 1; i <= 600; ++i) {  // about 60 KiB: past the first reservation
+    ProgressRecord p;
+    p.written_bytes = 100u * i;
+    p.written_block = 5u * i;
+    const std::string record = encode(p);
+    appended += record.size();
+    writer->append(record, i % 50 == 0);
+    if (i % 100 == 0) {
+      writer->sync();
+      EXPECT_GE(writer->room_bytes(), 16u * 1024) << "after " << i << " records";
+    }
+  }
+  writer->sync();
+  EXPECT_EQ(std::filesystem::file_size(journal), size_before + appended);
+  writer.reset();
+  const JournalState state = read_journal(journal);
+  EXPECT_EQ(state.torn_tail_bytes, 0u);
+  ASSERT_TRUE(state.progress);
+  EXPECT_EQ(state.progress->written_block, 3000u);
 }
 
 TEST(ProgramHash, KnownSha256AndCrc) {

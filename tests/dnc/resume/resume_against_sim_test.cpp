@@ -317,6 +317,44 @@ TEST(ResumeAgainstSim, AStreamerKilledBySigkillIsResumedWithNoBlockLost) {
   }
 }
 
+// Write-ahead on a full disk: the streamer may write its journal 5 KiB long at most (a file size limit, as a
+// full disk would stop it). It reserves what it may, sends no block it could not journal, stops at a block
+// boundary with exit 1 saying why, and the job resumes (without the limit) with no block lost.
+TEST(ResumeAgainstSim, AJournalOutOfDiskStopsAtABlockBoundaryAndResumesWithNoBlockLost) {
+  test_support::TempDir dir;
+  const std::string text = dnc_test::finishing_program(520, 20);
+  const std::string program = dir.write("PART.MPF", text).string();
+  const std::string profile = machine_profile_with_buffer(dir, 4096);
+  const std::vector<Row> reference = uninterrupted_run(dir, program, profile);
+  const std::string journal = (dir.path() / "job.journal").string();
+  const std::string trace1 = (dir.path() / "t1.csv").string(), trace2 = (dir.path() / "t2.csv").string();
+  {
+    SimProcess sim(sim_args(trace1, "", profile));
+    const auto r = run_command("prlimit --fsize=5120 " + bin() + " stream " + program + " --journal " + journal +
+                               " --port " + sim.port() + " --baud 115200 --progress none --profile " + profile);
+    EXPECT_EQ(r.exit_code, 1) << r.err;
+    EXPECT_NE(r.err.find("no disk left to journal the next block"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("resume with: spiraldnc resume --journal"), std::string::npos) << r.err;
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));
+    sim.send_signal(SIGTERM);
+    sim.wait(10);
+  }
+  EXPECT_LE(std::filesystem::file_size(journal), 5120u);
+  const JournalState stopped = read_journal(journal);
+  ASSERT_TRUE(stopped.end);
+  EXPECT_FALSE(stopped.completed());
+  ASSERT_TRUE(stopped.progress);
+  EXPECT_GT(stopped.progress->written_block, 20u);          // it did send while there was room
+  EXPECT_LT(stopped.progress->written_bytes, text.size());  // and stopped before the end
+  std::size_t last_executed = 0;
+  for (const Row& row : read_trace(trace1)) last_executed = std::max(last_executed, row.block);
+  ASSERT_TRUE(resume_on_a_fresh_control(journal, trace2, profile));
+  const JournalState state = read_journal(journal);
+  EXPECT_TRUE(state.completed());
+  EXPECT_LE(state.segment.restart_block, last_executed + 1);
+  expect_resumed_run_matches(reference, read_trace(trace2), state.segment.restart_block, 10.0, 300.0);
+}
+
 TEST(ResumeAgainstSim, AResumedJobCanBeResumedAgain) {
   test_support::TempDir dir;
   const std::string text = dnc_test::finishing_program(260, 20);
