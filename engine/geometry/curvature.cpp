@@ -79,12 +79,17 @@ EdgeCurvatures edge_curvatures(const TriMesh& mesh, TriMesh::VertexHandle vertex
   return out;
 }
 
-// Eq. 1 at an interior vertex with area: |H| from the cotangent Laplacian, signed against the normal.
+// Eq. 1 from a cotangent Laplacian summed over `mixed_area` (> 0): |H|, signed against the normal.
+double signed_mean(const OpenMesh::Vec3d& laplacian, double mixed_area, const OpenMesh::Vec3d& normal) {
+  const double magnitude = laplacian.norm() / (4 * mixed_area);
+  return OpenMesh::dot(laplacian, normal) < 0 ? magnitude : -magnitude;
+}
+
+// Eq. 1 at an interior vertex with area.
 bool interior_mean(const TriMesh& mesh, TriMesh::VertexHandle vertex, const Accumulator& term,
                    const OpenMesh::Vec3d& normal, double& mean) {
   if (mesh.is_boundary(vertex) || !(term.mixed_area > 0)) return false;
-  const double magnitude = term.laplacian.norm() / (4 * term.mixed_area);
-  mean = OpenMesh::dot(term.laplacian, normal) < 0 ? magnitude : -magnitude;
+  mean = signed_mean(term.laplacian, term.mixed_area, normal);
   return true;
 }
 
@@ -248,7 +253,7 @@ std::vector<PrincipalCurvatures> principal_curvatures_per_mm(const TriMesh& mesh
   std::vector<char> known(n, 0);
   // Phase 2: interior vertices: H by Eq. 1, K = angle deficit / mixed area, both over the vertex's patch
   // (its own ring when the patch is not wider than an edge); noise may make H^2 < K (umbilic).
-  const Adjacency graph = adjacency(mesh);
+  const Adjacency graph = patch_mm > 0 ? adjacency(mesh) : Adjacency{};
   // A vertex's own ring already spans about one edge, so the walk adds what is missing: passes such that
   // ring and walk together are patch_mm across (none on a mesh whose edges are near patch_mm already).
   const double edges_across = graph.mean_edge_mm > 0 ? patch_mm / graph.mean_edge_mm : 0;
@@ -258,8 +263,7 @@ std::vector<PrincipalCurvatures> principal_curvatures_per_mm(const TriMesh& mesh
   for (const auto vertex : mesh.vertices()) {
     const int i = vertex.idx();
     if (mesh.is_boundary(vertex) || !(patch[i].mixed_area > 0)) continue;
-    const double magnitude = patch[i].laplacian.norm() / (4 * patch[i].mixed_area);
-    const double mean = OpenMesh::dot(patch[i].laplacian, normals[i]) < 0 ? magnitude : -magnitude;
+    const double mean = signed_mean(patch[i].laplacian, patch[i].mixed_area, normals[i]);
     const double gaussian = patch[i].deficit / patch[i].mixed_area;
     const double spread = std::sqrt(std::max(0.0, mean * mean - gaussian));
     convex[i] = mean + spread;
