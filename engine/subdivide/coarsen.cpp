@@ -68,20 +68,20 @@ class TileGrid {
   std::vector<std::vector<TriMesh::EdgeHandle>> edges_;
 };
 
-// One pass over `edges` in their order (either direction), as the rules allow; returns the collapses. The
-// edges a collapse deletes leave the list (no collapse makes an edge).
+// Collapses `edge` one way or the other, whichever `attempt(halfedge)` does first; true if it did.
+template <class Attempt>
+bool collapse_either_way(const TriMesh& mesh, TriMesh::EdgeHandle edge, Attempt&& attempt) {
+  if (mesh.status(edge).deleted()) return false;
+  return attempt(mesh.halfedge_handle(edge, 0)) || attempt(mesh.halfedge_handle(edge, 1));
+}
+
+// One pass over `edges` in their order, as the rules allow; returns the collapses. The edges a collapse
+// deletes leave the list (no collapse makes an edge).
 std::size_t serial_pass(TriMesh& mesh, EdgeCollapser& collapser, std::vector<TriMesh::EdgeHandle>& edges) {
   std::erase_if(edges, [&](TriMesh::EdgeHandle edge) { return mesh.status(edge).deleted(); });
+  const auto attempt = [&](TriMesh::HalfedgeHandle h) { return collapser.try_collapse(h); };
   std::size_t collapsed = 0;
-  for (const auto edge : edges) {
-    if (mesh.status(edge).deleted()) continue;
-    for (int side = 0; side < 2; ++side) {
-      if (collapser.try_collapse(mesh.halfedge_handle(edge, side))) {
-        ++collapsed;
-        break;
-      }
-    }
-  }
+  for (const auto edge : edges) collapsed += collapse_either_way(mesh, edge, attempt);
   return collapsed;
 }
 
@@ -95,18 +95,11 @@ std::size_t tiled_pass(TriMesh& mesh, EdgeCollapser& collapser, const TileGrid& 
     common::parallel_for(
         tiles.size(),
         [&](std::size_t k, unsigned) {
-          for (const auto edge : grid.edges_of(tiles[k])) {
-            if (mesh.status(edge).deleted()) continue;
-            const auto inside = [&](TriMesh::VertexHandle v, TriMesh::VertexHandle u) {
-              return grid.ring_inside(mesh, v, u, tiles[k]);
-            };
-            for (int side = 0; side < 2; ++side) {
-              if (collapser.try_collapse_where(mesh.halfedge_handle(edge, side), inside)) {
-                ++count[k];
-                break;
-              }
-            }
-          }
+          const auto inside = [&](TriMesh::VertexHandle v, TriMesh::VertexHandle u) {
+            return grid.ring_inside(mesh, v, u, tiles[k]);
+          };
+          const auto attempt = [&](TriMesh::HalfedgeHandle h) { return collapser.try_collapse_where(h, inside); };
+          for (const auto edge : grid.edges_of(tiles[k])) count[k] += collapse_either_way(mesh, edge, attempt);
         },
         1);
     for (const std::size_t c : count) collapsed += c;
