@@ -173,9 +173,10 @@ bool StreamJob::next_piece() {
     return false;
   }
   if (!journal_.has_room()) {
-    drain_then_finish(StreamStatus::WriteError, parts_->journal_path.string() +
-                                                    ": no disk left to journal the next block (a full disk or a file "
-                                                    "size limit): stopped at a block boundary");
+    // A stop at a block boundary as an interrupt's: the line is sound, so what is queued still goes out.
+    drain_then_finish(StreamStatus::Interrupted, parts_->journal_path.string() +
+                                                     ": no disk left to journal the next block (a full disk or a file "
+                                                     "size limit): stopped at a block boundary");
     return false;
   }
   try {
@@ -221,7 +222,7 @@ void StreamJob::on_written(std::size_t bytes) {
   ledger_.on_block_written(write_.piece->line, write_.piece->resume_point);
   if (write_.piece->resume_point) {
     update_drained(now);
-    if (!record_progress(now)) return;  // durable at every resume point
+    record_progress(now);  // durable at every resume point; on failure the send has ended
   }
 }
 
