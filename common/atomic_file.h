@@ -1,5 +1,5 @@
 #pragma once
-// Files whose loss would lose a job (programs, sidecars, reports, journals' snapshots) are written to a
+// Files whose loss would lose a job (programs, reports, journals' snapshots) are written to a
 // temporary name beside the target, fsynced, renamed over the target, and the folder is fsynced, so a crash
 // leaves either the old file or the new one, never half of one.
 #include <filesystem>

@@ -1,6 +1,6 @@
 // `spiraldnc post`: check a program in the 802D dialect, or re-post it with other settings.
 //   spiraldnc post --check PROGRAM          every error as "PROGRAM:LINE:COLUMN: reason"; exit 2 if any
-//   spiraldnc post PROGRAM -o OUT [...]     read into moves, merge/fit, write OUT and OUT.resume.json
+//   spiraldnc post PROGRAM -o OUT [...]     read into moves, merge/fit, write OUT
 #include <iostream>
 #include <memory>
 
@@ -150,7 +150,7 @@ void add_post_command(CLI::App& root, CommandTable& table) {
   CLI::App* cmd = root.add_subcommand("post", "Check or re-post a program in the 802D dialect");
   cmd->add_option("PROGRAM", o->program, "An 802D program (%_N_NAME_MPF ...)")->required();
   cmd->add_flag("--check", o->check, "Only check: print every error as PROGRAM:LINE:COLUMN: reason (exit 2 if any)");
-  cmd->add_option("-o,--output", o->output, "Program to write (its resume sidecar goes to OUT.resume.json)");
+  cmd->add_option("-o,--output", o->output, "Program to write");
   cmd->add_option("--profile", o->machine, "Machine profile name or path")->capture_default_str();
   cmd->add_option("--tool", o->tool, "Tool profile for T and D (default: keep the program's)");
   cmd->add_option("--port", o->port, "Port profile whose line rate the bytes per second are checked against")

@@ -1,5 +1,5 @@
-// `spiraldnc run MESH --port DEV [plan options] [port options]`: plan in-process, write the program, its
-// sidecar and the journal side by side, then drip-feed the program with the streamer (the same code path as
+// `spiraldnc run MESH --port DEV [plan options] [port options]`: plan in-process, write the program and
+// the journal side by side, then drip-feed the program with the streamer (the same code path as
 // `stream`: progress, faults, journal). `spiraldnc resume --journal J` works on its journal like any other.
 #include <filesystem>
 #include <iostream>

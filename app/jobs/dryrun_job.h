@@ -1,7 +1,7 @@
 #pragma once
 // The dry run: what a machinist does before cutting metal, in one command.
 //
-//   STEP 1 plan     mesh --plan job--> DIR/program.mpf (+ sidecar)            (app/jobs/plan_job.h)
+//   STEP 1 plan     mesh --plan job--> DIR/program.mpf                        (app/jobs/plan_job.h)
 //   STEP 2 stream   spiraldnc sim (child process on a pty) <--streamer-- program, journal DIR/job.journal
 //   STEP 3 resume   interrupted by a --fault? a fresh simulator at the position the tool stopped, and
 //                   `resume` from the journal, as a user would (at most a few times)

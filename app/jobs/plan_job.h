@@ -1,6 +1,6 @@
 #pragma once
 // The planning job shared by `plan`, `run` and `dryrun`: profiles -> argument checks -> load mesh -> plan
-// pipeline -> 802D program and sidecar (atomically) -> summary. One code path, so what a dry run plans is what
+// pipeline -> 802D program (atomically) -> summary. One code path, so what a dry run plans is what
 // `plan` and `run` would plan with the same options.
 #include <CLI/CLI.hpp>
 #include <optional>
@@ -43,7 +43,7 @@ struct PlanJobResult {
 /// --stop-after and --export-offset, and --scallop is required; `run` and `dryrun` choose those themselves.
 void add_plan_options(CLI::App& command, PlanJobArgs& args, bool plan_command);
 
-/// Runs the job; writes a.output (+ sidecar) and a.report when set. InputError for bad arguments or input
+/// Runs the job; writes a.output and a.report when set. InputError for bad arguments or input
 /// (a.baud not a standard rate among them). The line-rate warning is judged at a.baud when set.
 PlanJobResult run_plan_job(const PlanJobArgs& args);
 

@@ -1,12 +1,9 @@
 #include "dnc/resume/restart_point.h"
 
-#include <spdlog/spdlog.h>
-
 #include <fstream>
 
 #include "common/error.h"
 #include "engine/gcode/parser.h"
-#include "engine/gcode/resume_sidecar.h"
 #include "engine/gcode/scan.h"
 
 namespace dnc {
@@ -22,24 +19,6 @@ bool line_has_motion_word(const std::filesystem::path& program, std::uintmax_t o
   if (!text.empty() && text.back() == '\r') text.pop_back();
   const engine::ParseResult parsed = engine::parse_block(text, line, limits);
   return parsed.ok() && parsed.block().g_word(engine::GGroup::Motion);
-}
-
-std::optional<engine::WrittenResumePoint> sidecar_point(const std::filesystem::path& program, std::size_t line,
-                                                        std::uintmax_t program_bytes) {
-  const auto path = engine::resume_sidecar_path(program);
-  std::error_code ec;
-  if (!std::filesystem::exists(path, ec)) return std::nullopt;
-  const engine::ResumeSidecar sidecar = engine::read_resume_sidecar(path);
-  if (sidecar.program_bytes != program_bytes) {
-    spdlog::warn("{}: sidecar is for a program of {} bytes, not {}: scanning instead", path.string(),
-                 sidecar.program_bytes, program_bytes);
-    return std::nullopt;
-  }
-  std::optional<engine::WrittenResumePoint> best;
-  for (const auto& rp : sidecar.resume_points) {
-    if (rp.line <= line && (!best || rp.line > best->line)) best = rp;
-  }
-  return best;
 }
 
 // The first line with words (after %_N_ header, ;$PATH and comments) and its offset.
@@ -120,25 +99,22 @@ RestartChoice choose_restart(const JournalState& journal, const std::filesystem:
   } else {
     const std::size_t buffer = std::max(machine.buffer_size_bytes, journal.job.buffer_size_bytes);
     choice.first_unsure_line = first_unsure_line(journal, program, buffer, margin_bytes);
-    if (auto rp = sidecar_point(program, choice.first_unsure_line, journal.job.size_bytes)) {
-      choice.restart_line = rp->line;
-      choice.restart_offset = rp->byte_offset;
-      choice.state_before = rp->state_before;
+    const engine::ScanResult scan =
+        engine::scan_file_to_block(program, engine::BlockTarget::line(long(choice.first_unsure_line)), options);
+    if (scan.reentry_point) {
+      choice.restart_line = scan.reentry_point->line;
+      choice.restart_offset = scan.reentry_point->byte_offset;
+      choice.state_before = scan.reentry_point->state_before;
       choice.from_start = false;
-      choice.why = "sidecar resume point " + std::to_string(rp->resume_index) + " at line " + std::to_string(rp->line);
-    } else {
-      const engine::ScanResult scan =
-          engine::scan_file_to_block(program, engine::BlockTarget::line(long(choice.first_unsure_line)), options);
-      if (scan.resume_point) {
-        choice.restart_line = scan.resume_point->line;
-        choice.restart_offset = scan.resume_point->byte_offset;
-        choice.state_before = scan.resume_point->state_before;
-        choice.from_start = false;
-        choice.why = "resume point found by scanning at line " + std::to_string(choice.restart_line);
+      if (choice.restart_line == choice.first_unsure_line) {
+        choice.why = "the block before the first that may not have executed";
       } else {
-        choice.why =
-            "no resume point before line " + std::to_string(choice.first_unsure_line) + ": the whole program again";
+        choice.why = "line " + std::to_string(choice.first_unsure_line) + " cannot be entered from above (" +
+                     scan.not_reentry_why + "): stepped back to line " + std::to_string(choice.restart_line);
       }
+    } else {
+      choice.why = "no block before line " + std::to_string(choice.first_unsure_line) + " can be entered from above (" +
+                   scan.not_reentry_why + "): the whole program again";
     }
   }
   if (choice.from_start) {

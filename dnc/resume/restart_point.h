@@ -5,8 +5,10 @@
 //                                        restart_offset          drained - buffer - margin          drained
 //   first unsure line  = the line holding byte (drained - preamble - buffer_size - margin), one line earlier
 //                        still (the block in execution has left the buffer but may not have finished)
-//   restart line       = the last resume point at or before it (sidecar when it matches the program, else
-//                        engine::scan_to_block), or, when there is none, the program's first line with words
+//   restart line       = that line when the tool can be brought to its start point from above (retract, XY,
+//                        plunge), else the nearest earlier line that can (engine::scan_to_block's re-entry
+//                        point: not inside a helix, not continuing a modal arc), on any 3-axis program, with
+//                        or without ;RESUME marks. Before the program's first Z: its first line with words
 //                        (the whole program again, after the header and a retract: from_start).
 // `drained` counts bytes that left the sender (modelled wire and TIOCOUTQ), so a dead line never makes the
 // restart later than the control can have reached: material is never skipped, at most a buffer's worth
@@ -30,7 +32,7 @@ struct RestartChoice {
   bool from_start = true;             // the whole program again from its first line with words
   bool restart_has_motion_word = false;
   bool position_known = false;  // a Z was programmed before the restart line (else no XY/plunge)
-  std::string why;              // one line for the log ("resume point ;RESUME 12 at line 340")
+  std::string why;              // one line for the log ("line 340 cannot be entered from above (...)")
 };
 
 /// How the operator named the restart block, if they did.

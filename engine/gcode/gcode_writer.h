@@ -10,7 +10,7 @@
 //   N40 T1 D1                        tool call
 //   N50 S12000 M3                    spindle
 //   N60 G0 Z10                       to safe height first, then XY, then the moves from the tool path
-//   ;RESUME 0                        before every move flagged resume_point (also in the sidecar)
+//   ;RESUME 0                        before every move flagged resume_point
 //   N70 G1 X.. Y.. Z.. F1500 ...     moves: modal G and F omitted, unchanged coordinates omitted
 //   N.. G0 Z10                       retract to safe height
 //   N.. M5 / N.. M30

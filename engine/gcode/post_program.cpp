@@ -3,7 +3,6 @@
 #include <sstream>
 
 #include "common/atomic_file.h"
-#include "engine/gcode/resume_sidecar.h"
 
 namespace engine {
 namespace {
@@ -34,15 +33,13 @@ class AtomicStreamBuf : public std::streambuf {
   char buffer_[1 << 15];
 };
 
-PostResult run_post(const ToolPath& path, const PostSettings& settings, const MergeOptions& merge, std::ostream& out,
-                    std::vector<WrittenResumePoint>* resume_points) {
+PostResult run_post(const ToolPath& path, const PostSettings& settings, const MergeOptions& merge, std::ostream& out) {
   GcodeWriter writer(settings, out);
   PathMerger merger(writer, merge);
   path.replay(merger);
   PostResult result;
   result.report = writer.report();
   result.merge = merger.stats();
-  if (resume_points) *resume_points = writer.resume_points();
   return result;
 }
 
@@ -51,25 +48,21 @@ PostResult run_post(const ToolPath& path, const PostSettings& settings, const Me
 PostResult post_program(const ToolPath& path, const PostSettings& settings, const MergeOptions& merge,
                         const std::filesystem::path& program_file) {
   common::AtomicFileWriter file(program_file);
-  ResumeSidecar sidecar;
   PostResult result;
   {
     AtomicStreamBuf buf(file);
     std::ostream out(&buf);
-    result = run_post(path, settings, merge, out, &sidecar.resume_points);
+    result = run_post(path, settings, merge, out);
     out.flush();
   }
   file.commit();
-  sidecar.program = program_file.filename().string();
-  sidecar.program_bytes = result.report.bytes;
-  write_resume_sidecar(resume_sidecar_path(program_file), sidecar);
   return result;
 }
 
 std::string post_to_string(const ToolPath& path, const PostSettings& settings, const MergeOptions& merge,
                            PostResult* result) {
   std::ostringstream out;
-  PostResult r = run_post(path, settings, merge, out, nullptr);
+  PostResult r = run_post(path, settings, merge, out);
   if (result) *result = r;
   return out.str();
 }

@@ -1,6 +1,6 @@
 #pragma once
 // post_program: the whole post-processing step the planner and `spiraldnc post` share:
-//   ToolPath --PathMerger(tolerance, arcs, guard)--> GcodeWriter --> program file (atomic) + resume sidecar.
+//   ToolPath --PathMerger(tolerance, arcs, guard)--> GcodeWriter --> program file (atomic).
 #include <filesystem>
 #include <string>
 
@@ -15,7 +15,7 @@ struct PostResult {
   MergeStats merge;
 };
 
-/// Posts `path` to `program_file` (written atomically) and its resume sidecar next to it.
+/// Posts `path` to `program_file` (written atomically).
 /// Throws common::InputError for bad settings, common::RuntimeError when a file cannot be written.
 PostResult post_program(const ToolPath& path, const PostSettings& settings, const MergeOptions& merge,
                         const std::filesystem::path& program_file);

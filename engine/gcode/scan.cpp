@@ -1,7 +1,7 @@
 #include "engine/gcode/scan.h"
 
 #include <algorithm>
-
+#include <cmath>
 #include <fstream>
 
 #include "engine/gcode/line_splitter.h"
@@ -55,12 +55,18 @@ class ScanLoop {
       result_.resume_point = rp;
     }
     pending_resume_ = -1;
+    note_reentry(block, number, splitter.line_offset());
     if (is_target) return reached(splitter);
     // The line and, for a call, every block it runs (the state after a call is where the subprogram left it).
     const std::optional<GcodeError> e = flow_.run_all([&](const FlowStep& step) -> std::optional<GcodeError> {
       if (!step.block->has_words()) return std::nullopt;
+      const double z_before = state_.position_tip_mm.z;
       ModalState::Effect effect = state_.apply(*step.block, options_.limits);
       if (!effect.ok()) return effect.error;
+      if (effect.move) {
+        const bool arc = effect.move->kind == MoveKind::ArcCw || effect.move->kind == MoveKind::ArcCcw;
+        inside_helix_ = arc && std::abs(state_.position_tip_mm.z - z_before) > 1e-9;
+      }
       if (step.block->z) z_known_ = true;
       if (z_known_) result_.highest_tip_z_mm = std::max(result_.highest_tip_z_mm, state_.position_tip_mm.z);
       return std::nullopt;
@@ -76,6 +82,31 @@ class ScanLoop {
   }
 
  private:
+  // Keeps the block as the last re-entry point, or says why it is not one (see scan.h).
+  void note_reentry(const Block& block, std::size_t number, std::size_t offset) {
+    const bool modal_arc = state_.motion == MotionMode::ArcCw || state_.motion == MotionMode::ArcCcw;
+    const char* why = nullptr;
+    if (state_.program_ended)
+      why = "after the program's end";
+    else if (!z_known_)
+      why = "before the program's first Z";
+    else if (modal_arc && !block.g_word(GGroup::Motion))
+      why = "it continues a G2/G3 arc without its own G word";
+    else if (inside_helix_)
+      why = "it starts inside a helix (a G2/G3 that changes Z)";
+    if (why) {
+      result_.not_reentry_why = "line " + std::to_string(number) + ": " + why;
+      return;
+    }
+    ResumePoint rp;
+    rp.block_number = block.n ? *block.n : -1;
+    rp.line = number;
+    rp.byte_offset = offset;
+    rp.state_before = state_;
+    result_.reentry_point = rp;
+    result_.not_reentry_why.clear();
+  }
+
   bool reached(const LineSplitter& splitter) {
     result_.found = true;
     result_.line = splitter.line_number();
@@ -90,6 +121,7 @@ class ScanLoop {
   ScanResult result_;
   long pending_resume_ = -1;
   bool z_known_ = false;
+  bool inside_helix_ = false;  // the last move was a helix: the tool is inside what it is cutting
 };
 
 }  // namespace

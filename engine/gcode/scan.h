@@ -5,6 +5,15 @@
 //     words is a resume point;
 //   - any program: a block that starts with the tool at or above the safe height (after a retract, or a G0
 //     positioning there) is a resume point: re-entering it needs no move through material.
+// and the last re-entry point at or before it: a block the tool can be brought to from above (retract, XY over
+// its start point, plunge) on any 3-axis program, marks or not. Not a re-entry point:
+//   - a block before the program's first Z (the start point's height is unknown) or after M2/M30;
+//   - a block that continues a modal G2/G3 without its own G word (an arc's words alone are no block);
+//   - a block that starts where a helix (a G2/G3 that changes Z) left the tool: the tool is inside the bore
+//     it is cutting, and coming down on that point from above is not how the bore was entered. The scan
+//     steps back to the helix's first block, whose start point is the bore's entry.
+// Known limit: an undercut (material above the start point that the path went under sideways) cannot be
+// seen in a program alone; an operator who knows of one names the restart block (--from-block).
 // Calls (L12 P3 / NAME) are run through the subprograms stored before the main program, so the state after a
 // call is where the subprogram left it; lines inside a subprogram's definition are never targets.
 // The streamer resends the subprograms and the header, the resume point's modal_words(), a retract to safe Z, an XY
@@ -14,6 +23,7 @@
 #include <filesystem>
 #include <istream>
 #include <optional>
+#include <string>
 
 #include "engine/gcode/dialect.h"
 #include "engine/gcode/modal_state.h"
@@ -37,11 +47,14 @@ struct ResumePoint {
 };
 
 struct ScanResult {
-  bool found = false;                       // the target block exists (when false the other fields describe the end)
-  std::size_t line = 0;                     // line of the target block
-  std::size_t byte_offset = 0;              // offset of the target block's first byte
-  ModalState state_before;                  // state in force just before the target block
-  std::optional<ResumePoint> resume_point;  // last resume point at or before the target
+  bool found = false;                        // the target block exists (when false the other fields describe the end)
+  std::size_t line = 0;                      // line of the target block
+  std::size_t byte_offset = 0;               // offset of the target block's first byte
+  ModalState state_before;                   // state in force just before the target block
+  std::optional<ResumePoint> resume_point;   // last resume point at or before the target
+  std::optional<ResumePoint> reentry_point;  // last re-entry point at or before the target (see above)
+  // Why the last block after the re-entry point, up to the target, is not one (empty: the target is one).
+  std::string not_reentry_why;
   std::size_t blocks_scanned = 0;
   double highest_tip_z_mm = -INFINITY;  // highest absolute tip Z a scanned block moved to (-inf: none)
   // Offset of the main program's header line when one was scanned. Subprograms stored before it (the bytes

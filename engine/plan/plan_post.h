@@ -19,7 +19,7 @@ struct PlanPostOptions {
   std::vector<std::string> header_comments;
 };
 
-/// Writes `result.path` to `program_file` (atomically, with its resume sidecar): merged within the machine's
+/// Writes `result.path` to `program_file` (atomically): merged within the machine's
 /// chord tolerance, every merge re-checked against the part with `result.drop_cutter` at the gouge tolerance.
 PostResult post_planned_program(const PlanResult& result, const common::MachineProfile& machine,
                                 const common::ToolProfile& tool, const PlanPostOptions& options,

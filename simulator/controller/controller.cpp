@@ -78,7 +78,14 @@ void Controller::receive(const char* data, std::size_t count, double now_s) {
   const double arrived_s = now_s;  // may lie before now_s_ (the session read late): blocks may start then
   now_s_ = std::max(now_s_, now_s);
   for (std::size_t i = 0; i < count && !line_dead_; ++i) {
-    take_byte(noise_.apply(data[i]), arrived_s);
+    const char byte = noise_.apply(data[i]);
+    // A bit flipped on a line with parity is a parity error the UART reports: the control raises its line
+    // alarm and takes nothing more. Without parity the flipped character is taken as it came.
+    if (byte != data[i] && config_.port.parity != common::Parity::None) {
+      line_error("parity error in received byte " + std::to_string(bytes_received_ + 1), arrived_s);
+      break;
+    }
+    take_byte(byte, arrived_s);
     if (config_.faults.drop_at_byte && bytes_received_ >= *config_.faults.drop_at_byte) line_dead_ = true;
     if (config_.mode == SimMode::Execute) run_blocks(now_s_);
   }

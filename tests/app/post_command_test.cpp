@@ -1,11 +1,10 @@
 // `spiraldnc post`: --check prints every error as FILE:LINE:COLUMN: reason (exit 2); a re-post writes a
-// program that reads back to the same moves, with its resume sidecar.
+// program that reads back to the same moves, with its resume marks.
 #include <gtest/gtest.h>
 
 #include <fstream>
 
 #include "engine/gcode/program_reader.h"
-#include "engine/gcode/resume_sidecar.h"
 #include "engine/toolpath/tool_path.h"
 #include "support/temp_dir.h"
 
@@ -60,11 +59,6 @@ TEST(PostCommand, RepostWithOtherSettingsKeepsTheMoves) {
   for (const auto& m : b.moves())
     if (m.kind != engine::MoveKind::Rapid) feeds_b.push_back(m.end_tip_mm);
   EXPECT_EQ(feeds_a, feeds_b);
-  const engine::ResumeSidecar sidecar = engine::read_resume_sidecar(engine::resume_sidecar_path(out));
-  EXPECT_EQ(sidecar.program, "REPOST.MPF");
-  EXPECT_EQ(sidecar.program_bytes, program.size());
-  ASSERT_EQ(sidecar.resume_points.size(), 2u);
-  EXPECT_EQ(program.substr(sidecar.resume_points[0].byte_offset, 6), "G1 Z-1");
 }
 
 TEST(PostCommand, MergingAtATolerance) {

@@ -1,5 +1,5 @@
 // `spiraldnc run`: plan in-process and stream straight to the port, here the simulator on a pty (a separate
-// process, as the mill would be); the program, its sidecar and the journal land side by side.
+// process, as the mill would be); the program and its journal land side by side.
 #include <gtest/gtest.h>
 
 #include <fstream>

@@ -43,7 +43,6 @@ TEST(PlanJob, WritesTheProgramAndItsSidecar) {
   EXPECT_GT(result.summary.cl_points, 0u);
   EXPECT_GT(result.summary.program_blocks, 0u);
   EXPECT_EQ(std::filesystem::file_size(args.output), result.summary.program_bytes);
-  EXPECT_TRUE(std::filesystem::exists(args.output + ".resume.json"));
 }
 
 TEST(PlanJob, LineRateWarningJudgesTheStreamingBaudNotTheProfiles) {

@@ -6,7 +6,7 @@
 namespace dnc_test {
 
 /// %_N_NAME_MPF header, safe start, tool, spindle, approach, `moves` G1 lines on a wavy zigzag (tip above
-/// Z -1), a ";RESUME k" comment before every `resume_every`-th move, retract, M5, M30.
+/// Z -1), a ";RESUME k" comment before every `resume_every`-th move (0: none), retract, M5, M30.
 inline std::string finishing_program(int moves, int resume_every = 25) {
   std::string p = "%_N_TEST_MPF\n;$PATH=/_N_MPF_DIR\nG90 G17 G71 G94\nT1 D1\nS12000 M3\nG0 Z10\nG0 X0 Y0\nG1 Z0 F300\n";
   char line[96];

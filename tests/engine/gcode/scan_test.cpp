@@ -79,6 +79,61 @@ TEST(ScanToBlock, ForeignProgramResumesAfterARetractToSafeHeight) {
   EXPECT_EQ(r.state_before.distance, DistanceMode::Incremental);
 }
 
+TEST(ScanToBlock, AnyBlockWithAKnownStartIsAReentryPointOnAProgramWithoutMarks) {
+  std::ostringstream text;
+  text << "G90 G17 G71 G94\nT1 D1 S8000 M3\nG0 X0 Y0\nG0 Z5\nG1 Z0 F300\n";  // lines 1-5
+  for (int i = 1; i <= 200; ++i) text << "X" << i << " Z" << -0.01 * i << " F1500\n";
+  const std::string program = text.str();
+  // Before the first Z there is no known start height: no re-entry point, and the scan says why.
+  const ScanResult early = scan(program, BlockTarget::line(3));
+  EXPECT_FALSE(early.reentry_point);
+  EXPECT_NE(early.not_reentry_why.find("before the program's first Z"), std::string::npos) << early.not_reentry_why;
+  // In the middle of the one continuous feed path: the target itself, with the state in force there.
+  ScanOptions options;
+  options.safe_z_mm = 5;
+  const ScanResult mid = scan(program, BlockTarget::line(150), options);
+  ASSERT_TRUE(mid.reentry_point);
+  EXPECT_EQ(mid.reentry_point->line, 150u);
+  EXPECT_EQ(mid.reentry_point->byte_offset, mid.byte_offset);
+  EXPECT_EQ(mid.reentry_point->state_before, mid.state_before);
+  EXPECT_NEAR(mid.reentry_point->state_before.position_tip_mm.x, 144, 1e-9);  // line 149 is X144
+  EXPECT_NEAR(mid.reentry_point->state_before.position_tip_mm.z, -1.44, 1e-9);
+  EXPECT_EQ(mid.reentry_point->state_before.motion, MotionMode::Linear);
+  EXPECT_TRUE(mid.not_reentry_why.empty());
+  // The only resume point of such a program is its approach (the block starting at the safe height).
+  ASSERT_TRUE(mid.resume_point);
+  EXPECT_EQ(mid.resume_point->line, 5u);
+}
+
+TEST(ScanToBlock, AReentryStepsBackOutOfAHelixAndToAnArcsOwnGWord) {
+  const std::string program =
+      "G90 G17 G71 G94\n"        // 1
+      "G0 X10 Y0 Z5\n"           // 2
+      "G1 Z0 F300\n"             // 3
+      "G2 X10 Y0 I-10 J0 Z-1\n"  // 4  the helix's first turn starts at the bore's entry: a re-entry point
+      "X10 Y0 I-10 J0 Z-2\n"     // 5  inside the helix (and no G word of its own)
+      "G2 X10 Y0 I-10 J0 Z-3\n"  // 6  inside the helix
+      "G2 X10 Y0 I-10 J0\n"      // 7  inside: the last turn left the tool at Z-3 in the bore
+      "G1 X0 F1000\n"            // 8  after a flat circle: the bore's floor is open above
+      "G2 X-5 Y5 I0 J5\n"        // 9
+      "X-10 Y0 I-5 J0\n"         // 10 continues the arc without a G word
+      "G1 X-20\n";               // 11
+  for (const auto& [target, expected] :
+       std::vector<std::pair<long, std::size_t>>{{4, 4}, {5, 4}, {6, 4}, {7, 4}, {8, 8}, {9, 9}, {10, 9}, {11, 11}}) {
+    SCOPED_TRACE(testing::Message() << "target line " << target);
+    const ScanResult r = scan(program, BlockTarget::line(target));
+    ASSERT_TRUE(r.reentry_point);
+    EXPECT_EQ(r.reentry_point->line, expected);
+    if (expected != std::size_t(target)) {
+      EXPECT_FALSE(r.not_reentry_why.empty());
+    }
+  }
+  EXPECT_NE(scan(program, BlockTarget::line(6)).not_reentry_why.find("inside a helix"), std::string::npos);
+  EXPECT_NE(scan(program, BlockTarget::line(10)).not_reentry_why.find("without its own G word"), std::string::npos);
+  const ScanResult four = scan(program, BlockTarget::line(4));
+  EXPECT_NEAR(four.reentry_point->state_before.position_tip_mm.z, 0, 1e-9);  // the bore's entry
+}
+
 TEST(ScanToBlock, AnInvalidBlockBeforeTheTargetIsAnInputError) {
   const std::string program = "N10 G0 Z10\nN20 G1 X1\nN30 X2\n";  // N20: no feed
   try {
