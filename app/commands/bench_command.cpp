@@ -15,6 +15,7 @@ void add_bench_command(CLI::App& root, CommandTable& table) {
   add_stream_bench(*bench, table);
   add_receive_bench(*bench, table);
   add_serve_bench(*bench, table);
+  add_faults_bench(*bench, table);
 }
 
 }  // namespace app

@@ -38,10 +38,21 @@ std::unique_ptr<JournalWriter> JournalWriter::create(const std::filesystem::path
   return append_to(path);
 }
 
-std::unique_ptr<JournalWriter> JournalWriter::append_to(const std::filesystem::path& path) {
+std::unique_ptr<JournalWriter> JournalWriter::append_to(const std::filesystem::path& path,
+                                                       std::uint64_t torn_tail_bytes) {
   const int fd = ::open(path.c_str(), O_WRONLY | O_APPEND | O_CLOEXEC);
   if (fd < 0) {
     throw common::RuntimeError(path.string() + ": journal open failed (" + std::strerror(errno) + ")");
+  }
+  if (torn_tail_bytes > 0) {
+    struct stat st {};
+    const bool cut = ::fstat(fd, &st) == 0 && static_cast<std::uint64_t>(st.st_size) >= torn_tail_bytes &&
+                     ::ftruncate(fd, st.st_size - static_cast<off_t>(torn_tail_bytes)) == 0 && ::fsync(fd) == 0;
+    if (!cut) {
+      const std::string why = std::strerror(errno);
+      ::close(fd);
+      throw common::RuntimeError(path.string() + ": cannot cut the torn last record off (" + why + ")");
+    }
   }
   return std::make_unique<JournalWriter>(path, fd);
 }

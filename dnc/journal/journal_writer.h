@@ -33,8 +33,11 @@ class JournalWriter {
   /// lives there (require_free_for_new_job in journal_reader.h).
   static std::unique_ptr<JournalWriter> create(const std::filesystem::path& path, const JobRecord& job,
                                                const SegmentRecord& first);
-  /// Opens an existing journal for appending (resume). Throws RuntimeError naming the path.
-  static std::unique_ptr<JournalWriter> append_to(const std::filesystem::path& path);
+  /// Opens an existing journal for appending (resume). A torn last record (`torn_tail_bytes` at the end, as
+  /// read_journal reports it) is cut off first and the cut made durable: a record appended after torn bytes
+  /// would share their line and read back as corrupt. Throws RuntimeError naming the path.
+  static std::unique_ptr<JournalWriter> append_to(const std::filesystem::path& path,
+                                                  std::uint64_t torn_tail_bytes = 0);
 
   JournalWriter(std::filesystem::path path, int fd);  // use create() / append_to()
   ~JournalWriter();

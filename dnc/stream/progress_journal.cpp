@@ -25,6 +25,11 @@ void ProgressJournal::record(const SendLedger& ledger, double elapsed_s, bool du
   journal_.append(encode(p), durable);
   if (durable) last_durable_ = Clock::now();
   mark_ = ledger.drained_bytes() + ledger.written_bytes();
+  written_mark_ = ledger.written_bytes();
+}
+
+bool ProgressJournal::due_by_bytes(const SendLedger& ledger) const {
+  return ledger.written_bytes() - written_mark_ >= kRecordEveryBytes;
 }
 
 bool ProgressJournal::due(const SendLedger& ledger, Clock::time_point now) const {

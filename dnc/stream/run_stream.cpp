@@ -141,8 +141,9 @@ std::unique_ptr<StreamParts> prepare_stream(const StreamRequest& request) {
   for (const auto& l : settings.preamble) segment.preamble_bytes += l.size() + line_end_bytes(request.port).size();
   segment.started_utc = utc_now_iso();
   if (request.resume) {
-    segment.index = read_journal(parts->journal_path).segments;
-    parts->journal = JournalWriter::append_to(parts->journal_path);
+    const JournalState journal = read_journal(parts->journal_path);
+    segment.index = journal.segments;
+    parts->journal = JournalWriter::append_to(parts->journal_path, journal.torn_tail_bytes);
     parts->journal->append(encode(segment), false);
     parts->journal->sync();
   } else {

@@ -220,9 +220,9 @@ void StreamJob::on_written(std::size_t bytes) {
   write_.piece_pos += bytes;
   if (write_.piece_pos != write_.piece->bytes.size() || write_.piece->kind != WirePiece::Kind::Program) return;
   ledger_.on_block_written(write_.piece->line, write_.piece->resume_point);
-  if (write_.piece->resume_point) {
+  if (write_.piece->resume_point || journal_.due_by_bytes(ledger_)) {
     update_drained(now);
-    record_progress(now);  // durable at every resume point; on failure the send has ended
+    record_progress(now);  // durable at every resume point and every KiB; on failure the send has ended
   }
 }
 

@@ -15,5 +15,6 @@ void add_sim_bench(CLI::App& bench, CommandTable& table);         // simulator m
 void add_stream_bench(CLI::App& bench, CommandTable& table);      // line efficiency and CPU per baud
 void add_receive_bench(CLI::App& bench, CommandTable& table);     // receive from the control at the line rate
 void add_serve_bench(CLI::App& bench, CommandTable& table);       // one service, many machines at once
+void add_faults_bench(CLI::App& bench, CommandTable& table);      // interrupted jobs resumed, judged
 
 }  // namespace app

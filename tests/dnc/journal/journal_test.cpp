@@ -86,6 +86,32 @@ TEST_F(JournalFixture, TornLastRecordIsIgnored) {
   EXPECT_GT(s.torn_tail_bytes, 0u);
 }
 
+// A resume appends its segment after the torn record is cut off, so the journal reads back whole and the
+// resumed job can be resumed again.
+TEST_F(JournalFixture, AResumeAppendsAfterCuttingATornRecordOff) {
+  write_job(3, false);
+  std::string t = text();
+  t.resize(t.size() - 17);
+  replace_text(t);
+  const JournalState torn = read_journal(journal);
+  ASSERT_GT(torn.torn_tail_bytes, 0u);
+  {
+    auto writer = JournalWriter::append_to(journal, torn.torn_tail_bytes);
+    SegmentRecord segment;
+    segment.index = torn.segments;
+    writer->append(encode(segment), true);
+    ProgressRecord p;
+    p.segment = segment.index;
+    p.written_bytes = 50;
+    writer->append(encode(p), true);
+  }
+  const JournalState s = read_journal(journal);
+  EXPECT_EQ(s.torn_tail_bytes, 0u);
+  EXPECT_EQ(s.segments, torn.segments + 1);
+  ASSERT_TRUE(s.progress);
+  EXPECT_EQ(s.progress->written_bytes, 50u);
+}
+
 TEST_F(JournalFixture, NulTailIsATornRecord) {
   write_job(2, false);
   replace_text(text() + std::string(4096, '\0'));
