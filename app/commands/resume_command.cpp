@@ -1,4 +1,5 @@
-// `spiraldnc resume --journal FILE [--port DEV] [--from-block N]`: resume an interrupted job (dnc::run_resume).
+// `spiraldnc resume --journal FILE [--port DEV] [--from-block N] [--unfinished]`: resume an interrupted job
+// (dnc::run_resume).
 #include <iostream>
 
 #include "app/commands/command_table.h"
@@ -18,6 +19,7 @@ struct ResumeOptions {
   std::optional<std::string> device;
   std::optional<long> from_block;
   std::optional<long> from_line;
+  bool unfinished = false;
   std::string machine = "siemens-802d";
   std::string port_profile = "802d-default";
   StreamCliOptions stream;  // --check, --progress (the line settings come from the journal)
@@ -28,6 +30,7 @@ int run(const ResumeOptions& o) {
   dnc::ResumeRequest request;
   request.journal = o.journal;
   request.device = o.device;
+  request.unfinished = o.unfinished;
   if (o.from_block) request.target = {dnc::OperatorTarget::By::BlockNumber, *o.from_block};
   if (o.from_line) request.target = {dnc::OperatorTarget::By::Line, *o.from_line};
   request.machine = common::load_machine_profile(common::locate_profile(common::ProfileKind::Machine, o.machine));
@@ -46,6 +49,9 @@ void add_resume_command(CLI::App& root, CommandTable& table) {
   sub->add_option("--port", o->device, "Serial device (default: the journal's)");
   sub->add_option("--from-block", o->from_block, "Restart at block N (the N number on the control's screen)");
   sub->add_option("--from-line", o->from_line, "Restart at line L of the program (programs without N numbers)");
+  sub->add_flag("--unfinished", o->unfinished,
+                "The job was sent whole but the control stopped before the program's end (a reset or an alarm "
+                "after the last byte): resume it all the same");
   sub->add_option("--profile", o->machine, "Machine profile NAME|PATH (buffer size, safe Z, plunge feed)");
   sub->add_option("--port-profile", o->port_profile,
                   "Port profile NAME|PATH (framing, timeouts; line settings "

@@ -19,8 +19,8 @@ namespace fs = std::filesystem;
 constexpr std::size_t kBufferBytes = 4096;
 constexpr double kDataTimeoutS = 1.0;
 constexpr std::size_t kRestartMarginBytes = 32;  // restart_point.h's margin for bytes in flight
-constexpr std::size_t kLongestBlockBytes = 64;    // of the campaign's programs: a record follows a whole block
-constexpr std::size_t kQueueBytes = 256;          // written but not yet drained at a record (the line's queue)
+constexpr std::size_t kLongestBlockBytes = 64;   // of the campaign's programs: a record follows a whole block
+constexpr std::size_t kQueueBytes = 256;         // written but not yet drained at a record (the line's queue)
 constexpr std::size_t kSampleLines = 420;
 constexpr int kForeignMoves = 420;
 
@@ -94,11 +94,16 @@ FaultBench fault_bench_setup(const fs::path& dir, int baud, double speed) {
   return b;
 }
 
-std::vector<FaultProgram> fault_programs(const FaultBench& bench, const fs::path& dir) {
+std::vector<FaultProgram> fault_programs(const FaultBench& bench, const fs::path& dir, const std::string& which) {
+  if (which != "all" && which != "sample" && which != "foreign")
+    throw common::InputError("--programs " + which + ": all, sample or foreign");
   std::vector<FaultProgram> programs;
-  programs.push_back(prepare_fault_program(bench, sample_program(dir), dir / "reference-sample"));
-  const fs::path foreign = write(dir / "OTHER.MPF", foreign_finishing_program(kForeignMoves));
-  programs.push_back(prepare_fault_program(bench, foreign, dir / "reference-other"));
+  if (which != "foreign")
+    programs.push_back(prepare_fault_program(bench, sample_program(dir), dir / "reference-sample"));
+  if (which != "sample") {
+    const fs::path foreign = write(dir / "OTHER.MPF", foreign_finishing_program(kForeignMoves));
+    programs.push_back(prepare_fault_program(bench, foreign, dir / "reference-other"));
+  }
   return programs;
 }
 

@@ -16,8 +16,10 @@ namespace app {
 /// Writes the profile files into `dir`.
 FaultBench fault_bench_setup(const std::filesystem::path& dir, int baud, double speed);
 
-/// Writes the programs into `dir` and streams each once without a fault (its reference run).
-std::vector<FaultProgram> fault_programs(const FaultBench& bench, const std::filesystem::path& dir);
+/// Writes the programs (`which`: "all", "sample" or "foreign"; InputError otherwise) into `dir` and streams
+/// each once without a fault (its reference run).
+std::vector<FaultProgram> fault_programs(const FaultBench& bench, const std::filesystem::path& dir,
+                                         const std::string& which);
 
 /// The foreign program: `moves` feed blocks on a wavy zigzag.
 std::string foreign_finishing_program(int moves);

@@ -78,9 +78,16 @@ Sim start_sim(const FaultBench& b, const fs::path& dir, int index, const std::ve
   return s;
 }
 
+// How a control ended: where the tool stands ("x,y,z" for the next simulator's --start) and whether it ran
+// the program to its end (M30): what the operator sees on the control's screen.
+struct SimEnd {
+  std::string stop;
+  bool program_ended = false;
+};
+
 // Lets the control finish on its own (--once: program end, alarm, reset, power off, its data timeout), else
-// stops it; returns where the tool stands ("x,y,z" for the next simulator's --start).
-std::string finish_sim(Sim& s, double timeout_s) {
+// stops it.
+SimEnd finish_sim(Sim& s, double timeout_s) {
   if (s.process->wait(timeout_s) < 0) {
     s.process->signal(SIGTERM);
     s.process->wait(10);
@@ -93,7 +100,7 @@ std::string finish_sim(Sim& s, double timeout_s) {
   std::ostringstream text;
   text.precision(17);
   text << p.at("x").get<double>() << "," << p.at("y").get<double>() << "," << p.at("z").get<double>();
-  return text.str();
+  return {text.str(), j.value("program_end_seen", false)};
 }
 
 engine::Vec3 parse_point(const std::string& text) {
@@ -152,7 +159,7 @@ class FaultRunner {
         truncate_last_record(journal_, rng_);
       }
       resumes();
-      result_.completed = journal_completed(journal_);
+      result_.completed = journal_completed(journal_) && end_.program_ended;
     } catch (const std::exception& e) {
       fail(std::string("bench: ") + e.what());
     }
@@ -201,11 +208,16 @@ class FaultRunner {
   }
   double sim_timeout_s() const { return bench_.data_timeout_s * 2 + 5; }
 
+  std::string journal_arg() const { return "--journal=" + journal_.string(); }
+
   std::vector<std::string> stream_args(const std::string& device) const {
-    std::vector<std::string> args = {
-        "stream",    program_.path.string(), "--journal", journal_.string(), "--port", device,
-        "--baud",    std::to_string(bench_.baud), "--progress", "none", "--profile", bench_.machine_profile.string(),
-        "--port-profile", bench_.port_profile.string()};
+    std::vector<std::string> args = {"stream",         program_.path.string(),
+                                     "--journal",      journal_.string(),
+                                     "--port",         device,
+                                     "--baud",         std::to_string(bench_.baud),
+                                     "--progress",     "none",
+                                     "--profile",      bench_.machine_profile.string(),
+                                     "--port-profile", bench_.port_profile.string()};
     if (result_.kind == FaultKind::Noise) args.insert(args.end(), {"--parity", "even"});
     return args;
   }
@@ -281,17 +293,20 @@ class FaultRunner {
     const int status = streamer->wait(send_timeout_s());
     if (status < 0) streamer->signal(SIGKILL), streamer->wait(10);
     judge_exit("stream", status, ours, err);
-    const std::string stop = finish_sim(sim, sim_timeout_s());
+    end_ = finish_sim(sim, sim_timeout_s());
     sends_.push_back({read_trace_rows(sim.trace.string()), 1, 0, {}});
-    stop_ = stop;
     result_.sends = 1;
   }
 
-  // STEP 3: resume on a fresh control standing where the tool stopped, as a user would.
+  // STEP 3: resume on a fresh control standing where the tool stopped, as a user would: when the journal
+  // says the send was interrupted, or it says completed but the control did not reach the program's end
+  // (a reset or an alarm after the last byte: `resume --unfinished`).
   void resumes() {
-    for (int i = 0; i < kMaxResumes && !journal_completed(journal_) && result_.why.empty(); ++i) {
+    for (int i = 0; i < kMaxResumes && !end_.program_ended && result_.why.empty(); ++i) {
+      const bool unfinished = journal_completed(journal_);
       dnc::ResumeRequest request;
       request.journal = journal_;
+      request.unfinished = unfinished;
       request.machine = common::load_machine_profile(bench_.machine_profile);
       request.port = common::load_port_profile(bench_.port_profile);
       const dnc::ResumePlan plan = dnc::plan_resume(request);  // what the resume below will send
@@ -304,18 +319,20 @@ class FaultRunner {
         result_.fault += ", then " + second + " during the resume";
       }
       const int index = static_cast<int>(sends_.size()) + 1;
-      Sim sim = start_sim(bench_, dir_, index, sim_faults, stop_, result_.kind == FaultKind::Noise);
+      Sim sim = start_sim(bench_, dir_, index, sim_faults, end_.stop, result_.kind == FaultKind::Noise);
       const fs::path err = dir_ / ("resume-" + std::to_string(index) + ".err");
-      ChildProcess resume(ChildProcess::self_binary(),
-                          {"resume", "--journal", journal_.string(), "--port", sim.device, "--progress", "none",
-                           "--profile", bench_.machine_profile.string(), "--port-profile",
-                           bench_.port_profile.string()},
-                          err.string());
+      std::vector<std::string> args = {"resume",         journal_arg(),
+                                       "--port",         sim.device,
+                                       "--progress",     "none",
+                                       "--profile",      bench_.machine_profile.string(),
+                                       "--port-profile", bench_.port_profile.string()};
+      if (unfinished) args.push_back("--unfinished");
+      ChildProcess resume(ChildProcess::self_binary(), args, err.string());
       const int status = resume.wait(send_timeout_s());
       if (status < 0) resume.signal(SIGKILL), resume.wait(10);
       judge_exit("resume", status, 0, err);
-      const std::string start = stop_;
-      stop_ = finish_sim(sim, sim_timeout_s());
+      const std::string start = end_.stop;
+      end_ = finish_sim(sim, sim_timeout_s());
       sends_.push_back({read_trace_rows(sim.trace.string()), plan.restart.restart_line,
                         plan.stream.resume ? plan.stream.resume->preamble.size() : 0, parse_point(start)});
       ++result_.sends;
@@ -342,7 +359,7 @@ class FaultRunner {
   fs::path dir_;
   std::mt19937_64 rng_;
   fs::path journal_;
-  std::string stop_;  // where the tool stood after the last send
+  SimEnd end_;  // how the control of the last send ended
   std::vector<ExecutedSend> sends_;
   FaultRunResult result_;
 };
@@ -404,8 +421,8 @@ FaultProgram prepare_fault_program(const FaultBench& bench, const fs::path& path
   Sim sim = start_sim(bench, dir, 0, {}, "", false);
   ChildProcess streamer(ChildProcess::self_binary(),
                         {"stream", path.string(), "--journal", journal.string(), "--port", sim.device, "--baud",
-                         std::to_string(bench.baud), "--progress", "none", "--profile",
-                         bench.machine_profile.string(), "--port-profile", bench.port_profile.string()},
+                         std::to_string(bench.baud), "--progress", "none", "--profile", bench.machine_profile.string(),
+                         "--port-profile", bench.port_profile.string()},
                         (dir / "reference.err").string());
   const int status = streamer.wait(10.0 * double(p.line_end_byte.back()) / bench.baud * 3 + 30);
   finish_sim(sim, bench.data_timeout_s * 2 + 5);

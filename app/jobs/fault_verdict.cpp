@@ -44,6 +44,7 @@ std::string reentry_fault(const ExecutedSend& send, double safe_z_mm) {
   std::vector<TraceRow> pre;
   for (const TraceRow& row : send.rows)
     if (row.block <= send.preamble_lines) pre.push_back(row);
+  if (send.rows.empty()) return "";  // cut off before anything moved: no re-entry happened
   if (pre.empty()) return "no retract before the program's moves";
   const TraceRow& first = pre.front();
   if (first.feed_mm_per_min != 0 || first.tip_mm.z < safe_z_mm - kSameMm ||

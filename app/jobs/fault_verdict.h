@@ -36,11 +36,11 @@ struct ExecutedSend {
 };
 
 struct FaultJudgeInput {
-  std::vector<TraceRow> reference;                 // the same program, streamed without a fault
-  std::vector<ExecutedSend> sends;                 // in order
-  std::vector<std::size_t> line_end_byte;          // [line]: program bytes up to the end of that line ([0] = 0)
-  std::size_t overlap_bytes = 0;                   // reload buffer + margin: what a restart may cut again
-  double safe_z_mm = 0;                            // the re-entry's retract height
+  std::vector<TraceRow> reference;         // the same program, streamed without a fault
+  std::vector<ExecutedSend> sends;         // in order
+  std::vector<std::size_t> line_end_byte;  // [line]: program bytes up to the end of that line ([0] = 0)
+  std::size_t overlap_bytes = 0;           // reload buffer + margin: what a restart may cut again
+  double safe_z_mm = 0;                    // the re-entry's retract height
   // Before this line the program has not yet named X, Y and Z: a move's end there depends on where the tool
   // stood at power on, so it is not compared (only that the line ran).
   std::size_t all_axes_from_line = 1;

@@ -38,7 +38,9 @@ nlohmann::json checked_json(const std::string& line, const Corrupt& corrupt) {
 void apply(const nlohmann::json& j, JournalState& s, const Corrupt& corrupt) {
   const std::string type = j.at("type").get<std::string>();
   if (s.records == 0 && type != "job") corrupt("first record is '" + type + "', not 'job'");
-  if (s.completed()) corrupt("record after the job completed");
+  // After a completed send only a new segment may follow: the operator resumed a job the control did not
+  // finish (resume --unfinished).
+  if (s.completed() && type != "segment") corrupt("record after the job completed");
   if (type == "job") {
     if (s.records != 0) corrupt("second job record");
     s.job.format = j.at("format");

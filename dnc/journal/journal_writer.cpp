@@ -39,7 +39,7 @@ std::unique_ptr<JournalWriter> JournalWriter::create(const std::filesystem::path
 }
 
 std::unique_ptr<JournalWriter> JournalWriter::append_to(const std::filesystem::path& path,
-                                                       std::uint64_t torn_tail_bytes) {
+                                                        std::uint64_t torn_tail_bytes) {
   const int fd = ::open(path.c_str(), O_WRONLY | O_APPEND | O_CLOEXEC);
   if (fd < 0) {
     throw common::RuntimeError(path.string() + ": journal open failed (" + std::strerror(errno) + ")");

@@ -36,8 +36,7 @@ class JournalWriter {
   /// Opens an existing journal for appending (resume). A torn last record (`torn_tail_bytes` at the end, as
   /// read_journal reports it) is cut off first and the cut made durable: a record appended after torn bytes
   /// would share their line and read back as corrupt. Throws RuntimeError naming the path.
-  static std::unique_ptr<JournalWriter> append_to(const std::filesystem::path& path,
-                                                  std::uint64_t torn_tail_bytes = 0);
+  static std::unique_ptr<JournalWriter> append_to(const std::filesystem::path& path, std::uint64_t torn_tail_bytes = 0);
 
   JournalWriter(std::filesystem::path path, int fd);  // use create() / append_to()
   ~JournalWriter();

@@ -95,8 +95,10 @@ ResumePlan plan_resume(const ResumeRequest& request_in) {
   if (plan.journal.torn_tail_bytes) {
     spdlog::warn("{}: torn last record ({} bytes) ignored", request.journal.string(), plan.journal.torn_tail_bytes);
   }
-  if (plan.journal.completed()) {
-    throw common::InputError(request.journal.string() + ": the job completed (" + job.program + "): nothing to resume");
+  if (plan.journal.completed() && !request.unfinished) {
+    throw common::InputError(request.journal.string() + ": the job completed (" + job.program +
+                             "): nothing to resume; if the control stopped before the program's end (a reset or "
+                             "an alarm after the last byte was sent), resume with --unfinished");
   }
   const FileDigest now = sha256_file(job.program);
   if (now.sha256_hex != job.sha256_hex || now.size_bytes != job.size_bytes) {

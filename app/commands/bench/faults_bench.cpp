@@ -1,4 +1,4 @@
-// `spiraldnc bench faults --runs N [--seed S] [--baud B] [--kinds LIST] [--speed K] [--keep DIR]`: the fault
+// `spiraldnc bench faults --runs N [--seed S] [--baud B] [--kinds LIST] [--programs P] [--keep DIR]`: the fault
 // campaign. Each run streams a program to the simulator, injects one fault at a seeded byte or block,
 // recovers as a user would and is judged from what the controller executed (app/jobs/fault_run.h). One JSON
 // line per run, then one for the campaign:
@@ -33,6 +33,7 @@ struct BenchOptions {
   std::uint64_t seed = 1;
   int baud = 115200;
   std::string kinds = "all";
+  std::string programs = "all";  // all, sample (the bundled sample's, planned) or foreign
   double speed = 100;
   std::string keep;  // folder for the runs' files (failed runs are kept there); default: a temporary one
   std::optional<std::uint64_t> replay;
@@ -103,7 +104,7 @@ int run(const BenchOptions& o) {
   fs::create_directories(dir);
   const BenchClock clock;
   const FaultBench bench = fault_bench_setup(dir, o.baud, o.speed);
-  const std::vector<FaultProgram> programs = fault_programs(bench, dir);
+  const std::vector<FaultProgram> programs = fault_programs(bench, dir, o.programs);
   CampaignTotals totals;
   auto one = [&](int index, std::uint64_t seed) {
     const FaultKind kind = kinds[static_cast<std::size_t>(index) % kinds.size()];
@@ -135,6 +136,8 @@ void add_faults_bench(CLI::App& bench, CommandTable& table) {
         c.add_option("--kinds", o.kinds,
                      "all, or a comma list of: line-cut, reset, power-off, sigkill, sigstop, noise, journal-full, "
                      "truncated-journal, two-faults")
+            ->capture_default_str();
+        c.add_option("--programs", o.programs, "all, sample (the bundled sample's, planned first) or foreign")
             ->capture_default_str();
         c.add_option("--speed", o.speed, "Simulated execution K times faster than real time")->capture_default_str();
         c.add_option("--keep", o.keep, "Folder for the runs' files (failed runs stay there)");

@@ -4,6 +4,7 @@
 // must not lie past the first block the control had not executed.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <csignal>
 #include <optional>
 #include <random>
@@ -242,6 +243,48 @@ TEST(ResumeAgainstSim, AJournalOutOfDiskStopsAtABlockBoundaryAndResumesWithNoBlo
   ASSERT_TRUE(resume_on_a_fresh_control(journal, trace2, profile));
   const JournalState state = read_journal(journal);
   EXPECT_TRUE(state.completed());
+  EXPECT_LE(state.segment.restart_block, last_executed + 1);
+  expect_resumed_run_matches(reference, read_trace(trace2), state.segment.restart_block, 10.0, 300.0);
+}
+
+// The control resets after the last byte went out, while it still runs its buffer: the send completed, so
+// resume refuses (nothing says the control did not finish) and tells the operator of --unfinished; with it
+// the job restarts within the buffer and the control runs the rest as an uninterrupted run does.
+TEST(ResumeAgainstSim, AResetAfterTheLastByteIsResumedWithUnfinished) {
+  test_support::TempDir dir;
+  const std::string text = dnc_test::finishing_program(520, 20);
+  const std::string program = dir.write("PART.MPF", text).string();
+  const std::string profile = machine_profile_with_buffer(dir, 4096);
+  const std::vector<Row> reference = uninterrupted_run(dir, program, profile);
+  const std::size_t lines = static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n'));
+  const std::string journal = (dir.path() / "job.journal").string();
+  const std::string trace1 = (dir.path() / "t1.csv").string(), trace2 = (dir.path() / "t2.csv").string();
+  {
+    // Slow enough that the control holds its buffer well after the last byte: the reset comes then.
+    SimProcess sim({"--once", "--baud", "115200", "--speed", "5", "--trace", trace1, "--profile", profile, "--fault",
+                    "reset-at-block=" + std::to_string(lines - 60)});
+    const auto r = run_command(bin() + " stream " + program + " --journal " + journal + " --port " + sim.port() +
+                               " --baud 115200 --progress none --profile " + profile);
+    EXPECT_EQ(r.exit_code, 0) << r.err;  // every byte was sent before the reset
+    sim.wait(10);
+  }
+  ASSERT_TRUE(read_journal(journal).completed());
+  std::size_t last_executed = 0;
+  for (const Row& row : read_trace(trace1)) last_executed = std::max(last_executed, row.block);
+  ASSERT_LT(last_executed, lines - 60);
+  const auto refused = run_command(bin() + " resume --journal " + journal + " --port /dev/null --profile " + profile);
+  EXPECT_EQ(refused.exit_code, 2);
+  EXPECT_NE(refused.err.find("resume with --unfinished"), std::string::npos) << refused.err;
+  {
+    SimProcess sim(sim_args(trace2, "", profile));
+    const auto r = run_command(bin() + " resume --unfinished --journal " + journal + " --port " + sim.port() +
+                               " --progress none --profile " + profile);
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    ASSERT_EQ(sim.wait(20), 0) << sim.stderr_text();
+  }
+  const JournalState state = read_journal(journal);
+  EXPECT_TRUE(state.completed());
+  EXPECT_EQ(state.segments, 2);
   EXPECT_LE(state.segment.restart_block, last_executed + 1);
   expect_resumed_run_matches(reference, read_trace(trace2), state.segment.restart_block, 10.0, 300.0);
 }

@@ -44,7 +44,7 @@ inline std::string machine_profile_with_buffer(const test_support::TempDir& dir,
 }
 
 inline std::vector<std::string> sim_args(const std::string& trace, const std::string& fault = "",
-                                  const std::string& profile = "") {
+                                         const std::string& profile = "") {
   std::vector<std::string> args{"--once", "--baud", "115200", "--speed", "400", "--trace", trace};
   if (!fault.empty()) args.insert(args.end(), {"--fault", fault});
   if (!profile.empty()) args.insert(args.end(), {"--profile", profile});
@@ -58,21 +58,23 @@ inline const std::string& bin() {
 
 // The trace of `program` streamed without a fault: what a resumed run is compared with.
 inline std::vector<Row> uninterrupted_run(const test_support::TempDir& dir, const std::string& program,
-                                   const std::string& profile) {
+                                          const std::string& profile) {
   const std::string trace = (dir.path() / "reference.csv").string();
   test_support::SimProcess sim(sim_args(trace, "", profile));
-  const auto r = test_support::run_command(bin() + " stream " + program + " --journal " + (dir.path() / "ref.journal").string() +
-                             " --port " + sim.port() + " --baud 115200 --progress none --profile " + profile);
+  const auto r =
+      test_support::run_command(bin() + " stream " + program + " --journal " + (dir.path() / "ref.journal").string() +
+                                " --port " + sim.port() + " --baud 115200 --progress none --profile " + profile);
   EXPECT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(sim.wait(20), 0) << sim.stderr_text();
   return read_trace(trace);
 }
 
 // `spiraldnc resume --journal` against a fresh control writing `trace`; true when both end well.
-inline bool resume_on_a_fresh_control(const std::string& journal, const std::string& trace, const std::string& profile) {
+inline bool resume_on_a_fresh_control(const std::string& journal, const std::string& trace,
+                                      const std::string& profile) {
   test_support::SimProcess sim(sim_args(trace, "", profile));
   const auto r = test_support::run_command(bin() + " resume --journal " + journal + " --port " + sim.port() +
-                             " --progress none --profile " + profile);
+                                           " --progress none --profile " + profile);
   EXPECT_EQ(r.exit_code, 0) << r.err;
   const int sim_exit = sim.wait(20);
   EXPECT_EQ(sim_exit, 0) << sim.stderr_text();
@@ -81,10 +83,11 @@ inline bool resume_on_a_fresh_control(const std::string& journal, const std::str
 
 // Runs the first send with the line dropped after `drop_at` bytes; returns the last executed line.
 inline std::size_t stream_and_drop(const std::string& program, const std::string& journal, std::size_t drop_at,
-                            const std::string& trace, const std::string& profile = "") {
+                                   const std::string& trace, const std::string& profile = "") {
   test_support::SimProcess sim(sim_args(trace, "drop-at-byte=" + std::to_string(drop_at), profile));
-  const auto r = test_support::run_command(bin() + " stream " + program + " --journal " + journal + " --port " + sim.port() +
-                             " --baud 115200 --progress none" + (profile.empty() ? "" : " --profile " + profile));
+  const auto r =
+      test_support::run_command(bin() + " stream " + program + " --journal " + journal + " --port " + sim.port() +
+                                " --baud 115200 --progress none" + (profile.empty() ? "" : " --profile " + profile));
   EXPECT_EQ(r.exit_code, 1) << r.err;
   EXPECT_NE(r.err.find("resume with: spiraldnc resume --journal"), std::string::npos) << r.err;
   std::this_thread::sleep_for(std::chrono::milliseconds(300));  // let the control run its buffer dry
@@ -96,7 +99,7 @@ inline std::size_t stream_and_drop(const std::string& program, const std::string
 }
 
 inline void expect_resumed_run_matches(const std::vector<Row>& reference, const std::vector<Row>& resumed,
-                                std::size_t restart_line, double safe_z, double plunge_feed) {
+                                       std::size_t restart_line, double safe_z, double plunge_feed) {
   ASSERT_GE(resumed.size(), 1u);
   // The preamble's first move is the retract to the safe height, at rapid, before any XY motion.
   EXPECT_DOUBLE_EQ(resumed[0].z, safe_z);

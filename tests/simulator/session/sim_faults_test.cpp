@@ -9,6 +9,7 @@
 
 #include "simulator/session/sim_test_env.h"
 #include "support/pty_sim.h"
+#include "support/profile_files.h"
 #include "support/temp_dir.h"
 
 namespace {
@@ -78,6 +79,26 @@ TEST(SimFaults, NoiseCorruptsReceivedBytesDeterministically) {
   EXPECT_GT(a["bytes_corrupted"].get<int>(), 0);
   EXPECT_EQ(a["bytes_corrupted"], b["bytes_corrupted"]) << "the same seed corrupts the same bytes";
   EXPECT_TRUE(!a["alarms"].empty() || !a["stored_equal"].get<bool>()) << "corruption must be visible";
+}
+
+// On a line with parity a flipped bit is a parity error the UART reports: the control raises its line alarm
+// at the first one and executes nothing it received after it (no corrupted block runs).
+TEST(SimFaults, NoiseOnALineWithParityRaisesTheLineAlarm) {
+  TempDir dir;
+  const auto report = dir.path() / "report.json", trace = dir.path() / "trace.csv";
+  const std::string port =
+      test_support::bundled_profile_with(dir, "ports/802d-115200.toml", {{"parity", "\"even\""}}, "port.toml");
+  SimProcess sim({"--once", "--baud", "115200", "--speed", "50", "--port-profile", port, "--report", str(report),
+                  "--trace", str(trace), "--fault", "noise=0.002@seed=3"});
+  PtySender sender(sim.port(), true);
+  sender.write_all(make_test_program(400, 1.0, 3000) + kEot, 3);
+  sim.wait(10);
+  const auto r = sim_test::read_report(str(report));
+  ASSERT_GT(r["bytes_corrupted"].get<int>(), 0);
+  ASSERT_EQ(r["alarms"].size(), 1u) << r.dump(2);
+  EXPECT_EQ(r["alarms"][0]["kind"], "line_error");
+  EXPECT_NE(r["alarms"][0]["reason"].get<std::string>().find("parity error"), std::string::npos) << r.dump(2);
+  EXPECT_LT(r["blocks_executed"].get<int>(), 400);
 }
 
 TEST(SimFaults, HoldXoffHoldsTheSenderForTheGivenTime) {
