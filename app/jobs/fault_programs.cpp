@@ -5,7 +5,12 @@
 #include <regex>
 #include <sstream>
 
+#include "app/jobs/fault_sim.h"
 #include "app/jobs/plan_job.h"
+#include "common/child_process.h"
+#include "common/machine_profile.h"
+#include "engine/gcode/parser.h"
+#include "engine/gcode/scan.h"
 #include "common/atomic_file.h"
 #include "common/error.h"
 #include "common/profile_locator.h"
@@ -15,6 +20,7 @@ namespace app {
 namespace {
 
 namespace fs = std::filesystem;
+using common::ChildProcess;
 
 constexpr std::size_t kBufferBytes = 4096;
 constexpr double kDataTimeoutS = 1.0;
@@ -92,6 +98,47 @@ FaultBench fault_bench_setup(const fs::path& dir, int baud, double speed) {
   b.port_profile = write(dir / "port.toml", port);
   b.parity_port_profile = write(dir / "port-even.toml", with_key(port, "parity", "\"even\""));
   return b;
+}
+
+FaultProgram prepare_fault_program(const FaultBench& bench, const fs::path& path, const fs::path& dir) {
+  FaultProgram p;
+  p.path = path;
+  std::ifstream in(path, std::ios::binary);
+  std::string line;
+  p.line_end_byte.push_back(0);
+  bool x = false, y = false, z = false;
+  while (std::getline(in, line)) {
+    p.line_end_byte.push_back(p.line_end_byte.back() + line.size() + 1);
+    const engine::ParseResult parsed = engine::parse_block(line, p.line_end_byte.size() - 1, engine::DialectLimits{});
+    if (parsed.ok()) {
+      x = x || parsed.block().x, y = y || parsed.block().y, z = z || parsed.block().z;
+      if (!(x && y && z)) p.all_axes_from_line = p.line_end_byte.size();
+    }
+  }
+  fs::create_directories(dir);
+  const fs::path journal = dir / "reference.journal";
+  fs::remove(journal);
+  Sim sim = start_sim(bench, dir, 0, {}, "", false);
+  ChildProcess streamer(ChildProcess::self_binary(),
+                        {"stream", path.string(), "--journal", journal.string(), "--port", sim.device, "--baud",
+                         std::to_string(bench.baud), "--progress", "none", "--profile", bench.machine_profile.string(),
+                         "--port-profile", bench.port_profile.string()},
+                        (dir / "reference.err").string());
+  const int status = streamer.wait(10.0 * double(p.line_end_byte.back()) / bench.baud * 3 + 30);
+  finish_sim(sim, bench.data_timeout_s * 2 + 5);
+  if (status != 0)
+    throw common::RuntimeError("bench faults: " + path.string() + " did not stream without a fault (exit " +
+                               std::to_string(status) + ", see " + (dir / "reference.err").string() + ")");
+  p.reference = read_trace_rows(sim.trace.string());
+  p.journal_bytes = fs::file_size(journal);
+  // The re-entry retracts to the profile's safe height or the program's own highest Z, when higher.
+  const common::MachineProfile machine = common::load_machine_profile(bench.machine_profile);
+  engine::ScanOptions options;
+  options.limits = engine::dialect_limits_for(machine);
+  options.safe_z_mm = machine.safe_z_mm;
+  const double highest = engine::scan_file_to_block(path, engine::BlockTarget::line(-1), options).highest_tip_z_mm;
+  p.safe_z_mm = std::max(machine.safe_z_mm, highest);
+  return p;
 }
 
 std::vector<FaultProgram> fault_programs(const FaultBench& bench, const fs::path& dir, const std::string& which) {

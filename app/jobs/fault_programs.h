@@ -21,6 +21,10 @@ FaultBench fault_bench_setup(const std::filesystem::path& dir, int baud, double 
 std::vector<FaultProgram> fault_programs(const FaultBench& bench, const std::filesystem::path& dir,
                                          const std::string& which);
 
+/// Streams `path` once without a fault (in `dir`) and keeps its trace as the reference.
+FaultProgram prepare_fault_program(const FaultBench& bench, const std::filesystem::path& path,
+                                   const std::filesystem::path& dir);
+
 /// The foreign program: `moves` feed blocks on a wavy zigzag.
 std::string foreign_finishing_program(int moves);
 

@@ -1,23 +1,19 @@
 #include "app/jobs/fault_run.h"
 
-#include <unistd.h>
-
 #include <chrono>
 #include <csignal>
+#include <cstdio>
 #include <fstream>
 #include <memory>
 #include <random>
-#include <sstream>
 #include <thread>
 
+#include "app/jobs/fault_sim.h"
 #include "common/child_process.h"
-#include "common/error.h"
 #include "common/machine_profile.h"
 #include "common/port_profile.h"
 #include "dnc/journal/journal_reader.h"
 #include "dnc/resume/resume_job.h"
-#include "engine/gcode/parser.h"
-#include "engine/gcode/scan.h"
 
 namespace app {
 namespace {
@@ -27,81 +23,6 @@ using common::ChildProcess;
 
 constexpr int kMaxResumes = 3;
 constexpr const char* kPrlimit = "/usr/bin/prlimit";
-
-struct KindName {
-  FaultKind kind;
-  const char* name;
-};
-constexpr KindName kKinds[] = {{FaultKind::LineCut, "line-cut"},
-                               {FaultKind::Reset, "reset"},
-                               {FaultKind::PowerOff, "power-off"},
-                               {FaultKind::Kill, "sigkill"},
-                               {FaultKind::Stop, "sigstop"},
-                               {FaultKind::Noise, "noise"},
-                               {FaultKind::JournalFull, "journal-full"},
-                               {FaultKind::TruncatedJournal, "truncated-journal"},
-                               {FaultKind::TwoFaults, "two-faults"}};
-
-// A simulator of this run, on its pty, writing trace-N.csv and sim-N.json.
-struct Sim {
-  std::unique_ptr<ChildProcess> process;
-  std::string device;
-  fs::path trace, report;
-};
-
-Sim start_sim(const FaultBench& b, const fs::path& dir, int index, const std::vector<std::string>& faults,
-              const std::string& start, bool parity) {
-  Sim s;
-  s.trace = dir / ("trace-" + std::to_string(index) + ".csv");
-  s.report = dir / ("sim-" + std::to_string(index) + ".json");
-  std::vector<std::string> args = {"sim",
-                                   "--once",
-                                   "--speed",
-                                   std::to_string(b.speed),
-                                   "--baud",
-                                   std::to_string(b.baud),
-                                   "--profile",
-                                   b.machine_profile.string(),
-                                   "--port-profile",
-                                   (parity ? b.parity_port_profile : b.port_profile).string(),
-                                   "--trace",
-                                   s.trace.string(),
-                                   "--report",
-                                   s.report.string()};
-  for (const auto& f : faults) args.insert(args.end(), {"--fault", f});
-  if (!start.empty()) args.insert(args.end(), {"--start", start});
-  s.process = std::make_unique<ChildProcess>(ChildProcess::self_binary(), args,
-                                             (dir / ("sim-" + std::to_string(index) + ".err")).string());
-  const std::string first = s.process->read_line(20);
-  if (first.rfind("port: ", 0) != 0) throw common::RuntimeError("bench faults: the simulator printed '" + first + "'");
-  s.device = first.substr(6);
-  return s;
-}
-
-// How a control ended: where the tool stands ("x,y,z" for the next simulator's --start) and whether it ran
-// the program to its end (M30): what the operator sees on the control's screen.
-struct SimEnd {
-  std::string stop;
-  bool program_ended = false;
-};
-
-// Lets the control finish on its own (--once: program end, alarm, reset, power off, its data timeout), else
-// stops it.
-SimEnd finish_sim(Sim& s, double timeout_s) {
-  if (s.process->wait(timeout_s) < 0) {
-    s.process->signal(SIGTERM);
-    s.process->wait(10);
-  }
-  std::ifstream in(s.report);
-  const nlohmann::json j = nlohmann::json::parse(in, nullptr, false);
-  if (j.is_discarded() || !j.contains("position_mm"))
-    throw common::RuntimeError(s.report.string() + ": the simulator wrote no report");
-  const auto& p = j.at("position_mm");
-  std::ostringstream text;
-  text.precision(17);
-  text << p.at("x").get<double>() << "," << p.at("y").get<double>() << "," << p.at("z").get<double>();
-  return {text.str(), j.value("program_end_seen", false)};
-}
 
 engine::Vec3 parse_point(const std::string& text) {
   engine::Vec3 p;
@@ -208,8 +129,6 @@ class FaultRunner {
   }
   double sim_timeout_s() const { return bench_.data_timeout_s * 2 + 5; }
 
-  std::string journal_arg() const { return "--journal=" + journal_.string(); }
-
   std::vector<std::string> stream_args(const std::string& device) const {
     std::vector<std::string> args = {"stream",         program_.path.string(),
                                      "--journal",      journal_.string(),
@@ -234,65 +153,86 @@ class FaultRunner {
     return false;
   }
 
+  // The first send's fault: a simulator fault, or a byte at which the streamer is signalled, or a file
+  // size limit under which it runs.
+  struct FirstFault {
+    std::vector<std::string> sim_faults;
+    std::uintmax_t signal_at_byte = 0;
+    std::uintmax_t file_size_limit = 0;
+  };
+
+  FirstFault choose_fault() {
+    FirstFault f;
+    switch (result_.kind) {
+      case FaultKind::LineCut:
+      case FaultKind::TwoFaults:
+        f.sim_faults.push_back("drop-at-byte=" + std::to_string(random_byte(0.05, 0.95)));
+        break;
+      case FaultKind::Reset:
+        f.sim_faults.push_back("reset-at-block=" + std::to_string(random_block()));
+        break;
+      case FaultKind::PowerOff:
+        f.sim_faults.push_back("power-off-at-block=" + std::to_string(random_block()));
+        break;
+      case FaultKind::Noise: {
+        std::uniform_real_distribution<double> spread(0.2, 1.5);  // about one error per 0.2-1.5 programs
+        const double p = 1.0 / (spread(rng_) * double(program_bytes()));
+        f.sim_faults.push_back("noise=" + std::to_string(p) + "@seed=" + std::to_string(rng_() % 1000000 + 1));
+        break;
+      }
+      case FaultKind::JournalFull: {
+        std::uniform_int_distribution<std::uintmax_t> limit(1024,
+                                                            std::max<std::uintmax_t>(2048, program_.journal_bytes));
+        f.file_size_limit = limit(rng_);
+        result_.fault = "journal file size limit " + std::to_string(f.file_size_limit) + " bytes";
+        break;
+      }
+      case FaultKind::Kill:
+      case FaultKind::Stop:
+      case FaultKind::TruncatedJournal:
+        f.signal_at_byte = random_byte(0.05, 0.95);
+        result_.fault = std::string(result_.kind == FaultKind::Stop ? "SIGSTOP" : "SIGKILL") + " after " +
+                        std::to_string(f.signal_at_byte) + " bytes" +
+                        (result_.kind == FaultKind::TruncatedJournal ? ", journal cut in its last record" : "");
+        break;
+    }
+    if (!f.sim_faults.empty()) result_.fault = f.sim_faults.front();
+    return f;
+  }
+
+  std::unique_ptr<ChildProcess> start_streamer(const std::string& device, std::uintmax_t file_size_limit) {
+    const std::string err = (dir_ / "stream.err").string();
+    if (!file_size_limit) return std::make_unique<ChildProcess>(ChildProcess::self_binary(), stream_args(device), err);
+    std::vector<std::string> args = {"--fsize=" + std::to_string(file_size_limit), ChildProcess::self_binary()};
+    for (auto& a : stream_args(device)) args.push_back(a);
+    return std::make_unique<ChildProcess>(kPrlimit, args, err);
+  }
+
+  // Signals the streamer at a random moment after it has journalled `at_byte` (not just after a record);
+  // returns the signal it will have died of (0: none).
+  int signal_streamer(ChildProcess& streamer, std::uintmax_t at_byte) {
+    if (!at_byte || !reached(streamer, at_byte)) return 0;
+    std::uniform_real_distribution<double> later_s(0, 0.3);
+    std::this_thread::sleep_for(std::chrono::duration<double>(later_s(rng_)));
+    if (result_.kind != FaultKind::Stop) {
+      streamer.signal(SIGKILL);
+      return SIGKILL;
+    }
+    streamer.signal(SIGSTOP);  // past the control's data timeout: it alarms and ends the line
+    std::this_thread::sleep_for(std::chrono::duration<double>(bench_.data_timeout_s * 1.5 + 0.5));
+    streamer.signal(SIGCONT);
+    return 0;
+  }
+
   // STEP 1: the first send, with the run's fault.
   void first_send() {
-    std::vector<std::string> sim_faults;
-    const FaultKind kind = result_.kind;
-    std::uintmax_t at_byte = 0;
-    std::string fault;
-    if (kind == FaultKind::LineCut || kind == FaultKind::TwoFaults) {
-      fault = "drop-at-byte=" + std::to_string(random_byte(0.05, 0.95));
-      sim_faults.push_back(fault);
-    } else if (kind == FaultKind::Reset) {
-      fault = "reset-at-block=" + std::to_string(random_block());
-      sim_faults.push_back(fault);
-    } else if (kind == FaultKind::PowerOff) {
-      fault = "power-off-at-block=" + std::to_string(random_block());
-      sim_faults.push_back(fault);
-    } else if (kind == FaultKind::Noise) {
-      std::uniform_real_distribution<double> spread(0.2, 1.5);
-      const double p = 1.0 / (spread(rng_) * double(program_bytes()));
-      fault = "noise=" + std::to_string(p) + "@seed=" + std::to_string(rng_() % 1000000 + 1);
-      sim_faults.push_back(fault);
-    } else if (kind != FaultKind::JournalFull) {
-      at_byte = random_byte(0.05, 0.95);
-    }
-    Sim sim = start_sim(bench_, dir_, 1, sim_faults, "", kind == FaultKind::Noise);
-    const fs::path err = dir_ / "stream.err";
-    std::unique_ptr<ChildProcess> streamer;
-    if (kind == FaultKind::JournalFull) {
-      std::uniform_int_distribution<std::uintmax_t> limit(1024, std::max<std::uintmax_t>(2048, program_.journal_bytes));
-      const std::uintmax_t fsize = limit(rng_);
-      fault = "journal file size limit " + std::to_string(fsize) + " bytes";
-      std::vector<std::string> args = {"--fsize=" + std::to_string(fsize), ChildProcess::self_binary()};
-      for (auto& a : stream_args(sim.device)) args.push_back(a);
-      streamer = std::make_unique<ChildProcess>(kPrlimit, args, err.string());
-    } else {
-      streamer = std::make_unique<ChildProcess>(ChildProcess::self_binary(), stream_args(sim.device), err.string());
-    }
-    int ours = 0;
-    if (at_byte > 0) {
-      const bool stop = kind == FaultKind::Stop;
-      fault = std::string(stop ? "SIGSTOP" : "SIGKILL") + " after " + std::to_string(at_byte) + " bytes" +
-              (kind == FaultKind::TruncatedJournal ? ", journal cut in its last record" : "");
-      if (reached(*streamer, at_byte)) {
-        // At a random moment after that byte, not just after a record was written.
-        std::uniform_real_distribution<double> later_s(0, 0.3);
-        std::this_thread::sleep_for(std::chrono::duration<double>(later_s(rng_)));
-        if (stop) {
-          streamer->signal(SIGSTOP);
-          std::this_thread::sleep_for(std::chrono::duration<double>(bench_.data_timeout_s * 1.5 + 0.5));
-          streamer->signal(SIGCONT);
-        } else {
-          streamer->signal(SIGKILL);
-          ours = SIGKILL;
-        }
-      }
-    }
-    result_.fault = fault;
+    const FirstFault fault = choose_fault();
+    Sim sim = start_sim(bench_, dir_, 1, fault.sim_faults, "", result_.kind == FaultKind::Noise);
+    std::unique_ptr<ChildProcess> streamer = start_streamer(sim.device, fault.file_size_limit);
+    const int ours = signal_streamer(*streamer, fault.signal_at_byte);
     const int status = streamer->wait(send_timeout_s());
     if (status < 0) streamer->signal(SIGKILL), streamer->wait(10);
-    judge_exit("stream", status, ours, err);
+    judge_exit("stream", status, ours, dir_ / "stream.err");
     end_ = finish_sim(sim, sim_timeout_s());
     sends_.push_back({read_trace_rows(sim.trace.string()), 1, 0, {}});
     result_.sends = 1;
@@ -321,11 +261,17 @@ class FaultRunner {
       const int index = static_cast<int>(sends_.size()) + 1;
       Sim sim = start_sim(bench_, dir_, index, sim_faults, end_.stop, result_.kind == FaultKind::Noise);
       const fs::path err = dir_ / ("resume-" + std::to_string(index) + ".err");
-      std::vector<std::string> args = {"resume",         journal_arg(),
-                                       "--port",         sim.device,
-                                       "--progress",     "none",
-                                       "--profile",      bench_.machine_profile.string(),
-                                       "--port-profile", bench_.port_profile.string()};
+      std::vector<std::string> args = {"resume",
+                                       "--journal",
+                                       journal_.string(),
+                                       "--port",
+                                       sim.device,
+                                       "--progress",
+                                       "none",
+                                       "--profile",
+                                       bench_.machine_profile.string(),
+                                       "--port-profile",
+                                       bench_.port_profile.string()};
       if (unfinished) args.push_back("--unfinished");
       ChildProcess resume(ChildProcess::self_binary(), args, err.string());
       const int status = resume.wait(send_timeout_s());
@@ -365,81 +311,6 @@ class FaultRunner {
 };
 
 }  // namespace
-
-const std::vector<FaultKind>& all_fault_kinds() {
-  static const std::vector<FaultKind> kinds = [] {
-    std::vector<FaultKind> k;
-    for (const auto& kn : kKinds) k.push_back(kn.kind);
-    return k;
-  }();
-  return kinds;
-}
-
-std::string to_string(FaultKind kind) {
-  for (const auto& kn : kKinds)
-    if (kn.kind == kind) return kn.name;
-  return "?";
-}
-
-std::vector<FaultKind> parse_fault_kinds(const std::string& list) {
-  if (list == "all") return all_fault_kinds();
-  std::vector<FaultKind> kinds;
-  std::istringstream in(list);
-  std::string name;
-  while (std::getline(in, name, ',')) {
-    bool found = false;
-    for (const auto& kn : kKinds)
-      if (name == kn.name) kinds.push_back(kn.kind), found = true;
-    if (!found) {
-      std::string names;
-      for (const auto& kn : kKinds) names += std::string(names.empty() ? "" : ", ") + kn.name;
-      throw common::InputError("--kinds: no fault kind '" + name + "' (all, or a comma list of: " + names + ")");
-    }
-  }
-  if (kinds.empty()) throw common::InputError("--kinds: empty list");
-  return kinds;
-}
-
-FaultProgram prepare_fault_program(const FaultBench& bench, const fs::path& path, const fs::path& dir) {
-  FaultProgram p;
-  p.path = path;
-  std::ifstream in(path, std::ios::binary);
-  std::string line;
-  p.line_end_byte.push_back(0);
-  bool x = false, y = false, z = false;
-  while (std::getline(in, line)) {
-    p.line_end_byte.push_back(p.line_end_byte.back() + line.size() + 1);
-    const engine::ParseResult parsed = engine::parse_block(line, p.line_end_byte.size() - 1, engine::DialectLimits{});
-    if (parsed.ok()) {
-      x = x || parsed.block().x, y = y || parsed.block().y, z = z || parsed.block().z;
-      if (!(x && y && z)) p.all_axes_from_line = p.line_end_byte.size();
-    }
-  }
-  fs::create_directories(dir);
-  const fs::path journal = dir / "reference.journal";
-  fs::remove(journal);
-  Sim sim = start_sim(bench, dir, 0, {}, "", false);
-  ChildProcess streamer(ChildProcess::self_binary(),
-                        {"stream", path.string(), "--journal", journal.string(), "--port", sim.device, "--baud",
-                         std::to_string(bench.baud), "--progress", "none", "--profile", bench.machine_profile.string(),
-                         "--port-profile", bench.port_profile.string()},
-                        (dir / "reference.err").string());
-  const int status = streamer.wait(10.0 * double(p.line_end_byte.back()) / bench.baud * 3 + 30);
-  finish_sim(sim, bench.data_timeout_s * 2 + 5);
-  if (status != 0)
-    throw common::RuntimeError("bench faults: " + path.string() + " did not stream without a fault (exit " +
-                               std::to_string(status) + ", see " + (dir / "reference.err").string() + ")");
-  p.reference = read_trace_rows(sim.trace.string());
-  p.journal_bytes = fs::file_size(journal);
-  // The re-entry retracts to the profile's safe height or the program's own highest Z, when higher.
-  const common::MachineProfile machine = common::load_machine_profile(bench.machine_profile);
-  engine::ScanOptions options;
-  options.limits = engine::dialect_limits_for(machine);
-  options.safe_z_mm = machine.safe_z_mm;
-  const double highest = engine::scan_file_to_block(path, engine::BlockTarget::line(-1), options).highest_tip_z_mm;
-  p.safe_z_mm = std::max(machine.safe_z_mm, highest);
-  return p;
-}
 
 FaultRunResult run_fault(const FaultBench& bench, const FaultProgram& program, FaultKind kind, std::uint64_t seed,
                          const fs::path& dir) {

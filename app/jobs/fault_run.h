@@ -15,17 +15,10 @@
 #include <string>
 #include <vector>
 
+#include "app/jobs/fault_kind.h"
 #include "app/jobs/fault_verdict.h"
 
 namespace app {
-
-enum class FaultKind { LineCut, Reset, PowerOff, Kill, Stop, Noise, JournalFull, TruncatedJournal, TwoFaults };
-
-/// All kinds, in the order `--kinds all` runs them.
-const std::vector<FaultKind>& all_fault_kinds();
-std::string to_string(FaultKind kind);
-/// "all" or a comma list of kind names (line-cut,reset,...); InputError naming a bad one.
-std::vector<FaultKind> parse_fault_kinds(const std::string& list);
 
 /// What every run shares: profile files, the line, the simulated speed.
 struct FaultBench {
@@ -48,10 +41,6 @@ struct FaultProgram {
   std::uintmax_t journal_bytes = 0;        // the uninterrupted run's journal (journal-full limits below it)
   std::size_t all_axes_from_line = 1;      // the first line by which X, Y and Z have all been programmed
 };
-
-/// Streams `path` once without a fault (in `dir`) and keeps its trace as the reference.
-FaultProgram prepare_fault_program(const FaultBench& bench, const std::filesystem::path& path,
-                                   const std::filesystem::path& dir);
 
 struct FaultRunResult {
   FaultKind kind = FaultKind::LineCut;

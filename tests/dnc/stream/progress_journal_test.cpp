@@ -50,6 +50,23 @@ TEST(ProgressJournal, RecordsWhatTheLedgerKnowsAndClosesWithTheEndRecord) {
   EXPECT_EQ(state.end->written_block, 13u);
 }
 
+// Besides the clock, a record is due once kRecordEveryBytes have been written since the last one: a streamer
+// killed outright then loses at most that much progress, whatever the line rate.
+TEST(ProgressJournal, IsDueByBytesOnceAKibHasBeenWrittenSinceTheLastRecord) {
+  test_support::TempDir dir;
+  auto writer = dnc::JournalWriter::create(dir.path() / "job.journal", a_job(), dnc::SegmentRecord{});
+  dnc::ProgressJournal journal(*writer, 0);
+  dnc::SendLedger ledger(4096);
+  ledger.on_written(dnc::kRecordEveryBytes - 1);
+  EXPECT_FALSE(journal.due_by_bytes(ledger));
+  ledger.on_written(1);
+  EXPECT_TRUE(journal.due_by_bytes(ledger));
+  journal.record(ledger, 0.1, true);
+  EXPECT_FALSE(journal.due_by_bytes(ledger));
+  ledger.on_written(dnc::kRecordEveryBytes);
+  EXPECT_TRUE(journal.due_by_bytes(ledger));
+}
+
 // A progress record is due once a second has passed since the last durable one, and only when something
 // moved since the last record of any kind.
 TEST(ProgressJournal, IsDueOnlyWhenASecondHasPassedAndSomethingMoved) {

@@ -56,22 +56,20 @@ TEST_P(FaultsBench, EveryRunOfTheKindResumesCleanly) {
   EXPECT_TRUE(total["failures"].empty()) << total.dump();
 }
 
-INSTANTIATE_TEST_SUITE_P(Kinds, FaultsBench,
-                         ::testing::Values(KindCase{"line-cut", "drop-at-byte=", true},
-                                           KindCase{"reset", "reset-at-block=", true},
-                                           KindCase{"power-off", "power-off-at-block=", true},
-                                           KindCase{"sigkill", "SIGKILL after", true},
-                                           KindCase{"sigstop", "SIGSTOP after", true},
-                                           KindCase{"noise", "noise=", false},
-                                           KindCase{"journal-full", "journal file size limit", false},
-                                           KindCase{"truncated-journal", "journal cut in its last record", true},
-                                           KindCase{"two-faults", "during the resume", true}),
-                         [](const auto& info) {
-                           std::string name = info.param.kind;
-                           for (char& ch : name)
-                             if (ch == '-') ch = '_';
-                           return name;
-                         });
+INSTANTIATE_TEST_SUITE_P(
+    Kinds, FaultsBench,
+    ::testing::Values(KindCase{"line-cut", "drop-at-byte=", true}, KindCase{"reset", "reset-at-block=", true},
+                      KindCase{"power-off", "power-off-at-block=", true}, KindCase{"sigkill", "SIGKILL after", true},
+                      KindCase{"sigstop", "SIGSTOP after", true}, KindCase{"noise", "noise=", false},
+                      KindCase{"journal-full", "journal file size limit", false},
+                      KindCase{"truncated-journal", "journal cut in its last record", true},
+                      KindCase{"two-faults", "during the resume", true}),
+    [](const auto& info) {
+      std::string name = info.param.kind;
+      for (char& ch : name)
+        if (ch == '-') ch = '_';
+      return name;
+    });
 
 TEST(FaultsBenchOptions, AnUnknownKindIsOneLineAndExit2) {
   const auto r = run_command(spiraldnc_binary() + " -q bench faults --runs 1 --kinds line-cut,lightning");
