@@ -80,7 +80,9 @@ class FaultRunner {
         truncate_last_record(journal_, rng_);
       }
       resumes();
-      result_.completed = journal_completed(journal_) && end_.program_ended;
+      // Done when the last control ran the program to M30 (a streamer killed after its last byte leaves a
+      // journal without its end record, and nothing to resume).
+      result_.completed = end_.program_ended;
     } catch (const std::exception& e) {
       fail(std::string("bench: ") + e.what());
     }
@@ -190,7 +192,7 @@ class FaultRunner {
       case FaultKind::Kill:
       case FaultKind::Stop:
       case FaultKind::TruncatedJournal:
-        f.signal_at_byte = random_byte(0.05, 0.95);
+        f.signal_at_byte = random_byte(0.05, 0.8);  // and a moment later (signal_streamer): still mid-program
         result_.fault = std::string(result_.kind == FaultKind::Stop ? "SIGSTOP" : "SIGKILL") + " after " +
                         std::to_string(f.signal_at_byte) + " bytes" +
                         (result_.kind == FaultKind::TruncatedJournal ? ", journal cut in its last record" : "");
@@ -208,11 +210,11 @@ class FaultRunner {
     return std::make_unique<ChildProcess>(kPrlimit, args, err);
   }
 
-  // Signals the streamer at a random moment after it has journalled `at_byte` (not just after a record);
-  // returns the signal it will have died of (0: none).
+  // Signals the streamer at a random moment after it has journalled `at_byte`: within one and a half record
+  // intervals of the line, so not just after a record. Returns the signal it will have died of (0: none).
   int signal_streamer(ChildProcess& streamer, std::uintmax_t at_byte) {
     if (!at_byte || !reached(streamer, at_byte)) return 0;
-    std::uniform_real_distribution<double> later_s(0, 0.3);
+    std::uniform_real_distribution<double> later_s(0, 1.5 * double(bench_.record_bytes) * 10 / bench_.baud);
     std::this_thread::sleep_for(std::chrono::duration<double>(later_s(rng_)));
     if (result_.kind != FaultKind::Stop) {
       streamer.signal(SIGKILL);

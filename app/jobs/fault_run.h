@@ -48,7 +48,7 @@ struct FaultRunResult {
   std::string program;     // file name
   std::string fault;       // what was injected ("drop-at-byte=5123", "SIGKILL after 3000 bytes", ...)
   int sends = 0;           // first send + resumes
-  bool completed = false;  // the journal ends completed and the last control ran the program to M30
+  bool completed = false;  // the last control ran the program to M30
   bool hang = false;       // a streamer or resume did not end in time
   bool crash = false;      // a streamer or resume ended by a signal we did not send, or an unknown exit
   FaultVerdict verdict;

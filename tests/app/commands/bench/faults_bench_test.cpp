@@ -20,6 +20,8 @@ struct KindCase {
   bool always_resumes;     // the fault always interrupts (noise and a size limit may not)
 };
 
+void PrintTo(const KindCase& c, std::ostream* out) { *out << c.kind; }
+
 class FaultsBench : public ::testing::TestWithParam<KindCase> {};
 
 TEST_P(FaultsBench, EveryRunOfTheKindResumesCleanly) {
