@@ -141,9 +141,13 @@ FaultProgram prepare_fault_program(const FaultBench& bench, const fs::path& path
   return p;
 }
 
-std::vector<FaultProgram> fault_programs(const FaultBench& bench, const fs::path& dir, const std::string& which) {
+void require_program_choice(const std::string& which) {
   if (which != "all" && which != "sample" && which != "foreign")
     throw common::InputError("--programs " + which + ": all, sample or foreign");
+}
+
+std::vector<FaultProgram> fault_programs(const FaultBench& bench, const fs::path& dir, const std::string& which) {
+  require_program_choice(which);
   std::vector<FaultProgram> programs;
   if (which != "foreign")
     programs.push_back(prepare_fault_program(bench, sample_program(dir), dir / "reference-sample"));

@@ -16,6 +16,9 @@ namespace app {
 /// Writes the profile files into `dir`.
 FaultBench fault_bench_setup(const std::filesystem::path& dir, int baud, double speed);
 
+/// InputError unless `which` is "all", "sample" or "foreign".
+void require_program_choice(const std::string& which);
+
 /// Writes the programs (`which`: "all", "sample" or "foreign"; InputError otherwise) into `dir` and streams
 /// each once without a fault (its reference run).
 std::vector<FaultProgram> fault_programs(const FaultBench& bench, const std::filesystem::path& dir,

@@ -22,6 +22,7 @@
 #include "app/threads_option.h"
 #include "common/error.h"
 #include "common/machine_profile.h"
+#include "common/port_profile.h"
 
 namespace app {
 namespace {
@@ -97,6 +98,9 @@ std::uint64_t run_seed(std::uint64_t campaign_seed, int index) {
 int run(const BenchOptions& o) {
   if (o.runs < 1) throw common::InputError("--runs must be >= 1");
   if (!(o.speed > 0)) throw common::InputError("--speed must be > 0");
+  if (!common::is_standard_baud(o.baud))
+    throw common::InputError("--baud " + std::to_string(o.baud) + ": not a standard rate");
+  require_program_choice(o.programs);
   const std::vector<FaultKind> kinds = parse_fault_kinds(o.kinds);
   const bool temporary = o.keep.empty();
   const fs::path dir = temporary ? fs::temp_directory_path() / ("spiraldnc-bench-faults-" + std::to_string(::getpid()))

@@ -4,6 +4,7 @@
 // overlap, none corrupted, every re-entry retracting first, and no hang or crash of spiraldnc.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
@@ -73,10 +74,18 @@ INSTANTIATE_TEST_SUITE_P(
       return name;
     });
 
-TEST(FaultsBenchOptions, AnUnknownKindIsOneLineAndExit2) {
-  const auto r = run_command(spiraldnc_binary() + " -q bench faults --runs 1 --kinds line-cut,lightning");
-  EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.err.find("no fault kind 'lightning'"), std::string::npos) << r.err;
+TEST(FaultsBenchOptions, BadOptionsAreOneLineAndExit2BeforeAnythingRuns) {
+  for (const auto& [options, says] : std::vector<std::pair<std::string, std::string>>{
+           {"--kinds line-cut,lightning", "no fault kind 'lightning'"},
+           {"--baud 12345", "--baud 12345: not a standard rate"},
+           {"--programs nothing", "--programs nothing: all, sample or foreign"},
+           {"--runs 0", "--runs must be >= 1"},
+           {"--speed 0", "--speed must be > 0"}}) {
+    const auto r = run_command(spiraldnc_binary() + " -q bench faults " + options);
+    EXPECT_EQ(r.exit_code, 2) << options;
+    EXPECT_NE(r.err.find(says), std::string::npos) << options << ": " << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << options << ": " << r.err;
+  }
 }
 
 }  // namespace
