@@ -1,12 +1,11 @@
 #include "engine/mesh/mesh_loader.h"
 
-#include <chrono>
 #include <cstdio>
-#include <ctime>
 #include <string>
 
 #include <spdlog/spdlog.h>
 
+#include "common/phase_clock.h"
 #include "common/error.h"
 #include "engine/mesh/mesh_analysis.h"
 #include "engine/mesh/mesh_assembly.h"
@@ -40,36 +39,11 @@ class Warnings {
   bool log_;
 };
 
-// Phase times at debug level (-v): where a large mesh's load time goes. CPU time (all threads) beside the wall
-// time, since other processes inflate the wall time on a shared machine.
-class PhaseClock {
- public:
-  explicit PhaseClock(const std::string& source) : source_(source) {}
-  void lap(const char* phase) {
-    const auto now = std::chrono::steady_clock::now();
-    const double cpu = cpu_seconds();
-    spdlog::debug("{}: {} {:.3f} s (cpu {:.3f} s)", source_, phase, std::chrono::duration<double>(now - last_).count(),
-                  cpu - last_cpu_);
-    last_ = now;
-    last_cpu_ = cpu;
-  }
-
- private:
-  static double cpu_seconds() {
-    timespec t{};
-    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
-    return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
-  }
-  const std::string& source_;
-  std::chrono::steady_clock::time_point last_ = std::chrono::steady_clock::now();
-  double last_cpu_ = cpu_seconds();
-};
-
 // Weld -> drop degenerate -> orient -> assemble -> analyse, filling the report (see mesh_loader.h).
 LoadedMesh prepare_soup(TriangleSoup soup, std::int64_t triangles_in, std::int64_t dropped_by_reader,
                         std::int64_t merged_by_reader, const std::string& source, const MeshLoadOptions& options) {
   LoadedMesh loaded;
-  PhaseClock clock(source);
+  common::PhaseClock clock(source);
   MeshReport& report = loaded.report;
   report.triangles_in = triangles_in;
   if (soup.triangles.empty()) throw common::InputError(source + ": empty mesh (no triangles)");
@@ -142,7 +116,7 @@ LoadedMesh load_mesh(const std::filesystem::path& path, const MeshLoadOptions& o
   struct ReleaseBuffers {
     ~ReleaseBuffers() { release_cached_large_buffers(); }
   } release;
-  PhaseClock clock(source);
+  common::PhaseClock clock(source);
   SoupFile file = read_mesh_file(path, options.vertex_limit);
   clock.lap("read");
   return prepare_soup(std::move(file.soup), file.triangles_in, file.dropped_by_reader, file.merged_by_reader,
