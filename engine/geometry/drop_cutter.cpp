@@ -85,17 +85,94 @@ DropCutter::DropCutter(const TriMesh& design_mesh, double radius_mm)
       b.plane_gy = t.plane_gy;
       b.plane_z0 = t.plane_z0;
     }
-    b.cells = bins_.cells_of(box_of(t.v[0], t.v[1], t.v[2]));
     bounds_.push_back(b);
     for (int k = 0; k < 3; ++k) longest_edge_mm_ = std::max(longest_edge_mm_, distance(t.v[k], t.v[(k + 1) % 3]));
   }
-  const auto items = bins_.all_items();
-  packed_.resize(items.size());
-  for (std::size_t k = 0; k < items.size(); ++k) {
-    const DropTriangle& t = triangles_[items[k]];
-    packed_[k] = {float_down(t.x_min), float_up(t.x_max), float_down(t.y_min), float_up(t.y_max), float_up(t.z_max)};
-  }
+  packed_.resize(bins_.all_items().size());
+  common::parallel_for(
+      bins_.bin_count(),
+      [&](std::size_t bin, unsigned) {
+        const std::span<const std::uint32_t> items = bins_.bin_items(bin);
+        if (items.empty()) return;
+        const BinCell here = bins_.cell_of(bin);
+        PackedBox* packed = packed_.data() + bins_.offset_of(items);
+        for (std::size_t k = 0; k < items.size(); ++k) {
+          const DropTriangle& t = triangles_[items[k]];
+          const BinRange cells = bins_.cells_of(box_of(t.v[0], t.v[1], t.v[2]));
+          const auto home = static_cast<std::uint8_t>(
+              (cells.x0 == here.column ? kHomeLeft : 0) | (cells.x1 == here.column ? kHomeRight : 0) |
+              (cells.y0 == here.row ? kHomeBelow : 0) | (cells.y1 == here.row ? kHomeAbove : 0));
+          packed[k] = {float_down(t.x_min), float_up(t.x_max), float_down(t.y_min),
+                       float_up(t.y_max),   float_up(t.z_max), home};
+        }
+      },
+      64);
+  fit_bin_planes();
   release_cached_large_buffers();  // the temporary boxes' buffer is not kept for later stages
+}
+
+// The least-squares plane of a bin's corners, lifted to pass above all of them (flat where they are
+// collinear: then a bound by the highest corner).
+void DropCutter::fit_bin_planes() {
+  planes_.assign(bins_.bin_count(), BinPlane{});
+  common::parallel_for(
+      bins_.bin_count(),
+      [&](std::size_t bin, unsigned) {
+        const std::span<const std::uint32_t> items = bins_.bin_items(bin);
+        if (items.empty()) return;
+        const Vec3 origin = triangles_[items.front()].v[0];
+        double sxx = 0, sxy = 0, syy = 0, sx = 0, sy = 0, sz = 0, sxz = 0, syz = 0, n = 0;
+        BinPlane plane{0,
+                       0,
+                       0,
+                       std::numeric_limits<double>::infinity(),
+                       -std::numeric_limits<double>::infinity(),
+                       std::numeric_limits<double>::infinity(),
+                       -std::numeric_limits<double>::infinity()};
+        for (const std::uint32_t t : items)
+          for (const Vec3& v : triangles_[t].v) {
+            const double x = v.x - origin.x, y = v.y - origin.y, z = v.z - origin.z;
+            sxx += x * x, sxy += x * y, syy += y * y, sx += x, sy += y, sz += z, sxz += x * z, syz += y * z, n += 1;
+            plane.x_min = std::min(plane.x_min, v.x), plane.x_max = std::max(plane.x_max, v.x);
+            plane.y_min = std::min(plane.y_min, v.y), plane.y_max = std::max(plane.y_max, v.y);
+          }
+        // Centred normal equations of z = c + gx x + gy y.
+        const double cxx = sxx - sx * sx / n, cxy = sxy - sx * sy / n, cyy = syy - sy * sy / n;
+        const double cxz = sxz - sx * sz / n, cyz = syz - sy * sz / n;
+        const double det = cxx * cyy - cxy * cxy;
+        if (det > 1e-12 * (cxx * cyy + 1e-300)) {
+          plane.gx = (cxz * cyy - cyz * cxy) / det;
+          plane.gy = (cyz * cxx - cxz * cxy) / det;
+        }
+        double a = -std::numeric_limits<double>::infinity();
+        for (const std::uint32_t t : items)
+          for (const Vec3& v : triangles_[t].v) a = std::max(a, v.z - plane.gx * v.x - plane.gy * v.y);
+        plane.a = a;
+        planes_[bin] = plane;
+      },
+      16);
+}
+
+// Every point p of the bin's triangles lies below the plane U, so the ball touches it at a centre height of at
+// most g(p) = U(p) + sqrt(r^2 - |p - q|^2), which is concave over the disc of reach round q: below its tangent
+// plane at any point c of the disc, whose largest value over the corners' box is at one of the box's corners.
+// c is the box's point nearest g's own maximum (q + r G / sqrt(1 + |G|^2), G the plane's slope), where the
+// tangent plane is tightest. +inf when that point is at the edge of reach (the gradient is unbounded there).
+// On a smooth dense mesh this passes over the bins more than a bin or so from the contact, whose tops the
+// reach test lets through wherever the surface slopes.
+double DropCutter::bin_bound(const BinPlane& plane, double x_mm, double y_mm) const {
+  const double r = radius_mm_;
+  const double lift = r / std::sqrt(1 + plane.gx * plane.gx + plane.gy * plane.gy);
+  const double cx = std::clamp(x_mm + plane.gx * lift, plane.x_min, plane.x_max);
+  const double cy = std::clamp(y_mm + plane.gy * lift, plane.y_min, plane.y_max);
+  const double qx = cx - x_mm, qy = cy - y_mm;
+  const double s2 = r * r - (qx * qx + qy * qy);
+  if (!(s2 > 1e-6 * r * r)) return std::numeric_limits<double>::infinity();
+  const double s = std::sqrt(s2);
+  const double dgx = plane.gx - qx / s, dgy = plane.gy - qy / s;
+  const double top = plane.a + plane.gx * cx + plane.gy * cy + s;
+  return top + std::max(dgx * (plane.x_min - cx), dgx * (plane.x_max - cx)) +
+         std::max(dgy * (plane.y_min - cy), dgy * (plane.y_max - cy)) + kTangentBoundMargin;
 }
 
 std::optional<double> DropCutter::surface_z_mm(double x_mm, double y_mm) const {
@@ -159,6 +236,17 @@ void DropCutter::solve_bin(std::span<const std::uint32_t> items, double distance
     return gap >= 0 && gap * gap >= reach2;
   };
   if (below(top_z_mm, bin_reach2)) return;
+  if (bin_bound(planes_[bin], query.x_mm, query.y_mm) <= best_centre_z) return;
+  // A triangle spanning several bins (a needle crosses a dozen) is filed in each: it is solved only in its
+  // home, the bin of its box's point nearest (x, y), which for_each_bin_near always visits. On a needle mesh
+  // this took a drop from 431 solves to 126 (of 256 triangles within reach). A query in another column (row)
+  // than this bin's is at home here only for triangles whose first or last column (row) this is.
+  const std::uint8_t needed = (query.cell.column < here.column   ? kHomeLeft
+                               : query.cell.column > here.column ? kHomeRight
+                                                                 : 0) |
+                              (query.cell.row < here.row   ? kHomeBelow
+                               : query.cell.row > here.row ? kHomeAbove
+                                                           : 0);
   const PackedBox* packed = packed_.data() + bins_.offset_of(items);
   for (std::size_t k = 0; k < items.size(); ++k) {
     const PackedBox& p = packed[k];
@@ -166,15 +254,9 @@ void DropCutter::solve_bin(std::span<const std::uint32_t> items, double distance
     const double dx = x_mm < p.x_min ? p.x_min - x_mm : (x_mm > p.x_max ? x_mm - p.x_max : 0.0);
     const double dy = y_mm < p.y_min ? p.y_min - y_mm : (y_mm > p.y_max ? y_mm - p.y_max : 0.0);
     const double reach2 = r2 - (dx * dx + dy * dy);
-    if (reach2 < 0 || below(p.z_max, reach2)) continue;
+    if (reach2 < 0 || below(p.z_max, reach2) || (p.home & needed) != needed) continue;
     const std::uint32_t index = items[k];
     const Bound& b = bounds_[index];
-    // A triangle spanning several bins (a needle crosses a dozen) is filed in each: it is solved only in its
-    // home, the bin of its box's point nearest (x, y), which for_each_bin_near always visits. On a needle mesh
-    // this took a drop from 431 solves to 126 (of 256 triangles within reach).
-    if (std::clamp(query.cell.column, b.cells.x0, b.cells.x1) != here.column ||
-        std::clamp(query.cell.row, b.cells.y0, b.cells.y1) != here.row)
-      continue;
     if (b.plane_centre_z0 + b.plane_gx * x_mm + b.plane_gy * y_mm <= best_centre_z) continue;
     if (std::isfinite(b.plane_centre_z0)) {
       const double tangent = tangent_bound(b, x_mm, y_mm, r2);

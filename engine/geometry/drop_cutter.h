@@ -10,7 +10,8 @@
 // Triangles are binned over XY (TriangleBins). A drop first solves the triangles straight below (x, y), which
 // usually hold the answer, then visits the bins within r: a bin, or the rest of a bin (sorted by falling top
 // height), is skipped once its top lifted by the ball's reach at that distance, sqrt(r^2 - d^2), cannot rise
-// above the best contact. Of a 1M-triangle mesh under a 4 mm ball only a few dozen triangles are solved.
+// above the best contact, and a whole bin once a ball resting on a plane above all its triangles cannot.
+// Of a 1M-triangle mesh under a 4 mm ball only a few dozen triangles are solved.
 #include <cstdint>
 #include <optional>
 #include <span>
@@ -56,17 +57,28 @@ class DropCutter {
  private:
   // The first rejection, in bin order beside the bins' entries (no indirection, 20 bytes a read): the XY box
   // and top as floats rounded outwards, so they only ever bound more loosely.
+  // Its home flags say, without reading the triangle, whether this bin is its home for a query in another
+  // column or row (TriangleBins::cells_of): the bin is the first (kHomeLeft) or last (kHomeRight) column it is
+  // filed in, the first (kHomeBelow) or last (kHomeAbove) row.
   struct PackedBox {
     float x_min, x_max, y_min, y_max, z_max;
+    std::uint8_t home;
   };
-  // The next rejections of one triangle, read before the triangle itself (136 bytes against its 304: near
+  static constexpr std::uint8_t kHomeLeft = 1, kHomeRight = 2, kHomeBelow = 4, kHomeAbove = 8;
+  // The next rejections of one triangle, read before the triangle itself (120 bytes against its 304: near
   // a smooth contact on a dense mesh most reads stop here, and each is a miss in a large mesh's array).
   struct Bound {
     double plane_centre_z0, plane_gx, plane_gy;  // centre z on the plane <= z0 + gx x + gy y (+inf if vertical)
     double plane_z0;                             // the facet's own plane: z = plane_z0 + gx x + gy y
     double centroid_x, centroid_y;               // for the tangent-plane bound
     Vec3 v[3];                                   // the corners
-    BinRange cells{};                            // the bins it is filed in (its home: TriangleBins::cells_of)
+  };
+  // A plane above every corner of a bin's triangles, z <= a + gx x + gy y, and the XY box of those corners:
+  // a bound of the whole bin's contact (bin_bound) that prunes the bins beside the contact on a smooth part,
+  // where the bin's top lifted by the ball's reach does not.
+  struct BinPlane {
+    double a = 0, gx = 0, gy = 0;
+    double x_min = 0, x_max = 0, y_min = 0, y_max = 0;
   };
   // The query of one drop: where, and the bin it falls in (for the triangles' home bins).
   struct Query {
@@ -77,6 +89,9 @@ class DropCutter {
                  const Query& query, double& best_centre_z, CCPoint& contact) const;
   /// Upper bound of the centre height touching `tri` from its tangent plane at the centroid (see the .cpp).
   static double tangent_bound(const Bound& tri, double x_mm, double y_mm, double r2);
+  /// Upper bound of the centre height touching any triangle of a bin (see the .cpp).
+  double bin_bound(const BinPlane& plane, double x_mm, double y_mm) const;
+  void fit_bin_planes();
   /// Upper bound of the centre height touching a facet too long for the tangent bound (see the .cpp).
   double window_bound(const Bound& tri, const PackedBox& box, double x_mm, double y_mm, double reach2) const;
   double radius_mm_;
@@ -85,6 +100,7 @@ class DropCutter {
   LargeArray<Bound> bounds_;
   TriangleBins bins_;
   LargeArray<PackedBox> packed_;  // parallel to bins_.all_items()
+  std::vector<BinPlane> planes_;  // per bin
 };
 
 /// Drops at every grid point (xs[i], ys[j]), rows in parallel; result[j * xs.size() + i]. The batch form the benchmark,

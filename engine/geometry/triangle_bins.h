@@ -83,6 +83,11 @@ class TriangleBins {
     return static_cast<std::size_t>(items.data() - items_.data());
   }
   std::span<const std::uint32_t> all_items() const { return {items_.data(), items_.size()}; }
+  /// The triangles filed in bin number k (< bin_count()), highest z_max first.
+  std::span<const std::uint32_t> bin_items(std::size_t k) const {
+    return {items_.data() + starts_[k], items_.data() + starts_[k + 1]};
+  }
+  std::size_t bin_count() const { return static_cast<std::size_t>(bins_x_) * static_cast<std::size_t>(bins_y_); }
 
  private:
   void fill(std::span<const TriangleBox> boxes, double query_radius_mm);

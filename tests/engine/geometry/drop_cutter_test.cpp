@@ -213,6 +213,31 @@ TEST(DropCutter, MatchesBruteForceOnANeedleMesh) {
   expect_matches_brute_force(make_named_surface("long-thin", 50), 4, 400, 3, on_lines);
 }
 
+// On a dense smooth mesh most bins near the contact are passed over by the plane above each bin's triangles,
+// and on a noisy one that plane is loose: either way every drop, and every drop above a floor just under or
+// over the answer, must be the brute force's.
+TEST(DropCutter, MatchesBruteForceOnDenseSmoothAndNoisyMeshes) {
+  for (const char* surface : {"dome", "scan"}) {
+    const TriMesh mesh = make_named_surface(surface, 120);
+    for (double r : {1.0, 4.0}) {
+      const DropCutter cutter(mesh, r);
+      std::mt19937 rng(11);
+      std::uniform_real_distribution<double> xy(-52, 52);
+      for (int i = 0; i < 120; ++i) {
+        const double x = xy(rng), y = xy(rng);
+        const DropResult got = cutter.drop(x, y), want = drop_brute_force(mesh, r, x, y);
+        ASSERT_EQ(got.hit, want.hit) << surface << " r " << r << " at " << x << ", " << y;
+        if (!want.hit) continue;
+        EXPECT_NEAR(got.tip_z_mm, want.tip_z_mm, 1e-12) << surface << " r " << r << " at " << x << ", " << y;
+        const DropResult under = cutter.drop_above(x, y, want.tip_z_mm - 1e-4);
+        ASSERT_TRUE(under.hit) << surface << " r " << r << " at " << x << ", " << y;
+        EXPECT_NEAR(under.tip_z_mm, want.tip_z_mm, 1e-12);
+        EXPECT_FALSE(cutter.drop_above(x, y, want.tip_z_mm + 1e-7).hit) << surface << " at " << x << ", " << y;
+      }
+    }
+  }
+}
+
 TEST(DropCutter, DropAboveFloorReportsOnlyHigherContacts) {
   const TriMesh mesh = make_named_surface("dome", 30);
   const DropCutter cutter(mesh, 2);
