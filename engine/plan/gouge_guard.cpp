@@ -35,7 +35,10 @@ Deepest deepest_sample(const TipProbe& probe, const Vec3& a, const Vec3& b, cons
 
 double refine(const TipProbe& probe, const Vec3& a, const Vec3& b, const GougeGuardOptions& o, int depth,
               std::vector<Vec3>& inserted) {
-  const Deepest d = deepest_sample(probe, a, b, o, 0);
+  // Only a dip past the refinement threshold is refined, so the drops need only look above it: most samples
+  // of a convex chord sag a little below the surface, and proving that nothing rises past the threshold
+  // spares the drop-cutter the search for the exact height. The deepest sample past it is the same either way.
+  const Deepest d = deepest_sample(probe, a, b, o, o.refine_fraction * o.tolerance_mm);
   const double xy = std::hypot(b.x - a.x, b.y - a.y);
   if (d.depth_mm <= o.refine_fraction * o.tolerance_mm || depth >= o.max_depth || xy < o.min_segment_mm)
     return d.depth_mm;

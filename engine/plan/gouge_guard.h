@@ -39,8 +39,10 @@ bool segment_dips_below(const TipProbe& probe, const Vec3& a_tip, const Vec3& b_
                         double depth_mm);
 
 /// Appends to `inserted` (in order from a to b) the drop points that bring every sampled depth of the polyline
-/// a -> ... -> b to refine_fraction * tolerance or below. Returns the depth found before refinement. Known limit: when
-/// an end itself lies below the probe the depth next to it cannot be removed; lift the ends first.
+/// a -> ... -> b to refine_fraction * tolerance or below. Returns the deepest sampled depth before refinement
+/// where it passes refine_fraction * tolerance, else 0 (shallower dips are not measured: the drops need only
+/// look above that threshold). Known limit: when an end itself lies below the probe the depth next to it
+/// cannot be removed; lift the ends first.
 double refine_segment(const TipProbe& probe, const Vec3& a_tip, const Vec3& b_tip, const GougeGuardOptions& options,
                       std::vector<Vec3>& inserted);
 

@@ -11,7 +11,7 @@ namespace engine {
 
 struct GuardedMovesStats {
   std::size_t inserted_points = 0;
-  double max_gouge_found_mm = 0;  // deepest dip found before refinement
+  double max_gouge_found_mm = 0;  // deepest dip past half the tolerance, before refinement (0: none)
 };
 
 /// Refines every feed move of `path` with refine_segment; a resume mark on a refined move moves to its first

@@ -62,7 +62,7 @@ struct PathStats {
   double surface_link_mm = 0;       // their feed length
   std::size_t inserted_points = 0;  // exact mode: drop points added inside segments
   std::size_t lifted_points = 0;    // exact mode: CL tips raised onto the probe by more than the tolerance
-  double max_gouge_found_mm = 0;    // deepest chord dip found before refinement
+  double max_gouge_found_mm = 0;    // deepest chord dip past half the tolerance, before refinement
 };
 
 /// Where a CL point handed to the writer comes from: a drop-cutter result (its tip is exact as it is) or

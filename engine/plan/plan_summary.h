@@ -36,7 +36,7 @@ struct PlanSummary {
   double max_step_over_interval = 0;   // spiral, contour: contact distance of a step / smaller interval of its ends
   std::size_t contact_jump_steps = 0;  // steps left out of that maximum: CL step below the floor of
                                        // triangle_list.h (the ball bridges a concave corner; flagged there)
-  double max_gouge_found_mm = 0;       // exact mode: deepest chord dip found (and removed)
+  double max_gouge_found_mm = 0;       // exact mode: deepest chord dip past half the tolerance (removed)
   double machining_time_s = 0;         // programmed feeds + rapids at the machine's rate
   double estimated_time_s = 0;         // the program as the machine runs it: accelerations, look-ahead, group 10
   double area_in_mm2 = 0, area_left_out_mm2 = 0;      // design area, and the part not visible from +Z

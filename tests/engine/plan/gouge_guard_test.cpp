@@ -27,6 +27,29 @@ TEST(GougeGuard, ChordOfASphereDipsAndIsRefinedBelowTheTolerance) {
   }
 }
 
+// A chord that dips within half the tolerance needs no refining and is reported as no dip at all; one just
+// past it is refined and reported at its depth.
+TEST(GougeGuard, ADipWithinHalfTheToleranceIsLeftAloneAndOnePastItIsRefined) {
+  const plan_test::SphereProbe probe(20, 4);
+  engine::GougeGuardOptions o;
+  const double threshold = o.refine_fraction * o.tolerance_mm;
+  // Sagitta d^2 / (8 * 24) of a chord of the ball-centre sphere: 0.0006 mm at d = 0.34, 0.0015 mm at d = 0.54.
+  const auto chord = [&](double half) {
+    return std::pair{engine::Vec3{-half, 0, *probe.tip_z_mm(-half, 0)},
+                     engine::Vec3{half, 0, *probe.tip_z_mm(half, 0)}};
+  };
+  const auto [a, b] = chord(0.17);
+  ASSERT_LT(engine::segment_gouge_mm(probe, a, b, o), threshold);
+  std::vector<engine::Vec3> inserted;
+  EXPECT_EQ(engine::refine_segment(probe, a, b, o, inserted), 0);
+  EXPECT_TRUE(inserted.empty());
+  const auto [c, d] = chord(0.27);
+  const double dip = engine::segment_gouge_mm(probe, c, d, o);
+  ASSERT_GT(dip, threshold);
+  EXPECT_DOUBLE_EQ(engine::refine_segment(probe, c, d, o, inserted), dip);
+  EXPECT_FALSE(inserted.empty());
+}
+
 TEST(GougeGuard, ASegmentAboveThePartIsLeftAlone) {
   const plan_test::SphereProbe probe(20, 4);
   std::vector<engine::Vec3> inserted;
