@@ -118,8 +118,12 @@ std::vector<std::pair<double, ContourPoint>> uncovered_points(const RefinedOffse
   std::vector<std::vector<Found>> found(common::worker_slots());
   std::vector<std::size_t> unreachable_of(common::worker_slots(), 0);
   // A point that a ball standing at its own CL point leaves over the allowance lies where the ball cannot
-  // reach (a hollow narrower than the ball): no spur brings it closer; it is counted, not spurred.
-  const auto unreachable_at = [&](const ContourPoint& p) {
+  // reach (a hollow narrower than the ball): no spur brings it closer; it is counted, not spurred. A ball
+  // standing at one of the face's corners (exact CL points) that leaves it within the allowance shows it
+  // reachable without a drop: on a smooth part that answers nearly every open point.
+  const auto unreachable_at = [&](const ContourPoint& p, const FaceCorners& corners) {
+    for (const ContourPoint& c : corners.corner)
+      if (residue_mm(p.contact, c, c, r) <= limits.allowed_mm) return false;
     ContourPoint aim = p;
     redrop(aim, probe);
     return residue_mm(p.contact, aim, aim, r) > limits.allowed_mm;
@@ -171,7 +175,7 @@ std::vector<std::pair<double, ContourPoint>> uncovered_points(const RefinedOffse
       if (covered(sample, sure_mm)) return true;
       const ContourPoint p = on_design(sample);
       if (covered(p, coarse_mm)) return true;
-      if (unreachable_at(p)) {
+      if (unreachable_at(p, corners)) {
         ++unreachable_of[worker];
         return true;
       }
@@ -188,7 +192,7 @@ std::vector<std::pair<double, ContourPoint>> uncovered_points(const RefinedOffse
       if (covered(p, limits.allowed_mm)) return true;
       // A point that a ball standing at its own CL point leaves over the allowance lies where the ball cannot
       // reach (a hollow narrower than the ball): no spur brings it closer; it is counted, not spurred.
-      if (unreachable_at(p)) {
+      if (unreachable_at(p, corners)) {
         ++unreachable_of[worker];
         return true;
       }

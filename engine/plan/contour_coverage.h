@@ -34,8 +34,8 @@ struct CoverageLimits {
 /// The samples of `refined`'s faces (contact on the design by `probe` where it knows the surface) left with
 /// more than limits.allowed_mm by every step in `bins`, with that material, most first (ties in face order:
 /// the result does not depend on how the faces were shared out). Samples the ball cannot reach at all (a ball at their
-/// own CL point leaves them over the allowance: a hollow narrower than the ball) are left out and counted in
-/// *unreachable when given.
+/// own CL point, and at each corner of their face, leaves them over the allowance: a hollow narrower than the
+/// ball) are left out and counted in *unreachable when given.
 std::vector<std::pair<double, ContourPoint>> uncovered_points(const RefinedOffset& refined, const CutStepBins& bins,
                                                               const CoverageLimits& limits, const TipProbe& probe,
                                                               std::size_t* unreachable = nullptr);

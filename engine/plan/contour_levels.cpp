@@ -58,7 +58,7 @@ ContourRow row_of_level_loop(const LevelLoop& loop, std::uint32_t level, const C
   std::vector<ContourPoint> placed(kept.size());
   common::parallel_for(kept.size(), [&](std::size_t k, unsigned) {
     ContourPoint p = row.points[kept[k]];
-    redrop(p, probe);
+    redrop_interpolated(p, probe);
     settle_on_spacing(p, level_before, spacing, probe);
     placed[k] = p;
   });
@@ -82,13 +82,22 @@ std::vector<double> distance_from_level(const RefinedOffset& refined, const std:
     }
   std::vector<double> field(mesh.n_vertices());
   for (const auto v : mesh.vertices()) field[v.idx()] = inner[v.idx()] ? kFar : -kFar;
-  for (std::size_t q = 0; q < queue.size(); ++q) {
-    const auto v = queue[q];
-    const double d = bins.nearest(vertex_point(refined, v), 2).first;
-    if (!(d <= kBandIntervals)) continue;
-    field[v.idx()] = inner[v.idx()] ? d : -d;
-    for (const auto w : mesh.vv_range(v))
-      if (!seen[w.idx()] && (inner[v.idx()] || inner[w.idx()])) seen[w.idx()] = 1, queue.push_back(w);
+  // Breadth first, a ring of vertices at a time: the distances of a ring are found in parallel, then the
+  // ring within the band grows the next one in order (the same rings as a one-queue search).
+  std::vector<double> d;
+  while (!queue.empty()) {
+    d.resize(queue.size());
+    common::parallel_for(
+        queue.size(), [&](std::size_t q, unsigned) { d[q] = bins.nearest(vertex_point(refined, queue[q]), 2).first; });
+    std::vector<TriMesh::VertexHandle> next;
+    for (std::size_t q = 0; q < queue.size(); ++q) {
+      const auto v = queue[q];
+      if (!(d[q] <= kBandIntervals)) continue;
+      field[v.idx()] = inner[v.idx()] ? d[q] : -d[q];
+      for (const auto w : mesh.vv_range(v))
+        if (!seen[w.idx()] && (inner[v.idx()] || inner[w.idx()])) seen[w.idx()] = 1, next.push_back(w);
+    }
+    queue = std::move(next);
   }
   return field;
 }

@@ -16,15 +16,35 @@ Vec3 closest_on_segment(const Vec3& p, const Vec3& a, const Vec3& b) {
 // e^2 / 8 R above it).
 constexpr double kRedropGuessMarginMm = 0.05;
 
-void redrop(ContourPoint& p, const TipProbe& probe) {
+namespace {
+
+// The least margin below an interpolated guess (of rounding and of the facets' own sag between the ends).
+constexpr double kInterpolatedMarginMm = 0.002;
+
+void redrop_below(ContourPoint& p, const TipProbe& probe, double margin_mm) {
   // p's own height is a guess (a point between exact ones): searched above it less a margin first, the drop
   // skips most triangles; where the answer is lower still, the full drop. Exact either way.
-  auto d = probe.drop_with_contact_above(p.cl.x, p.cl.y, p.cl.z - probe.radius_mm() - kRedropGuessMarginMm);
+  auto d = probe.drop_with_contact_above(p.cl.x, p.cl.y, p.cl.z - probe.radius_mm() - margin_mm);
   if (!d) d = probe.drop_with_contact(p.cl.x, p.cl.y);
   p.dropped = d.has_value();
   if (!d) return;
   p.cl.z = d->tip_z_mm + probe.radius_mm();
   if (d->contact_mm) p.contact = *d->contact_mm;
+}
+
+}  // namespace
+
+void redrop(ContourPoint& p, const TipProbe& probe) { redrop_below(p, probe, kRedropGuessMarginMm); }
+
+// Between exact ends a step d apart whose normals turn by theta, the interpolated point at t stands off the
+// CL surface by t (1 - t) d theta / 2 (either way: below a convex surface, above a concave one), and its
+// interpolated normal (CL - contact) / r falls short of unit length by t (1 - t) theta^2 / 2. With that
+// shortfall s (in mm, r times it) the offset is at most d sqrt(2 s / r) / 4 for any t; taken twice over, with d
+// the point's interval (no step of a level or a morph is longer).
+void redrop_interpolated(ContourPoint& p, const TipProbe& probe) {
+  const double r = probe.radius_mm();
+  const double shortfall_mm = std::max(0.0, r - distance(p.cl, p.contact));
+  redrop_below(p, probe, kInterpolatedMarginMm + p.interval_mm * std::sqrt(2 * shortfall_mm / r) / 2);
 }
 
 double chord_sag_mm(const ContourPoint& a, const ContourPoint& b, double radius_mm) {

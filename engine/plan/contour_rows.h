@@ -37,6 +37,10 @@ struct ContourRow {
 
 /// Moves `p` onto the exact CL surface at its (x, y), with its exact contact where the probe knows it.
 void redrop(ContourPoint& p, const TipProbe& probe);
+/// The same for a point interpolated between exact ones (a level's crossing of an offset edge, the morph of
+/// two rings): its height is then a guess good to about the chord's sag, which the shortfall of its
+/// interpolated normal tells, so the drop first searches only just below it (faster; exact either way).
+void redrop_interpolated(ContourPoint& p, const TipProbe& probe);
 
 /// How far the straight step a-b may run below the CL surface between them: an arc turning the angle between
 /// the surface normals at its ends (exact: (CL - contact) / r) over the step's length sags length x angle / 8.

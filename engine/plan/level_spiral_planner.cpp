@@ -1,7 +1,6 @@
 #include "engine/plan/level_spiral_planner.h"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <limits>
 #include <optional>
@@ -10,6 +9,7 @@
 #include <spdlog/spdlog.h>
 
 #include "common/parallel_for.h"
+#include "common/phase_clock.h"
 #include "engine/plan/cl_graph.h"
 #include "engine/plan/contour_coverage.h"
 #include "engine/plan/contour_levels.h"
@@ -29,25 +29,14 @@ constexpr double kThinRise = 0.25;
 constexpr double kThinSideIntervals = 0.005;
 constexpr double kThinStepIntervals = 0.5;
 
-// Logs (at debug) the seconds since the last phase ended, so `plan -v` shows where a slow plan spends its time.
-class PhaseClock {
- public:
-  void done(const char* phase) {
-    const auto now = std::chrono::steady_clock::now();
-    spdlog::debug("spiral: {} {:.3f} s", phase, std::chrono::duration<double>(now - last_).count());
-    last_ = now;
-  }
-
- private:
-  std::chrono::steady_clock::time_point last_ = std::chrono::steady_clock::now();
-};
-
 void append(ContourRow& path, const ContourPoint& p) {
   if (!path.points.empty() && distance(path.points.back().cl, p.cl) < kSamePointMm) return;
   path.points.push_back(p);
 }
 
 // STEP 3 for one chain: its first loop once round from `start`, the revolutions, its last loop once round.
+// Each ring is inherited from the one before (serial, and cheap); the revolutions' thinning and drops, which
+// are most of the work, then run all at once on every core.
 ContourRow chain_path(const std::vector<ContourRow>& rows, const std::vector<std::uint32_t>& chain, std::size_t start,
                       double cell_mm, const PathThinning& thinning, const TipProbe& probe) {
   ContourRow path;
@@ -56,21 +45,28 @@ ContourRow chain_path(const std::vector<ContourRow>& rows, const std::vector<std
   SpiralRing ring = ring_from_start(rows[chain.front()].points, start);
   for (const ContourPoint& p : ring.points) append(path, p);
   append(path, ring.points.front());
+  // The morph blends the points of both rings (twice a level's points): thinned first, on their XY (exact
+  // already) and interpolated heights, only those kept are dropped. The dropped path is thinned again
+  // before coverage, and the gouge guard checks every step.
+  std::vector<ContourRow> revolutions(chain.size() > 1 ? chain.size() - 1 : 0);
   for (std::size_t k = 1; k < chain.size(); ++k) {
     std::vector<ContourPoint> feet;
     SpiralRing inner = inherit_ring(ring, rows[chain[k]].points, cell_mm, &feet);
-    // The morph blends the points of both rings (twice a level's points): thinned first, on their XY (exact
-    // already) and interpolated heights, only those kept are dropped. The dropped path is thinned again
-    // before coverage, and the gouge guard checks every step.
-    ContourRow revolution;
-    revolution.closed = false;
-    revolution.points = morph_revolution(inner, feet);
-    thin_path(revolution, thinning);
-    common::parallel_for(revolution.points.size(),
-                         [&](std::size_t i, unsigned) { redrop(revolution.points[i], probe); });
-    for (const ContourPoint& p : revolution.points) append(path, p);
+    revolutions[k - 1].closed = false;
+    revolutions[k - 1].points = morph_revolution(inner, feet);
     ring = std::move(inner);
   }
+  common::parallel_for(
+      revolutions.size(), [&](std::size_t k, unsigned) { thin_path(revolutions[k], thinning); }, 1);
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> points;  // (revolution, point) of every drop
+  for (std::size_t k = 0; k < revolutions.size(); ++k)
+    for (std::size_t i = 0; i < revolutions[k].points.size(); ++i)
+      points.emplace_back(static_cast<std::uint32_t>(k), static_cast<std::uint32_t>(i));
+  common::parallel_for(points.size(), [&](std::size_t j, unsigned) {
+    redrop_interpolated(revolutions[points[j].first].points[points[j].second], probe);
+  });
+  for (const ContourRow& revolution : revolutions)
+    for (const ContourPoint& p : revolution.points) append(path, p);
   if (chain.size() > 1) {
     for (const ContourPoint& p : ring.points) append(path, p);
     append(path, ring.points.front());
@@ -132,7 +128,7 @@ class ChainOrder {
 // surface along the shortest chain of offset edges (every vertex of the area may be passed: the ball stays
 // on the exact CL surface, and the gouge guard checks every step).
 void walk_paths(const RefinedOffset& refined, const std::vector<ContourRow>& paths, const PathSettings& settings,
-                ContourToolPath& out, PhaseClock& clock) {
+                ContourToolPath& out, common::PhaseClock& clock) {
   ContourWriter writer(settings, out);
   std::optional<CLGraph> graph;
   std::vector<std::uint8_t> passable;
@@ -160,7 +156,7 @@ void walk_paths(const RefinedOffset& refined, const std::vector<ContourRow>& pat
     }
     writer.walk_open(path);
   }
-  clock.done("walk");
+  clock.lap("walk");
   out.path = writer.finish();
 }
 
@@ -169,7 +165,7 @@ void walk_paths(const RefinedOffset& refined, const std::vector<ContourRow>& pat
 ContourToolPath plan_level_spiral(const RefinedOffset& refined, const TipProbe& probe, const ContourOptions& options,
                                   const PathSettings& settings, double scallop_mm) {
   check_contour_options(options, scallop_mm);
-  PhaseClock clock;
+  common::PhaseClock clock("spiral");
   ContourToolPath out;
   double max_interval = 0;
   for (const OffsetVertexData& d : refined.vertex_data) max_interval = std::max(max_interval, d.interval_mm);
@@ -181,29 +177,29 @@ ContourToolPath plan_level_spiral(const RefinedOffset& refined, const TipProbe& 
   const std::vector<ContourRow> levels =
       level_rows(refined, options.level_spacing, limit, probe, max_interval, &out.areas);
   for (const ContourRow& r : levels) out.levels = std::max<std::size_t>(out.levels, r.level + 1);
-  clock.done("levels");
+  clock.lap("levels");
   const LevelTree tree = level_tree(levels, max_interval);
   const auto chains = level_chains(tree);
   out.chains = chains.size();
   std::vector<ContourRow> paths = ChainOrder(levels, tree, chains, max_interval, thinning, probe).paths();
-  clock.done("revolutions");
+  clock.lap("revolutions");
   for (ContourRow& p : paths) {
     thin_path(p, thinning);
     split_bent_steps(p, settings.radius_mm, settings.gouge.tolerance_mm, probe);
   }
-  clock.done("bent steps");
+  clock.lap("bent steps");
   CutStepBins bins = row_step_bins(paths, max_interval);
   const CoverageLimits limits{options.residue_share * scallop_mm, settings.radius_mm, limit,
                               settings.gouge.tolerance_mm};
   std::size_t unreachable = 0;
   const auto open = uncovered_points(refined, bins, limits, probe, &unreachable);
-  clock.done("coverage");
+  clock.lap("coverage");
   const std::size_t unspurred = add_coverage_spurs(paths, bins, open, limits, probe);
   spdlog::debug("spiral: {} open points, {} out of reach, {} left by the spurs", open.size(), unreachable, unspurred);
   out.coverage_left = unreachable + unspurred;
-  clock.done("spurs");
+  clock.lap("spurs");
   walk_paths(refined, paths, settings, out, clock);
-  clock.done("gouge guard");
+  clock.lap("gouge guard");
   return out;
 }
 
