@@ -135,7 +135,6 @@ FaultProgram prepare_fault_program(const FaultBench& bench, const fs::path& path
   const common::MachineProfile machine = common::load_machine_profile(bench.machine_profile);
   engine::ScanOptions options;
   options.limits = engine::dialect_limits_for(machine);
-  options.safe_z_mm = machine.safe_z_mm;
   const double highest = engine::scan_file_to_block(path, engine::BlockTarget::line(-1), options).highest_tip_z_mm;
   p.safe_z_mm = std::max(machine.safe_z_mm, highest);
   return p;

@@ -82,7 +82,6 @@ RestartChoice choose_restart(const JournalState& journal, const std::filesystem:
                              const common::MachineProfile& machine, OperatorTarget target, std::size_t margin_bytes) {
   engine::ScanOptions options;
   options.limits = engine::dialect_limits_for(machine);
-  options.safe_z_mm = machine.safe_z_mm;
   RestartChoice choice;
   if (target.by != OperatorTarget::By::None) {
     const auto block = target.by == OperatorTarget::By::Line ? engine::BlockTarget::line(target.value)

@@ -78,7 +78,6 @@ common::MachineProfile with_program_safe_height(const common::MachineProfile& ma
                                                 const std::filesystem::path& program) {
   engine::ScanOptions options;
   options.limits = engine::dialect_limits_for(machine);
-  options.safe_z_mm = machine.safe_z_mm;
   const engine::ScanResult whole = engine::scan_file_to_block(program, engine::BlockTarget::line(-1), options);
   common::MachineProfile out = machine;
   if (std::isfinite(whole.highest_tip_z_mm)) out.safe_z_mm = std::max(machine.safe_z_mm, whole.highest_tip_z_mm);

@@ -280,16 +280,9 @@ void GcodeWriter::move(const Move& m) {
   const Vec3 from = state_.position_tip_mm;
   std::size_t bytes = 0;
   if (resume_pending_ && settings_.resume_comments) {
-    WrittenResumePoint rp;
-    rp.resume_index = next_resume_index_++;
-    rp.block_number = settings_.block_numbers ? next_block_number_ : -1;
-    rp.state_before = state_;
-    const std::string comment = join({";RESUME ", std::to_string(rp.resume_index)});
+    const std::string comment = join({";RESUME ", std::to_string(next_resume_index_++)});
     write_line(comment);
     bytes += comment.size() + 1;
-    rp.line = report_.lines + 1;
-    rp.byte_offset = report_.bytes;
-    resume_points_.push_back(rp);
     ++report_.resume_points;
   }
   resume_pending_ = false;

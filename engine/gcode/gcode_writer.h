@@ -62,15 +62,6 @@ struct PostSettings {
 PostSettings post_settings_for(const common::MachineProfile& machine, const common::ToolProfile& tool,
                                const std::string& program_name);
 
-/// One resume point as written: ";RESUME k" is the line before block `block_number` at `byte_offset`.
-struct WrittenResumePoint {
-  long resume_index = 0;
-  long block_number = -1;       // N of the block after the comment (-1 without block numbers)
-  std::size_t line = 0;         // 1-based line of that block
-  std::size_t byte_offset = 0;  // offset of that block's first byte (just after the ";RESUME k" line)
-  ModalState state_before;      // state in force before that block
-};
-
 struct PostReport {
   std::size_t bytes = 0;
   std::size_t lines = 0;
@@ -99,7 +90,6 @@ class GcodeWriter : public MoveSink {
   void end() override;                            // retract, M5, M30
 
   const PostReport& report() const { return report_; }
-  const std::vector<WrittenResumePoint>& resume_points() const { return resume_points_; }
 
   /// "X1.5" style number formatting at `decimals`, exposed for tests and the resume preamble.
   static std::string format_number(double value, int decimals);
@@ -128,7 +118,6 @@ class GcodeWriter : public MoveSink {
   long next_resume_index_ = 0;
   bool began_ = false;
   bool ended_ = false;
-  std::vector<WrittenResumePoint> resume_points_;
   struct WindowEntry {
     double t_end_s;
     std::size_t bytes;

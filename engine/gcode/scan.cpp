@@ -39,22 +39,10 @@ class ScanLoop {
     if (std::optional<GcodeError> e = flow_.take(block, state_)) throw GcodeInputError("", *e);
     if (defining) return false;
     if (!words) {
-      if (const long k = resume_index_of_comment(block.comment); k >= 0) pending_resume_ = k;
       while (flow_.next()) {
       }
       return is_target ? reached(splitter) : false;
     }
-    const bool safe_height = z_known_ && state_.position_tip_mm.z >= options_.safe_z_mm - 1e-9;
-    if (!state_.program_ended && (pending_resume_ >= 0 || (safe_height && state_.distance == DistanceMode::Absolute))) {
-      ResumePoint rp;
-      rp.resume_index = pending_resume_;
-      rp.block_number = block.n ? *block.n : -1;
-      rp.line = number;
-      rp.byte_offset = splitter.line_offset();
-      rp.state_before = state_;
-      result_.resume_point = rp;
-    }
-    pending_resume_ = -1;
     note_reentry(block, number, splitter.line_offset());
     if (is_target) return reached(splitter);
     // The line and, for a call, every block it runs (the state after a call is where the subprogram left it).
@@ -98,7 +86,7 @@ class ScanLoop {
       result_.not_reentry_why = "line " + std::to_string(number) + ": " + why;
       return;
     }
-    ResumePoint rp;
+    ReentryPoint rp;
     rp.block_number = block.n ? *block.n : -1;
     rp.line = number;
     rp.byte_offset = offset;
@@ -119,7 +107,6 @@ class ScanLoop {
   ModalState state_;
   ProgramFlow flow_;
   ScanResult result_;
-  long pending_resume_ = -1;
   bool z_known_ = false;
   bool inside_helix_ = false;  // the last move was a helix: the tool is inside what it is cutting
 };

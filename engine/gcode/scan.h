@@ -1,12 +1,8 @@
 #pragma once
 // scan_to_block: for resume. Reads a program up to block N and returns the modal state in force just before
-// it, and the last resume point at or before it, for programs spiraldnc wrote and for foreign ones:
-//   - ";RESUME k" comments (written by GcodeWriter before each tool-path resume point): the next block with
-//     words is a resume point;
-//   - any program: a block that starts with the tool at or above the safe height (after a retract, or a G0
-//     positioning there) is a resume point: re-entering it needs no move through material.
-// and the last re-entry point at or before it: a block the tool can be brought to from above (retract, XY over
-// its start point, plunge) on any 3-axis program, marks or not. Not a re-entry point:
+// it and the last re-entry point at or before it: a block the tool can be brought to from above (retract, XY
+// over its start point, plunge) on any 3-axis program, spiraldnc's own or a foreign one, ";RESUME" marks or
+// not. Not a re-entry point:
 //   - a block before the program's first Z (the start point's height is unknown) or after M2/M30;
 //   - a block that continues a modal G2/G3 without its own G word (an arc's words alone are no block);
 //   - a block that starts where a helix (a G2/G3 that changes Z) left the tool: the tool is inside the bore
@@ -16,8 +12,8 @@
 // seen in a program alone; an operator who knows of one names the restart block (--from-block).
 // Calls (L12 P3 / NAME) are run through the subprograms stored before the main program, so the state after a
 // call is where the subprogram left it; lines inside a subprogram's definition are never targets.
-// The streamer resends the subprograms and the header, the resume point's modal_words(), a retract to safe Z, an XY
-// positioning above state_before.position_tip_mm, and then the program from the resume point's line.
+// The streamer resends the subprograms and the header, the re-entry point's modal_words(), a retract to safe Z, an
+// XY positioning above state_before.position_tip_mm, and then the program from the re-entry point's line.
 #include <cmath>
 #include <cstddef>
 #include <filesystem>
@@ -38,21 +34,19 @@ struct BlockTarget {
   static BlockTarget line(long line_number) { return {By::Line, line_number}; }
 };
 
-struct ResumePoint {
-  long resume_index = -1;       // k of ";RESUME k"; -1 when found by the safe-height rule
-  long block_number = -1;       // N word of the resume block (-1: the block has none)
-  std::size_t line = 0;         // 1-based line of the resume block
+struct ReentryPoint {
+  long block_number = -1;       // N word of the block (-1: the block has none)
+  std::size_t line = 0;         // 1-based line of the block
   std::size_t byte_offset = 0;  // offset of that line's first byte: resend from here
-  ModalState state_before;      // state in force before the resume block (position = its start point)
+  ModalState state_before;      // state in force before the block (position = its start point)
 };
 
 struct ScanResult {
-  bool found = false;                        // the target block exists (when false the other fields describe the end)
-  std::size_t line = 0;                      // line of the target block
-  std::size_t byte_offset = 0;               // offset of the target block's first byte
-  ModalState state_before;                   // state in force just before the target block
-  std::optional<ResumePoint> resume_point;   // last resume point at or before the target
-  std::optional<ResumePoint> reentry_point;  // last re-entry point at or before the target (see above)
+  bool found = false;                         // the target block exists (when false the other fields describe the end)
+  std::size_t line = 0;                       // line of the target block
+  std::size_t byte_offset = 0;                // offset of the target block's first byte
+  ModalState state_before;                    // state in force just before the target block
+  std::optional<ReentryPoint> reentry_point;  // last re-entry point at or before the target (see above)
   // Why the last block after the re-entry point, up to the target, is not one (empty: the target is one).
   std::string not_reentry_why;
   std::size_t blocks_scanned = 0;
@@ -64,8 +58,7 @@ struct ScanResult {
 
 struct ScanOptions {
   DialectLimits limits;
-  double safe_z_mm = 10;  // MachineProfile::safe_z_mm: a block starting at or above is re-enterable
-  Vec3 start_tip_mm;      // tip before the first block
+  Vec3 start_tip_mm;  // tip before the first block
 };
 
 /// Scans `program` up to the target in constant memory. Throws GcodeInputError (exit 2) when a block before

@@ -15,26 +15,26 @@ ScanResult scan(const std::string& program, BlockTarget target, ScanOptions opti
   return scan_to_block(in, target, options);
 }
 
-TEST(ScanToBlock, OwnProgramResumePointsMatchTheWriter) {
+TEST(ScanToBlock, OnItsOwnProgramTheTargetInARowIsItsOwnReentryPointWithTheStateInForce) {
   const ToolPath path = test_paths::parallel_rows(4, 10, 1, 0.5, 1000);
   std::ostringstream out;
   GcodeWriter writer(PostSettings{}, out);
   path.replay(writer);
   const std::string program = out.str();
-  const auto& written = writer.resume_points();
-  ASSERT_EQ(written.size(), 4u);
-  // A block in the middle of row 2 (0-based): its resume point is the third ";RESUME".
-  const long target_n = written[2].block_number + 5 * 10;
+  // A block in the middle of row 2 (0-based): five blocks after the one the third ";RESUME" mark names.
+  const std::size_t mark = program.find(";RESUME 2\n");
+  ASSERT_NE(mark, std::string::npos);
+  const std::size_t row_start = mark + std::string(";RESUME 2\n").size();
+  ASSERT_EQ(program[row_start], 'N');
+  const long target_n = std::stol(program.substr(row_start + 1)) + 5 * 10;
   const ScanResult r = scan(program, BlockTarget::block_number(target_n));
   ASSERT_TRUE(r.found);
-  ASSERT_TRUE(r.resume_point);
-  EXPECT_EQ(r.resume_point->resume_index, 2);
-  EXPECT_EQ(r.resume_point->block_number, written[2].block_number);
-  EXPECT_EQ(r.resume_point->line, written[2].line);
-  EXPECT_EQ(r.resume_point->byte_offset, written[2].byte_offset);
-  EXPECT_EQ(r.resume_point->state_before, written[2].state_before);
-  const std::string resume_n = std::string("N").append(std::to_string(written[2].block_number));
-  EXPECT_EQ(program.substr(r.resume_point->byte_offset, resume_n.size()), resume_n);
+  ASSERT_TRUE(r.reentry_point);
+  EXPECT_EQ(r.reentry_point->block_number, target_n);
+  EXPECT_EQ(r.reentry_point->line, r.line);
+  EXPECT_EQ(r.reentry_point->byte_offset, r.byte_offset);
+  EXPECT_EQ(r.reentry_point->state_before, r.state_before);
+  EXPECT_TRUE(r.not_reentry_why.empty()) << r.not_reentry_why;
   // The state before the target: the position after the block before it.
   EXPECT_EQ(r.state_before.motion, MotionMode::Linear);
   EXPECT_EQ(r.state_before.last_block_number, target_n - 10);
@@ -42,39 +42,36 @@ TEST(ScanToBlock, OwnProgramResumePointsMatchTheWriter) {
   EXPECT_EQ(program.substr(r.byte_offset, target_word.size()), target_word);
 }
 
-TEST(ScanToBlock, ForeignProgramResumesAfterARetractToSafeHeight) {
+TEST(ScanToBlock, OnAForeignProgramTheReentryCarriesTheModalStateInForce) {
   const std::string program =
       "G90 G17 G71 G94\n"  // 1
       "T1 D1 S8000 M3\n"   // 2
       "G0 Z20\n"           // 3
-      "X5 Y5\n"            // 4  starts at Z20: resume point
-      "G1 Z-1 F300\n"      // 5  starts at Z20: resume point
+      "X5 Y5\n"            // 4
+      "G1 Z-1 F300\n"      // 5
       "X10 F1000\n"        // 6
       "Y10\n"              // 7
       "G0 Z15\n"           // 8
-      "X20\n"              // 9  starts at Z15: resume point
-      "G1 Z-2 F300\n"      // 10 starts at Z15: resume point
+      "X20\n"              // 9
+      "G1 Z-2 F300\n"      // 10
       "X30\n"              // 11
       "G91 X1\n";          // 12
-  ScanOptions options;
-  options.safe_z_mm = 10;
-  ScanResult r = scan(program, BlockTarget::line(7), options);
+  ScanResult r = scan(program, BlockTarget::line(7));
   ASSERT_TRUE(r.found);
-  ASSERT_TRUE(r.resume_point);
-  EXPECT_EQ(r.resume_point->line, 5u);
-  EXPECT_EQ(r.resume_point->resume_index, -1);
-  EXPECT_EQ(r.resume_point->state_before.position_tip_mm, (Vec3{5, 5, 20}));
-  EXPECT_EQ(r.resume_point->state_before.spindle, SpindleState::Cw);
-  EXPECT_EQ(r.state_before.position_tip_mm, (Vec3{10, 5, -1}));
-  EXPECT_DOUBLE_EQ(r.state_before.feed, 1000);
-  r = scan(program, BlockTarget::line(12), options);
-  EXPECT_EQ(r.resume_point->line, 10u);
-  EXPECT_EQ(r.resume_point->byte_offset, program.find("G1 Z-2"));
-  // No resume point before the tool ever reached the safe height.
-  r = scan(program, BlockTarget::line(2), options);
-  EXPECT_FALSE(r.resume_point);
+  ASSERT_TRUE(r.reentry_point);
+  EXPECT_EQ(r.reentry_point->line, 7u);
+  EXPECT_EQ(r.reentry_point->byte_offset, program.find("Y10"));
+  EXPECT_EQ(r.reentry_point->state_before.position_tip_mm, (Vec3{10, 5, -1}));
+  EXPECT_EQ(r.reentry_point->state_before.spindle, SpindleState::Cw);
+  EXPECT_DOUBLE_EQ(r.reentry_point->state_before.feed, 1000);
+  // The block that switches to incremental is entered with the absolute state in force before it.
+  r = scan(program, BlockTarget::line(12));
+  ASSERT_TRUE(r.reentry_point);
+  EXPECT_EQ(r.reentry_point->line, 12u);
+  EXPECT_EQ(r.reentry_point->state_before.distance, DistanceMode::Absolute);
+  EXPECT_EQ(r.reentry_point->state_before.position_tip_mm, (Vec3{30, 10, -2}));
   // A block that is not there: not found, state at the end.
-  r = scan(program, BlockTarget::block_number(70), options);
+  r = scan(program, BlockTarget::block_number(70));
   EXPECT_FALSE(r.found);
   EXPECT_EQ(r.state_before.distance, DistanceMode::Incremental);
 }
@@ -89,9 +86,7 @@ TEST(ScanToBlock, AnyBlockWithAKnownStartIsAReentryPointOnAProgramWithoutMarks) 
   EXPECT_FALSE(early.reentry_point);
   EXPECT_NE(early.not_reentry_why.find("before the program's first Z"), std::string::npos) << early.not_reentry_why;
   // In the middle of the one continuous feed path: the target itself, with the state in force there.
-  ScanOptions options;
-  options.safe_z_mm = 5;
-  const ScanResult mid = scan(program, BlockTarget::line(150), options);
+  const ScanResult mid = scan(program, BlockTarget::line(150));
   ASSERT_TRUE(mid.reentry_point);
   EXPECT_EQ(mid.reentry_point->line, 150u);
   EXPECT_EQ(mid.reentry_point->byte_offset, mid.byte_offset);
@@ -100,9 +95,6 @@ TEST(ScanToBlock, AnyBlockWithAKnownStartIsAReentryPointOnAProgramWithoutMarks) 
   EXPECT_NEAR(mid.reentry_point->state_before.position_tip_mm.z, -1.44, 1e-9);
   EXPECT_EQ(mid.reentry_point->state_before.motion, MotionMode::Linear);
   EXPECT_TRUE(mid.not_reentry_why.empty());
-  // The only resume point of such a program is its approach (the block starting at the safe height).
-  ASSERT_TRUE(mid.resume_point);
-  EXPECT_EQ(mid.resume_point->line, 5u);
 }
 
 TEST(ScanToBlock, AReentryStepsBackOutOfAHelixAndToAnArcsOwnGWord) {
