@@ -190,9 +190,7 @@ std::vector<std::pair<double, ContourPoint>> uncovered_points(const RefinedOffse
       if (covered(sample, sure_fine_mm)) return true;
       const ContourPoint p = on_design(sample);
       if (covered(p, limits.allowed_mm)) return true;
-      // A point that a ball standing at its own CL point leaves over the allowance lies where the ball cannot
-      // reach (a hollow narrower than the ball): no spur brings it closer; it is counted, not spurred.
-      if (unreachable_at(p, corners)) {
+      if (unreachable_at(p, corners)) {  // counted, not spurred (see unreachable_at)
         ++unreachable_of[worker];
         return true;
       }
