@@ -6,7 +6,9 @@
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
+#include <algorithm>
 #include <cstddef>
+#include <vector>
 
 namespace common {
 
@@ -24,6 +26,20 @@ void parallel_for(std::size_t n, Body&& body, std::size_t grain = 256) {
     const auto worker = static_cast<unsigned>(tbb::this_task_arena::current_thread_index());
     for (std::size_t i = range.begin(); i != range.end(); ++i) body(i, worker);
   });
+}
+
+/// A scatter whose sums must not depend on the thread count: result = compute(i) for every i on the task pool,
+/// then apply(i, result) on the calling thread in increasing i, `block` indices at a time (so at most `block`
+/// results are held). Each element then receives its additions in the same order as a serial loop gives
+/// them, bit for bit, while the costly part (compute) runs on every core.
+template <class Result, class Compute, class Apply>
+void parallel_compute_ordered_apply(std::size_t n, Compute&& compute, Apply&& apply, std::size_t block = 1 << 16) {
+  std::vector<Result> results(std::min(n, block));
+  for (std::size_t begin = 0; begin < n; begin += block) {
+    const std::size_t count = std::min(block, n - begin);
+    parallel_for(count, [&](std::size_t k, unsigned) { results[k] = compute(begin + k); });
+    for (std::size_t k = 0; k < count; ++k) apply(begin + k, results[k]);
+  }
 }
 
 }  // namespace common

@@ -20,39 +20,64 @@ struct Accumulator {
   double angle_sum = 0;  // corner angles at the vertex (the angle deficit's sum)
 };
 
-// Phase 1: one pass over the faces adds each corner's cotangent terms and mixed Voronoi area.
-std::vector<Accumulator> accumulate_cotangent_terms(const TriMesh& mesh) {
-  std::vector<Accumulator> terms(mesh.n_vertices());
-  for (const auto face : mesh.faces()) {
-    int id[3], count = 0;
-    for (const auto vertex : mesh.fv_range(face)) {
-      if (count < 3) id[count] = vertex.idx();
-      ++count;
-    }
-    if (count != 3) continue;
-    const OpenMesh::Vec3d p[3] = {mesh.point(TriMesh::VertexHandle(id[0])), mesh.point(TriMesh::VertexHandle(id[1])),
-                                  mesh.point(TriMesh::VertexHandle(id[2]))};
-    const double twice_area = OpenMesh::cross(p[1] - p[0], p[2] - p[0]).norm();
-    if (!(twice_area > 1e-300)) continue;  // degenerate: no area, cotangents undefined
-    double cot[3], dot[3];
-    for (int k = 0; k < 3; ++k) {
-      dot[k] = OpenMesh::dot(p[(k + 1) % 3] - p[k], p[(k + 2) % 3] - p[k]);
-      cot[k] = dot[k] / twice_area;  // |cross| is the same at every corner
-    }
-    const bool obtuse = dot[0] < 0 || dot[1] < 0 || dot[2] < 0;
-    for (int k = 0; k < 3; ++k) {
-      const int next = (k + 1) % 3, prev = (k + 2) % 3;
-      const OpenMesh::Vec3d to_next = p[next] - p[k], to_prev = p[prev] - p[k];
-      Accumulator& term = terms[id[k]];
-      term.laplacian += cot[prev] * to_next + cot[next] * to_prev;
-      term.angle_sum += std::atan2(twice_area, dot[k]);
-      if (!obtuse) {
-        term.mixed_area += (to_next.sqrnorm() * cot[prev] + to_prev.sqrnorm() * cot[next]) / 8;
-      } else {
-        term.mixed_area += dot[k] < 0 ? twice_area / 4 : twice_area / 8;
-      }
+// One face's terms at its three corners (valid: a triangle with area).
+struct FaceTerms {
+  int corner[3] = {0, 0, 0};
+  Accumulator at[3];
+  bool valid = false;
+};
+
+FaceTerms face_terms(const TriMesh& mesh, TriMesh::FaceHandle face) {
+  FaceTerms out;
+  if (mesh.has_face_status() && mesh.status(face).deleted()) return out;
+  int count = 0;
+  for (const auto vertex : mesh.fv_range(face)) {
+    if (count < 3) out.corner[count] = vertex.idx();
+    ++count;
+  }
+  if (count != 3) return out;
+  const int* id = out.corner;
+  const OpenMesh::Vec3d p[3] = {mesh.point(TriMesh::VertexHandle(id[0])), mesh.point(TriMesh::VertexHandle(id[1])),
+                                mesh.point(TriMesh::VertexHandle(id[2]))};
+  const double twice_area = OpenMesh::cross(p[1] - p[0], p[2] - p[0]).norm();
+  if (!(twice_area > 1e-300)) return out;  // degenerate: no area, cotangents undefined
+  double cot[3], dot[3];
+  for (int k = 0; k < 3; ++k) {
+    dot[k] = OpenMesh::dot(p[(k + 1) % 3] - p[k], p[(k + 2) % 3] - p[k]);
+    cot[k] = dot[k] / twice_area;  // |cross| is the same at every corner
+  }
+  const bool obtuse = dot[0] < 0 || dot[1] < 0 || dot[2] < 0;
+  for (int k = 0; k < 3; ++k) {
+    const int next = (k + 1) % 3, prev = (k + 2) % 3;
+    const OpenMesh::Vec3d to_next = p[next] - p[k], to_prev = p[prev] - p[k];
+    Accumulator& term = out.at[k];
+    term.laplacian = cot[prev] * to_next + cot[next] * to_prev;
+    term.angle_sum = std::atan2(twice_area, dot[k]);
+    if (!obtuse) {
+      term.mixed_area = (to_next.sqrnorm() * cot[prev] + to_prev.sqrnorm() * cot[next]) / 8;
+    } else {
+      term.mixed_area = dot[k] < 0 ? twice_area / 4 : twice_area / 8;
     }
   }
+  out.valid = true;
+  return out;
+}
+
+// Phase 1: each face's corner terms, computed on every core and added to its corners in face order (the same
+// sums on any thread count): the cotangent Laplacian, the mixed Voronoi area and the angle sum.
+std::vector<Accumulator> accumulate_cotangent_terms(const TriMesh& mesh) {
+  std::vector<Accumulator> terms(mesh.n_vertices());
+  common::parallel_compute_ordered_apply<FaceTerms>(
+      mesh.n_faces(), [&](std::size_t f) { return face_terms(mesh, TriMesh::FaceHandle(static_cast<int>(f))); },
+      [&](std::size_t, const FaceTerms& face) {
+        if (!face.valid) return;
+        for (int k = 0; k < 3; ++k) {
+          Accumulator& term = terms[face.corner[k]];
+          term.laplacian += face.at[k].laplacian;
+          term.mixed_area += face.at[k].mixed_area;
+          term.angle_sum += face.at[k].angle_sum;
+        }
+      });
   return terms;
 }
 

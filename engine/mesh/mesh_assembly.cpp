@@ -2,6 +2,8 @@
 
 #include <OpenMesh/Core/System/omstream.hh>
 
+#include "common/parallel_for.h"
+
 namespace engine {
 
 AssembledMesh assemble_mesh(const TriangleSoup& soup) {
@@ -32,9 +34,22 @@ std::int64_t assemble_mesh_into(const TriangleSoup& soup, TriMesh& mesh) {
     ++faces_split_off;
   }
   if (was_enabled) ::omerr().enable();
-  mesh.update_face_normals();
-  mesh.update_vertex_normals();
+  update_normals(mesh);
   return faces_split_off;
+}
+
+void update_normals(TriMesh& mesh) {
+  // OpenMesh's update_face_normals and update_vertex_normals, on every core: each element's normal is written
+  // only by its own index, from its neighbours' (read-only) values, so the result does not depend on the split.
+  common::parallel_for(mesh.n_faces(), [&](std::size_t i, unsigned) {
+    const TriMesh::FaceHandle face(static_cast<int>(i));
+    if (mesh.has_face_status() && mesh.status(face).deleted()) return;
+    mesh.set_normal(face, mesh.calc_face_normal(face));
+  });
+  common::parallel_for(mesh.n_vertices(), [&](std::size_t i, unsigned) {
+    const TriMesh::VertexHandle vertex(static_cast<int>(i));
+    mesh.set_normal(vertex, mesh.calc_vertex_normal(vertex));
+  });
 }
 
 TriangleSoup soup_from_mesh(const TriMesh& mesh) {

@@ -21,6 +21,10 @@ AssembledMesh assemble_mesh(const TriangleSoup& soup);
 /// assignment, so moving an AssembledMesh's mesh elsewhere copies every property (0.3 s at 1M faces).
 std::int64_t assemble_mesh_into(const TriangleSoup& soup, TriMesh& mesh);
 
+/// Face normals, then vertex normals (the normalised sum of the faces' normals around each vertex), as
+/// OpenMesh's update_face_normals and update_vertex_normals compute them, on every core.
+void update_normals(TriMesh& mesh);
+
 /// The mesh's faces as a soup (deleted faces skipped), for re-preparing an in-memory mesh.
 TriangleSoup soup_from_mesh(const TriMesh& mesh);
 

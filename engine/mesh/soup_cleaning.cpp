@@ -5,6 +5,10 @@
 #include <unordered_map>
 #include <vector>
 
+#include <tbb/parallel_sort.h>
+
+#include "common/parallel_for.h"
+
 namespace engine {
 namespace {
 
@@ -32,31 +36,42 @@ std::vector<char> crowded_points(const LargeArray<Vec3>& points, const LargeArra
   auto less = [](const CellKey& a, const CellKey& b) {
     return a.x != b.x ? a.x < b.x : a.y != b.y ? a.y < b.y : a.z < b.z;
   };
-  std::sort(order.begin(), order.end(),
-            [&](std::uint32_t a, std::uint32_t b) { return less(keys[a], keys[b]) || (keys[a] == keys[b] && a < b); });
+  // A total order (ties by index): the same order whatever the sort's split.
+  tbb::parallel_sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) {
+    return less(keys[a], keys[b]) || (keys[a] == keys[b] && a < b);
+  });
   LargeArray<std::size_t> cell_start;  // runs of equal keys in `order`
   for (std::size_t k = 0; k < order.size(); ++k)
     if (k == 0 || !(keys[order[k]] == keys[order[k - 1]])) cell_start.push_back(k);
   const std::size_t cells = cell_start.size();
   cell_start.push_back(order.size());
   auto key_of = [&](std::size_t c) { return keys[order[cell_start[c]]]; };
+  // One sweep per column offset, each on its own core with its own marks; a point is crowded if any marks it.
+  std::vector<std::vector<char>> marks(9);
+  common::parallel_for(
+      9,
+      [&](std::size_t column, unsigned) {
+        const int dx = static_cast<int>(column / 3) - 1, dy = static_cast<int>(column % 3) - 1;
+        std::vector<char>& crowded = marks[column];
+        crowded.assign(points.size(), 0);
+        std::size_t k = 0;
+        for (std::size_t c = 0; c < cells; ++c) {
+          const CellKey u = key_of(c);
+          const CellKey first{u.x + dx, u.y + dy, u.z - 1}, last{u.x + dx, u.y + dy, u.z + 1};
+          while (k < cells && less(key_of(k), first)) ++k;
+          for (std::size_t n = k; n < cells && !less(last, key_of(n)); ++n)
+            for (std::size_t a = cell_start[c]; a < cell_start[c + 1]; ++a)
+              for (std::size_t b = cell_start[n]; b < cell_start[n + 1]; ++b) {
+                if (order[a] == order[b]) continue;
+                const Vec3 d = points[order[a]] - points[order[b]];
+                if (d.dot(d) <= tol2) crowded[order[a]] = crowded[order[b]] = 1;
+              }
+        }
+      },
+      1);
   std::vector<char> crowded(points.size(), 0);
-  for (int dx = -1; dx <= 1; ++dx)
-    for (int dy = -1; dy <= 1; ++dy) {
-      std::size_t k = 0;
-      for (std::size_t c = 0; c < cells; ++c) {
-        const CellKey u = key_of(c);
-        const CellKey first{u.x + dx, u.y + dy, u.z - 1}, last{u.x + dx, u.y + dy, u.z + 1};
-        while (k < cells && less(key_of(k), first)) ++k;
-        for (std::size_t n = k; n < cells && !less(last, key_of(n)); ++n)
-          for (std::size_t a = cell_start[c]; a < cell_start[c + 1]; ++a)
-            for (std::size_t b = cell_start[n]; b < cell_start[n + 1]; ++b) {
-              if (order[a] == order[b]) continue;
-              const Vec3 d = points[order[a]] - points[order[b]];
-              if (d.dot(d) <= tol2) crowded[order[a]] = crowded[order[b]] = 1;
-            }
-      }
-    }
+  for (const std::vector<char>& column : marks)
+    for (std::size_t i = 0; i < crowded.size(); ++i) crowded[i] |= column[i];
   return crowded;
 }
 
@@ -74,8 +89,9 @@ LargeArray<std::int64_t> weld_map(const LargeArray<Vec3>& points, double toleran
     return static_cast<std::int64_t>(std::min(std::floor((v - origin) / tolerance_mm), 4.0e18));
   };
   LargeArray<CellKey> keys(points.size());
-  for (std::size_t i = 0; i < points.size(); ++i)
+  common::parallel_for(points.size(), [&](std::size_t i, unsigned) {
     keys[i] = {cell_of(points[i].x, lo.x), cell_of(points[i].y, lo.y), cell_of(points[i].z, lo.z)};
+  });
   // A point with no other point within tolerance is its own representative and nobody else's, so the
   // sequential weld below only needs the crowded points (same result, a small fraction of the work).
   const std::vector<char> crowded = crowded_points(points, keys, tol2);
@@ -131,7 +147,7 @@ CleaningResult clean_soup(TriangleSoup& soup, double tolerance_mm) {
   const std::size_t n = soup.triangles.size();
   LargeArray<std::array<std::int64_t, 3>> welded(n);
   std::vector<char> status(n, 0);  // 0 kept, 1 degenerate, 2 duplicate
-  for (std::size_t t = 0; t < n; ++t) {
+  common::parallel_for(n, [&](std::size_t t, unsigned) {
     auto& triangle = welded[t];
     triangle = soup.triangles[t];
     for (auto& corner : triangle) corner = representative[static_cast<std::size_t>(corner)];
@@ -141,18 +157,19 @@ CleaningResult clean_soup(TriangleSoup& soup, double tolerance_mm) {
     if (triangle[0] == triangle[1] || triangle[1] == triangle[2] || triangle[0] == triangle[2] ||
         is_sliver(a, b, c, tolerance_mm))
       status[t] = 1;
-  }
+  });
   // Pass 2: a repeat of an earlier non-degenerate triangle's corners is a duplicate. Repeats share their
   // lowest corner, so the triangles are bucketed by it (counting sort) and each bucket sorted by the other two
   // corners, then by input order: in a run of equal corners all but the first are duplicates.
   LargeArray<std::array<std::int64_t, 3>> sorted(n);
   LargeArray<std::uint64_t> bucket_start(soup.points_mm.size() + 1, 0);
-  for (std::size_t t = 0; t < n; ++t) {
-    if (status[t] != 0) continue;
+  common::parallel_for(n, [&](std::size_t t, unsigned) {
+    if (status[t] != 0) return;
     sorted[t] = welded[t];
     std::sort(sorted[t].begin(), sorted[t].end());
-    ++bucket_start[static_cast<std::size_t>(sorted[t][0]) + 1];
-  }
+  });
+  for (std::size_t t = 0; t < n; ++t)
+    if (status[t] == 0) ++bucket_start[static_cast<std::size_t>(sorted[t][0]) + 1];
   for (std::size_t v = 1; v < bucket_start.size(); ++v) bucket_start[v] += bucket_start[v - 1];
   LargeArray<std::uint32_t> by_corner(bucket_start.back());
   {
@@ -160,10 +177,11 @@ CleaningResult clean_soup(TriangleSoup& soup, double tolerance_mm) {
     for (std::size_t t = 0; t < n; ++t)
       if (status[t] == 0) by_corner[fill[static_cast<std::size_t>(sorted[t][0])]++] = static_cast<std::uint32_t>(t);
   }
-  for (std::size_t v = 0; v + 1 < bucket_start.size(); ++v) {
+  // Buckets are disjoint: each is sorted and marked on its own.
+  common::parallel_for(bucket_start.size() - 1, [&](std::size_t v, unsigned) {
     const auto first = by_corner.begin() + static_cast<std::ptrdiff_t>(bucket_start[v]);
     const auto last = by_corner.begin() + static_cast<std::ptrdiff_t>(bucket_start[v + 1]);
-    if (last - first < 2) continue;
+    if (last - first < 2) return;
     std::sort(first, last, [&](std::uint32_t x, std::uint32_t y) {
       return sorted[x][1] != sorted[y][1]   ? sorted[x][1] < sorted[y][1]
              : sorted[x][2] != sorted[y][2] ? sorted[x][2] < sorted[y][2]
@@ -171,7 +189,7 @@ CleaningResult clean_soup(TriangleSoup& soup, double tolerance_mm) {
     });
     for (auto it = first + 1; it != last; ++it)
       if (sorted[*it][1] == sorted[*(it - 1)][1] && sorted[*it][2] == sorted[*(it - 1)][2]) status[*it] = 2;
-  }
+  });
   LargeArray<std::array<std::int64_t, 3>> kept;
   kept.reserve(n);
   for (std::size_t t = 0; t < n; ++t) {

@@ -5,6 +5,8 @@
 #include <utility>
 #include <vector>
 
+#include "common/parallel_for.h"
+
 namespace engine {
 namespace {
 
@@ -33,14 +35,14 @@ LargeArray<EdgeUse> sorted_edge_uses(const TriangleSoup& soup) {
                                                                   static_cast<std::int64_t>(t), a < b};
       }
   }
-  for (std::size_t v = 0; v + 1 < start.size(); ++v) {
+  common::parallel_for(start.size() - 1, [&](std::size_t v, unsigned) {  // each vertex's uses on their own
     const auto first = uses.begin() + static_cast<std::ptrdiff_t>(start[v]);
     const auto last = uses.begin() + static_cast<std::ptrdiff_t>(start[v + 1]);
     if (last - first > 1)
       std::sort(first, last, [](const EdgeUse& x, const EdgeUse& y) {
         return x.high != y.high ? x.high < y.high : x.triangle < y.triangle;
       });
-  }
+  });
   return uses;
 }
 

@@ -1,5 +1,6 @@
 #include "engine/offset/offset_vertices.h"
 
+#include "common/phase_clock.h"
 #include "engine/geometry/curvature.h"
 #include "engine/geometry/vertex_normals.h"
 
@@ -11,7 +12,9 @@ VertexIntervals compute_vertex_intervals(const TriMesh& design_mesh, double radi
                                          IntervalModel model, CurvatureMeasure measure) {
   validate_interval_inputs(radius_mm, scallop_mm);
   VertexIntervals result;
+  common::PhaseClock clock("intervals");
   result.normals = angle_weighted_normals(design_mesh);
+  clock.lap("normals");
   // Interval radius: the most convex direction (principal) or Eq. 1's mean; the ball's fit in a hollow: the
   // most concave direction (the mean of a saddle-like hollow hides a groove narrower than the ball). The mean
   // is both at once.
@@ -24,6 +27,7 @@ VertexIntervals compute_vertex_intervals(const TriMesh& design_mesh, double radi
         path_interval_mm(radius_mm, scallop_mm, std::numeric_limits<double>::infinity(), model);
     curvature = principal_curvatures_per_mm(design_mesh, result.normals, flat_interval);
   }
+  clock.lap("curvature");
   const std::size_t n = design_mesh.n_vertices();
   result.curvature_radius_mm.resize(n);
   result.interval_mm.resize(n);
@@ -36,6 +40,7 @@ VertexIntervals compute_vertex_intervals(const TriMesh& design_mesh, double radi
     result.concave_unreachable[i] = ball_fits_concave(radius_mm, fit_radius) ? 0 : 1;
     result.concave_flags += result.concave_unreachable[i];
   }
+  clock.lap("path intervals");
   return result;
 }
 

@@ -7,6 +7,7 @@
 
 #include "common/parallel_for.h"
 #include "engine/core/large_array.h"
+#include "engine/mesh/mesh_assembly.h"
 
 namespace engine {
 namespace {
@@ -108,7 +109,7 @@ VisibleRegion extract_visible_from_top(const TriMesh& design_mesh, double min_no
     }
     out.mesh.add_face(v[0], v[1], v[2]);
   }
-  out.mesh.update_normals();
+  update_normals(out.mesh);
   release_cached_large_buffers();
   return out;
 }

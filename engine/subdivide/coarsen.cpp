@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "common/parallel_for.h"
+#include "common/phase_clock.h"
 #include "engine/subdivide/edge_collapse.h"
 
 namespace engine {
@@ -111,6 +112,7 @@ std::size_t tiled_pass(TriMesh& mesh, EdgeCollapser& collapser, const TileGrid& 
 
 CoarsenResult coarsen_offset(TriangleList& list, const CoarsenOptions& options, const TriMesh* same_topology) {
   CoarsenResult result;
+  common::PhaseClock clock("coarsen");
   TriMesh mesh;
   if (same_topology != nullptr && same_topology->n_vertices() == list.vertex_count() &&
       same_topology->n_faces() == list.triangles.size()) {
@@ -119,6 +121,7 @@ CoarsenResult coarsen_offset(TriangleList& list, const CoarsenOptions& options, 
   } else if (build_tri_mesh(list, &mesh) > 0) {
     return result;
   }
+  clock.lap("mesh");
   const CollapseRules rules{options.short_edge_ratio, options.target_ratio, options.max_normal_change_deg,
                             options.boundary_tolerance_mm};
   EdgeCollapser collapser(mesh, list, rules);
@@ -131,6 +134,7 @@ CoarsenResult coarsen_offset(TriangleList& list, const CoarsenOptions& options, 
     for (const double shift : {0.0, 0.5})
       collapsed += tiled_pass(mesh, collapser, TileGrid(mesh, kTileIntervals * max_interval, shift));
   }
+  clock.lap("tiled passes");
   std::vector<TriMesh::EdgeHandle> edges(mesh.edges_begin(), mesh.edges_end());
   result.passes = 1;
   collapsed += serial_pass(mesh, collapser, edges);
@@ -138,7 +142,9 @@ CoarsenResult coarsen_offset(TriangleList& list, const CoarsenOptions& options, 
     ++result.passes;
     collapsed = serial_pass(mesh, collapser, edges);
   }
+  clock.lap("whole passes");
   result.vertices_removed = rebuild_list(mesh, list);
+  clock.lap("list");
   return result;
 }
 
