@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <vector>
 
 #include "common/error.h"
@@ -83,16 +84,24 @@ class Remesher {
     };
     std::vector<Candidate> interior;
     std::vector<Point> midpoints;
-    for (const auto edge : mesh_.edges()) {
-      const auto h = mesh_.halfedge_handle(edge, 0);
-      const VertexHandle a = mesh_.from_vertex_handle(h), b = mesh_.to_vertex_handle(h);
-      if (mesh_.is_boundary(a) || mesh_.is_boundary(b)) continue;
-      if (edge_over_interval(list_, index(a), index(b)) >= options_.collapse_ratio) continue;
-      const Point mid = (mesh_.point(a) + mesh_.point(b)) * 0.5;
-      if (merged_ring_clearly_too_long(a, b, mid)) continue;
-      interior.push_back({edge, a, b});
-      midpoints.push_back(mid);
-    }
+    // The candidates are judged on every core (reads only) and listed in edge order.
+    common::parallel_compute_ordered_apply<std::optional<Candidate>>(
+        mesh_.n_edges(),
+        [&](std::size_t e) -> std::optional<Candidate> {
+          const EdgeHandle edge(static_cast<int>(e));
+          if (mesh_.status(edge).deleted()) return std::nullopt;
+          const auto h = mesh_.halfedge_handle(edge, 0);
+          const VertexHandle a = mesh_.from_vertex_handle(h), b = mesh_.to_vertex_handle(h);
+          if (mesh_.is_boundary(a) || mesh_.is_boundary(b)) return std::nullopt;
+          if (edge_over_interval(list_, index(a), index(b)) >= options_.collapse_ratio) return std::nullopt;
+          if (merged_ring_clearly_too_long(a, b, midpoint(a, b))) return std::nullopt;
+          return Candidate{edge, a, b};
+        },
+        [&](std::size_t, const std::optional<Candidate>& c) {
+          if (!c) return;
+          interior.push_back(*c);
+          midpoints.push_back(midpoint(c->from, c->to));
+        });
     const auto samples = sample_all(sampler_, midpoints);
     std::vector<std::uint8_t> touched(list_.vertex_count(), 0);
     std::size_t collapses = 0;
@@ -158,25 +167,14 @@ class Remesher {
   std::size_t relax_vertices() {
     std::vector<VertexHandle> movable;
     std::vector<Point> targets;
-    for (const auto v : mesh_.vertices()) {
-      if (mesh_.is_boundary(v) || mesh_.valence(v) < 3) continue;
-      Point centroid(0, 0, 0), normal(0, 0, 0);
-      int ring = 0;
-      for (const auto w : mesh_.vv_range(v)) {
-        centroid += mesh_.point(w);
-        ++ring;
-      }
-      for (const auto face : mesh_.vf_range(v)) normal += mesh_.calc_face_normal(face);
-      if (ring == 0 || !(normal.norm() > 0)) continue;
-      normal.normalize();
-      const Point p = mesh_.point(v);
-      Point step = centroid / ring - p;
-      step -= OpenMesh::dot(step, normal) * normal;
-      // A vertex already near its centroid is left alone: the drop it would cost changes almost nothing.
-      if (options_.relax_step * step.norm() < kNegligibleMove * list_.interval_mm[index(v)]) continue;
-      movable.push_back(v);
-      targets.push_back(p + options_.relax_step * step);
-    }
+    // The targets are computed on every core (reads only) and listed in vertex order.
+    common::parallel_compute_ordered_apply<std::optional<Point>>(
+        mesh_.n_vertices(), [&](std::size_t i) { return relaxed_target(VertexHandle(static_cast<int>(i))); },
+        [&](std::size_t i, const std::optional<Point>& target) {
+          if (!target) return;
+          movable.push_back(VertexHandle(static_cast<int>(i)));
+          targets.push_back(*target);
+        });
     const auto samples = sample_all(sampler_, targets);
     std::size_t moves = 0;
     for (std::size_t i = 0; i < movable.size(); ++i) {
@@ -187,6 +185,29 @@ class Remesher {
 
  private:
   static std::uint32_t index(VertexHandle v) { return static_cast<std::uint32_t>(v.idx()); }
+
+  Point midpoint(VertexHandle a, VertexHandle b) const { return (mesh_.point(a) + mesh_.point(b)) * 0.5; }
+
+  // Where relaxation would move an interior vertex: towards its ring's centroid, in its tangent plane; none for a
+  // boundary vertex, a vertex with fewer than three neighbours or one already near its centroid.
+  std::optional<Point> relaxed_target(VertexHandle v) const {
+    if (mesh_.status(v).deleted() || mesh_.is_boundary(v) || mesh_.valence(v) < 3) return std::nullopt;
+    Point centroid(0, 0, 0), normal(0, 0, 0);
+    int ring = 0;
+    for (const auto w : mesh_.vv_range(v)) {
+      centroid += mesh_.point(w);
+      ++ring;
+    }
+    for (const auto face : mesh_.vf_range(v)) normal += mesh_.calc_face_normal(face);
+    if (ring == 0 || !(normal.norm() > 0)) return std::nullopt;
+    normal.normalize();
+    const Point p = mesh_.point(v);
+    Point step = centroid / ring - p;
+    step -= OpenMesh::dot(step, normal) * normal;
+    // A vertex already near its centroid is left alone: the drop it would cost changes almost nothing.
+    if (options_.relax_step * step.norm() < kNegligibleMove * list_.interval_mm[index(v)]) return std::nullopt;
+    return p + options_.relax_step * step;
+  }
 
   // Before sampling: the merged vertex lands near the edge's midpoint (CL and contact), so a ring edge from
   // there already well over max_ratio means the collapse would be refused. Most short edges of a settled mesh
