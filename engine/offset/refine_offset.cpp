@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include <spdlog/spdlog.h>
+#include <tbb/task_group.h>
 
 #include "common/error.h"
 #include "engine/offset/cl_surface_interpolator.h"
@@ -142,15 +143,28 @@ RefinedOffset refine_offset_mesh(const TriMesh& design_mesh, const RefineOptions
   RefineStats stats;
   stats.triangles_in = design_mesh.n_faces();
 
+  // Coarsening works on a copy of the design mesh's connectivity. Copying a million faces is one core's work
+  // and most of it is the kernel's first touch of fresh pages, so it runs beside the curvature and offset
+  // stages (on one thread: after them, when wait() runs it).
+  TriMesh topology;
+  tbb::task_group copying;
+  if (options.coarsen) copying.run([&] { topology = design_mesh; });
   auto stage = Clock::now();
-  const VertexIntervals intervals =
-      compute_vertex_intervals(design_mesh, options.radius_mm, options.scallop_mm, options.model, options.curvature);
-  stats.concave_flags = intervals.concave_flags;
-  stats.normals_curvature_s = seconds_since(stage);
-
-  stage = Clock::now();
-  TriangleList list = offset_design_mesh(design_mesh, intervals, options.radius_mm);
-  stats.offset_s = seconds_since(stage);
+  VertexIntervals intervals;
+  TriangleList list;
+  try {
+    intervals =
+        compute_vertex_intervals(design_mesh, options.radius_mm, options.scallop_mm, options.model, options.curvature);
+    stats.concave_flags = intervals.concave_flags;
+    stats.normals_curvature_s = seconds_since(stage);
+    stage = Clock::now();
+    list = offset_design_mesh(design_mesh, intervals, options.radius_mm);
+    stats.offset_s = seconds_since(stage);
+  } catch (...) {
+    copying.wait();  // the copy reads design_mesh: it must end before the caller's stack unwinds
+    throw;
+  }
+  copying.wait();
 
   const bool exact = options.mode == RefineMode::exact;
   // Coarsening first (on the paper positions, whose contacts are the design vertices): it only removes
@@ -163,7 +177,7 @@ RefinedOffset refine_offset_mesh(const TriMesh& design_mesh, const RefineOptions
       coarsen_options.short_edge_ratio = options.ring_fine_short_ratio;
       coarsen_options.target_ratio = options.ring_fine_target_ratio;
     }
-    const CoarsenResult coarsened = coarsen_offset(list, coarsen_options, &design_mesh);
+    const CoarsenResult coarsened = coarsen_offset(list, coarsen_options, &topology);
     stats.vertices_removed = coarsened.vertices_removed;
     stats.coarsen_s = seconds_since(stage);
   }

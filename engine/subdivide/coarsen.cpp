@@ -110,14 +110,17 @@ std::size_t tiled_pass(TriMesh& mesh, EdgeCollapser& collapser, const TileGrid& 
 
 }  // namespace
 
-CoarsenResult coarsen_offset(TriangleList& list, const CoarsenOptions& options, const TriMesh* same_topology) {
+CoarsenResult coarsen_offset(TriangleList& list, const CoarsenOptions& options, TriMesh* same_topology) {
   CoarsenResult result;
   common::PhaseClock clock("coarsen");
-  TriMesh mesh;
-  if (same_topology != nullptr && same_topology->n_vertices() == list.vertex_count() &&
-      same_topology->n_faces() == list.triangles.size()) {
-    mesh = *same_topology;
-    for (const auto v : mesh.vertices()) mesh.set_point(v, list.cl_points[static_cast<std::size_t>(v.idx())]);
+  TriMesh built;
+  const bool reuse = same_topology != nullptr && same_topology->n_vertices() == list.vertex_count() &&
+                     same_topology->n_faces() == list.triangles.size();
+  TriMesh& mesh = reuse ? *same_topology : built;
+  if (reuse) {
+    common::parallel_for(mesh.n_vertices(), [&](std::size_t v, unsigned) {
+      mesh.set_point(TriMesh::VertexHandle(static_cast<int>(v)), list.cl_points[v]);
+    });
   } else if (build_tri_mesh(list, &mesh) > 0) {
     return result;
   }

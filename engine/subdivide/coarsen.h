@@ -36,8 +36,9 @@ struct CoarsenResult {
 
 /// Coarsens `list` in place (vertices renumbered, triangle order kept for the survivors). A list OpenMesh
 /// cannot take as a manifold mesh is left as it is (0 removed). `same_topology`, when given, is a mesh whose
-/// vertex i and face j are the list's (the design mesh the list was offset from): it is copied instead of
-/// rebuilding the connectivity face by face, which is several times faster.
-CoarsenResult coarsen_offset(TriangleList& list, const CoarsenOptions& options, const TriMesh* same_topology = nullptr);
+/// vertex i and face j are the list's (a copy of the design mesh the list was offset from): its points are
+/// replaced by the list's and it is coarsened in place (left in an unspecified state), instead of rebuilding
+/// the connectivity face by face, which is several times slower.
+CoarsenResult coarsen_offset(TriangleList& list, const CoarsenOptions& options, TriMesh* same_topology = nullptr);
 
 }  // namespace engine
