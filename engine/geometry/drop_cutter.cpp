@@ -69,25 +69,35 @@ DropCutter::DropCutter(const TriMesh& design_mesh, double radius_mm)
     : radius_mm_((check_radius(radius_mm), radius_mm)),
       triangles_(prepare_triangles(design_mesh)),
       bins_(TriangleBins::of_boxes(boxes_of(triangles_), radius_mm)) {
-  bounds_.reserve(triangles_.size());
+  bounds_.resize(triangles_.size());
   const double r = radius_mm_;
-  for (const DropTriangle& t : triangles_) {
-    Bound b{std::numeric_limits<double>::infinity(),
-            0,
-            0,
-            0,
-            (t.v[0].x + t.v[1].x + t.v[2].x) / 3,
-            (t.v[0].y + t.v[1].y + t.v[2].y) / 3,
-            {t.v[0], t.v[1], t.v[2]}};
-    if (t.has_plane) {
-      b.plane_centre_z0 = t.plane_z0 + r * t.inv_normal_z;
-      b.plane_gx = t.plane_gx;
-      b.plane_gy = t.plane_gy;
-      b.plane_z0 = t.plane_z0;
-    }
-    bounds_.push_back(b);
-    for (int k = 0; k < 3; ++k) longest_edge_mm_ = std::max(longest_edge_mm_, distance(t.v[k], t.v[(k + 1) % 3]));
-  }
+  struct alignas(64) Longest {  // each worker's longest edge, a cache line apart (a maximum: any split)
+    double edge_mm = 0;
+  };
+  std::vector<Longest> longest(common::worker_slots());
+  common::parallel_for(
+      triangles_.size(),
+      [&](std::size_t i, unsigned worker) {
+        const DropTriangle& t = triangles_[i];
+        Bound b{std::numeric_limits<double>::infinity(),
+                0,
+                0,
+                0,
+                (t.v[0].x + t.v[1].x + t.v[2].x) / 3,
+                (t.v[0].y + t.v[1].y + t.v[2].y) / 3,
+                {t.v[0], t.v[1], t.v[2]}};
+        if (t.has_plane) {
+          b.plane_centre_z0 = t.plane_z0 + r * t.inv_normal_z;
+          b.plane_gx = t.plane_gx;
+          b.plane_gy = t.plane_gy;
+          b.plane_z0 = t.plane_z0;
+        }
+        bounds_[i] = b;
+        double& edge_mm = longest[worker].edge_mm;
+        for (int k = 0; k < 3; ++k) edge_mm = std::max(edge_mm, distance(t.v[k], t.v[(k + 1) % 3]));
+      },
+      4096);
+  for (const Longest& worker : longest) longest_edge_mm_ = std::max(longest_edge_mm_, worker.edge_mm);
   packed_.resize(bins_.all_items().size());
   common::parallel_for(
       bins_.bin_count(),

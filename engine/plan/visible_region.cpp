@@ -30,12 +30,20 @@ bool height_at(const P& a, const P& b, const P& c, double x, double y, double& z
 VisibleRegion extract_visible_from_top(const TriMesh& design_mesh, double min_normal_z) {
   const std::size_t nf = design_mesh.n_faces();
   LargeArray<std::array<P, 3>> tri(nf);
-  P lo(1e300, 1e300, 0), hi(-1e300, -1e300, 0);
-  for (const auto fh : design_mesh.faces()) {
+  // The corners on every core, with each worker's box (a minimum and maximum do not depend on the split).
+  struct alignas(64) Box {  // a cache line each: workers updating neighbouring boxes would share one
+    P lo{1e300, 1e300, 0}, hi{-1e300, -1e300, 0};
+  };
+  std::vector<Box> worker_box(common::worker_slots());
+  common::parallel_for(nf, [&](std::size_t f, unsigned worker) {
+    const TriMesh::FaceHandle fh(static_cast<int>(f));
+    if (design_mesh.has_face_status() && design_mesh.status(fh).deleted()) return;
     int k = 0;
-    for (const auto vh : design_mesh.fv_range(fh)) tri[fh.idx()][k++] = design_mesh.point(vh);
-    for (const P& p : tri[fh.idx()]) lo.minimize(p), hi.maximize(p);
-  }
+    for (const auto vh : design_mesh.fv_range(fh)) tri[f][k++] = design_mesh.point(vh);
+    for (const P& p : tri[f]) worker_box[worker].lo.minimize(p), worker_box[worker].hi.maximize(p);
+  });
+  P lo(1e300, 1e300, 0), hi(-1e300, -1e300, 0);
+  for (const Box& box : worker_box) lo.minimize(box.lo), hi.maximize(box.hi);
   // XY bins about as many as faces; each face listed in every bin its bounding box touches (CSR layout: a
   // counting pass, then the fill; one vector per bin was a million allocations on a million faces).
   const int bins = std::max(1, static_cast<int>(std::sqrt(static_cast<double>(nf))));
