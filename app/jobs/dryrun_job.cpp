@@ -9,6 +9,7 @@
 
 #include "common/child_process.h"
 #include "app/jobs/dryrun_summary.h"
+#include "app/jobs/simulator_launch.h"
 #include "app/jobs/trace_join.h"
 #include "common/atomic_file.h"
 #include "common/error.h"
@@ -33,29 +34,6 @@ constexpr double kInterruptedExitWaitS = 3;
 
 using SimulatorRun = SendRecord;
 
-std::vector<std::string> simulator_args(const DryrunArgs& a, const common::PortProfile& port, const SimulatorRun& run,
-                                        const std::vector<std::string>& faults, const std::string& start) {
-  std::vector<std::string> args = {"sim",
-                                   "--mode",
-                                   "execute",
-                                   "--once",
-                                   "--speed",
-                                   std::to_string(a.speed),
-                                   "--baud",
-                                   std::to_string(port.baud),
-                                   "--profile",
-                                   a.plan.profile,
-                                   "--port-profile",
-                                   a.plan.port,
-                                   "--trace",
-                                   run.trace.string(),
-                                   "--report",
-                                   run.report.string()};
-  for (const auto& f : faults) args.insert(args.end(), {"--fault", f});
-  if (!start.empty()) args.insert(args.end(), {"--start", start});
-  return args;
-}
-
 // Starts a simulator, hands its port to `send`, waits for it to finish and reads its report.
 template <typename Send>
 SimulatorRun run_against_simulator(const DryrunArgs& a, const common::PortProfile& port, int index,
@@ -63,10 +41,18 @@ SimulatorRun run_against_simulator(const DryrunArgs& a, const common::PortProfil
   SimulatorRun run;
   run.trace = fs::path(a.out_dir) / ("trace-" + std::to_string(index) + ".csv");
   run.report = fs::path(a.out_dir) / ("sim-" + std::to_string(index) + ".json");
-  common::ChildProcess sim(common::ChildProcess::self_binary(), simulator_args(a, port, run, faults, start));
-  const std::string first = sim.read_line(kSimulatorStartTimeoutS);
-  if (!first.starts_with("port: ")) throw common::RuntimeError("simulator: unexpected first line '" + first + "'");
-  run.outcome = send(first.substr(6));
+  SimulatorLaunch launch;
+  launch.speed = a.speed;
+  launch.baud = port.baud;
+  launch.machine_profile = a.plan.profile;
+  launch.port_profile = a.plan.port;
+  launch.trace = run.trace;
+  launch.report = run.report;
+  launch.faults = faults;
+  launch.start = start;
+  RunningSimulator running = start_simulator(launch, kSimulatorStartTimeoutS);
+  common::ChildProcess& sim = *running.process;
+  run.outcome = send(running.device);
   // A completed send still has the control's buffer to execute; an interrupted one left a control that has
   // nothing more to do, so it is told to write its report and stop (the report is written on SIGTERM too).
   const bool completed = run.outcome.status == dnc::StreamStatus::Completed;

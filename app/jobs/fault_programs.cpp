@@ -2,7 +2,6 @@
 
 #include <cstdio>
 #include <fstream>
-#include <regex>
 #include <sstream>
 
 #include "app/jobs/fault_sim.h"
@@ -14,6 +13,7 @@
 #include "common/atomic_file.h"
 #include "common/error.h"
 #include "common/profile_locator.h"
+#include "common/profile_text.h"
 #include "dnc/stream/progress_journal.h"
 
 namespace app {
@@ -30,19 +30,6 @@ constexpr std::size_t kQueueBytes = 256;         // written but not yet drained 
 constexpr std::size_t kSampleLines = 420;
 constexpr int kForeignMoves = 420;
 
-std::string slurp(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw common::RuntimeError(path.string() + ": cannot read");
-  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-}
-
-// `text` with the value of every `key = ...` line replaced (the bundled profiles' comments stay).
-std::string with_key(std::string text, const std::string& key, const std::string& value) {
-  const std::regex line("(^|\n)" + key + " = [^\n]*");
-  if (!std::regex_search(text, line)) throw common::RuntimeError("bench faults: no key " + key + " in a profile");
-  return std::regex_replace(text, line, "$1" + key + " = " + value);
-}
-
 fs::path write(const fs::path& path, const std::string& text) {
   common::write_file_atomically(path, text);
   return path;
@@ -55,7 +42,7 @@ fs::path sample_program(const fs::path& dir) {
   plan.scallop_mm = 0.05;
   plan.output = (dir / "sample-full.mpf").string();
   const PlanJobResult planned = run_plan_job(plan);
-  std::istringstream in(slurp(plan.output));
+  std::istringstream in(common::read_file(plan.output));
   std::string text, line;
   for (std::size_t n = 0; n < kSampleLines && std::getline(in, line); ++n) text += line + "\n";
   char end[64];
@@ -89,14 +76,15 @@ FaultBench fault_bench_setup(const fs::path& dir, int baud, double speed) {
   b.data_timeout_s = kDataTimeoutS;
   b.record_bytes = dnc::kRecordEveryBytes + kLongestBlockBytes;
   b.overlap_bytes = kBufferBytes + kRestartMarginBytes + b.record_bytes + kQueueBytes;
-  std::string machine = slurp(common::locate_profile(common::ProfileKind::Machine, "siemens-802d"));
-  machine = with_key(with_key(machine, "size_bytes", std::to_string(kBufferBytes)), "data_timeout_s",
-                     std::to_string(kDataTimeoutS));
+  std::string machine = common::read_file(common::locate_profile(common::ProfileKind::Machine, "siemens-802d"));
+  machine = common::with_toml_value(common::with_toml_value(machine, "size_bytes", std::to_string(kBufferBytes)),
+                                    "data_timeout_s", std::to_string(kDataTimeoutS));
   b.machine_profile = write(dir / "machine.toml", machine);
   const std::string port =
-      with_key(slurp(common::locate_profile(common::ProfileKind::Port, "802d-115200")), "baud", std::to_string(baud));
+      common::with_toml_value(common::read_file(common::locate_profile(common::ProfileKind::Port, "802d-115200")),
+                              "baud", std::to_string(baud));
   b.port_profile = write(dir / "port.toml", port);
-  b.parity_port_profile = write(dir / "port-even.toml", with_key(port, "parity", "\"even\""));
+  b.parity_port_profile = write(dir / "port-even.toml", common::with_toml_value(port, "parity", "\"even\""));
   return b;
 }
 

@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "app/jobs/simulator_launch.h"
 #include "common/error.h"
 
 namespace app {
@@ -17,27 +18,19 @@ Sim start_sim(const FaultBench& b, const fs::path& dir, int index, const std::ve
   Sim s;
   s.trace = dir / ("trace-" + std::to_string(index) + ".csv");
   s.report = dir / ("sim-" + std::to_string(index) + ".json");
-  std::vector<std::string> args = {"sim",
-                                   "--once",
-                                   "--speed",
-                                   std::to_string(b.speed),
-                                   "--baud",
-                                   std::to_string(b.baud),
-                                   "--profile",
-                                   b.machine_profile.string(),
-                                   "--port-profile",
-                                   (parity ? b.parity_port_profile : b.port_profile).string(),
-                                   "--trace",
-                                   s.trace.string(),
-                                   "--report",
-                                   s.report.string()};
-  for (const auto& f : faults) args.insert(args.end(), {"--fault", f});
-  if (!start.empty()) args.insert(args.end(), {"--start", start});
-  s.process = std::make_unique<ChildProcess>(ChildProcess::self_binary(), args,
-                                             (dir / ("sim-" + std::to_string(index) + ".err")).string());
-  const std::string first = s.process->read_line(20);
-  if (first.rfind("port: ", 0) != 0) throw common::RuntimeError("bench faults: the simulator printed '" + first + "'");
-  s.device = first.substr(6);
+  SimulatorLaunch launch;
+  launch.speed = b.speed;
+  launch.baud = b.baud;
+  launch.machine_profile = b.machine_profile;
+  launch.port_profile = parity ? b.parity_port_profile : b.port_profile;
+  launch.trace = s.trace;
+  launch.report = s.report;
+  launch.faults = faults;
+  launch.start = start;
+  launch.stderr_path = dir / ("sim-" + std::to_string(index) + ".err");
+  RunningSimulator running = start_simulator(launch, 20);
+  s.process = std::move(running.process);
+  s.device = running.device;
   return s;
 }
 

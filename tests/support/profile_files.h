@@ -7,25 +7,18 @@
 #include <utility>
 #include <vector>
 
+#include "common/profile_text.h"
 #include "support/pty_sim.h"
 #include "support/temp_dir.h"
 
 namespace test_support {
-
-/// `toml` with the value of the line "KEY = ..." replaced by `value` (a test failure when there is none).
-inline void replace_toml_value(std::string& toml, const std::string& key, const std::string& value) {
-  const auto at = toml.find("\n" + key + " = ");
-  ASSERT_NE(at, std::string::npos) << key;
-  const auto end = toml.find('\n', at + 1);
-  toml.replace(at + 1, end - at - 1, key + " = " + value);
-}
 
 /// config/<relative> of the source tree with `values` (key, value) set, written as `dir`/`name`; its path.
 inline std::string bundled_profile_with(const TempDir& dir, const std::string& relative,
                                         const std::vector<std::pair<std::string, std::string>>& values,
                                         const std::string& name) {
   std::string toml = slurp(std::string(SPIRALDNC_SOURCE_DIR) + "/config/" + relative);
-  for (const auto& [key, value] : values) replace_toml_value(toml, key, value);
+  for (const auto& [key, value] : values) toml = common::with_toml_value(toml, key, value);  // throws: no such key
   return dir.write(name, toml).string();
 }
 

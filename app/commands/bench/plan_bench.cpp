@@ -2,6 +2,7 @@
 // loading the STL to the written program; one JSON line with the stage times, memory peak and the efficiency
 // figure feed length / (area / L) (target <= 1.3 on low-curvature meshes).
 #include <chrono>
+#include <initializer_list>
 #include <filesystem>
 #include <iostream>
 #include <optional>
@@ -21,6 +22,7 @@
 #include "engine/mesh/mesh_writer.h"
 #include "engine/plan/plan_pipeline.h"
 #include "engine/plan/plan_post.h"
+#include "engine/plan/plan_summary.h"
 
 namespace app {
 namespace {
@@ -87,31 +89,22 @@ int run_plan_bench(const PlanBenchArgs& a) {
 
   const engine::PlanSummary& s = result.summary;
   const double area_over_l = (s.area_in_mm2 - s.area_left_out_mm2) / s.interval_flat_mm;
+  // The path's figures are the plan report's own (which of them a strategy has is decided there), in its order.
+  const auto report = nlohmann::ordered_json::parse(engine::plan_summary_json(s));
   nlohmann::ordered_json j;
+  const auto from_report = [&](std::initializer_list<const char*> keys) {
+    for (const char* key : keys)
+      if (report.contains(key)) j[key] = report[key];
+  };
   j["bench"] = "plan";
   j["surface"] = a.surface;
-  j["strategy"] = s.strategy;
-  j["mode"] = s.mode;
-  if (!s.curvature.empty()) j["curvature"] = s.curvature;  // as the plan report: spiral only
+  from_report({"strategy", "mode", "curvature"});
   j["triangles_in"] = loaded.report.triangles_in;
   j["radius_mm"] = a.radius_mm;
   j["scallop_mm"] = a.scallop_mm;
-  j["interval_flat_mm"] = s.interval_flat_mm;
-  j["offset_vertices"] = s.offset_vertices;
-  j["cl_points"] = s.cl_points;
-  j["rows"] = s.rows;
-  j["retracts"] = s.retracts;
-  j["corner_escapes"] = s.corner_escapes;
-  j["surface_links"] = s.surface_links;
-  j["surface_link_mm"] = s.surface_link_mm;
-  if (s.strategy == "spiral" || s.strategy == "contour") {
-    j["levels"] = s.levels;
-    if (s.strategy == "spiral") j["chains"] = s.chains;
-    j["coverage_spurs"] = s.coverage_spurs;
-    j["coverage_left"] = s.coverage_left;
-  }
-  j["sharp_turns"] = s.sharp_turns;
-  j["areas"] = s.areas;
+  from_report({"interval_flat_mm", "offset_vertices", "cl_points", "rows", "retracts", "corner_escapes",
+               "surface_links", "surface_link_mm", "levels", "chains", "coverage_spurs", "coverage_left", "sharp_turns",
+               "areas"});
   j["feed_length_mm"] = s.feed_length_mm;
   j["area_over_interval_mm"] = area_over_l;
   j["feed_over_area_per_interval"] = s.feed_length_mm / area_over_l;

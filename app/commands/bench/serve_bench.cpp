@@ -10,13 +10,13 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
-#include <regex>
 #include <thread>
 
 #include "app/commands/bench/bench_report.h"
 #include "app/commands/bench/bench_table.h"
 #include "common/child_process.h"
 #include "common/atomic_file.h"
+#include "common/profile_text.h"
 #include "common/error.h"
 #include "common/port_profile.h"
 #include "common/profile_locator.h"
@@ -39,8 +39,7 @@ struct BenchOptions {
 fs::path small_buffer_profile(const fs::path& dir) {
   const std::string text = common::read_file(common::locate_profile(common::ProfileKind::Machine, "siemens-802d"));
   const fs::path out = dir / "machine.toml";
-  common::write_file_atomically(out,
-                                std::regex_replace(text, std::regex("\nsize_bytes = [0-9]+"), "\nsize_bytes = 4096"));
+  common::write_file_atomically(out, common::with_toml_value(text, "size_bytes", "4096"));
   return out;
 }
 
