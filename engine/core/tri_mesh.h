@@ -22,4 +22,16 @@ using TriMesh = OpenMesh::TriMesh_ArrayKernelT<MeshTraits>;
 /// The engine's Vec3 of a mesh point (the same three doubles).
 inline Vec3 to_vec3(const TriMesh::Point& p) { return {p[0], p[1], p[2]}; }
 
+/// The vertex indices of `face` in OpenMesh's order (from its halfedge); false for a deleted face or one that is
+/// not a triangle (the corner array is then unspecified).
+inline bool triangle_corners(const TriMesh& mesh, TriMesh::FaceHandle face, int (&corner)[3]) {
+  if (mesh.has_face_status() && mesh.status(face).deleted()) return false;
+  int count = 0;
+  for (const auto vertex : mesh.fv_range(face)) {
+    if (count < 3) corner[count] = vertex.idx();
+    ++count;
+  }
+  return count == 3;
+}
+
 }  // namespace engine

@@ -29,13 +29,7 @@ struct FaceTerms {
 
 FaceTerms face_terms(const TriMesh& mesh, TriMesh::FaceHandle face) {
   FaceTerms out;
-  if (mesh.has_face_status() && mesh.status(face).deleted()) return out;
-  int count = 0;
-  for (const auto vertex : mesh.fv_range(face)) {
-    if (count < 3) out.corner[count] = vertex.idx();
-    ++count;
-  }
-  if (count != 3) return out;
+  if (!triangle_corners(mesh, face, out.corner)) return out;
   const int* id = out.corner;
   const OpenMesh::Vec3d p[3] = {mesh.point(TriMesh::VertexHandle(id[0])), mesh.point(TriMesh::VertexHandle(id[1])),
                                 mesh.point(TriMesh::VertexHandle(id[2]))};

@@ -24,13 +24,7 @@ struct FaceShare {
 
 FaceShare face_share(const TriMesh& mesh, TriMesh::FaceHandle face) {
   FaceShare share;
-  if (mesh.has_face_status() && mesh.status(face).deleted()) return share;
-  int corner_count = 0;
-  for (const auto vertex : mesh.fv_range(face)) {
-    if (corner_count < 3) share.corner[corner_count] = vertex.idx();
-    ++corner_count;
-  }
-  if (corner_count != 3) return share;
+  if (!triangle_corners(mesh, face, share.corner)) return share;
   OpenMesh::Vec3d p[3];
   for (int k = 0; k < 3; ++k) p[k] = mesh.point(TriMesh::VertexHandle(share.corner[k]));
   OpenMesh::Vec3d face_normal = OpenMesh::cross(p[1] - p[0], p[2] - p[0]);
