@@ -11,7 +11,6 @@
 namespace app {
 
 namespace fs = std::filesystem;
-using common::ChildProcess;
 
 Sim start_sim(const FaultBench& b, const fs::path& dir, int index, const std::vector<std::string>& faults,
               const std::string& start, bool parity) {

@@ -36,10 +36,9 @@ VisibleRegion extract_visible_from_top(const TriMesh& design_mesh, double min_no
   };
   std::vector<Box> worker_box(common::worker_slots());
   common::parallel_for(nf, [&](std::size_t f, unsigned worker) {
-    const TriMesh::FaceHandle fh(static_cast<int>(f));
-    if (design_mesh.has_face_status() && design_mesh.status(fh).deleted()) return;
-    int k = 0;
-    for (const auto vh : design_mesh.fv_range(fh)) tri[f][k++] = design_mesh.point(vh);
+    int corner[3];
+    if (!triangle_corners(design_mesh, TriMesh::FaceHandle(static_cast<int>(f)), corner)) return;
+    for (int k = 0; k < 3; ++k) tri[f][k] = design_mesh.point(TriMesh::VertexHandle(corner[k]));
     for (const P& p : tri[f]) worker_box[worker].lo.minimize(p), worker_box[worker].hi.maximize(p);
   });
   P lo(1e300, 1e300, 0), hi(-1e300, -1e300, 0);
