@@ -36,6 +36,10 @@ bool covered_from_above(const LargeArray<std::array<Vec3, 3>>& corners, const La
   return false;
 }
 
+// A face whose cross product leans down by more than this (relative to its length) faces down however its
+// normal is rounded: the ray test passes over it.
+constexpr double kClearlyDownRelative = 1e-6;
+
 }  // namespace
 
 std::vector<int> face_components(const TriMesh& mesh, int& count) {
@@ -81,58 +85,98 @@ std::vector<std::vector<TriMesh::VertexHandle>> boundary_loops(const TriMesh& me
   return loops;
 }
 
-MeshAnalysis analyse_mesh(const TriMesh& mesh) {
+FaceCorners face_corners(const TriMesh& mesh) {
+  FaceCorners corners;
+  corners.corners_mm.resize(mesh.n_faces());
+  corners.live.assign(mesh.n_faces(), 0);
+  for (const auto face : mesh.faces()) {  // skips deleted faces: they keep coincident corners and live 0
+    const auto i = static_cast<std::size_t>(face.idx());
+    int k = 0;
+    for (const auto vertex : mesh.fv_range(face)) corners.corners_mm[i][k++] = to_vec3(mesh.point(vertex));
+    corners.live[i] = 1;
+  }
+  return corners;
+}
+
+FaceCorners face_corners(const TriangleSoup& soup) {
+  FaceCorners corners;
+  corners.corners_mm.resize(soup.triangles.size());
+  corners.live.assign(soup.triangles.size(), 1);
+  common::parallel_for(soup.triangles.size(), [&](std::size_t i, unsigned) {
+    for (int k = 0; k < 3; ++k)
+      corners.corners_mm[i][k] = soup.points_mm[static_cast<std::size_t>(soup.triangles[i][k])];
+  });
+  return corners;
+}
+
+std::vector<char> faces_covered_from_above(const FaceCorners& faces) {
+  const auto& corners = faces.corners_mm;
+  const std::size_t n = corners.size();
+  // Boxes (48 bytes a face) for the bins; a face not live keeps a zero box, so no ray meets it.
+  LargeArray<TriangleBox> boxes(n, TriangleBox{0, 0, 0, 0, 0, 0});
+  common::parallel_for(n, [&](std::size_t i, unsigned) {
+    if (faces.live[i]) boxes[i] = box_of(corners[i][0], corners[i][1], corners[i][2]);
+  });
+  constexpr double inf = std::numeric_limits<double>::infinity();
+  Vec3 lo{inf, inf, inf}, hi{-inf, -inf, -inf};
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!faces.live[i]) continue;
+    lo = {std::min(lo.x, boxes[i].x_min), std::min(lo.y, boxes[i].y_min), std::min(lo.z, boxes[i].z_min)};
+    hi = {std::max(hi.x, boxes[i].x_max), std::max(hi.y, boxes[i].y_max), std::max(hi.z, boxes[i].z_max)};
+  }
+  const TriangleBins bins = TriangleBins::of_boxes(boxes, 0);
+  const double tolerance_mm = 1e-9 * (1 + (lo.x > hi.x ? 0 : distance(lo, hi)));
+  std::vector<char> covered(n, 0);
+  common::parallel_for(n, [&](std::size_t i, unsigned) {
+    if (!faces.live[i]) return;
+    const Vec3 a = corners[i][0], b = corners[i][1], c = corners[i][2];
+    const Vec3 normal = (b - a).cross(c - a);
+    if (normal.z < -kClearlyDownRelative * normal.norm()) return;  // facing down by any rounding of its normal
+    covered[i] = covered_from_above(corners, boxes, bins, (a + b + c) * (1.0 / 3), i, tolerance_mm);
+  });
+  return covered;
+}
+
+MeshAnalysis analyse_mesh(const TriMesh& mesh, const std::vector<char>* covered) {
   MeshAnalysis analysis;
-  // The topology (components, boundary loops, non-manifold vertices) is a task of its own beside the ray
-  // tests below; both only read the mesh.
+  // The topology's three parts are tasks of their own beside the ray tests below; all only read the mesh.
   tbb::task_group topology;
   topology.run([&] {
     int components = 0;
     face_components(mesh, components);
     analysis.components = components;
-    analysis.boundary_loops = static_cast<std::int64_t>(boundary_loops(mesh).size());
-    for (const auto vertex : mesh.vertices()) {
-      if (mesh.is_isolated(vertex) || mesh.is_manifold(vertex)) continue;
-      if (analysis.non_manifold_vertices++ == 0) analysis.first_non_manifold_vertex_mm = to_vec3(mesh.point(vertex));
-    }
   });
-
-  // Corners and boxes (120 bytes a face) for the vertical ray tests, indexed by face.
-  const std::size_t n = mesh.n_faces();
-  LargeArray<std::array<Vec3, 3>> corners(n);
-  LargeArray<TriangleBox> boxes(n, TriangleBox{0, 0, 0, 0, 0, 0});
-  std::vector<char> live(n, 0);
-  constexpr double inf = std::numeric_limits<double>::infinity();
-  Vec3 lo{inf, inf, inf}, hi{-inf, -inf, -inf};
+  topology.run([&] { analysis.boundary_loops = static_cast<std::int64_t>(boundary_loops(mesh).size()); });
+  std::vector<char> non_manifold(mesh.n_vertices(), 0);
+  common::parallel_for(mesh.n_vertices(), [&](std::size_t i, unsigned) {
+    const TriMesh::VertexHandle vertex(static_cast<int>(i));
+    non_manifold[i] = !mesh.is_isolated(vertex) && !mesh.is_manifold(vertex);
+  });
+  for (std::size_t i = 0; i < non_manifold.size(); ++i) {
+    if (!non_manifold[i]) continue;
+    if (analysis.non_manifold_vertices++ == 0)
+      analysis.first_non_manifold_vertex_mm = to_vec3(mesh.point(TriMesh::VertexHandle(static_cast<int>(i))));
+  }
+  std::vector<char> own_covered;
+  if (covered == nullptr) {
+    own_covered = faces_covered_from_above(face_corners(mesh));
+    covered = &own_covered;
+  }
+  topology.wait();
+  // Counts in face order, so the first hidden face does not depend on the split.
   for (const auto face : mesh.faces()) {
     const auto i = static_cast<std::size_t>(face.idx());
-    int k = 0;
-    for (const auto vertex : mesh.fv_range(face)) corners[i][k++] = to_vec3(mesh.point(vertex));
-    boxes[i] = box_of(corners[i][0], corners[i][1], corners[i][2]);
-    live[i] = 1;
-    lo = {std::min(lo.x, boxes[i].x_min), std::min(lo.y, boxes[i].y_min), std::min(lo.z, boxes[i].z_min)};
-    hi = {std::max(hi.x, boxes[i].x_max), std::max(hi.y, boxes[i].y_max), std::max(hi.z, boxes[i].z_max)};
-  }
-  // Deleted faces (if any) keep a zero box and coincident corners (det 0), so no ray meets them.
-  const TriangleBins bins = TriangleBins::of_boxes(boxes, 0);
-  const double tolerance_mm = 1e-9 * (1 + (lo.x > hi.x ? 0 : distance(lo, hi)));
-  // The ray tests are independent per face, run in parallel; counts are taken afterwards in face order.
-  std::vector<char> hidden(n, 0);  // 1 facing down, 2 under another face
-  common::parallel_for(n, [&](std::size_t i, unsigned) {
-    if (!live[i]) return;
-    const Vec3 centroid = (corners[i][0] + corners[i][1] + corners[i][2]) * (1.0 / 3);
-    if (mesh.normal(TriMesh::FaceHandle(static_cast<int>(i)))[2] < -1e-9)
-      hidden[i] = 1;
-    else if (covered_from_above(corners, boxes, bins, centroid, i, tolerance_mm))
-      hidden[i] = 2;
-  });
-  topology.wait();
-  for (std::size_t i = 0; i < n; ++i) {
-    if (hidden[i] == 0) continue;
-    if (hidden[i] == 1) ++analysis.faces_facing_down;
-    if (hidden[i] == 2) ++analysis.faces_under_other_faces;
-    if (analysis.faces_facing_down + analysis.faces_under_other_faces == 1)
-      analysis.first_hidden_face_mm = (corners[i][0] + corners[i][1] + corners[i][2]) * (1.0 / 3);
+    const bool facing_down = mesh.normal(face)[2] < -1e-9;
+    if (!facing_down && !(*covered)[i]) continue;
+    if (facing_down)
+      ++analysis.faces_facing_down;
+    else
+      ++analysis.faces_under_other_faces;
+    if (analysis.faces_facing_down + analysis.faces_under_other_faces == 1) {
+      Vec3 centroid{0, 0, 0};
+      for (const auto vertex : mesh.fv_range(face)) centroid = centroid + to_vec3(mesh.point(vertex));
+      analysis.first_hidden_face_mm = centroid * (1.0 / 3);
+    }
   }
   return analysis;
 }

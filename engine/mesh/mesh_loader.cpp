@@ -4,6 +4,7 @@
 #include <string>
 
 #include <spdlog/spdlog.h>
+#include <tbb/task_group.h>
 
 #include "common/phase_clock.h"
 #include "common/error.h"
@@ -79,10 +80,21 @@ LoadedMesh prepare_soup(TriangleSoup soup, std::int64_t triangles_in, std::int64
   warnings.add(orientation.non_orientable_edges, "edges where the surface cannot be oriented consistently",
                orientation.first_non_orientable_mm);
 
-  assemble_mesh_into(soup, loaded.mesh);
+  // The vertical ray tests need only the triangles: they run beside OpenMesh's assembly, one face at a time on
+  // one core.
+  std::vector<char> covered;
+  tbb::task_group rays;
+  rays.run([&] { covered = faces_covered_from_above(face_corners(soup)); });
+  try {
+    assemble_mesh_into(soup, loaded.mesh);
+  } catch (...) {
+    rays.wait();  // the task reads the soup: it must end before the soup goes
+    throw;
+  }
+  rays.wait();
   soup = TriangleSoup{};  // its buffers go back for reuse (large_array.h)
   clock.lap("assemble");
-  const MeshAnalysis analysis = analyse_mesh(loaded.mesh);
+  const MeshAnalysis analysis = analyse_mesh(loaded.mesh, &covered);
   clock.lap("analyse");
   report.non_manifold_vertices = analysis.non_manifold_vertices;
   report.components = analysis.components;

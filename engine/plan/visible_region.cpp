@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <cmath>
 #include <vector>
 
@@ -56,22 +57,27 @@ VisibleRegion extract_visible_from_top(const TriMesh& design_mesh, double min_no
     return Range{bin_x(std::min({t[0][0], t[1][0], t[2][0]})), bin_x(std::max({t[0][0], t[1][0], t[2][0]})),
                  bin_y(std::min({t[0][1], t[1][1], t[2][1]})), bin_y(std::max({t[0][1], t[1][1], t[2][1]}))};
   };
+  // Both passes on every core, each slot taken by an atomic increment: the order of a bin's faces then depends
+  // on the split, but a face's visibility does not (no face of its bin lies above it, in any order).
   const std::size_t bin_count = static_cast<std::size_t>(bins) * bins;
   LargeArray<std::uint64_t> start(bin_count + 1, 0);
-  for (std::uint32_t f = 0; f < nf; ++f) {
+  const auto for_each_bin = [&](std::size_t f, auto&& take) {
     const Range r = range_of(tri[f]);
     for (int j = r.y0; j <= r.y1; ++j)
-      for (int i = r.x0; i <= r.x1; ++i) ++start[static_cast<std::size_t>(j) * bins + i + 1];
-  }
+      for (int i = r.x0; i <= r.x1; ++i) take(static_cast<std::size_t>(j) * bins + i);
+  };
+  common::parallel_for(nf, [&](std::size_t f, unsigned) {
+    for_each_bin(f, [&](std::size_t k) { std::atomic_ref(start[k + 1]).fetch_add(1, std::memory_order_relaxed); });
+  });
   for (std::size_t k = 1; k <= bin_count; ++k) start[k] += start[k - 1];
   LargeArray<std::uint32_t> items(start[bin_count]);
   {
     LargeArray<std::uint64_t> fill(start.begin(), start.end() - 1);
-    for (std::uint32_t f = 0; f < nf; ++f) {
-      const Range r = range_of(tri[f]);
-      for (int j = r.y0; j <= r.y1; ++j)
-        for (int i = r.x0; i <= r.x1; ++i) items[fill[static_cast<std::size_t>(j) * bins + i]++] = f;
-    }
+    common::parallel_for(nf, [&](std::size_t f, unsigned) {
+      for_each_bin(f, [&](std::size_t k) {
+        items[std::atomic_ref(fill[k]).fetch_add(1, std::memory_order_relaxed)] = static_cast<std::uint32_t>(f);
+      });
+    });
   }
   // The ray tests are independent per face, run in parallel; areas are summed afterwards in face order, so
   // the totals do not depend on the split.

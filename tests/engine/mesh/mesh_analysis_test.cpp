@@ -154,5 +154,31 @@ TEST(MeshAnalysis, DirectAnalysisOfAHoledPlate) {
   EXPECT_EQ(analysis.faces_facing_down + analysis.faces_under_other_faces, 0);
 }
 
+// Three faces: a plate, a facet 1 mm above its centroid, and that facet's twin facing down. The soup's ray
+// test (run beside the assembly) flags the plate alone and matches the mesh's own, face for face.
+TEST(MeshAnalysis, RayTestOfTheSoupMatchesTheAssembledMesh) {
+  TriangleSoup soup;
+  soup.points_mm = {{0, 0, 0}, {10, 0, 0}, {0, 10, 0}, {2, 2, 1}, {6, 2, 1}, {2, 6, 1}};
+  soup.triangles = {{0, 1, 2}, {3, 4, 5}, {3, 5, 4}};
+  const std::vector<char> from_soup = faces_covered_from_above(face_corners(soup));
+  EXPECT_EQ(from_soup, (std::vector<char>{1, 0, 0}));  // the down face is not tested; the up facet is on top
+
+  TriMesh mesh;
+  for (const Vec3& p : soup.points_mm) mesh.add_vertex({p.x, p.y, p.z});
+  mesh.add_face(TriMesh::VertexHandle(0), TriMesh::VertexHandle(1), TriMesh::VertexHandle(2));
+  mesh.add_face(TriMesh::VertexHandle(3), TriMesh::VertexHandle(4), TriMesh::VertexHandle(5));
+  for (int k = 3; k < 6; ++k) mesh.add_vertex(mesh.point(TriMesh::VertexHandle(k)));  // the twin on its own corners
+  mesh.add_face(TriMesh::VertexHandle(6), TriMesh::VertexHandle(8), TriMesh::VertexHandle(7));
+  mesh.update_face_normals();
+  EXPECT_EQ(faces_covered_from_above(face_corners(mesh)), from_soup);
+  const MeshAnalysis given = analyse_mesh(mesh, &from_soup), own = analyse_mesh(mesh);
+  EXPECT_EQ(given.faces_facing_down, 1);
+  EXPECT_EQ(given.faces_under_other_faces, 1);
+  EXPECT_EQ(own.faces_facing_down, given.faces_facing_down);
+  EXPECT_EQ(own.faces_under_other_faces, given.faces_under_other_faces);
+  EXPECT_NEAR(given.first_hidden_face_mm.x, 10.0 / 3, 1e-12);  // the plate's centroid, face 0
+  EXPECT_EQ(given.components, 3);
+}
+
 }  // namespace
 }  // namespace engine
