@@ -25,25 +25,24 @@ float float_up(double v) {
 constexpr double kTangentBoundMargin = 1e-9;  // mm: rounding of the bound against the solve
 
 // The prepared triangles of the mesh's live faces, in face order, prepared in parallel (each slot written once;
-// the live faces are listed first so the slots line up).
+// the live faces' corners are listed first so the slots line up).
 LargeArray<DropTriangle> prepare_triangles(const TriMesh& mesh) {
-  std::vector<TriMesh::FaceHandle> faces;
-  faces.reserve(mesh.n_faces());
+  struct Live {
+    int face;
+    int corner[3];
+  };
+  std::vector<Live> live;
+  live.reserve(mesh.n_faces());
   for (const auto face : mesh.faces()) {
-    if (mesh.has_face_status() && mesh.status(face).deleted()) continue;
-    if (mesh.valence(face) >= 3) faces.push_back(face);
+    Live l{face.idx(), {}};
+    if (triangle_corners(mesh, face, l.corner)) live.push_back(l);
   }
-  LargeArray<DropTriangle> triangles(faces.size());
+  LargeArray<DropTriangle> triangles(live.size());
   common::parallel_for(
-      faces.size(),
+      live.size(),
       [&](std::size_t i, unsigned) {
-        Vec3 corner[3];
-        int k = 0;
-        for (const auto vertex : mesh.fv_range(faces[i])) {
-          if (k == 3) break;
-          corner[k++] = to_vec3(mesh.point(vertex));
-        }
-        triangles[i] = make_drop_triangle(corner[0], corner[1], corner[2], faces[i].idx());
+        const auto point = [&](int k) { return to_vec3(mesh.point(TriMesh::VertexHandle(live[i].corner[k]))); };
+        triangles[i] = make_drop_triangle(point(0), point(1), point(2), live[i].face);
       },
       4096);
   return triangles;

@@ -85,8 +85,8 @@ std::vector<std::vector<TriMesh::VertexHandle>> boundary_loops(const TriMesh& me
   return loops;
 }
 
-FaceCorners face_corners(const TriMesh& mesh) {
-  FaceCorners corners;
+FaceCornerTable face_corners(const TriMesh& mesh) {
+  FaceCornerTable corners;
   corners.corners_mm.resize(mesh.n_faces());
   corners.live.assign(mesh.n_faces(), 0);
   for (const auto face : mesh.faces()) {  // skips deleted faces: they keep coincident corners and live 0
@@ -98,8 +98,8 @@ FaceCorners face_corners(const TriMesh& mesh) {
   return corners;
 }
 
-FaceCorners face_corners(const TriangleSoup& soup) {
-  FaceCorners corners;
+FaceCornerTable face_corners(const TriangleSoup& soup) {
+  FaceCornerTable corners;
   corners.corners_mm.resize(soup.triangles.size());
   corners.live.assign(soup.triangles.size(), 1);
   common::parallel_for(soup.triangles.size(), [&](std::size_t i, unsigned) {
@@ -109,7 +109,7 @@ FaceCorners face_corners(const TriangleSoup& soup) {
   return corners;
 }
 
-std::vector<char> faces_covered_from_above(const FaceCorners& faces) {
+std::vector<char> faces_covered_from_above(const FaceCornerTable& faces) {
   const auto& corners = faces.corners_mm;
   const std::size_t n = corners.size();
   // Boxes (48 bytes a face) for the bins; a face not live keeps a zero box, so no ray meets it.

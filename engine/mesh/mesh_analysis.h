@@ -31,20 +31,20 @@ std::vector<int> face_components(const TriMesh& mesh, int& count);
 std::vector<std::vector<TriMesh::VertexHandle>> boundary_loops(const TriMesh& mesh);
 
 /// Each face's corners (in the mesh's own corner order) and whether it is live, indexed by face.
-struct FaceCorners {
+struct FaceCornerTable {
   LargeArray<std::array<Vec3, 3>> corners_mm;
   std::vector<char> live;  // 0: a deleted face (coincident zero corners)
 };
-FaceCorners face_corners(const TriMesh& mesh);
+FaceCornerTable face_corners(const TriMesh& mesh);
 /// The same from the soup a mesh is assembled from: face i of assemble_mesh's mesh is triangle i, with its
 /// corners in the same order (OpenMesh lists a new face's vertices as add_face was given them).
-FaceCorners face_corners(const TriangleSoup& soup);
+FaceCornerTable face_corners(const TriangleSoup& soup);
 
 /// 1 where another face lies strictly above a live face's centroid (a vertical ray up from it meets one, within
 /// 1e-9 of the mesh's size). Faces facing clearly down (cross product leaning down by more than 1e-6 of its
 /// length) are not tested and get 0. Needs no mesh, so the load runs it beside the assembly. O(faces) with one
 /// ray per face, on every core.
-std::vector<char> faces_covered_from_above(const FaceCorners& faces);
+std::vector<char> faces_covered_from_above(const FaceCornerTable& faces);
 
 /// Analyses `mesh` (face normals must be up to date). `covered`: faces_covered_from_above of its faces if the
 /// caller has it, else it is computed here. O(faces) plus one vertical ray per face.

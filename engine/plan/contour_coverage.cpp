@@ -129,13 +129,10 @@ std::vector<std::pair<double, ContourPoint>> uncovered_points(const RefinedOffse
     return residue_mm(p.contact, aim, aim, r) > limits.allowed_mm;
   };
   common::parallel_for(mesh.n_faces(), [&](std::size_t face, unsigned worker) {
-    const TriMesh::FaceHandle f(static_cast<int>(face));
-    if (mesh.status(f).deleted()) return;
+    int corner[3];
+    if (!triangle_corners(mesh, TriMesh::FaceHandle(static_cast<int>(face)), corner)) return;
     FaceCorners corners;
-    int k = 0;
-    for (const auto v : mesh.fv_range(f))
-      if (k < 3) corners.corner[k++] = vertex_point(refined, v);
-    if (k != 3) return;
+    for (int k = 0; k < 3; ++k) corners.corner[k] = vertex_point(refined, TriMesh::VertexHandle(corner[k]));
     corners.interval_mm =
         std::min({corners.corner[0].interval_mm, corners.corner[1].interval_mm, corners.corner[2].interval_mm});
     // Coarse: material is 1-Lipschitz in the point, so a chord point left at most the threshold less the
