@@ -167,7 +167,10 @@ TEST(MeshAnalysis, RayTestOfTheSoupMatchesTheAssembledMesh) {
   for (const Vec3& p : soup.points_mm) mesh.add_vertex({p.x, p.y, p.z});
   mesh.add_face(TriMesh::VertexHandle(0), TriMesh::VertexHandle(1), TriMesh::VertexHandle(2));
   mesh.add_face(TriMesh::VertexHandle(3), TriMesh::VertexHandle(4), TriMesh::VertexHandle(5));
-  for (int k = 3; k < 6; ++k) mesh.add_vertex(mesh.point(TriMesh::VertexHandle(k)));  // the twin on its own corners
+  for (int k = 3; k < 6; ++k) {  // the twin on its own corners (copied first: add_vertex may move the points)
+    const TriMesh::Point corner = mesh.point(TriMesh::VertexHandle(k));
+    mesh.add_vertex(corner);
+  }
   mesh.add_face(TriMesh::VertexHandle(6), TriMesh::VertexHandle(8), TriMesh::VertexHandle(7));
   mesh.update_face_normals();
   EXPECT_EQ(faces_covered_from_above(face_corners(mesh)), from_soup);
