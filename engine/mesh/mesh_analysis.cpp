@@ -91,8 +91,9 @@ FaceCornerTable face_corners(const TriMesh& mesh) {
   corners.live.assign(mesh.n_faces(), 0);
   for (const auto face : mesh.faces()) {  // skips deleted faces: they keep coincident corners and live 0
     const auto i = static_cast<std::size_t>(face.idx());
-    int k = 0;
-    for (const auto vertex : mesh.fv_range(face)) corners.corners_mm[i][k++] = to_vec3(mesh.point(vertex));
+    int corner[3];
+    if (!triangle_corners(mesh, face, corner)) continue;
+    for (int k = 0; k < 3; ++k) corners.corners_mm[i][k] = to_vec3(mesh.point(TriMesh::VertexHandle(corner[k])));
     corners.live[i] = 1;
   }
   return corners;
