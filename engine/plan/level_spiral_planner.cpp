@@ -28,23 +28,65 @@ constexpr double kSamePointMm = 1e-6;
 constexpr double kThinRise = 0.25;
 constexpr double kThinSideIntervals = 0.005;
 constexpr double kThinStepIntervals = 0.5;
+// Of the coverage limit and of the allowance: how far inside an outline the first revolution may stand and
+// still cut it, and what it may leave there (below the spurs' judge, so the rim does not call for spurs).
+constexpr double kOutlineReach = 0.9;
 
 void append(ContourRow& path, const ContourPoint& p) {
   if (!path.points.empty() && distance(path.points.back().cl, p.cl) < kSamePointMm) return;
   path.points.push_back(p);
 }
 
-// STEP 3 for one chain: its first loop once round from `start`, the revolutions, its last loop once round.
-// Each ring is inherited from the one before (serial, and cheap); the revolutions' thinning and drops, which
-// are most of the work, then run all at once on every core.
+// How much of an outline the spiral's first revolution may cut for it (see outline_start).
+struct OutlineShare {
+  double most_param = 0;  // of the outline's parameter, from its start
+  double radius_mm = 0;   // of the ball
+  double allowed_mm = 0;  // the most material the revolution may leave on the outline
+};
+
+// The first outline point the path cuts. The first revolution runs from the outline (w = 0) to the next level
+// (w = 1), w of a level spacing inside the outline at parameter w:
+//
+//   outline    o----o----o----o----o----o----o----o----o----o----o  o: cut once round, from here
+//   revolution *---*----*-----*------*-------*--------*---------*   (the rim is within its reach before)
+//              ^ the outline's start                 ^ most_param
+//
+// so before some parameter the revolution alone leaves the rim within the allowance, and cutting the outline
+// there would only cut half a strip of air beyond it. Each outline point and the middle of each of its steps
+// in that stretch is measured against the revolution's swept balls; the first one left over the allowance
+// (a steep rim, a jagged outline) ends the stretch.
+std::size_t outline_start(const SpiralRing& outline, const ContourRow& first_revolution, const OutlineShare& share,
+                          double cell_mm) {
+  CutStepBins turn(cell_mm / 2);
+  add_loop_steps(turn, std::vector<ContourRow>{first_revolution});
+  const auto covered = [&](const ContourPoint& p) {
+    return turn.any_leaving_at_most(p, share.radius_mm, share.allowed_mm, 1);
+  };
+  std::size_t first = 0;
+  const std::size_t n = outline.points.size();
+  while (first + 1 < n && outline.param[first + 1] <= share.most_param) {
+    const ContourPoint& a = outline.points[first];
+    const ContourPoint& b = outline.points[first + 1];
+    const ContourPoint middle{(a.cl + b.cl) * 0.5, (a.contact + b.contact) * 0.5, std::min(a.interval_mm, b.interval_mm),
+                              a.vertex};
+    if (!covered(a) || !covered(middle) || !covered(b)) break;
+    ++first;
+  }
+  return first;
+}
+
+// STEP 3 for one chain: its first loop once round from `start` (an outline only where the first revolution
+// does not cut it for it), the revolutions, its last loop once round. Each ring is inherited from the one
+// before (serial, and cheap); the revolutions' thinning and drops, which are most of the work, then run all at
+// once on every core.
 ContourRow chain_path(const std::vector<ContourRow>& rows, const std::vector<std::uint32_t>& chain, std::size_t start,
-                      double cell_mm, const PathThinning& thinning, const TipProbe& probe) {
+                      const OutlineShare& outline_share, double cell_mm, const PathThinning& thinning,
+                      const TipProbe& probe) {
   ContourRow path;
   path.closed = false;
   path.level = rows[chain.front()].level;
   SpiralRing ring = ring_from_start(rows[chain.front()].points, start);
-  for (const ContourPoint& p : ring.points) append(path, p);
-  append(path, ring.points.front());
+  const SpiralRing first_ring = ring;
   // The morph blends the points of both rings (twice a level's points): thinned first, on their XY (exact
   // already) and interpolated heights, only those kept are dropped. The dropped path is thinned again
   // before coverage, and the gouge guard checks every step.
@@ -65,6 +107,10 @@ ContourRow chain_path(const std::vector<ContourRow>& rows, const std::vector<std
   common::parallel_for(points.size(), [&](std::size_t j, unsigned) {
     redrop_interpolated(revolutions[points[j].first].points[points[j].second], probe);
   });
+  const bool outline = rows[chain.front()].level == 0 && !revolutions.empty();
+  const std::size_t first = outline ? outline_start(first_ring, revolutions.front(), outline_share, cell_mm) : 0;
+  for (std::size_t k = first; k < first_ring.points.size(); ++k) append(path, first_ring.points[k]);
+  append(path, first_ring.points.front());
   for (const ContourRow& revolution : revolutions)
     for (const ContourPoint& p : revolution.points) append(path, p);
   if (chain.size() > 1) {
@@ -79,9 +125,15 @@ ContourRow chain_path(const std::vector<ContourRow>& rows, const std::vector<std
 class ChainOrder {
  public:
   ChainOrder(const std::vector<ContourRow>& rows, const LevelTree& tree,
-             const std::vector<std::vector<std::uint32_t>>& chains, double cell_mm, const PathThinning& thinning,
-             const TipProbe& probe)
-      : rows_(rows), tree_(tree), chains_(chains), cell_mm_(cell_mm), thinning_(thinning), probe_(probe) {
+             const std::vector<std::vector<std::uint32_t>>& chains, const OutlineShare& outline_share, double cell_mm,
+             const PathThinning& thinning, const TipProbe& probe)
+      : rows_(rows),
+        tree_(tree),
+        chains_(chains),
+        outline_share_(outline_share),
+        cell_mm_(cell_mm),
+        thinning_(thinning),
+        probe_(probe) {
     for (std::uint32_t c = 0; c < chains.size(); ++c) chain_of_row_[chains[c].front()] = c;
   }
 
@@ -107,7 +159,7 @@ class ChainOrder {
       const std::uint32_t first = first_rows[pick];
       first_rows.erase(first_rows.begin() + static_cast<std::ptrdiff_t>(pick));
       const std::vector<std::uint32_t>& chain = chains_[chain_of_row_.at(first)];
-      paths_.push_back(chain_path(rows_, chain, start, cell_mm_, thinning_, probe_));
+      paths_.push_back(chain_path(rows_, chain, start, outline_share_, cell_mm_, thinning_, probe_));
       tool_ = paths_.back().points.back().cl;
       visit_nearest_first(tree_.children[chain.back()]);
     }
@@ -116,6 +168,7 @@ class ChainOrder {
   const std::vector<ContourRow>& rows_;
   const LevelTree& tree_;
   const std::vector<std::vector<std::uint32_t>>& chains_;
+  OutlineShare outline_share_;
   double cell_mm_;
   const PathThinning& thinning_;
   const TipProbe& probe_;
@@ -181,7 +234,12 @@ ContourToolPath plan_level_spiral(const RefinedOffset& refined, const TipProbe& 
   const LevelTree tree = level_tree(levels, max_interval);
   const auto chains = level_chains(tree);
   out.chains = chains.size();
-  std::vector<ContourRow> paths = ChainOrder(levels, tree, chains, max_interval, thinning, probe).paths();
+  // The outline is left to the first revolution up to where it stands kOutlineReach x the coverage limit inside;
+  // what it leaves there is measured, to the share of the allowance the spurs' judge would also allow.
+  const OutlineShare outline_share{kOutlineReach * limit / options.level_spacing, settings.radius_mm,
+                                   kOutlineReach * options.residue_share * scallop_mm};
+  std::vector<ContourRow> paths =
+      ChainOrder(levels, tree, chains, outline_share, max_interval, thinning, probe).paths();
   clock.lap("revolutions");
   for (ContourRow& p : paths) {
     thin_path(p, thinning);

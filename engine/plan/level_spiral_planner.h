@@ -8,7 +8,9 @@
 //   STEP 2  the forest of levels and its chains (level_tree.h)
 //   STEP 3  each chain as one open path (spiral_morph.h): its first loop once round, then revolution after
 //           revolution from each level to the next, then its last loop once round; the morph points are
-//           re-dropped onto the exact CL surface. Chains in cutting order: depth first, each child chain
+//           re-dropped onto the exact CL surface. An outline is cut only from where the first revolution,
+//           measured from its swept balls, leaves the rim over 0.81 h (about half of it on a smooth part;
+//           all of it on a steep, jagged rim). Chains in cutting order: depth first, each child chain
 //           started at its point nearest the tool
 //   STEP 4  coverage (contour_coverage.h): every point of the design keeps at most 0.9 h, measured from the
 //           balls swept along the path; spurs where it does not (the corners of levels)

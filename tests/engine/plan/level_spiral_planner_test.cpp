@@ -91,6 +91,46 @@ TEST(LevelSpiral, ACadExportOfNeedleFansIsOneSpiralWithinTheScallopWhereTheBallR
   EXPECT_LE(worst_reached_mm, kScallopMm * 1.03);
 }
 
+// A flat plate: the first revolution stands less than half an interval inside the outline for about half of
+// its way round, and cuts the rim there itself. The outline is fed along only for the rest, and the rim is
+// within the scallop all round.
+TEST(LevelSpiral, TheOutlineIsCutOnlyWhereTheFirstRevolutionLeavesItsRim) {
+  engine::GridSpec grid;
+  grid.x_min_mm = grid.y_min_mm = -20;
+  grid.x_max_mm = grid.y_max_mm = 20;
+  grid.cells_x = grid.cells_y = 40;
+  const auto design = engine::make_height_field_mesh([](double, double) { return 0.0; }, grid);
+  const auto r = engine::run_plan_pipeline(design, spiral_request());
+  ASSERT_EQ(r.summary.retracts, 0u);
+  // Feed along the rim: both ends of the move on the plate's edge (tip coordinates; the plate's top is z = 0).
+  const auto on_rim = [](const engine::Vec3& p) {
+    return std::max(std::abs(p.x), std::abs(p.y)) > 20 - 1e-3 && std::abs(p.z) < 1e-3;
+  };
+  double along_rim_mm = 0;
+  const auto& moves = r.path.moves();
+  for (std::size_t i = 1; i < moves.size(); ++i)
+    if (moves[i].kind == engine::MoveKind::Feed && on_rim(moves[i - 1].end_tip_mm) && on_rim(moves[i].end_tip_mm))
+      along_rim_mm += engine::distance(moves[i - 1].end_tip_mm, moves[i].end_tip_mm);
+  constexpr double kPerimeterMm = 160;
+  EXPECT_GT(along_rim_mm, 0.3 * kPerimeterMm) << "the rim the revolution leaves is cut along the outline";
+  EXPECT_LT(along_rim_mm, 0.75 * kPerimeterMm) << "the rim the revolution cuts is not fed along again";
+  const engine::ErrorStats cut = cut_on_a_zmap(design, r.path);
+  EXPECT_LE(cut.max_undercut_normal_mm, kScallopMm * 1.03);
+  EXPECT_GE(cut.coverage_pct, 99.9);
+}
+
+// The steep bowl's rim (walls up to 78 degrees, its outline a staircase of the grid): the first revolution
+// leaves the rim's corners over the allowance, so the outline is cut there; the rim stays within the scallop.
+TEST(LevelSpiral, ASteepRimTheFirstRevolutionLeavesIsCutAlongTheOutline) {
+  const auto design = engine::make_named_surface("steep-bowl", 100);
+  const auto r = engine::run_plan_pipeline(design, spiral_request());
+  EXPECT_EQ(r.summary.retracts, 0u);
+  EXPECT_EQ(r.summary.coverage_left, 0u);
+  const engine::ErrorStats cut = cut_on_a_zmap(design, r.path);
+  EXPECT_LE(cut.max_undercut_normal_mm, kScallopMm * 1.03);
+  EXPECT_GE(cut.coverage_pct, 99.99);
+}
+
 // A groove 3 mm wide and 2 mm deep, narrower than the ball: the CL surface bridges it. The part plans (the
 // contour strategy refuses it), with no gouge, and what the ball cannot reach is reported, not spurred.
 TEST(LevelSpiral, AHollowNarrowerThanTheBallIsBridgedNotRefused) {
