@@ -31,6 +31,13 @@ constexpr double kThinStepIntervals = 0.5;
 // Of the coverage limit and of the allowance: how far inside an outline the first revolution may stand and
 // still cut it, and what it may leave there (below the spurs' judge, so the rim does not call for spurs).
 constexpr double kOutlineReach = 0.9;
+// At most one outline point in this many (points and step middles) left to spurs.
+constexpr std::size_t kRimMissShare = 10;
+// And at most this many one after another (a convex corner misses its point and the middles beside it).
+constexpr std::size_t kLongestRimMissRun = 3;
+// Nor on a rim steeper than 70 degrees: there the outline's staircase stands out along the wall between its
+// points, farther than a spur to each point would reach.
+constexpr double kLeastMissNormalZ = 0.34;
 
 void append(ContourRow& path, const ContourPoint& p) {
   if (!path.points.empty() && distance(path.points.back().cl, p.cl) < kSamePointMm) return;
@@ -53,10 +60,12 @@ struct OutlineShare {
 //
 // so before some parameter the revolution alone leaves the rim within the allowance, and cutting the outline
 // there would only cut half a strip of air beyond it. Each outline point and the middle of each of its steps
-// in that stretch is measured against the revolution's swept balls; the first one left over the allowance
-// (a steep rim, a jagged outline) ends the stretch.
+// in that stretch is measured against the revolution's swept balls. The revolution passes a convex corner of
+// the outline a whole spacing off (the morph takes it across): such few points are left to the coverage's
+// spurs (*misses gets them). The stretch ends before a miss on a rim steeper than 70 degrees, a run of more
+// than kLongestRimMissRun misses, or more than one miss in kRimMissShare points (a jagged rim).
 std::size_t outline_start(const SpiralRing& outline, const ContourRow& first_revolution, const OutlineShare& share,
-                          double cell_mm) {
+                          double cell_mm, std::vector<ContourPoint>* misses) {
   CutStepBins turn(cell_mm / 2);
   add_loop_steps(turn, std::vector<ContourRow>{first_revolution});
   const auto covered = [&](const ContourPoint& p) {
@@ -64,14 +73,30 @@ std::size_t outline_start(const SpiralRing& outline, const ContourRow& first_rev
   };
   std::size_t first = 0;
   const std::size_t n = outline.points.size();
+  std::vector<ContourPoint> missed;
+  std::size_t run = 0, longest_run = 0;  // points missed one after another
   while (first + 1 < n && outline.param[first + 1] <= share.most_param) {
     const ContourPoint& a = outline.points[first];
     const ContourPoint& b = outline.points[first + 1];
-    const ContourPoint middle{(a.cl + b.cl) * 0.5, (a.contact + b.contact) * 0.5, std::min(a.interval_mm, b.interval_mm),
-                              a.vertex};
-    if (!covered(a) || !covered(middle) || !covered(b)) break;
+    const ContourPoint middle{(a.cl + b.cl) * 0.5, (a.contact + b.contact) * 0.5,
+                              std::min(a.interval_mm, b.interval_mm), a.vertex};
+    const std::size_t before = missed.size();
+    bool steep_miss = false;
+    for (const ContourPoint* p : {&a, &middle}) {
+      run = covered(*p) ? 0 : run + 1;
+      if (run == 0) continue;
+      missed.push_back(*p);
+      longest_run = std::max(longest_run, run);
+      steep_miss = steep_miss || (p->cl.z - p->contact.z) < kLeastMissNormalZ * share.radius_mm;
+    }
+    if (steep_miss || longest_run > kLongestRimMissRun || missed.size() > 1 + 2 * (first + 1) / kRimMissShare) {
+      missed.resize(before);
+      break;
+    }
     ++first;
   }
+  // The last point skipped (the one before `first`) was judged as a; `first` itself is cut.
+  misses->insert(misses->end(), missed.begin(), missed.end());
   return first;
 }
 
@@ -81,7 +106,7 @@ std::size_t outline_start(const SpiralRing& outline, const ContourRow& first_rev
 // once on every core.
 ContourRow chain_path(const std::vector<ContourRow>& rows, const std::vector<std::uint32_t>& chain, std::size_t start,
                       const OutlineShare& outline_share, double cell_mm, const PathThinning& thinning,
-                      const TipProbe& probe) {
+                      const TipProbe& probe, std::vector<ContourPoint>* rim_misses) {
   ContourRow path;
   path.closed = false;
   path.level = rows[chain.front()].level;
@@ -108,7 +133,8 @@ ContourRow chain_path(const std::vector<ContourRow>& rows, const std::vector<std
     redrop_interpolated(revolutions[points[j].first].points[points[j].second], probe);
   });
   const bool outline = rows[chain.front()].level == 0 && !revolutions.empty();
-  const std::size_t first = outline ? outline_start(first_ring, revolutions.front(), outline_share, cell_mm) : 0;
+  const std::size_t first =
+      outline ? outline_start(first_ring, revolutions.front(), outline_share, cell_mm, rim_misses) : 0;
   for (std::size_t k = first; k < first_ring.points.size(); ++k) append(path, first_ring.points[k]);
   append(path, first_ring.points.front());
   for (const ContourRow& revolution : revolutions)
@@ -145,6 +171,9 @@ class ChainOrder {
     return std::move(paths_);
   }
 
+  /// The outline points left to the first revolutions that they leave over the allowance (after paths()).
+  const std::vector<ContourPoint>& rim_misses() const { return rim_misses_; }
+
  private:
   void visit_nearest_first(std::vector<std::uint32_t> first_rows) {
     while (!first_rows.empty()) {
@@ -159,7 +188,7 @@ class ChainOrder {
       const std::uint32_t first = first_rows[pick];
       first_rows.erase(first_rows.begin() + static_cast<std::ptrdiff_t>(pick));
       const std::vector<std::uint32_t>& chain = chains_[chain_of_row_.at(first)];
-      paths_.push_back(chain_path(rows_, chain, start, outline_share_, cell_mm_, thinning_, probe_));
+      paths_.push_back(chain_path(rows_, chain, start, outline_share_, cell_mm_, thinning_, probe_, &rim_misses_));
       tool_ = paths_.back().points.back().cl;
       visit_nearest_first(tree_.children[chain.back()]);
     }
@@ -174,8 +203,21 @@ class ChainOrder {
   const TipProbe& probe_;
   std::unordered_map<std::uint32_t, std::uint32_t> chain_of_row_;
   std::vector<ContourRow> paths_;
+  std::vector<ContourPoint> rim_misses_;
   Vec3 tool_;
 };
+
+// The outline points the first revolutions left over the allowance (outline_start), as the rest of the path
+// leaves them, joined to the coverage's open points (most material first; the CL faces' samples lie inside the
+// outline and do not see its rim).
+void add_rim_misses(const std::vector<ContourPoint>& misses, const CutStepBins& bins, const CoverageLimits& limits,
+                    std::vector<std::pair<double, ContourPoint>>& open) {
+  for (const ContourPoint& p : misses) {
+    const double material_mm = bins.least_residue_mm(p, limits.radius_mm, 2);
+    if (material_mm > limits.allowed_mm) open.emplace_back(std::min(material_mm, 1e3), p);
+  }
+  std::stable_sort(open.begin(), open.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
+}
 
 // STEP 5: the paths one after another; within an area the tool feeds from one to the next over the CL
 // surface along the shortest chain of offset edges (every vertex of the area may be passed: the ball stays
@@ -238,8 +280,8 @@ ContourToolPath plan_level_spiral(const RefinedOffset& refined, const TipProbe& 
   // what it leaves there is measured, to the share of the allowance the spurs' judge would also allow.
   const OutlineShare outline_share{kOutlineReach * limit / options.level_spacing, settings.radius_mm,
                                    kOutlineReach * options.residue_share * scallop_mm};
-  std::vector<ContourRow> paths =
-      ChainOrder(levels, tree, chains, outline_share, max_interval, thinning, probe).paths();
+  ChainOrder order(levels, tree, chains, outline_share, max_interval, thinning, probe);
+  std::vector<ContourRow> paths = order.paths();
   clock.lap("revolutions");
   for (ContourRow& p : paths) {
     thin_path(p, thinning);
@@ -250,7 +292,8 @@ ContourToolPath plan_level_spiral(const RefinedOffset& refined, const TipProbe& 
   const CoverageLimits limits{options.residue_share * scallop_mm, settings.radius_mm, limit,
                               settings.gouge.tolerance_mm};
   std::size_t unreachable = 0;
-  const auto open = uncovered_points(refined, bins, limits, probe, &unreachable);
+  auto open = uncovered_points(refined, bins, limits, probe, &unreachable);
+  add_rim_misses(order.rim_misses(), bins, limits, open);
   clock.lap("coverage");
   const std::size_t unspurred = add_coverage_spurs(paths, bins, open, limits, probe);
   spdlog::debug("spiral: {} open points, {} out of reach, {} left by the spurs", open.size(), unreachable, unspurred);

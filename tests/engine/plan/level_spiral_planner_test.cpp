@@ -3,10 +3,12 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 
 #include "common/error.h"
 #include "engine/mesh/height_field_mesh.h"
 #include "engine/mesh/shop_parts.h"
+#include "engine/plan/contour_rows.h"
 #include "engine/plan/plan_pipeline.h"
 #include "engine/verify/verify_run.h"
 #include "plan_checks.h"
@@ -117,6 +119,35 @@ TEST(LevelSpiral, TheOutlineIsCutOnlyWhereTheFirstRevolutionLeavesItsRim) {
   const engine::ErrorStats cut = cut_on_a_zmap(design, r.path);
   EXPECT_LE(cut.max_undercut_normal_mm, kScallopMm * 1.03);
   EXPECT_GE(cut.coverage_pct, 99.9);
+}
+
+// The dome's outline is a square: the first revolution takes a corner it passes across, a spacing off, and
+// leaves it to a spur. Each corner of the design keeps at most the coverage's allowance (0.9 h) from the balls
+// swept along the feed moves (a Z-map's cells lie half a cell inside a corner and miss it).
+TEST(LevelSpiral, TheOutlineCornersTheFirstRevolutionPassesAreSpurred) {
+  constexpr double kFineScallopMm = 0.05;
+  const auto design = engine::make_named_surface("dome", 100);
+  const auto r = engine::run_plan_pipeline(design, spiral_request(kFineScallopMm));
+  double x_max = 0;
+  for (const auto v : design.vertices()) x_max = std::max(x_max, static_cast<double>(design.point(v)[0]));
+  const auto& moves = r.path.moves();
+  std::size_t corners = 0;
+  for (const auto v : design.vertices()) {
+    const auto& p = design.point(v);
+    if (std::abs(std::abs(p[0]) - x_max) > 1e-9 || std::abs(std::abs(p[1]) - x_max) > 1e-9) continue;
+    ++corners;
+    const engine::Vec3 corner{p[0], p[1], p[2]};
+    double least_mm = std::numeric_limits<double>::infinity();
+    for (std::size_t i = 1; i < moves.size(); ++i) {
+      if (moves[i].kind != engine::MoveKind::Feed) continue;
+      const engine::Vec3 up{0, 0, kRadiusMm};  // the ball's centre above its tip
+      const engine::ContourPoint a{moves[i - 1].end_tip_mm + up, {}, 0, -1, false};
+      const engine::ContourPoint b{moves[i].end_tip_mm + up, {}, 0, -1, false};
+      least_mm = std::min(least_mm, engine::residue_mm(corner, a, b, kRadiusMm));
+    }
+    EXPECT_LE(least_mm, 0.9 * kFineScallopMm + 1e-3) << "corner " << corner.x << ", " << corner.y;
+  }
+  EXPECT_EQ(corners, 4u);
 }
 
 // The steep bowl's rim (walls up to 78 degrees, its outline a staircase of the grid): the first revolution
