@@ -57,8 +57,7 @@ void append_split(std::vector<ContourPoint>& out, const ContourPoint& from, cons
                   double sag_mm, double max_step_intervals, const TipProbe& probe) {
   constexpr int kMaxHalvings = 6;  // a step over a crease needs 2-3; the gouge guard catches whatever is left
   const auto halve = [&](const ContourPoint& a, const ContourPoint& b) {
-    ContourPoint m{(a.cl + b.cl) * 0.5, (a.contact + b.contact) * 0.5, std::min(a.interval_mm, b.interval_mm),
-                   a.vertex};
+    ContourPoint m = step_middle(a, b);
     redrop(m, probe);
     return m;
   };

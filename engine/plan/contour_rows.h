@@ -1,6 +1,7 @@
 #pragma once
 // The contour strategy's shared pieces (contour_planner.h): the points and rows it cuts, the re-drop onto the
 // design, and the cut steps binned in XY for its distance questions. Internal to engine/plan.
+#include <algorithm>
 #include <cstdint>
 #include <limits>
 #include <unordered_map>
@@ -34,6 +35,13 @@ struct ContourRow {
   std::vector<std::vector<SpurPath>> spurs;  // parallel to points
   bool closed = true;                        // the last point joins the first by a cut step
 };
+
+/// The middle of the step a-b: CL point and contact halfway (on the chords, not dropped), the smaller
+/// interval, a's vertex.
+inline ContourPoint step_middle(const ContourPoint& a, const ContourPoint& b) {
+  return ContourPoint{(a.cl + b.cl) * 0.5, (a.contact + b.contact) * 0.5, std::min(a.interval_mm, b.interval_mm),
+                      a.vertex};
+}
 
 /// Moves `p` onto the exact CL surface at its (x, y), with its exact contact where the probe knows it.
 void redrop(ContourPoint& p, const TipProbe& probe);

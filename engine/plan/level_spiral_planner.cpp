@@ -66,8 +66,7 @@ struct OutlineShare {
 // than kLongestRimMissRun misses, or more than one miss in kRimMissShare points (a jagged rim).
 std::size_t outline_start(const SpiralRing& outline, const ContourRow& first_revolution, const OutlineShare& share,
                           double cell_mm, std::vector<ContourPoint>* misses) {
-  CutStepBins turn(cell_mm / 2);
-  add_loop_steps(turn, std::vector<ContourRow>{first_revolution});
+  const CutStepBins turn = row_step_bins({first_revolution}, cell_mm);
   const auto covered = [&](const ContourPoint& p) {
     return turn.any_leaving_at_most(p, share.radius_mm, share.allowed_mm, 1);
   };
@@ -78,8 +77,7 @@ std::size_t outline_start(const SpiralRing& outline, const ContourRow& first_rev
   while (first + 1 < n && outline.param[first + 1] <= share.most_param) {
     const ContourPoint& a = outline.points[first];
     const ContourPoint& b = outline.points[first + 1];
-    const ContourPoint middle{(a.cl + b.cl) * 0.5, (a.contact + b.contact) * 0.5,
-                              std::min(a.interval_mm, b.interval_mm), a.vertex};
+    const ContourPoint middle = step_middle(a, b);
     const std::size_t before = missed.size();
     bool steep_miss = false;
     for (const ContourPoint* p : {&a, &middle}) {
@@ -212,11 +210,15 @@ class ChainOrder {
 // outline and do not see its rim).
 void add_rim_misses(const std::vector<ContourPoint>& misses, const CutStepBins& bins, const CoverageLimits& limits,
                     std::vector<std::pair<double, ContourPoint>>& open) {
+  const auto sorted_end = static_cast<std::ptrdiff_t>(open.size());
   for (const ContourPoint& p : misses) {
     const double material_mm = bins.least_residue_mm(p, limits.radius_mm, 2);
     if (material_mm > limits.allowed_mm) open.emplace_back(std::min(material_mm, 1e3), p);
   }
-  std::stable_sort(open.begin(), open.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
+  // open is already most first; the misses go in after the open points of equal material.
+  const auto most_first = [](const auto& a, const auto& b) { return a.first > b.first; };
+  std::stable_sort(open.begin() + sorted_end, open.end(), most_first);
+  std::inplace_merge(open.begin(), open.begin() + sorted_end, open.end(), most_first);
 }
 
 // STEP 5: the paths one after another; within an area the tool feeds from one to the next over the CL
