@@ -9,9 +9,9 @@
 //   STEP 3  each chain as one open path (spiral_morph.h): its first loop once round, then revolution after
 //           revolution from each level to the next, then its last loop once round; the morph points are
 //           re-dropped onto the exact CL surface. An outline is cut only from where the first revolution,
-//           measured from its swept balls, leaves the rim over 0.81 h (about half of it on a smooth part;
-//           all of it on a steep, jagged rim). Chains in cutting order: depth first, each child chain
-//           started at its point nearest the tool
+//           measured from its swept balls, leaves the rim over 0.81 h (at most about half of it is
+//           left to the revolution, less on a steep or jagged rim). Chains in cutting order: depth first,
+//           each child chain started at its point nearest the tool
 //   STEP 4  coverage (contour_coverage.h): every point of the design keeps at most 0.9 h, measured from the
 //           balls swept along the path; spurs where it does not (the corners of levels)
 //   STEP 5  the walk: chains one after another, joined by feeding over the CL surface along the shortest
