@@ -9,6 +9,8 @@
 #include <vector>
 
 #include "common/error.h"
+#include "common/parallel_for.h"
+#include "engine/core/large_array.h"
 
 namespace engine {
 namespace {
@@ -42,25 +44,21 @@ std::uint64_t hash_of(const CornerBits& c) {
 
 double to_double(std::uint32_t bits) { return static_cast<double>(std::bit_cast<float>(bits)); }
 
-// Open-addressing table from corner bits to point index (linear probing, grown at half load).
+// Open-addressing table from corner bits to the first corner with them (linear probing, grown at half load).
 class CornerTable {
  public:
   explicit CornerTable(std::size_t expected) { resize(std::bit_ceil(std::max<std::size_t>(expected * 2, 64))); }
 
-  // The point index of `c`, adding it (as index `next`) when new; `added` says which.
-  std::int64_t find_or_add(const CornerBits& c, std::int64_t next, bool& added) {
+  // The first corner with the bits `c`, which is `next` when they are new.
+  std::int32_t find_or_add(const CornerBits& c, std::int32_t next, std::uint64_t hash) {
     if (2 * (used_ + 1) > slots_.size()) grow();
-    std::size_t i = hash_of(c) & mask_;
+    std::size_t i = hash & mask_;
     while (slots_[i].index >= 0) {
-      if (slots_[i].bits == c) {
-        added = false;
-        return slots_[i].index;
-      }
+      if (slots_[i].bits == c) return slots_[i].index;
       i = (i + 1) & mask_;
     }
-    slots_[i] = {c, static_cast<std::int32_t>(next)};
+    slots_[i] = {c, next};
     ++used_;
-    added = true;
     return next;
   }
 
@@ -96,22 +94,46 @@ std::int64_t read_binary_stl(std::string_view bytes, const std::string& name, Tr
   if constexpr (std::endian::native == std::endian::big) count = __builtin_bswap32(count);
   if (3ull * count > 0x7FFFFFF0ull)
     throw common::InputError(name + ": binary STL of " + std::to_string(count) + " triangles: too many for the reader");
-  // A closed surface has about half as many points as triangles; the table grows if there are more.
-  CornerTable table(count / 2 + 16);
+  const std::size_t corners = 3 * static_cast<std::size_t>(count);
+  // STEP 1, on every core: each corner's bits and hash.
+  LargeArray<CornerBits> bits(corners);
+  LargeArray<std::uint64_t> hash(corners);
+  common::parallel_for(count, [&](std::size_t t, unsigned) {
+    for (std::size_t k = 0; k < 3; ++k) {
+      bits[3 * t + k] = corner_bits(bytes.data() + 84 + 50 * t + 12 + 12 * k);
+      hash[3 * t + k] = hash_of(bits[3 * t + k]);
+    }
+  });
+  // STEP 2: the first corner with each corner's bits. The hashes are split into one shard a worker, each with
+  // a table of its own that takes its corners in file order, so the first corner found does not depend on the
+  // split. A closed surface has about half as many points as triangles; a table grows if it gets more.
+  const std::size_t shards = common::worker_slots();
+  LargeArray<std::int32_t> first(corners);
+  common::parallel_for(
+      shards,
+      [&](std::size_t shard, unsigned) {
+        CornerTable table(count / 2 / shards + 16);
+        for (std::size_t c = 0; c < corners; ++c)
+          if ((hash[c] >> 40) % shards == shard)
+            first[c] = table.find_or_add(bits[c], static_cast<std::int32_t>(c), hash[c]);
+      },
+      1);
+  // STEP 3: points numbered in order of first appearance.
   soup.points_mm.clear();
   soup.triangles.clear();
   soup.points_mm.reserve(count / 2 + 16);
+  LargeArray<std::int64_t> point(corners);
+  for (std::size_t c = 0; c < corners; ++c) {
+    if (first[c] != static_cast<std::int32_t>(c)) continue;
+    point[c] = static_cast<std::int64_t>(soup.points_mm.size());
+    soup.points_mm.push_back({to_double(bits[c].x), to_double(bits[c].y), to_double(bits[c].z)});
+  }
+  // STEP 4: the triangles on their points, those with two identical corners skipped.
   soup.triangles.reserve(count);
   std::int64_t skipped = 0;
-  for (std::uint32_t t = 0; t < count; ++t) {
-    const char* record = bytes.data() + 84 + 50 * static_cast<std::size_t>(t);
+  for (std::size_t t = 0; t < count; ++t) {
     std::array<std::int64_t, 3> corner{};
-    for (int k = 0; k < 3; ++k) {
-      const CornerBits c = corner_bits(record + 12 + 12 * k);
-      bool added = false;
-      corner[k] = table.find_or_add(c, static_cast<std::int64_t>(soup.points_mm.size()), added);
-      if (added) soup.points_mm.push_back({to_double(c.x), to_double(c.y), to_double(c.z)});
-    }
+    for (std::size_t k = 0; k < 3; ++k) corner[k] = point[static_cast<std::size_t>(first[3 * t + k])];
     if (corner[0] == corner[1] || corner[1] == corner[2] || corner[0] == corner[2]) {
       ++skipped;
       continue;

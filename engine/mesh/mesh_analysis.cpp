@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <array>
+#include <atomic>
 #include <vector>
 
 #include <tbb/task_group.h>
@@ -42,25 +43,62 @@ constexpr double kClearlyDownRelative = 1e-6;
 
 }  // namespace
 
-std::vector<int> face_components(const TriMesh& mesh, int& count) {
-  std::vector<int> component(mesh.n_faces(), -1);
-  std::vector<TriMesh::FaceHandle> stack;
-  count = 0;
-  for (const auto seed : mesh.faces()) {  // skips deleted faces
-    if (component[static_cast<std::size_t>(seed.idx())] >= 0) continue;
-    component[static_cast<std::size_t>(seed.idx())] = count;
-    stack.assign(1, seed);
-    while (!stack.empty()) {
-      const auto face = stack.back();
-      stack.pop_back();
-      for (const auto other : mesh.ff_range(face)) {
-        int& slot = component[static_cast<std::size_t>(other.idx())];
-        if (slot >= 0) continue;
-        slot = count;
-        stack.push_back(other);
-      }
+namespace {
+
+// A union-find over faces whose links are made on every core: a root is only ever pointed at a smaller root, by
+// compare-and-swap, so every component ends with its smallest face as its root, whatever the order of the links.
+class ConcurrentFaceSets {
+ public:
+  explicit ConcurrentFaceSets(std::size_t n) : parent_(n) {
+    common::parallel_for(n, [&](std::size_t i, unsigned) { parent_[i] = static_cast<std::uint32_t>(i); });
+  }
+  std::uint32_t root(std::uint32_t x) {
+    for (;;) {
+      const std::uint32_t p = load(x);
+      if (p == x) return x;
+      const std::uint32_t g = load(p);
+      // Path halving: x is pointed past p at g (an ancestor of it too), if no other worker moved it meanwhile.
+      std::uint32_t expected = p;
+      if (g != p) std::atomic_ref(parent_[x]).compare_exchange_weak(expected, g, std::memory_order_relaxed);
+      x = g;
     }
-    ++count;
+  }
+  void unite(std::uint32_t a, std::uint32_t b) {
+    for (;;) {
+      a = root(a), b = root(b);
+      if (a == b) return;
+      if (a < b) std::swap(a, b);
+      std::uint32_t expected = a;  // a is still a root: point it at b
+      if (std::atomic_ref(parent_[a]).compare_exchange_strong(expected, b, std::memory_order_relaxed)) return;
+    }
+  }
+
+ private:
+  std::uint32_t load(std::uint32_t x) { return std::atomic_ref(parent_[x]).load(std::memory_order_relaxed); }
+  LargeArray<std::uint32_t> parent_;
+};
+
+}  // namespace
+
+std::vector<int> face_components(const TriMesh& mesh, int& count) {
+  const std::size_t n = mesh.n_faces();
+  ConcurrentFaceSets sets(n);
+  common::parallel_for(mesh.n_edges(), [&](std::size_t e, unsigned) {
+    const TriMesh::EdgeHandle edge(static_cast<int>(e));
+    if (mesh.has_edge_status() && mesh.status(edge).deleted()) return;
+    const auto f0 = mesh.face_handle(mesh.halfedge_handle(edge, 0)),
+               f1 = mesh.face_handle(mesh.halfedge_handle(edge, 1));
+    if (f0.is_valid() && f1.is_valid())
+      sets.unite(static_cast<std::uint32_t>(f0.idx()), static_cast<std::uint32_t>(f1.idx()));
+  });
+  // Numbered in the order of their first faces, as a search seeded from each face in turn would number them.
+  LargeArray<std::uint32_t> root(n);
+  common::parallel_for(n, [&](std::size_t i, unsigned) { root[i] = sets.root(static_cast<std::uint32_t>(i)); });
+  std::vector<int> component(n, -1);
+  count = 0;
+  for (const auto face : mesh.faces()) {  // skips deleted faces
+    const auto i = static_cast<std::uint32_t>(face.idx());
+    component[i] = root[i] == i ? count++ : component[root[i]];
   }
   return component;
 }
