@@ -3,6 +3,7 @@
 #include <OpenMesh/Core/System/omstream.hh>
 
 #include "common/parallel_for.h"
+#include "engine/mesh/halfedge_builder.h"
 
 namespace engine {
 
@@ -13,6 +14,10 @@ AssembledMesh assemble_mesh(const TriangleSoup& soup) {
 }
 
 std::int64_t assemble_mesh_into(const TriangleSoup& soup, TriMesh& mesh) {
+  if (build_manifold_mesh(soup, mesh)) {  // the same mesh as below, on every core
+    update_normals(mesh);
+    return 0;
+  }
   std::int64_t faces_split_off = 0;
   // Edges: at most three a face (faces split off); reserved memory that is never used is never touched. Too
   // small a reserve (an open surface has a little over 3/2 edges a face) reallocated the edge array mid-way.

@@ -1,7 +1,9 @@
 #pragma once
-// Building the TriMesh from a cleaned, oriented soup. A face OpenMesh's half-edge kernel refuses (a third
-// face on an edge, a fan that would make a vertex complex) is added on its own copies of its corners:
-// the non-manifold edge or vertex is split apart there, and the surface stays complete.
+// Building the TriMesh from a cleaned, oriented soup. A manifold soup is built all at once on every core
+// (halfedge_builder.h: the mesh add_face would give); any other goes through OpenMesh's add_face, and a face
+// the half-edge kernel refuses (a third face on an edge, a fan that would make a vertex complex) is added on
+// its own copies of its corners: the non-manifold edge or vertex is split apart there, and the surface stays
+// complete.
 #include <cstdint>
 
 #include "engine/core/tri_mesh.h"

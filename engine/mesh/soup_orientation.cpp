@@ -5,66 +5,10 @@
 #include <utility>
 #include <vector>
 
-#include "common/parallel_for.h"
+#include "engine/mesh/soup_adjacency.h"
 
 namespace engine {
 namespace {
-
-// One triangle's use of an edge; sorting these by (low, high) groups each edge's uses together without
-// a hash map of small vectors (one allocation per edge was most of the time on million-face meshes).
-struct EdgeUse {
-  std::int64_t low, high;
-  std::int64_t triangle;
-  bool forward;  // the triangle runs the edge from its lower to its higher vertex index
-};
-
-LargeArray<EdgeUse> sorted_edge_uses(const TriangleSoup& soup) {
-  // Counting sort by the low vertex (linear), then each vertex's few uses sorted by (high, triangle): the
-  // same order as one std::sort of all uses by (low, high, triangle), without its n log n. The low vertices
-  // are split into one range a worker: each reads every triangle and counts and files only the uses of its
-  // own range, in triangle order, so every vertex's uses arrive as a serial pass files them (almost sorted).
-  const std::size_t vertices = soup.points_mm.size(), ranges = common::worker_slots();
-  const auto for_uses_of_range = [&](std::size_t r, auto&& take) {
-    const auto lo = static_cast<std::int64_t>(vertices * r / ranges);
-    const auto hi = static_cast<std::int64_t>(vertices * (r + 1) / ranges);
-    for (std::size_t t = 0; t < soup.triangles.size(); ++t)
-      for (int k = 0; k < 3; ++k) {
-        const std::int64_t a = soup.triangles[t][k], b = soup.triangles[t][(k + 1) % 3], low = std::min(a, b);
-        if (low >= lo && low < hi) take(t, a, b, low);
-      }
-  };
-  LargeArray<std::uint64_t> start(vertices + 1, 0);
-  common::parallel_for(
-      ranges,
-      [&](std::size_t r, unsigned) {
-        for_uses_of_range(r, [&](std::size_t, std::int64_t, std::int64_t, std::int64_t low) {
-          ++start[static_cast<std::size_t>(low) + 1];
-        });
-      },
-      1);
-  for (std::size_t v = 1; v < start.size(); ++v) start[v] += start[v - 1];
-  LargeArray<EdgeUse> uses(soup.triangles.size() * 3);
-  {
-    LargeArray<std::uint64_t> fill(start.begin(), start.end() - 1);
-    common::parallel_for(
-        ranges,
-        [&](std::size_t r, unsigned) {
-          for_uses_of_range(r, [&](std::size_t t, std::int64_t a, std::int64_t b, std::int64_t low) {
-            uses[fill[static_cast<std::size_t>(low)]++] = {low, std::max(a, b), static_cast<std::int64_t>(t), a < b};
-          });
-        },
-        1);
-  }
-  common::parallel_for(start.size() - 1, [&](std::size_t v, unsigned) {  // each vertex's uses on their own
-    const auto first = uses.begin() + static_cast<std::ptrdiff_t>(start[v]);
-    const auto last = uses.begin() + static_cast<std::ptrdiff_t>(start[v + 1]);
-    if (last - first > 1)
-      std::sort(first, last, [](const EdgeUse& x, const EdgeUse& y) {
-        return x.high != y.high ? x.high < y.high : x.triangle < y.triangle;
-      });
-  });
-  return uses;
-}
 
 // Up to three neighbours across manifold edges, and whether both run the shared edge the same way.
 struct Neighbours {
