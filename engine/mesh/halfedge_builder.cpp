@@ -20,18 +20,14 @@ bool pair_uses(const TriangleSoup& soup, LargeArray<std::int64_t>& mate, LargeAr
   std::atomic<bool> manifold{true};
   // Workers take whole edges: a chunk starts at its first use that begins an edge.
   const std::size_t chunks = std::max<std::size_t>(1, uses.size() / 8192);
-  const auto same_edge = [&](std::size_t i, std::size_t j) {
-    return uses[i].low == uses[j].low && uses[i].high == uses[j].high;
-  };
   const auto edge_start = [&](std::size_t i) {
-    while (i > 0 && i < uses.size() && same_edge(i, i - 1)) ++i;
+    while (i > 0 && i < uses.size() && uses[i].low == uses[i - 1].low && uses[i].high == uses[i - 1].high) ++i;
     return std::min(i, uses.size());
   };
   common::parallel_for(chunks, [&](std::size_t c, unsigned) {
     const std::size_t end = edge_start(uses.size() * (c + 1) / chunks);
     for (std::size_t i = edge_start(uses.size() * c / chunks); i < end;) {
-      std::size_t j = i + 1;
-      while (j < uses.size() && same_edge(i, j)) ++j;
+      const std::size_t j = edge_uses_end(uses, i);
       const auto use = [&](std::size_t k) { return 3 * uses[k].triangle + uses[k].side; };
       names_edge[static_cast<std::size_t>(use(i))] = 1;  // the smallest triangle: added first
       if (j - i > 2 || (j - i == 2 && uses[i].forward == uses[i + 1].forward)) manifold = false;

@@ -41,10 +41,6 @@ bool covered_from_above(const LargeArray<std::array<Vec3, 3>>& corners, const La
 // normal is rounded: the ray test passes over it.
 constexpr double kClearlyDownRelative = 1e-6;
 
-}  // namespace
-
-namespace {
-
 // A union-find over faces whose links are made on every core: a root is only ever pointed at a smaller root, by
 // compare-and-swap, so every component ends with its smallest face as its root, whatever the order of the links.
 class ConcurrentFaceSets {

@@ -22,6 +22,13 @@ struct EdgeUse {
 /// of an edge lie together, the first triangle first. O(uses), on every core.
 LargeArray<EdgeUse> sorted_edge_uses(const TriangleSoup& soup);
 
+/// The index past the last use of the edge of uses[i] (sorted as sorted_edge_uses returns them).
+inline std::size_t edge_uses_end(const LargeArray<EdgeUse>& uses, std::size_t i) {
+  std::size_t j = i + 1;
+  while (j < uses.size() && uses[j].low == uses[i].low && uses[j].high == uses[i].high) ++j;
+  return j;
+}
+
 /// Calls take(triangle, corner, vertex) for every corner of `soup`, on every core, with the vertices split
 /// into one range a worker: each worker reads every triangle and takes the corners in its range, so the calls
 /// for one vertex come in triangle order on one thread (a per-vertex result needs no atomics and does not

@@ -27,8 +27,7 @@ OrientationResult orient_soup(TriangleSoup& soup) {
   const std::size_t n = soup.triangles.size();
   LargeArray<Neighbours> neighbours(n);
   for (std::size_t i = 0; i < uses.size();) {
-    std::size_t j = i + 1;
-    while (j < uses.size() && uses[j].low == uses[i].low && uses[j].high == uses[i].high) ++j;
+    const std::size_t j = edge_uses_end(uses, i);
     if (j - i > 2 && result.non_manifold_edges++ == 0)
       result.first_non_manifold_mm = soup.points_mm[static_cast<std::size_t>(uses[i].low)];
     if (j - i == 2) {
