@@ -9,6 +9,8 @@
 // reused buffer needs neither faults nor the kernel's zeroing of fresh pages.
 #include <cstddef>
 #include <new>
+#include <type_traits>
+#include <utility>
 #include <vector>
 
 namespace engine {
@@ -51,5 +53,36 @@ struct HugePageAllocator {
 
 template <class T>
 using LargeArray = std::vector<T, HugePageAllocator<T>>;
+
+/// HugePageAllocator that leaves the elements unwritten when a vector grows (`LargeBuffer<T> a(n)`, `resize`),
+/// for an array that a parallel loop fills: its pages are then first touched (faulted in, zeroed by the kernel)
+/// on every core, where value-initialisation would write all of them on the calling thread first (a million
+/// drop-cutter triangles are 300 MB). T must be trivially copyable and destructible (an implicit-lifetime type:
+/// its objects exist once the storage does); every element must be written before it is read.
+template <class T>
+struct UnwrittenHugePageAllocator : HugePageAllocator<T> {
+  using value_type = T;
+  template <class U>
+  struct rebind {
+    using other = UnwrittenHugePageAllocator<U>;
+  };
+
+  UnwrittenHugePageAllocator() = default;
+  template <class U>
+  UnwrittenHugePageAllocator(const UnwrittenHugePageAllocator<U>&) {}
+
+  template <class U>
+  void construct(U*) noexcept {
+    static_assert(std::is_trivially_copyable_v<U> && std::is_trivially_destructible_v<U>,
+                  "an unwritten element must be an implicit-lifetime type");
+  }
+  template <class U, class... Args>
+  void construct(U* p, Args&&... args) {
+    ::new (static_cast<void*>(p)) U(std::forward<Args>(args)...);
+  }
+};
+
+template <class T>
+using LargeBuffer = std::vector<T, UnwrittenHugePageAllocator<T>>;
 
 }  // namespace engine

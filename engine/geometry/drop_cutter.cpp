@@ -24,25 +24,36 @@ float float_up(double v) {
 
 constexpr double kTangentBoundMargin = 1e-9;  // mm: rounding of the bound against the solve
 
-// The prepared triangles of the mesh's live faces, in face order, prepared in parallel (each slot written once;
-// the live faces' corners are listed first so the slots line up).
-LargeArray<DropTriangle> prepare_triangles(const TriMesh& mesh) {
-  struct Live {
-    int face;
+// The prepared triangles of the mesh's live faces, in face order, on every core: each face's corners first
+// (a face that is deleted or not a triangle takes no slot), then each slot written once.
+LargeBuffer<DropTriangle> prepare_triangles(const TriMesh& mesh) {
+  struct Corners {
     int corner[3];
+    bool live;
   };
-  std::vector<Live> live;
-  live.reserve(mesh.n_faces());
-  for (const auto face : mesh.faces()) {
-    Live l{face.idx(), {}};
-    if (triangle_corners(mesh, face, l.corner)) live.push_back(l);
-  }
-  LargeArray<DropTriangle> triangles(live.size());
+  const std::size_t nf = mesh.n_faces();
+  LargeBuffer<Corners> faces(nf);
   common::parallel_for(
-      live.size(),
+      nf,
+      [&](std::size_t f, unsigned) {
+        faces[f].live = triangle_corners(mesh, TriMesh::FaceHandle(static_cast<int>(f)), faces[f].corner);
+      },
+      4096);
+  std::vector<std::uint32_t> live;  // the live faces, when some face is not (else slot i is face i)
+  std::size_t count = 0;
+  for (std::size_t f = 0; f < nf; ++f) count += faces[f].live ? 1 : 0;
+  if (count < nf) {
+    live.reserve(count);
+    for (std::size_t f = 0; f < nf; ++f)
+      if (faces[f].live) live.push_back(static_cast<std::uint32_t>(f));
+  }
+  LargeBuffer<DropTriangle> triangles(count);
+  common::parallel_for(
+      count,
       [&](std::size_t i, unsigned) {
-        const auto point = [&](int k) { return to_vec3(mesh.point(TriMesh::VertexHandle(live[i].corner[k]))); };
-        triangles[i] = make_drop_triangle(point(0), point(1), point(2), live[i].face);
+        const std::size_t f = live.empty() ? i : live[i];
+        const auto point = [&](int k) { return to_vec3(mesh.point(TriMesh::VertexHandle(faces[f].corner[k]))); };
+        triangles[i] = make_drop_triangle(point(0), point(1), point(2), static_cast<std::int64_t>(f));
       },
       4096);
   return triangles;

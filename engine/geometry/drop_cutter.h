@@ -96,11 +96,11 @@ class DropCutter {
   double window_bound(const Bound& tri, const PackedBox& box, double x_mm, double y_mm, double reach2) const;
   double radius_mm_;
   double longest_edge_mm_ = 0;
-  LargeArray<DropTriangle> triangles_;
-  LargeArray<Bound> bounds_;
+  LargeBuffer<DropTriangle> triangles_;
+  LargeBuffer<Bound> bounds_;
   TriangleBins bins_;
-  LargeArray<PackedBox> packed_;  // parallel to bins_.all_items()
-  std::vector<BinPlane> planes_;  // per bin
+  LargeBuffer<PackedBox> packed_;  // parallel to bins_.all_items()
+  std::vector<BinPlane> planes_;   // per bin
 };
 
 /// Drops at every grid point (xs[i], ys[j]), rows in parallel; result[j * xs.size() + i]. The batch form the benchmark,

@@ -1,5 +1,6 @@
 #include "engine/geometry/triangle_bins.h"
 
+#include <algorithm>
 #include <limits>
 #include <numeric>
 
@@ -20,10 +21,12 @@ TriangleBox box_of(Vec3 a, Vec3 b, Vec3 c) {
           std::max({a.y, b.y, c.y}), std::min({a.z, b.z, c.z}), std::max({a.z, b.z, c.z})};
 }
 
-LargeArray<TriangleBox> boxes_of(std::span<const DropTriangle> triangles) {
-  LargeArray<TriangleBox> boxes;
-  boxes.reserve(triangles.size());
-  for (const DropTriangle& t : triangles) boxes.push_back(box_of(t.v[0], t.v[1], t.v[2]));
+LargeBuffer<TriangleBox> boxes_of(std::span<const DropTriangle> triangles) {
+  LargeBuffer<TriangleBox> boxes(triangles.size());
+  common::parallel_for(
+      triangles.size(),
+      [&](std::size_t i, unsigned) { boxes[i] = box_of(triangles[i].v[0], triangles[i].v[1], triangles[i].v[2]); },
+      4096);
   return boxes;
 }
 
@@ -67,27 +70,33 @@ void TriangleBins::fill(std::span<const TriangleBox> triangles, double query_rad
   bins_x_ = std::max(1, static_cast<int>(std::ceil(width / size)));
   bins_y_ = std::max(1, static_cast<int>(std::ceil(height / size)));
 
-  auto range_of = [&](const TriangleBox& t) { return cells_of(t); };
-
-  // Counting pass, then fill (CSR), then sort each bin by falling top height.
+  // Counting pass, then fill (CSR), then sort each bin by falling top height. The two passes run on every core,
+  // one range of bin rows a worker: each reads every box and files those in its rows, in index order, so each
+  // bin lists its triangles as a serial pass would.
   const std::size_t bin_count = static_cast<std::size_t>(bins_x_) * static_cast<std::size_t>(bins_y_);
+  const int ranges = static_cast<int>(std::min<std::size_t>(common::worker_slots(), bins_y_));
+  const auto for_boxes_in_rows = [&](auto&& take) {
+    common::parallel_for(
+        static_cast<std::size_t>(ranges),
+        [&](std::size_t r, unsigned) {
+          const int lo = static_cast<int>(bins_y_ * r / ranges), hi = static_cast<int>(bins_y_ * (r + 1) / ranges);
+          for (std::uint32_t index = 0; index < triangles.size(); ++index) {
+            const BinRange b = cells_of(triangles[index]);
+            for (int j = std::max(b.y0, lo); j <= std::min(b.y1, hi - 1); ++j)
+              for (int i = b.x0; i <= b.x1; ++i) take(index, static_cast<std::size_t>(j) * bins_x_ + i);
+          }
+        },
+        1);
+  };
   LargeArray<std::uint64_t> counts(bin_count + 1, 0);
-  for (const TriangleBox& t : triangles) {
-    const BinRange b = range_of(t);
-    for (int j = b.y0; j <= b.y1; ++j)
-      for (int i = b.x0; i <= b.x1; ++i) ++counts[static_cast<std::size_t>(j) * bins_x_ + i + 1];
-  }
+  for_boxes_in_rows([&](std::uint32_t, std::size_t bin) { ++counts[bin + 1]; });
   std::partial_sum(counts.begin(), counts.end(), counts.begin());
   if (counts[bin_count] >= std::numeric_limits<std::uint32_t>::max())
     throw common::InputError("drop-cutter index too large: the mesh's triangles overlap too many bins");
   starts_.assign(counts.begin(), counts.end());
   items_.resize(counts[bin_count]);
   LargeArray<std::uint32_t> fill(starts_.begin(), starts_.end() - 1);
-  for (std::uint32_t index = 0; index < triangles.size(); ++index) {
-    const BinRange b = range_of(triangles[index]);
-    for (int j = b.y0; j <= b.y1; ++j)
-      for (int i = b.x0; i <= b.x1; ++i) items_[fill[static_cast<std::size_t>(j) * bins_x_ + i]++] = index;
-  }
+  for_boxes_in_rows([&](std::uint32_t index, std::size_t bin) { items_[fill[bin]++] = index; });
   top_z_mm_.assign(bin_count, -inf);
   // Each bin sorted on its own, bins in parallel (the same result on any number of threads).
   common::parallel_for(bin_count, [&](std::size_t k, unsigned) {

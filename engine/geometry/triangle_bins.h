@@ -30,8 +30,8 @@ struct TriangleBox {
 /// The bounding box of a triangle's corners.
 TriangleBox box_of(Vec3 a, Vec3 b, Vec3 c);
 
-/// The boxes of prepared triangles, in their order.
-LargeArray<TriangleBox> boxes_of(std::span<const DropTriangle> triangles);
+/// The boxes of prepared triangles, in their order (on every core).
+LargeBuffer<TriangleBox> boxes_of(std::span<const DropTriangle> triangles);
 
 struct BinCell {
   int column, row;

@@ -42,6 +42,8 @@ std::uint64_t hash_of(const CornerBits& c) {
   return h ^ (h >> 32);
 }
 
+constexpr std::size_t kBlock = std::size_t{1} << 15;  // triangles of a block of STEPs 3 and 4 (not the thread count)
+
 double to_double(std::uint32_t bits) { return static_cast<double>(std::bit_cast<float>(bits)); }
 
 // Open-addressing table from corner bits to the first corner with them (linear probing, grown at half load).
@@ -96,8 +98,8 @@ std::int64_t read_binary_stl(std::string_view bytes, const std::string& name, Tr
     throw common::InputError(name + ": binary STL of " + std::to_string(count) + " triangles: too many for the reader");
   const std::size_t corners = 3 * static_cast<std::size_t>(count);
   // STEP 1, on every core: each corner's bits and hash.
-  LargeArray<CornerBits> bits(corners);
-  LargeArray<std::uint64_t> hash(corners);
+  LargeBuffer<CornerBits> bits(corners);
+  LargeBuffer<std::uint64_t> hash(corners);
   common::parallel_for(count, [&](std::size_t t, unsigned) {
     for (std::size_t k = 0; k < 3; ++k) {
       bits[3 * t + k] = corner_bits(bytes.data() + 84 + 50 * t + 12 + 12 * k);
@@ -108,7 +110,7 @@ std::int64_t read_binary_stl(std::string_view bytes, const std::string& name, Tr
   // a table of its own that takes its corners in file order, so the first corner found does not depend on the
   // split. A closed surface has about half as many points as triangles; a table grows if it gets more.
   const std::size_t shards = common::worker_slots();
-  LargeArray<std::int32_t> first(corners);
+  LargeBuffer<std::int32_t> first(corners);  // every corner is in one shard
   common::parallel_for(
       shards,
       [&](std::size_t shard, unsigned) {
@@ -118,28 +120,66 @@ std::int64_t read_binary_stl(std::string_view bytes, const std::string& name, Tr
             first[c] = table.find_or_add(bits[c], static_cast<std::int32_t>(c), hash[c]);
       },
       1);
-  // STEP 3: points numbered in order of first appearance.
-  soup.points_mm.clear();
-  soup.triangles.clear();
-  soup.points_mm.reserve(count / 2 + 16);
-  LargeArray<std::int64_t> point(corners);
-  for (std::size_t c = 0; c < corners; ++c) {
-    if (first[c] != static_cast<std::int32_t>(c)) continue;
-    point[c] = static_cast<std::int64_t>(soup.points_mm.size());
-    soup.points_mm.push_back({to_double(bits[c].x), to_double(bits[c].y), to_double(bits[c].z)});
-  }
-  // STEP 4: the triangles on their points, those with two identical corners skipped.
-  soup.triangles.reserve(count);
-  std::int64_t skipped = 0;
-  for (std::size_t t = 0; t < count; ++t) {
+  // STEP 3: points numbered in order of first appearance; STEP 4: the triangles on their points, those with
+  // two identical corners skipped. Both in fixed blocks on every core: a count per block, the blocks' offsets
+  // in order, then each block writes its own slots.
+  const std::size_t blocks = (count + kBlock - 1) / kBlock;
+  std::vector<std::size_t> offset(blocks + 1, 0);
+  const auto offsets_of = [&](auto&& count_of_block) {
+    common::parallel_for(
+        blocks, [&](std::size_t b, unsigned) { offset[b + 1] = count_of_block(b); }, 1);
+    for (std::size_t b = 0; b < blocks; ++b) offset[b + 1] += offset[b];
+  };
+  const auto triangles_of = [&](std::size_t b) {
+    return std::pair{b * kBlock, std::min<std::size_t>(count, (b + 1) * kBlock)};
+  };
+  offsets_of([&](std::size_t b) {
+    const auto [t0, t1] = triangles_of(b);
+    std::size_t n = 0;
+    for (std::size_t c = 3 * t0; c < 3 * t1; ++c) n += first[c] == static_cast<std::int32_t>(c) ? 1 : 0;
+    return n;
+  });
+  soup.points_mm.assign(offset[blocks], Vec3{});
+  LargeBuffer<std::int64_t> point(corners);  // written at each point's first corner, the only one read
+  common::parallel_for(
+      blocks,
+      [&](std::size_t b, unsigned) {
+        const auto [t0, t1] = triangles_of(b);
+        std::size_t next = offset[b];
+        for (std::size_t c = 3 * t0; c < 3 * t1; ++c) {
+          if (first[c] != static_cast<std::int32_t>(c)) continue;
+          point[c] = static_cast<std::int64_t>(next);
+          soup.points_mm[next++] = {to_double(bits[c].x), to_double(bits[c].y), to_double(bits[c].z)};
+        }
+      },
+      1);
+  const auto corners_of = [&](std::size_t t) {
     std::array<std::int64_t, 3> corner{};
     for (std::size_t k = 0; k < 3; ++k) corner[k] = point[static_cast<std::size_t>(first[3 * t + k])];
-    if (corner[0] == corner[1] || corner[1] == corner[2] || corner[0] == corner[2]) {
-      ++skipped;
-      continue;
-    }
-    soup.triangles.push_back(corner);
-  }
+    return corner;
+  };
+  const auto degenerate = [](const std::array<std::int64_t, 3>& c) {
+    return c[0] == c[1] || c[1] == c[2] || c[0] == c[2];
+  };
+  offsets_of([&](std::size_t b) {
+    const auto [t0, t1] = triangles_of(b);
+    std::size_t n = 0;
+    for (std::size_t t = t0; t < t1; ++t) n += degenerate(corners_of(t)) ? 0 : 1;
+    return n;
+  });
+  soup.triangles.assign(offset[blocks], {});
+  common::parallel_for(
+      blocks,
+      [&](std::size_t b, unsigned) {
+        const auto [t0, t1] = triangles_of(b);
+        std::size_t next = offset[b];
+        for (std::size_t t = t0; t < t1; ++t) {
+          const std::array<std::int64_t, 3> corner = corners_of(t);
+          if (!degenerate(corner)) soup.triangles[next++] = corner;
+        }
+      },
+      1);
+  const auto skipped = static_cast<std::int64_t>(count - offset[blocks]);
   return skipped;
 }
 

@@ -14,7 +14,7 @@ constexpr std::int64_t kNone = -1;
 // Uses are numbered 3 t + side. STEP 1: each use's mate across its edge (kNone on the boundary), and whether
 // it names the edge first; false if an edge has more than two uses or two running it the same way.
 bool pair_uses(const TriangleSoup& soup, LargeArray<std::int64_t>& mate, LargeArray<std::uint8_t>& names_edge) {
-  const LargeArray<EdgeUse> uses = sorted_edge_uses(soup);
+  const LargeBuffer<EdgeUse> uses = sorted_edge_uses(soup);
   mate.assign(uses.size(), kNone);
   names_edge.assign(uses.size(), 0);
   std::atomic<bool> manifold{true};

@@ -4,7 +4,7 @@
 
 namespace engine {
 
-LargeArray<EdgeUse> sorted_edge_uses(const TriangleSoup& soup) {
+LargeBuffer<EdgeUse> sorted_edge_uses(const TriangleSoup& soup) {
   // Counting sort by the low vertex (linear), then each vertex's few uses sorted by (high, triangle): the
   // same order as one std::sort of all uses, without its n log n. The uses of a low vertex are counted and
   // filed by one worker, in triangle order (edge k of a triangle is counted at its corner k when that is the
@@ -21,7 +21,7 @@ LargeArray<EdgeUse> sorted_edge_uses(const TriangleSoup& soup) {
     low_uses(t, k, [&](int, std::int64_t, std::int64_t) { ++start[static_cast<std::size_t>(v) + 1]; });
   });
   for (std::size_t v = 1; v < start.size(); ++v) start[v] += start[v - 1];
-  LargeArray<EdgeUse> uses(soup.triangles.size() * 3);
+  LargeBuffer<EdgeUse> uses(soup.triangles.size() * 3);  // every slot filed below: each side has one low end
   {
     LargeArray<std::uint64_t> fill(start.begin(), start.end() - 1);
     for_corners_by_vertex(soup, [&](std::size_t t, int k, std::int64_t v) {

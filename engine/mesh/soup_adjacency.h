@@ -20,10 +20,10 @@ struct EdgeUse {
 
 /// Every edge use of `soup` (triangles without repeated corners), sorted by (low, high, triangle): the uses
 /// of an edge lie together, the first triangle first. O(uses), on every core.
-LargeArray<EdgeUse> sorted_edge_uses(const TriangleSoup& soup);
+LargeBuffer<EdgeUse> sorted_edge_uses(const TriangleSoup& soup);
 
 /// The index past the last use of the edge of uses[i] (sorted as sorted_edge_uses returns them).
-inline std::size_t edge_uses_end(const LargeArray<EdgeUse>& uses, std::size_t i) {
+inline std::size_t edge_uses_end(const LargeBuffer<EdgeUse>& uses, std::size_t i) {
   std::size_t j = i + 1;
   while (j < uses.size() && uses[j].low == uses[i].low && uses[j].high == uses[i].high) ++j;
   return j;

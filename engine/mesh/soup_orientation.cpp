@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cstdint>
 #include <utility>
 #include <vector>
 
@@ -23,26 +24,49 @@ void flip(std::array<std::int64_t, 3>& triangle) { std::swap(triangle[1], triang
 
 OrientationResult orient_soup(TriangleSoup& soup) {
   OrientationResult result;
-  const LargeArray<EdgeUse> uses = sorted_edge_uses(soup);
+  const LargeBuffer<EdgeUse> uses = sorted_edge_uses(soup);
   const std::size_t n = soup.triangles.size();
-  LargeArray<Neighbours> neighbours(n);
-  for (std::size_t i = 0; i < uses.size();) {
-    const std::size_t j = edge_uses_end(uses, i);
-    if (j - i > 2 && result.non_manifold_edges++ == 0)
-      result.first_non_manifold_mm = soup.points_mm[static_cast<std::size_t>(uses[i].low)];
-    if (j - i == 2) {
-      const bool same = uses[i].forward == uses[i + 1].forward;
-      for (int side = 0; side < 2; ++side) {
-        Neighbours& entry = neighbours[static_cast<std::size_t>(uses[i + side].triangle)];
-        if (entry.count < 3) {
-          entry.other[entry.count] = uses[i + 1 - side].triangle;
-          entry.same[entry.count] = same;
-          ++entry.count;
-        }
-      }
+  // Each triangle's neighbours across its manifold edges (two uses), in the order of its uses in `uses` (the
+  // order a walk of the sorted uses appends them, which the walk below follows), on every core.
+  LargeBuffer<std::uint64_t> use_of(3 * n);  // the index in `uses` of each (triangle, side)
+  common::parallel_for(uses.size(), [&](std::size_t i, unsigned) {
+    use_of[3 * static_cast<std::size_t>(uses[i].triangle) + uses[i].side] = i;
+  });
+  const auto same_edge = [&](std::size_t i, std::size_t j) {
+    return uses[i].low == uses[j].low && uses[i].high == uses[j].high;
+  };
+  LargeBuffer<Neighbours> neighbours(n);
+  common::parallel_for(n, [&](std::size_t t, unsigned) {
+    std::array<std::uint64_t, 3> mine{use_of[3 * t], use_of[3 * t + 1], use_of[3 * t + 2]};
+    std::sort(mine.begin(), mine.end());
+    Neighbours entry;
+    for (const std::uint64_t i : mine) {
+      std::size_t first = i;
+      while (first > 0 && same_edge(first - 1, i)) --first;
+      if (edge_uses_end(uses, first) - first != 2) continue;
+      const EdgeUse& other = uses[first == i ? i + 1 : first];
+      entry.other[entry.count] = other.triangle;
+      entry.same[entry.count] = uses[i].forward == other.forward;
+      ++entry.count;
     }
-    i = j;
-  }
+    neighbours[t] = entry;
+  });
+  // Edges with more than two uses: counted, and the first of them (in `uses`) reported.
+  struct alignas(64) Crowded {
+    std::int64_t edges = 0;
+    std::size_t first = SIZE_MAX;
+  };
+  std::vector<Crowded> crowded(common::worker_slots());
+  common::parallel_for(uses.size(), [&](std::size_t i, unsigned worker) {
+    if ((i > 0 && same_edge(i - 1, i)) || edge_uses_end(uses, i) - i <= 2) return;
+    ++crowded[worker].edges;
+    crowded[worker].first = std::min(crowded[worker].first, i);
+  });
+  std::size_t first_crowded = SIZE_MAX;
+  for (const Crowded& c : crowded)
+    result.non_manifold_edges += c.edges, first_crowded = std::min(first_crowded, c.first);
+  if (first_crowded != SIZE_MAX)
+    result.first_non_manifold_mm = soup.points_mm[static_cast<std::size_t>(uses[first_crowded].low)];
 
   LargeArray<int> state(n, -1);  // -1 unvisited, 0 keep, 1 flip
   std::vector<std::int64_t> patch, queue;

@@ -1,6 +1,8 @@
 #include "engine/offset/offset_vertices.h"
 
+#include "common/parallel_for.h"
 #include "common/phase_clock.h"
+#include "engine/core/large_array.h"
 #include "engine/geometry/curvature.h"
 #include "engine/geometry/vertex_normals.h"
 
@@ -47,29 +49,51 @@ VertexIntervals compute_vertex_intervals(const TriMesh& design_mesh, double radi
 TriangleList offset_design_mesh(const TriMesh& design_mesh, const VertexIntervals& intervals, double radius_mm) {
   TriangleList list;
   const std::size_t n = design_mesh.n_vertices();
-  list.cl_points.reserve(n);
-  list.contacts.reserve(n);
-  list.interval_mm.reserve(n);
-  list.curvature_radius_mm.reserve(n);
-  list.concave_unreachable.reserve(n);
-  // Deleted vertices (a loader that dropped some without garbage collection) are skipped: list indices are
-  // then renumbered through this map.
+  // Deleted vertices (a loader that dropped some without garbage collection) are skipped: the live ones take
+  // consecutive list indices, in order, through this map.
+  const bool has_status = design_mesh.has_vertex_status();
   std::vector<std::uint32_t> list_index(n, 0);
-  for (const auto vertex : design_mesh.vertices()) {
-    const std::size_t i = static_cast<std::size_t>(vertex.idx());
-    const OpenMesh::Vec3d point = design_mesh.point(vertex);
-    list_index[i] = list.add_vertex(point + radius_mm * intervals.normals[i], point, intervals.interval_mm[i],
-                                    intervals.curvature_radius_mm[i], intervals.concave_unreachable[i] != 0);
+  std::vector<std::uint32_t> vertex_of;
+  vertex_of.reserve(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    if (has_status && design_mesh.status(TriMesh::VertexHandle(static_cast<int>(i))).deleted()) continue;
+    list_index[i] = static_cast<std::uint32_t>(vertex_of.size());
+    vertex_of.push_back(static_cast<std::uint32_t>(i));
   }
-  list.triangles.reserve(design_mesh.n_faces());
-  for (const auto face : design_mesh.faces()) {
-    std::array<std::uint32_t, 3> triangle{};
-    int count = 0;
-    for (const auto vertex : design_mesh.fv_range(face)) {
-      if (count < 3) triangle[count] = list_index[static_cast<std::size_t>(vertex.idx())];
-      ++count;
-    }
-    if (count == 3) list.triangles.push_back(triangle);
+  const std::size_t live = vertex_of.size();
+  list.cl_points.resize(live);
+  list.contacts.resize(live);
+  list.interval_mm.resize(live);
+  list.curvature_radius_mm.resize(live);
+  list.concave_unreachable.resize(live);
+  common::parallel_for(live, [&](std::size_t k, unsigned) {
+    const std::size_t i = vertex_of[k];
+    const OpenMesh::Vec3d point = design_mesh.point(TriMesh::VertexHandle(static_cast<int>(i)));
+    list.cl_points[k] = point + radius_mm * intervals.normals[i];
+    list.contacts[k] = point;
+    list.interval_mm[k] = intervals.interval_mm[i];
+    list.curvature_radius_mm[k] = intervals.curvature_radius_mm[i];
+    list.concave_unreachable[k] = intervals.concave_unreachable[i] != 0 ? 1 : 0;
+  });
+  // Each live triangle's corners on every core, then the triangles in face order.
+  struct Corners {
+    int corner[3];
+    bool live;
+  };
+  const std::size_t nf = design_mesh.n_faces();
+  LargeBuffer<Corners> faces(nf);
+  common::parallel_for(
+      nf,
+      [&](std::size_t f, unsigned) {
+        faces[f].live = triangle_corners(design_mesh, TriMesh::FaceHandle(static_cast<int>(f)), faces[f].corner);
+      },
+      4096);
+  list.triangles.reserve(nf);
+  for (std::size_t f = 0; f < nf; ++f) {
+    if (!faces[f].live) continue;
+    const int* c = faces[f].corner;
+    list.triangles.push_back({list_index[static_cast<std::size_t>(c[0])], list_index[static_cast<std::size_t>(c[1])],
+                              list_index[static_cast<std::size_t>(c[2])]});
   }
   return list;
 }

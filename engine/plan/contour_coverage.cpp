@@ -284,9 +284,17 @@ std::size_t add_coverage_spurs(std::vector<ContourRow>& rows, CutStepBins& bins,
       if (path_leaves(open[q].second, path)) covered[q] = 1;
     row.spurs[best.anchor].push_back(std::move(path));
   }
-  std::size_t left = 0;
-  for (const auto& [material, u] : open) left += !bins.any_leaving_at_most(u, r, allowed, 4);
-  return left;
+  // What the spurs left, counted on every core (a count: any split).
+  struct alignas(64) Left {
+    std::size_t count = 0;
+  };
+  std::vector<Left> left(common::worker_slots());
+  common::parallel_for(open.size(), [&](std::size_t q, unsigned worker) {
+    left[worker].count += !bins.any_leaving_at_most(open[q].second, r, allowed, 4);
+  });
+  std::size_t total = 0;
+  for (const Left& l : left) total += l.count;
+  return total;
 }
 
 }  // namespace engine

@@ -2,6 +2,8 @@
 
 #include <map>
 
+#include "common/parallel_for.h"
+
 namespace engine {
 
 LevelTree level_tree(const std::vector<ContourRow>& rows, double cell_mm) {
@@ -14,21 +16,26 @@ LevelTree level_tree(const std::vector<ContourRow>& rows, double cell_mm) {
     const auto& pts = rows[r].points;
     for (std::uint32_t i = 0; i < pts.size(); ++i) it->second.add({pts[i], pts[(i + 1) % pts.size()], r, i, false});
   }
-  for (std::uint32_t r = 0; r < rows.size(); ++r) {
-    if (rows[r].level == 0) continue;
-    const auto outside = by_level.find(rows[r].level - 1);
-    if (outside == by_level.end()) continue;
-    std::map<std::uint32_t, std::size_t> votes;
-    for (const ContourPoint& p : rows[r].points) {
-      // A level lies one spacing (contact distance) from the one before: two rings of cells see it.
-      const auto [reach, step] = outside->second.nearest(p, 2);
-      if (step) ++votes[step->row];
-    }
-    std::size_t most = 0;
-    for (const auto& [row, n] : votes)
-      if (n > most) most = n, tree.parent[r] = static_cast<std::int32_t>(row);
+  // Each row's parent on every core (the votes of a row are its own); the children are then listed in row order.
+  common::parallel_for(
+      rows.size(),
+      [&](std::size_t r, unsigned) {
+        if (rows[r].level == 0) return;
+        const auto outside = by_level.find(rows[r].level - 1);
+        if (outside == by_level.end()) return;
+        std::map<std::uint32_t, std::size_t> votes;
+        for (const ContourPoint& p : rows[r].points) {
+          // A level lies one spacing (contact distance) from the one before: two rings of cells see it.
+          const auto [reach, step] = outside->second.nearest(p, 2);
+          if (step) ++votes[step->row];
+        }
+        std::size_t most = 0;
+        for (const auto& [row, n] : votes)
+          if (n > most) most = n, tree.parent[r] = static_cast<std::int32_t>(row);
+      },
+      1);
+  for (std::uint32_t r = 0; r < rows.size(); ++r)
     if (tree.parent[r] >= 0) tree.children[tree.parent[r]].push_back(r);
-  }
   return tree;
 }
 

@@ -30,7 +30,7 @@ bool height_at(const P& a, const P& b, const P& c, double x, double y, double& z
 
 VisibleRegion extract_visible_from_top(const TriMesh& design_mesh, double min_normal_z) {
   const std::size_t nf = design_mesh.n_faces();
-  LargeArray<std::array<P, 3>> tri(nf);
+  LargeBuffer<std::array<P, 3>> tri(nf);  // a face that is not a live triangle: three points at the origin
   // The corners on every core, with each worker's box (a minimum and maximum do not depend on the split).
   struct alignas(64) Box {  // a cache line each: workers updating neighbouring boxes would share one
     P lo{1e300, 1e300, 0}, hi{-1e300, -1e300, 0};
@@ -38,7 +38,10 @@ VisibleRegion extract_visible_from_top(const TriMesh& design_mesh, double min_no
   std::vector<Box> worker_box(common::worker_slots());
   common::parallel_for(nf, [&](std::size_t f, unsigned worker) {
     int corner[3];
-    if (!triangle_corners(design_mesh, TriMesh::FaceHandle(static_cast<int>(f)), corner)) return;
+    if (!triangle_corners(design_mesh, TriMesh::FaceHandle(static_cast<int>(f)), corner)) {
+      tri[f] = {P(0, 0, 0), P(0, 0, 0), P(0, 0, 0)};
+      return;
+    }
     for (int k = 0; k < 3; ++k) tri[f][k] = design_mesh.point(TriMesh::VertexHandle(corner[k]));
     for (const P& p : tri[f]) worker_box[worker].lo.minimize(p), worker_box[worker].hi.maximize(p);
   });
@@ -70,7 +73,7 @@ VisibleRegion extract_visible_from_top(const TriMesh& design_mesh, double min_no
     for_each_bin(f, [&](std::size_t k) { std::atomic_ref(start[k + 1]).fetch_add(1, std::memory_order_relaxed); });
   });
   for (std::size_t k = 1; k <= bin_count; ++k) start[k] += start[k - 1];
-  LargeArray<std::uint32_t> items(start[bin_count]);
+  LargeBuffer<std::uint32_t> items(start[bin_count]);
   {
     LargeArray<std::uint64_t> fill(start.begin(), start.end() - 1);
     common::parallel_for(nf, [&](std::size_t f, unsigned) {
@@ -81,7 +84,7 @@ VisibleRegion extract_visible_from_top(const TriMesh& design_mesh, double min_no
   }
   // The ray tests are independent per face, run in parallel; areas are summed afterwards in face order, so
   // the totals do not depend on the split.
-  LargeArray<double> area(nf);
+  LargeBuffer<double> area(nf);
   std::vector<char> keep(nf, 0);
   common::parallel_for(nf, [&](std::size_t f, unsigned) {
     const auto& t = tri[f];
