@@ -42,4 +42,32 @@ void parallel_compute_ordered_apply(std::size_t n, Compute&& compute, Apply&& ap
   }
 }
 
+/// Stable compaction on the task pool: the indices i in [0, n) with keep(i), in increasing order, numbered
+/// 0, 1, ... Blocks of `block` indices (never the thread count) are counted on every core, then resize(total)
+/// is called on the calling thread, then put(i, slot) for every kept i, each block on one thread. keep is
+/// called twice per index and must give the same answer both times.
+template <class Keep, class Resize, class Put>
+void parallel_compact(std::size_t n, Keep&& keep, Resize&& resize, Put&& put, std::size_t block = 1 << 15) {
+  const std::size_t blocks = (n + block - 1) / block;
+  std::vector<std::size_t> offset(blocks + 1, 0);
+  parallel_for(
+      blocks,
+      [&](std::size_t b, unsigned) {
+        std::size_t kept = 0;
+        for (std::size_t i = b * block; i < std::min(n, (b + 1) * block); ++i) kept += keep(i) ? 1 : 0;
+        offset[b + 1] = kept;
+      },
+      1);
+  for (std::size_t b = 0; b < blocks; ++b) offset[b + 1] += offset[b];
+  resize(offset[blocks]);
+  parallel_for(
+      blocks,
+      [&](std::size_t b, unsigned) {
+        std::size_t slot = offset[b];
+        for (std::size_t i = b * block; i < std::min(n, (b + 1) * block); ++i)
+          if (keep(i)) put(i, slot++);
+      },
+      1);
+}
+
 }  // namespace common

@@ -42,8 +42,6 @@ std::uint64_t hash_of(const CornerBits& c) {
   return h ^ (h >> 32);
 }
 
-constexpr std::size_t kBlock = std::size_t{1} << 15;  // triangles of a block of STEPs 3 and 4 (not the thread count)
-
 double to_double(std::uint32_t bits) { return static_cast<double>(std::bit_cast<float>(bits)); }
 
 // Open-addressing table from corner bits to the first corner with them (linear probing, grown at half load).
@@ -121,65 +119,28 @@ std::int64_t read_binary_stl(std::string_view bytes, const std::string& name, Tr
       },
       1);
   // STEP 3: points numbered in order of first appearance; STEP 4: the triangles on their points, those with
-  // two identical corners skipped. Both in fixed blocks on every core: a count per block, the blocks' offsets
-  // in order, then each block writes its own slots.
-  const std::size_t blocks = (count + kBlock - 1) / kBlock;
-  std::vector<std::size_t> offset(blocks + 1, 0);
-  const auto offsets_of = [&](auto&& count_of_block) {
-    common::parallel_for(
-        blocks, [&](std::size_t b, unsigned) { offset[b + 1] = count_of_block(b); }, 1);
-    for (std::size_t b = 0; b < blocks; ++b) offset[b + 1] += offset[b];
-  };
-  const auto triangles_of = [&](std::size_t b) {
-    return std::pair{b * kBlock, std::min<std::size_t>(count, (b + 1) * kBlock)};
-  };
-  offsets_of([&](std::size_t b) {
-    const auto [t0, t1] = triangles_of(b);
-    std::size_t n = 0;
-    for (std::size_t c = 3 * t0; c < 3 * t1; ++c) n += first[c] == static_cast<std::int32_t>(c) ? 1 : 0;
-    return n;
-  });
-  soup.points_mm.assign(offset[blocks], Vec3{});
+  // two identical corners skipped. Both on every core, in order (parallel_compact).
   LargeBuffer<std::int64_t> point(corners);  // written at each point's first corner, the only one read
-  common::parallel_for(
-      blocks,
-      [&](std::size_t b, unsigned) {
-        const auto [t0, t1] = triangles_of(b);
-        std::size_t next = offset[b];
-        for (std::size_t c = 3 * t0; c < 3 * t1; ++c) {
-          if (first[c] != static_cast<std::int32_t>(c)) continue;
-          point[c] = static_cast<std::int64_t>(next);
-          soup.points_mm[next++] = {to_double(bits[c].x), to_double(bits[c].y), to_double(bits[c].z)};
-        }
-      },
-      1);
+  common::parallel_compact(
+      corners, [&](std::size_t c) { return first[c] == static_cast<std::int32_t>(c); },
+      [&](std::size_t points) { soup.points_mm.assign(points, Vec3{}); },
+      [&](std::size_t c, std::size_t slot) {
+        point[c] = static_cast<std::int64_t>(slot);
+        soup.points_mm[slot] = {to_double(bits[c].x), to_double(bits[c].y), to_double(bits[c].z)};
+      });
   const auto corners_of = [&](std::size_t t) {
     std::array<std::int64_t, 3> corner{};
     for (std::size_t k = 0; k < 3; ++k) corner[k] = point[static_cast<std::size_t>(first[3 * t + k])];
     return corner;
   };
-  const auto degenerate = [](const std::array<std::int64_t, 3>& c) {
-    return c[0] == c[1] || c[1] == c[2] || c[0] == c[2];
+  const auto proper = [&](std::size_t t) {
+    const std::array<std::int64_t, 3> c = corners_of(t);
+    return c[0] != c[1] && c[1] != c[2] && c[0] != c[2];
   };
-  offsets_of([&](std::size_t b) {
-    const auto [t0, t1] = triangles_of(b);
-    std::size_t n = 0;
-    for (std::size_t t = t0; t < t1; ++t) n += degenerate(corners_of(t)) ? 0 : 1;
-    return n;
-  });
-  soup.triangles.assign(offset[blocks], {});
-  common::parallel_for(
-      blocks,
-      [&](std::size_t b, unsigned) {
-        const auto [t0, t1] = triangles_of(b);
-        std::size_t next = offset[b];
-        for (std::size_t t = t0; t < t1; ++t) {
-          const std::array<std::int64_t, 3> corner = corners_of(t);
-          if (!degenerate(corner)) soup.triangles[next++] = corner;
-        }
-      },
-      1);
-  const auto skipped = static_cast<std::int64_t>(count - offset[blocks]);
+  common::parallel_compact(
+      count, proper, [&](std::size_t kept) { soup.triangles.assign(kept, {}); },
+      [&](std::size_t t, std::size_t slot) { soup.triangles[slot] = corners_of(t); });
+  const auto skipped = static_cast<std::int64_t>(count - soup.triangles.size());
   return skipped;
 }
 

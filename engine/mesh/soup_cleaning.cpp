@@ -1,6 +1,8 @@
 #include "engine/mesh/soup_cleaning.h"
 
 #include <algorithm>
+#include <atomic>
+#include <cstdint>
 #include <cmath>
 #include <unordered_map>
 #include <vector>
@@ -70,8 +72,12 @@ std::vector<char> crowded_points(const LargeArray<Vec3>& points, const LargeArra
       },
       1);
   std::vector<char> crowded(points.size(), 0);
-  for (const std::vector<char>& column : marks)
-    for (std::size_t i = 0; i < crowded.size(); ++i) crowded[i] |= column[i];
+  common::parallel_for(
+      crowded.size(),
+      [&](std::size_t i, unsigned) {
+        for (const std::vector<char>& column : marks) crowded[i] |= column[i];
+      },
+      4096);
   return crowded;
 }
 
@@ -145,7 +151,7 @@ CleaningResult clean_soup(TriangleSoup& soup, double tolerance_mm) {
 
   // Pass 1: weld the corners, mark degenerate triangles.
   const std::size_t n = soup.triangles.size();
-  LargeArray<std::array<std::int64_t, 3>> welded(n);
+  LargeBuffer<std::array<std::int64_t, 3>> welded(n);
   std::vector<char> status(n, 0);  // 0 kept, 1 degenerate, 2 duplicate
   common::parallel_for(n, [&](std::size_t t, unsigned) {
     auto& triangle = welded[t];
@@ -161,7 +167,7 @@ CleaningResult clean_soup(TriangleSoup& soup, double tolerance_mm) {
   // Pass 2: a repeat of an earlier non-degenerate triangle's corners is a duplicate. Repeats share their
   // lowest corner, so the triangles are bucketed by it (counting sort) and each bucket sorted by the other two
   // corners, then by input order: in a run of equal corners all but the first are duplicates.
-  LargeArray<std::array<std::int64_t, 3>> sorted(n);
+  LargeBuffer<std::array<std::int64_t, 3>> sorted(n);  // of the kept triangles only
   LargeArray<std::uint64_t> bucket_start(soup.points_mm.size() + 1, 0);
   common::parallel_for(n, [&](std::size_t t, unsigned) {
     if (status[t] != 0) return;
@@ -190,32 +196,41 @@ CleaningResult clean_soup(TriangleSoup& soup, double tolerance_mm) {
     for (auto it = first + 1; it != last; ++it)
       if (sorted[*it][1] == sorted[*(it - 1)][1] && sorted[*it][2] == sorted[*(it - 1)][2]) status[*it] = 2;
   });
-  LargeArray<std::array<std::int64_t, 3>> kept;
-  kept.reserve(n);
+  // The first degenerate and duplicate triangles, for the report; the kept ones in order, on every core.
   for (std::size_t t = 0; t < n; ++t) {
+    if (status[t] == 0) continue;
     const Vec3 a = soup.points_mm[static_cast<std::size_t>(welded[t][0])];
-    if (status[t] == 1) {
-      if (result.degenerate_dropped++ == 0) result.first_degenerate_mm = a;
-    } else if (status[t] == 2) {
-      if (result.duplicates_dropped++ == 0) result.first_duplicate_mm = a;
-    } else {
-      kept.push_back(welded[t]);
-    }
+    if (status[t] == 1 && result.degenerate_dropped++ == 0) result.first_degenerate_mm = a;
+    if (status[t] == 2 && result.duplicates_dropped++ == 0) result.first_duplicate_mm = a;
   }
+  LargeArray<std::array<std::int64_t, 3>> kept;
+  common::parallel_compact(
+      n, [&](std::size_t t) { return status[t] == 0; }, [&](std::size_t count) { kept.assign(count, {}); },
+      [&](std::size_t t, std::size_t slot) { kept[slot] = welded[t]; });
 
-  // Renumber the points the kept triangles use; count the used points that were welded away.
+  // Renumber the points the kept triangles use, in order of their first corner (found on every core as the
+  // least corner naming each point); count the used points that were welded away.
+  const std::size_t corners = 3 * kept.size();
+  const auto point_at = [&](std::size_t c) { return static_cast<std::size_t>(kept[c / 3][c % 3]); };
+  LargeArray<std::uint64_t> first_corner(soup.points_mm.size(), UINT64_MAX);
+  common::parallel_for(corners, [&](std::size_t c, unsigned) {
+    std::atomic_ref<std::uint64_t> first(first_corner[point_at(c)]);
+    std::uint64_t seen = first.load(std::memory_order_relaxed);
+    while (c < seen && !first.compare_exchange_weak(seen, c, std::memory_order_relaxed)) {
+    }
+  });
   LargeArray<std::int64_t> new_index(soup.points_mm.size(), -1);
   LargeArray<Vec3> points;
-  points.reserve(soup.points_mm.size());
-  for (auto& triangle : kept)
-    for (auto& corner : triangle) {
-      auto& slot = new_index[static_cast<std::size_t>(corner)];
-      if (slot < 0) {
-        slot = static_cast<std::int64_t>(points.size());
-        points.push_back(soup.points_mm[static_cast<std::size_t>(corner)]);
-      }
-      corner = slot;
-    }
+  common::parallel_compact(
+      corners, [&](std::size_t c) { return first_corner[point_at(c)] == c; },
+      [&](std::size_t count) { points.assign(count, Vec3{}); },
+      [&](std::size_t c, std::size_t slot) {
+        new_index[point_at(c)] = static_cast<std::int64_t>(slot);
+        points[slot] = soup.points_mm[point_at(c)];
+      });
+  common::parallel_for(kept.size(), [&](std::size_t t, unsigned) {
+    for (auto& corner : kept[t]) corner = new_index[static_cast<std::size_t>(corner)];
+  });
   for (std::size_t i = 0; i < representative.size(); ++i)
     if (new_index[static_cast<std::size_t>(representative[i])] >= 0 &&
         representative[i] != static_cast<std::int64_t>(i))
