@@ -279,16 +279,18 @@ std::vector<PrincipalCurvatures> principal_curvatures_per_mm(const TriMesh& mesh
   const double missing = std::floor(edges_across * edges_across - 1);
   const int passes = static_cast<int>(std::clamp(missing, 0.0, kMostSpreadPasses));
   const std::vector<PatchTerms> patch = spread_terms(mesh, terms, graph, passes);
-  for (const auto vertex : mesh.vertices()) {
-    const int i = vertex.idx();
-    if (mesh.is_boundary(vertex) || !(patch[i].mixed_area > 0)) continue;
+  common::parallel_for(n, [&](std::size_t i, unsigned) {  // each vertex on its own
+    const TriMesh::VertexHandle vertex(static_cast<int>(i));
+    if ((mesh.has_vertex_status() && mesh.status(vertex).deleted()) || mesh.is_boundary(vertex) ||
+        !(patch[i].mixed_area > 0))
+      return;
     const double mean = signed_mean(patch[i].laplacian, patch[i].mixed_area, normals[i]);
     const double gaussian = patch[i].deficit / patch[i].mixed_area;
     const double spread = std::sqrt(std::max(0.0, mean * mean - gaussian));
     convex[i] = mean + spread;
     concave[i] = mean - spread;
     known[i] = 1;
-  }
+  });
   // Phase 3: as for the mean.
   for (const int i : fill_from_known_neighbours(mesh, {&convex, &concave}, known)) {
     const EdgeCurvatures edges = edge_curvatures(mesh, TriMesh::VertexHandle(i), normals[i]);
@@ -296,7 +298,12 @@ std::vector<PrincipalCurvatures> principal_curvatures_per_mm(const TriMesh& mesh
     concave[i] = edges.smallest;
   }
   std::vector<PrincipalCurvatures> out(n);
-  for (std::size_t i = 0; i < n; ++i) out[i] = {convex[i], concave[i]};
+  common::parallel_for(
+      n,
+      [&](std::size_t i, unsigned) {
+        out[i] = {convex[i], concave[i]};
+      },
+      4096);
   return out;
 }
 

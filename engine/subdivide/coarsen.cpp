@@ -1,8 +1,10 @@
 #include "engine/subdivide/coarsen.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include "common/parallel_for.h"
@@ -21,38 +23,69 @@ constexpr double kTileIntervals = 16;
 class TileGrid {
  public:
   TileGrid(const TriMesh& mesh, double tile_mm, double shift) {
+    const std::size_t nv = mesh.n_vertices(), ne = mesh.n_edges();
+    const auto point = [&](std::size_t v) { return mesh.point(TriMesh::VertexHandle(static_cast<int>(v))); };
+    // Vertices collapsed away by an earlier pass take no part (tile 0, never read).
+    const auto live = [&](std::size_t v) {
+      return !mesh.has_vertex_status() || !mesh.status(TriMesh::VertexHandle(static_cast<int>(v))).deleted();
+    };
+    struct alignas(64) Low {  // each worker's least x and y (a minimum: any split)
+      double x = INFINITY, y = INFINITY;
+    };
+    std::vector<Low> low(common::worker_slots());
+    common::parallel_for(nv, [&](std::size_t v, unsigned worker) {
+      if (!live(v)) return;
+      low[worker].x = std::min(low[worker].x, point(v)[0]);
+      low[worker].y = std::min(low[worker].y, point(v)[1]);
+    });
     double min_x = INFINITY, min_y = INFINITY;
-    for (const auto v : mesh.vertices()) {
-      min_x = std::min(min_x, mesh.point(v)[0]);
-      min_y = std::min(min_y, mesh.point(v)[1]);
-    }
-    tile_of_.resize(mesh.n_vertices());
+    for (const Low& l : low) min_x = std::min(min_x, l.x), min_y = std::min(min_y, l.y);
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> cell(nv, {0, 0});
+    struct alignas(64) Size {
+      std::uint32_t columns = 0, rows = 0;
+    };
+    std::vector<Size> size(common::worker_slots());
+    common::parallel_for(nv, [&](std::size_t v, unsigned worker) {
+      if (!live(v)) return;
+      const auto column = static_cast<std::uint32_t>(std::floor((point(v)[0] - min_x) / tile_mm + shift));
+      const auto row = static_cast<std::uint32_t>(std::floor((point(v)[1] - min_y) / tile_mm + shift));
+      cell[v] = {column, row};
+      size[worker].columns = std::max(size[worker].columns, column + 1);
+      size[worker].rows = std::max(size[worker].rows, row + 1);
+    });
     std::uint32_t columns = 0, rows = 0;
-    std::vector<std::pair<std::uint32_t, std::uint32_t>> cell(mesh.n_vertices());
-    for (const auto v : mesh.vertices()) {
-      const auto column = static_cast<std::uint32_t>(std::floor((mesh.point(v)[0] - min_x) / tile_mm + shift));
-      const auto row = static_cast<std::uint32_t>(std::floor((mesh.point(v)[1] - min_y) / tile_mm + shift));
-      cell[static_cast<std::size_t>(v.idx())] = {column, row};
-      columns = std::max(columns, column + 1);
-      rows = std::max(rows, row + 1);
-    }
-    for (std::size_t i = 0; i < cell.size(); ++i) tile_of_[i] = cell[i].second * columns + cell[i].first;
+    for (const Size& z : size) columns = std::max(columns, z.columns), rows = std::max(rows, z.rows);
+    tile_of_.resize(nv);
+    common::parallel_for(nv, [&](std::size_t v, unsigned) { tile_of_[v] = cell[v].second * columns + cell[v].first; });
     for (int colour = 0; colour < 4; ++colour) {
       for (std::uint32_t row = colour / 2; row < rows; row += 2)
         for (std::uint32_t column = colour % 2; column < columns; column += 2)
           colours_[colour].push_back(row * columns + column);
     }
-    edges_.resize(static_cast<std::size_t>(columns) * rows);
-    for (const auto edge : mesh.edges()) {
-      const auto a = mesh.from_vertex_handle(mesh.halfedge_handle(edge, 0));
-      const auto b = mesh.to_vertex_handle(mesh.halfedge_handle(edge, 0));
-      const std::uint32_t tile = tile_of_[static_cast<std::size_t>(a.idx())];
-      if (tile == tile_of_[static_cast<std::size_t>(b.idx())]) edges_[tile].push_back(edge);
-    }
+    // Each tile's edges (both ends inside it) in index order: the tiles found on every core, then filed.
+    const std::uint32_t tiles = columns * rows, none = tiles;
+    std::vector<std::uint32_t> tile_of_edge(ne);
+    common::parallel_for(ne, [&](std::size_t e, unsigned) {
+      const auto h = mesh.halfedge_handle(TriMesh::EdgeHandle(static_cast<int>(e)), 0);
+      const std::uint32_t tile = tile_of_[static_cast<std::size_t>(mesh.from_vertex_handle(h).idx())];
+      const bool kept = !mesh.has_edge_status() || !mesh.status(TriMesh::EdgeHandle(static_cast<int>(e))).deleted();
+      tile_of_edge[e] =
+          kept && tile == tile_of_[static_cast<std::size_t>(mesh.to_vertex_handle(h).idx())] ? tile : none;
+    });
+    start_.assign(tiles + 1, 0);
+    for (const std::uint32_t t : tile_of_edge)
+      if (t != none) ++start_[t + 1];
+    for (std::uint32_t t = 0; t < tiles; ++t) start_[t + 1] += start_[t];
+    edges_.resize(start_[tiles]);
+    std::vector<std::size_t> fill(start_.begin(), start_.end() - 1);
+    for (std::size_t e = 0; e < ne; ++e)
+      if (tile_of_edge[e] != none) edges_[fill[tile_of_edge[e]]++] = TriMesh::EdgeHandle(static_cast<int>(e));
   }
 
   const std::vector<std::uint32_t>& colour(int c) const { return colours_[c]; }
-  const std::vector<TriMesh::EdgeHandle>& edges_of(std::uint32_t tile) const { return edges_[tile]; }
+  std::span<const TriMesh::EdgeHandle> edges_of(std::uint32_t tile) const {
+    return {edges_.data() + start_[tile], edges_.data() + start_[tile + 1]};
+  }
 
   /// True when v, u and every neighbour of both lie in `tile`: a collapse of (v, u) reads and writes only
   /// elements of the tile, so tiles of one colour can collapse at the same time.
@@ -66,7 +99,8 @@ class TileGrid {
  private:
   std::vector<std::uint32_t> tile_of_;
   std::vector<std::uint32_t> colours_[4];
-  std::vector<std::vector<TriMesh::EdgeHandle>> edges_;
+  std::vector<std::size_t> start_;  // tile t's edges are edges_[start_[t], start_[t + 1])
+  std::vector<TriMesh::EdgeHandle> edges_;
 };
 
 // Collapses `edge` one way or the other, whichever `attempt(halfedge)` does first; true if it did.
@@ -87,20 +121,28 @@ std::size_t serial_pass(TriMesh& mesh, EdgeCollapser& collapser, std::vector<Tri
 }
 
 // The same pass tile by tile: the four colours one after another, the tiles of a colour on the task pool,
-// each in its edges' index order; collapses whose ring leaves the tile wait for a later pass.
+// each in its edges' index order; collapses whose ring leaves the tile wait for a later pass. Tiles of one
+// colour do not touch, so the order they are taken in changes nothing: the workers take them largest first
+// from one queue, which keeps a large edge tile from being left to one worker at the end.
 std::size_t tiled_pass(TriMesh& mesh, EdgeCollapser& collapser, const TileGrid& grid) {
   std::size_t collapsed = 0;
   for (int colour = 0; colour < 4; ++colour) {
-    const std::vector<std::uint32_t>& tiles = grid.colour(colour);
+    std::vector<std::uint32_t> tiles = grid.colour(colour);
+    std::stable_sort(tiles.begin(), tiles.end(), [&](std::uint32_t a, std::uint32_t b) {
+      return grid.edges_of(a).size() > grid.edges_of(b).size();
+    });
     std::vector<std::size_t> count(tiles.size(), 0);
+    std::atomic<std::size_t> next{0};
     common::parallel_for(
-        tiles.size(),
-        [&](std::size_t k, unsigned) {
-          const auto inside = [&](TriMesh::VertexHandle v, TriMesh::VertexHandle u) {
-            return grid.ring_inside(mesh, v, u, tiles[k]);
-          };
-          const auto attempt = [&](TriMesh::HalfedgeHandle h) { return collapser.try_collapse_where(h, inside); };
-          for (const auto edge : grid.edges_of(tiles[k])) count[k] += collapse_either_way(mesh, edge, attempt);
+        common::worker_slots(),
+        [&](std::size_t, unsigned) {
+          for (std::size_t k = next++; k < tiles.size(); k = next++) {
+            const auto inside = [&](TriMesh::VertexHandle v, TriMesh::VertexHandle u) {
+              return grid.ring_inside(mesh, v, u, tiles[k]);
+            };
+            const auto attempt = [&](TriMesh::HalfedgeHandle h) { return collapser.try_collapse_where(h, inside); };
+            for (const auto edge : grid.edges_of(tiles[k])) count[k] += collapse_either_way(mesh, edge, attempt);
+          }
         },
         1);
     for (const std::size_t c : count) collapsed += c;
