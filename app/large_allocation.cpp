@@ -2,7 +2,7 @@
 // huge pages (madvise MADV_HUGEPAGE), everything else goes to malloc as before.
 //
 // Why: a million-triangle job builds OpenMesh meshes, copies and lists of hundreds of MB, each touched once
-// soon after it is allocated. With 4 KiB pages every first touch is a page fault, and on this project's VM a
+// soon after it is allocated. With 4 KiB pages every first touch is a page fault, and on a virtual machine a
 // fault costs microseconds: 1M refine took 112,000 faults and 1.2-1.8 s of system time out of 4-5 s. With
 // huge pages it takes 9,000 faults and 0.6 s. engine's LargeArray does the same for the engine's own arrays,
 // but OpenMesh's property vectors use std::allocator, so only operator new reaches them.
