@@ -320,9 +320,9 @@ double DropCutter::window_bound(const Bound& tri, const PackedBox& box, double x
   return std::min<double>(top, box.z_max) + std::sqrt(reach2) + kTangentBoundMargin;
 }
 
-LargeArray<DropResult> drop_grid(const DropCutter& cutter, const std::vector<double>& xs_mm,
-                                 const std::vector<double>& ys_mm) {
-  LargeArray<DropResult> results(xs_mm.size() * ys_mm.size());
+LargeBuffer<DropResult> drop_grid(const DropCutter& cutter, const std::vector<double>& xs_mm,
+                                  const std::vector<double>& ys_mm) {
+  LargeBuffer<DropResult> results(xs_mm.size() * ys_mm.size());
   // A row at a time (the pool balances steep rows against flat ones); each result slot is written once.
   common::parallel_for(
       ys_mm.size(),

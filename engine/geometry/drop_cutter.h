@@ -105,8 +105,8 @@ class DropCutter {
 
 /// Drops at every grid point (xs[i], ys[j]), rows in parallel; result[j * xs.size() + i]. The batch form the benchmark,
 /// Z-map rasters and baselines share.
-LargeArray<DropResult> drop_grid(const DropCutter& cutter, const std::vector<double>& xs_mm,
-                                 const std::vector<double>& ys_mm);
+LargeBuffer<DropResult> drop_grid(const DropCutter& cutter, const std::vector<double>& xs_mm,
+                                  const std::vector<double>& ys_mm);
 
 /// Reference: the same drop against every triangle, no index (for tests and audits). O(faces).
 DropResult drop_brute_force(const TriMesh& design_mesh, double radius_mm, double x_mm, double y_mm);

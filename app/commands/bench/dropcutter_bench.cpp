@@ -52,7 +52,7 @@ int run_dropcutter(const DropcutterOptions& options) {
   const std::size_t points = xs.size() * ys.size();
 
   const BenchClock drop_clock;
-  const engine::LargeArray<engine::DropResult> results = engine::drop_grid(cutter, xs, ys);
+  const engine::LargeBuffer<engine::DropResult> results = engine::drop_grid(cutter, xs, ys);
   const double seconds = drop_clock.wall_s(), cpu_seconds = drop_clock.cpu_s();
 
   std::size_t hits = 0;

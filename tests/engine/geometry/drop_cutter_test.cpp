@@ -273,7 +273,7 @@ TEST(DropCutter, GridInParallelEqualsSingleDrops) {
   std::vector<double> xs, ys;
   for (double x = -52; x <= 52; x += 3.7) xs.push_back(x);
   for (double y = -51; y <= 51; y += 4.1) ys.push_back(y);
-  const LargeArray<DropResult> grid = drop_grid(cutter, xs, ys);
+  const LargeBuffer<DropResult> grid = drop_grid(cutter, xs, ys);
   ASSERT_EQ(grid.size(), xs.size() * ys.size());
   int misses = 0;
   for (std::size_t j = 0; j < ys.size(); ++j)
