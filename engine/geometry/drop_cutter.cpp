@@ -1,6 +1,7 @@
 #include "engine/geometry/drop_cutter.h"
 
 #include "common/parallel_for.h"
+#include "engine/core/face_vertices.h"
 #include "engine/geometry/xy_barycentric.h"
 
 #include <algorithm>
@@ -27,18 +28,8 @@ constexpr double kTangentBoundMargin = 1e-9;  // mm: rounding of the bound again
 // The prepared triangles of the mesh's live faces, in face order, on every core: each face's corners first
 // (a face that is deleted or not a triangle takes no slot), then each slot written once.
 LargeBuffer<DropTriangle> prepare_triangles(const TriMesh& mesh) {
-  struct Corners {
-    int corner[3];
-    bool live;
-  };
-  const std::size_t nf = mesh.n_faces();
-  LargeBuffer<Corners> faces(nf);
-  common::parallel_for(
-      nf,
-      [&](std::size_t f, unsigned) {
-        faces[f].live = triangle_corners(mesh, TriMesh::FaceHandle(static_cast<int>(f)), faces[f].corner);
-      },
-      4096);
+  const LargeBuffer<FaceVertices> faces = face_vertices(mesh);
+  const std::size_t nf = faces.size();
   std::vector<std::uint32_t> live;  // the live faces, when some face is not (else slot i is face i)
   std::size_t count = 0;
   for (std::size_t f = 0; f < nf; ++f) count += faces[f].live ? 1 : 0;

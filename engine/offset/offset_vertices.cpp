@@ -2,7 +2,7 @@
 
 #include "common/parallel_for.h"
 #include "common/phase_clock.h"
-#include "engine/core/large_array.h"
+#include "engine/core/face_vertices.h"
 #include "engine/geometry/curvature.h"
 #include "engine/geometry/vertex_normals.h"
 
@@ -76,18 +76,8 @@ TriangleList offset_design_mesh(const TriMesh& design_mesh, const VertexInterval
     list.concave_unreachable[k] = intervals.concave_unreachable[i] != 0 ? 1 : 0;
   });
   // Each live triangle's corners on every core, then the triangles in face order.
-  struct Corners {
-    int corner[3];
-    bool live;
-  };
-  const std::size_t nf = design_mesh.n_faces();
-  LargeBuffer<Corners> faces(nf);
-  common::parallel_for(
-      nf,
-      [&](std::size_t f, unsigned) {
-        faces[f].live = triangle_corners(design_mesh, TriMesh::FaceHandle(static_cast<int>(f)), faces[f].corner);
-      },
-      4096);
+  const LargeBuffer<FaceVertices> faces = face_vertices(design_mesh);
+  const std::size_t nf = faces.size();
   list.triangles.reserve(nf);
   for (std::size_t f = 0; f < nf; ++f) {
     if (!faces[f].live) continue;
