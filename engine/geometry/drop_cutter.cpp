@@ -25,28 +25,17 @@ float float_up(double v) {
 
 constexpr double kTangentBoundMargin = 1e-9;  // mm: rounding of the bound against the solve
 
-// The prepared triangles of the mesh's live faces, in face order, on every core: each face's corners first
-// (a face that is deleted or not a triangle takes no slot), then each slot written once.
+// The prepared triangles of the mesh's live faces, in face order, on every core (a face that is deleted or
+// not a triangle takes no slot).
 LargeBuffer<DropTriangle> prepare_triangles(const TriMesh& mesh) {
   const LargeBuffer<FaceVertices> faces = face_vertices(mesh);
-  const std::size_t nf = faces.size();
-  std::vector<std::uint32_t> live;  // the live faces, when some face is not (else slot i is face i)
-  std::size_t count = 0;
-  for (std::size_t f = 0; f < nf; ++f) count += faces[f].live ? 1 : 0;
-  if (count < nf) {
-    live.reserve(count);
-    for (std::size_t f = 0; f < nf; ++f)
-      if (faces[f].live) live.push_back(static_cast<std::uint32_t>(f));
-  }
-  LargeBuffer<DropTriangle> triangles(count);
-  common::parallel_for(
-      count,
-      [&](std::size_t i, unsigned) {
-        const std::size_t f = live.empty() ? i : live[i];
+  LargeBuffer<DropTriangle> triangles;
+  common::parallel_compact(
+      faces.size(), [&](std::size_t f) { return faces[f].live; }, [&](std::size_t count) { triangles.resize(count); },
+      [&](std::size_t f, std::size_t slot) {
         const auto point = [&](int k) { return to_vec3(mesh.point(TriMesh::VertexHandle(faces[f].corner[k]))); };
-        triangles[i] = make_drop_triangle(point(0), point(1), point(2), static_cast<std::int64_t>(f));
-      },
-      4096);
+        triangles[slot] = make_drop_triangle(point(0), point(1), point(2), static_cast<std::int64_t>(f));
+      });
   return triangles;
 }
 

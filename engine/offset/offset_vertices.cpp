@@ -53,38 +53,37 @@ TriangleList offset_design_mesh(const TriMesh& design_mesh, const VertexInterval
   // consecutive list indices, in order, through this map.
   const bool has_status = design_mesh.has_vertex_status();
   std::vector<std::uint32_t> list_index(n, 0);
-  std::vector<std::uint32_t> vertex_of;
-  vertex_of.reserve(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    if (has_status && design_mesh.status(TriMesh::VertexHandle(static_cast<int>(i))).deleted()) continue;
-    list_index[i] = static_cast<std::uint32_t>(vertex_of.size());
-    vertex_of.push_back(static_cast<std::uint32_t>(i));
-  }
-  const std::size_t live = vertex_of.size();
-  list.cl_points.resize(live);
-  list.contacts.resize(live);
-  list.interval_mm.resize(live);
-  list.curvature_radius_mm.resize(live);
-  list.concave_unreachable.resize(live);
-  common::parallel_for(live, [&](std::size_t k, unsigned) {
-    const std::size_t i = vertex_of[k];
-    const OpenMesh::Vec3d point = design_mesh.point(TriMesh::VertexHandle(static_cast<int>(i)));
-    list.cl_points[k] = point + radius_mm * intervals.normals[i];
-    list.contacts[k] = point;
-    list.interval_mm[k] = intervals.interval_mm[i];
-    list.curvature_radius_mm[k] = intervals.curvature_radius_mm[i];
-    list.concave_unreachable[k] = intervals.concave_unreachable[i] != 0 ? 1 : 0;
-  });
-  // Each live triangle's corners on every core, then the triangles in face order.
+  common::parallel_compact(
+      n,
+      [&](std::size_t i) {
+        return !has_status || !design_mesh.status(TriMesh::VertexHandle(static_cast<int>(i))).deleted();
+      },
+      [&](std::size_t live) {
+        list.cl_points.resize(live);
+        list.contacts.resize(live);
+        list.interval_mm.resize(live);
+        list.curvature_radius_mm.resize(live);
+        list.concave_unreachable.resize(live);
+      },
+      [&](std::size_t i, std::size_t k) {
+        list_index[i] = static_cast<std::uint32_t>(k);
+        const OpenMesh::Vec3d point = design_mesh.point(TriMesh::VertexHandle(static_cast<int>(i)));
+        list.cl_points[k] = point + radius_mm * intervals.normals[i];
+        list.contacts[k] = point;
+        list.interval_mm[k] = intervals.interval_mm[i];
+        list.curvature_radius_mm[k] = intervals.curvature_radius_mm[i];
+        list.concave_unreachable[k] = intervals.concave_unreachable[i] != 0 ? 1 : 0;
+      });
+  // The live triangles in face order, on their list indices.
   const LargeBuffer<FaceVertices> faces = face_vertices(design_mesh);
-  const std::size_t nf = faces.size();
-  list.triangles.reserve(nf);
-  for (std::size_t f = 0; f < nf; ++f) {
-    if (!faces[f].live) continue;
-    const int* c = faces[f].corner;
-    list.triangles.push_back({list_index[static_cast<std::size_t>(c[0])], list_index[static_cast<std::size_t>(c[1])],
-                              list_index[static_cast<std::size_t>(c[2])]});
-  }
+  common::parallel_compact(
+      faces.size(), [&](std::size_t f) { return faces[f].live; },
+      [&](std::size_t count) { list.triangles.resize(count); },
+      [&](std::size_t f, std::size_t slot) {
+        const int* c = faces[f].corner;
+        list.triangles[slot] = {list_index[static_cast<std::size_t>(c[0])], list_index[static_cast<std::size_t>(c[1])],
+                                list_index[static_cast<std::size_t>(c[2])]};
+      });
   return list;
 }
 

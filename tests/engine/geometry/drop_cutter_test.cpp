@@ -153,6 +153,35 @@ TEST(DropCutter, SphereCapFollowsOffsetSphere) {
     }
 }
 
+TEST(DropCutter, ADeletedFaceIsLeftOutAsIfTheMeshHadNeverHadIt) {
+  // Faces deleted without garbage collection take no slot: the index and every drop are those of the mesh
+  // with the faces removed, and the contacts name the faces' own indices.
+  TriMesh with_holes = make_named_surface("dome", 20);
+  with_holes.request_face_status();
+  with_holes.request_edge_status();
+  with_holes.request_vertex_status();
+  for (const int f : {0, 7, 200, 401}) with_holes.delete_face(TriMesh::FaceHandle(f), false);
+  TriMesh collected = with_holes;
+  collected.garbage_collection();
+  const DropCutter cutter(with_holes, 3), reference(collected, 3);
+  EXPECT_EQ(cutter.triangle_count(), with_holes.n_faces() - 4);
+  EXPECT_EQ(cutter.triangle_count(), reference.triangle_count());
+  std::size_t hits = 0;
+  for (double x = -48; x <= 48; x += 3.7)
+    for (double y = -48; y <= 48; y += 4.1) {
+      const DropResult got = cutter.drop(x, y), want = reference.drop(x, y);
+      ASSERT_EQ(got.hit, want.hit) << x << ", " << y;
+      if (got.hit) {
+        ++hits;
+        EXPECT_DOUBLE_EQ(got.tip_z_mm, want.tip_z_mm) << x << ", " << y;
+      }
+      EXPECT_TRUE(!got.hit || (got.contact.face != 0 && got.contact.face != 7 && got.contact.face != 200 &&
+                               got.contact.face != 401))
+          << x << ", " << y;
+    }
+  EXPECT_GT(hits, 400u);  // the grid covers the part
+}
+
 TEST(DropCutter, MatchesBruteForceAndOracleOnRandomSoups) {
   for (std::uint32_t seed = 1; seed <= 4; ++seed) {
     const TriMesh mesh = random_soup(150, seed);
