@@ -4,10 +4,12 @@
 // (steep against flat, long needles against small facets) balance without any split written here.
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
+#include <tbb/parallel_pipeline.h>
 #include <tbb/task_arena.h>
 
 #include <algorithm>
 #include <cstddef>
+#include <utility>
 #include <vector>
 
 namespace common {
@@ -29,17 +31,46 @@ void parallel_for(std::size_t n, Body&& body, std::size_t grain = 256) {
 }
 
 /// A scatter whose sums must not depend on the thread count: result = compute(i) for every i on the task pool,
-/// then apply(i, result) on the calling thread in increasing i, `block` indices at a time (so at most `block`
-/// results are held). Each element then receives its additions in the same order as a serial loop gives
-/// them, bit for bit, while the costly part (compute) runs on every core.
+/// and apply(i, result) for every i in increasing order, one call at a time. Each element then receives its
+/// additions in the same order as a serial loop gives them, bit for bit, while the costly part (compute) runs on
+/// every core. The indices go through a pipeline in chunks of `chunk`: apply works through chunk k while later
+/// chunks are computed, and at most a few chunks per core of results are held. compute must not read what apply
+/// writes; apply may run on any thread of the pool (never two at once).
+///
+///     chunk:    0        1        2        3  ...
+///     compute:  [worker] [worker] [worker] [worker]     any order, on every core
+///     apply:    [0] -> [1] -> [2] -> [3]                in order, overlapping the computes after it
 template <class Result, class Compute, class Apply>
-void parallel_compute_ordered_apply(std::size_t n, Compute&& compute, Apply&& apply, std::size_t block = 1 << 16) {
-  std::vector<Result> results(std::min(n, block));
-  for (std::size_t begin = 0; begin < n; begin += block) {
-    const std::size_t count = std::min(block, n - begin);
-    parallel_for(count, [&](std::size_t k, unsigned) { results[k] = compute(begin + k); });
-    for (std::size_t k = 0; k < count; ++k) apply(begin + k, results[k]);
-  }
+void parallel_compute_ordered_apply(std::size_t n, Compute&& compute, Apply&& apply, std::size_t chunk = 1 << 12) {
+  if (n == 0) return;
+  chunk = std::max<std::size_t>(chunk, 1);
+  const std::size_t chunks = (n + chunk - 1) / chunk;
+  // The chunks in flight are consecutive (they enter and leave in order) and at most `tokens` of them, so
+  // chunk c owns slot c % tokens until it is applied.
+  const std::size_t tokens = std::min<std::size_t>(chunks, 2 * std::size_t{worker_slots()});
+  std::vector<std::vector<Result>> slots(tokens);
+  std::size_t next = 0;
+  const auto range_of = [&](std::size_t c) { return std::pair{c * chunk, std::min(n, (c + 1) * chunk)}; };
+  const auto next_chunk = [&](tbb::flow_control& flow) -> std::size_t {
+    if (next == chunks) flow.stop();
+    return next++;
+  };
+  const auto compute_chunk = [&](std::size_t c) {
+    const auto [begin, end] = range_of(c);
+    std::vector<Result>& results = slots[c % tokens];
+    results.clear();
+    for (std::size_t i = begin; i < end; ++i) results.push_back(compute(i));
+    return c;
+  };
+  const auto apply_chunk = [&](std::size_t c) {
+    const auto [begin, end] = range_of(c);
+    const std::vector<Result>& results = slots[c % tokens];
+    for (std::size_t i = begin; i < end; ++i) apply(i, results[i - begin]);
+  };
+  using tbb::filter_mode;
+  tbb::parallel_pipeline(tokens, tbb::make_filter<void, std::size_t>(filter_mode::serial_in_order, next_chunk) &
+                                     tbb::make_filter<std::size_t, std::size_t>(filter_mode::parallel, compute_chunk) &
+                                     tbb::make_filter<std::size_t, void>(filter_mode::serial_in_order, apply_chunk));
 }
 
 /// Stable compaction on the task pool: the indices i in [0, n) with keep(i), in increasing order, numbered

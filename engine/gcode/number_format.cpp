@@ -2,12 +2,18 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
+#include <charconv>
+#include <system_error>
 
 namespace engine {
 
+namespace {
+// 10^d exactly (what std::pow(10.0, d) gives for these d), without a call per number written.
+constexpr double kPowersOfTen[] = {1e0, 1e1, 1e2, 1e3, 1e4, 1e5, 1e6, 1e7, 1e8, 1e9};
+}  // namespace
+
 double round_to_decimals(double value, int decimals) {
-  const double scale = std::pow(10.0, std::clamp(decimals, 0, 9));
+  const double scale = kPowersOfTen[std::clamp(decimals, 0, 9)];
   return std::round(value * scale) / scale;
 }
 
@@ -16,9 +22,11 @@ std::string format_decimal(double value, int decimals) {
   const double rounded = round_to_decimals(value, decimals);
   if (rounded == 0 || !std::isfinite(rounded)) return "0";
   char buffer[400];  // %.9f of the largest double fits
-  const int n = std::snprintf(buffer, sizeof buffer, "%.*f", decimals, rounded);
-  if (n <= 0 || n >= static_cast<int>(sizeof buffer)) return "0";
-  std::string_view text(buffer, static_cast<std::size_t>(n));
+  // to_chars in fixed form with a precision gives what printf's "%.*f" gives, without the locale and format
+  // parsing (the writer calls this for every word of every block).
+  const auto [end, error] = std::to_chars(buffer, buffer + sizeof buffer, rounded, std::chars_format::fixed, decimals);
+  if (error != std::errc()) return "0";
+  std::string_view text(buffer, static_cast<std::size_t>(end - buffer));
   // Trailing zeros (and a bare '.') after the decimal point, then a leading "0" before '.'.
   if (text.find('.') != std::string_view::npos) {
     while (text.back() == '0') text.remove_suffix(1);

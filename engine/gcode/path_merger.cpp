@@ -249,25 +249,30 @@ void PathMerger::close_run() {
   if (batch_points_ >= options_.max_batch_points) flush_batch();
 }
 
-// Every held run merged on the task pool, each into its own list, then all written in the order received.
+// Every held run merged on the task pool, each into its own list, and written in the order received: the
+// writer takes run i while the runs after it are still being merged.
 void PathMerger::flush_batch() {
-  std::vector<std::vector<Move>> merged(batch_.size());
-  std::vector<MergeStats> counts(batch_.size());
-  common::parallel_for(
+  struct Merged {
+    std::vector<Move> moves;
+    MergeStats counts;
+  };
+  common::parallel_compute_ordered_apply<Merged>(
       batch_.size(),
-      [&](std::size_t i, unsigned) {
-        if (!batch_[i].run.empty()) RunMerger(batch_[i].run, options_, merged[i], counts[i]).merge();
+      [&](std::size_t i) {
+        Merged out;
+        if (!batch_[i].run.empty()) RunMerger(batch_[i].run, options_, out.moves, out.counts).merge();
+        return out;
+      },
+      [&](std::size_t i, const Merged& merged) {
+        stats_.guard_checks += merged.counts.guard_checks;
+        stats_.guard_refusals += merged.counts.guard_refusals;
+        if (batch_[i].run.empty()) {
+          emit(batch_[i].passed);
+        } else {
+          for (const Move& m : merged.moves) emit(m);
+        }
       },
       1);
-  for (std::size_t i = 0; i < batch_.size(); ++i) {
-    stats_.guard_checks += counts[i].guard_checks;
-    stats_.guard_refusals += counts[i].guard_refusals;
-    if (batch_[i].run.empty()) {
-      emit(batch_[i].passed);
-    } else {
-      for (const Move& m : merged[i]) emit(m);
-    }
-  }
   batch_.clear();
   batch_points_ = 0;
 }

@@ -11,8 +11,8 @@
 //
 // Moves flagged resume_point, rapids, arcs and feed changes end a run; their start points are kept exactly.
 // Runs are merged independently of each other: finished runs are held in a batch of up to `max_batch_points`
-// points, merged on the task pool (common::parallel_for) and written in order, so the program is the same on
-// any number of threads. Memory: the batch and one run.
+// points, merged on the task pool and written in order as each is done (the writer overlaps the merging of the
+// runs after it), so the program is the same on any number of threads. Memory: the batch and one run.
 #include <cstddef>
 #include <vector>
 

@@ -245,20 +245,33 @@ std::size_t add_coverage_spurs(std::vector<ContourRow>& rows, CutStepBins& bins,
       if (!covered[q]) around.push_back(q);
       return true;
     });
-    SpurChoice best;
+    // Each candidate's tip (a drop) and what it covers are worked out on every core; the choice then goes
+    // through them in the order the bins list them, as one loop would.
+    std::vector<SpurChoice> candidates;
+    std::vector<const ContourPoint*> anchors;
     bins.for_each_near(aim, 4, [&](const CutStepBins::Step& s) {
       if (s.spur) return true;
-      const ContourPoint& from = s.a;
-      if (distance(from.contact, aim.contact) / aim.interval_mm > nearest_row + kAnchorSlackIntervals) return true;
-      ContourPoint tip = spur_tip(from, aim, limit, probe);
-      if (!leaves(u, from, tip)) tip = aim;  // short of it the spur leaves u uncut: all the way
-      std::size_t covers = 0;
-      for (const std::size_t q : around) covers += leaves(open[q].second, from, tip);
-      const double length = distance(from.cl, tip.cl);
-      if (covers > best.covers || (covers == best.covers && length < best.length))
-        best = {s.row, s.anchor, tip, covers, length};
+      if (distance(s.a.contact, aim.contact) / aim.interval_mm > nearest_row + kAnchorSlackIntervals) return true;
+      candidates.push_back({s.row, s.anchor, s.a, 0, std::numeric_limits<double>::infinity()});
+      anchors.push_back(&s.a);
       return true;
     });
+    common::parallel_for(
+        candidates.size(),
+        [&](std::size_t c, unsigned) {
+          const ContourPoint& from = *anchors[c];
+          ContourPoint tip = spur_tip(from, aim, limit, probe);
+          if (!leaves(u, from, tip)) tip = aim;  // short of it the spur leaves u uncut: all the way
+          std::size_t covers = 0;
+          for (const std::size_t q : around) covers += leaves(open[q].second, from, tip);
+          candidates[c].tip = tip;
+          candidates[c].covers = covers;
+          candidates[c].length = distance(from.cl, tip.cl);
+        },
+        1);
+    SpurChoice best;
+    for (const SpurChoice& c : candidates)
+      if (c.covers > best.covers || (c.covers == best.covers && c.length < best.length)) best = c;
     if (!std::isfinite(best.length)) continue;
     // The spur as it will be cut: split into steps under 0.9 of an interval, and where its chord would sag
     // (the gouge guard lifts a convex chord onto the surface), each piece re-dropped. Where that leaves u

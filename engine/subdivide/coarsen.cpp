@@ -111,12 +111,34 @@ bool collapse_either_way(const TriMesh& mesh, TriMesh::EdgeHandle edge, Attempt&
 }
 
 // One pass over `edges` in their order, as the rules allow; returns the collapses. The edges a collapse
-// deletes leave the list (no collapse makes an edge).
+// deletes leave the list (no collapse makes an edge). The length test of every edge is taken first on every
+// core: during the pass it can change only for an edge with an end some collapse landed on (the edge
+// re-pointed there, or that end's interval lowered), so an edge short at neither time is passed over at once.
+// The pass collapses exactly what asking every edge in turn would.
 std::size_t serial_pass(TriMesh& mesh, EdgeCollapser& collapser, std::vector<TriMesh::EdgeHandle>& edges) {
   std::erase_if(edges, [&](TriMesh::EdgeHandle edge) { return mesh.status(edge).deleted(); });
-  const auto attempt = [&](TriMesh::HalfedgeHandle h) { return collapser.try_collapse(h); };
+  std::vector<std::uint8_t> short_at_start(edges.size());
+  common::parallel_for(edges.size(), [&](std::size_t k, unsigned) {
+    short_at_start[k] =
+        collapser.is_short(mesh.halfedge_handle(edges[k], 0)) || collapser.is_short(mesh.halfedge_handle(edges[k], 1));
+  });
+  std::vector<std::uint8_t> landed(mesh.n_vertices(), 0);
+  const auto attempt = [&](TriMesh::HalfedgeHandle h) {
+    const auto u = static_cast<std::size_t>(mesh.to_vertex_handle(h).idx());
+    if (!collapser.try_collapse(h)) return false;
+    landed[u] = 1;
+    return true;
+  };
   std::size_t collapsed = 0;
-  for (const auto edge : edges) collapsed += collapse_either_way(mesh, edge, attempt);
+  for (std::size_t k = 0; k < edges.size(); ++k) {
+    if (!short_at_start[k]) {
+      const auto h = mesh.halfedge_handle(edges[k], 0);
+      if (!landed[static_cast<std::size_t>(mesh.from_vertex_handle(h).idx())] &&
+          !landed[static_cast<std::size_t>(mesh.to_vertex_handle(h).idx())])
+        continue;
+    }
+    collapsed += collapse_either_way(mesh, edges[k], attempt);
+  }
   return collapsed;
 }
 

@@ -50,9 +50,12 @@ class EdgeCollapser {
   bool try_collapse_where(TriMesh::HalfedgeHandle h, Allowed&& allowed) {
     return is_short(h) && allowed(mesh_.from_vertex_handle(h), mesh_.to_vertex_handle(h)) && collapse_if_allowed(h);
   }
+  /// The length test alone: h is not deleted and edge_over_interval(u, v) < short_edge_ratio. It reads the
+  /// edge's ends and their intervals only, and a collapse changes those only for the edges it leaves at u.
+  /// Changes nothing (safe on several threads at once while nothing collapses).
+  bool is_short(TriMesh::HalfedgeHandle h) const;
 
  private:
-  bool is_short(TriMesh::HalfedgeHandle h) const;
   bool collapse_if_allowed(TriMesh::HalfedgeHandle h);
   bool ring_edges_ok(TriMesh::VertexHandle v, TriMesh::VertexHandle u, double new_interval) const;
   bool faces_ok(TriMesh::VertexHandle v, TriMesh::VertexHandle u) const;

@@ -2,9 +2,11 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <cstdint>
+#include <stdexcept>
 #include <vector>
 
 #include "common/thread_limit.h"
@@ -41,6 +43,38 @@ TEST(ParallelComputeOrderedApply, AppliesEveryResultOnceInIndexOrderOnAnyThreadC
     EXPECT_TRUE(in_order) << threads << " threads";
     EXPECT_EQ(sum, serial) << threads << " threads: the sum must be the serial loop's, bit for bit";
   }
+}
+
+TEST(ParallelComputeOrderedApply, OneApplyAtATimeWhileLaterChunksAreComputed) {
+  constexpr std::size_t n = 20'000;
+  const common::ThreadLimit limit(3);
+  std::atomic<int> applying{0};
+  int most_at_once = 0;
+  std::vector<std::size_t> order;
+  common::parallel_compute_ordered_apply<std::size_t>(
+      n, [](std::size_t i) { return 3 * i; },
+      [&](std::size_t i, const std::size_t& value) {
+        most_at_once = std::max(most_at_once, ++applying);
+        EXPECT_EQ(value, 3 * i);
+        order.push_back(i);
+        --applying;
+      },
+      1);
+  EXPECT_EQ(most_at_once, 1);
+  ASSERT_EQ(order.size(), n);
+  for (std::size_t i = 0; i < n; ++i) ASSERT_EQ(order[i], i);
+}
+
+TEST(ParallelComputeOrderedApply, AnExceptionInComputeReachesTheCaller) {
+  const common::ThreadLimit limit(2);
+  EXPECT_THROW(common::parallel_compute_ordered_apply<int>(
+                   10'000,
+                   [](std::size_t i) -> int {
+                     if (i == 7'777) throw std::runtime_error("bad index");
+                     return 0;
+                   },
+                   [](std::size_t, const int&) {}, 100),
+               std::runtime_error);
 }
 
 TEST(ParallelComputeOrderedApply, NothingToDoCallsNothing) {
