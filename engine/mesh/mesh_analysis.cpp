@@ -12,6 +12,7 @@
 #include "common/parallel_for.h"
 #include "engine/geometry/triangle_bins.h"
 #include "engine/geometry/xy_barycentric.h"
+#include "engine/core/face_vertices.h"
 #include "engine/core/large_array.h"
 
 namespace engine {
@@ -123,13 +124,13 @@ FaceCornerTable face_corners(const TriMesh& mesh) {
   FaceCornerTable corners;
   corners.corners_mm.resize(mesh.n_faces());
   corners.live.assign(mesh.n_faces(), 0);
-  for (const auto face : mesh.faces()) {  // skips deleted faces: they keep coincident corners and live 0
-    const auto i = static_cast<std::size_t>(face.idx());
-    int corner[3];
-    if (!triangle_corners(mesh, face, corner)) continue;
-    for (int k = 0; k < 3; ++k) corners.corners_mm[i][k] = to_vec3(mesh.point(TriMesh::VertexHandle(corner[k])));
+  const LargeBuffer<FaceVertices> faces = face_vertices(mesh);
+  common::parallel_for(faces.size(), [&](std::size_t i, unsigned) {
+    if (!faces[i].live) return;  // a deleted face keeps coincident corners and live 0
+    for (int k = 0; k < 3; ++k)
+      corners.corners_mm[i][k] = to_vec3(mesh.point(TriMesh::VertexHandle(faces[i].corner[k])));
     corners.live[i] = 1;
-  }
+  });
   return corners;
 }
 
