@@ -55,13 +55,18 @@ ContourRow row_of_level_loop(const LevelLoop& loop, std::uint32_t level, const C
   } else {
     for (std::size_t i = 0; i < row.points.size(); ++i) kept.push_back(i);
   }
+  // A loop has a few hundred points and each is a drop or more: shared out a few at a time, or one worker
+  // would take the whole loop.
   std::vector<ContourPoint> placed(kept.size());
-  common::parallel_for(kept.size(), [&](std::size_t k, unsigned) {
-    ContourPoint p = row.points[kept[k]];
-    redrop_interpolated(p, probe);
-    settle_on_spacing(p, level_before, spacing, probe);
-    placed[k] = p;
-  });
+  common::parallel_for(
+      kept.size(),
+      [&](std::size_t k, unsigned) {
+        ContourPoint p = row.points[kept[k]];
+        redrop_interpolated(p, probe);
+        settle_on_spacing(p, level_before, spacing, probe);
+        placed[k] = p;
+      },
+      8);
   row.points = std::move(placed);
   return row;
 }
@@ -88,7 +93,8 @@ std::vector<double> distance_from_level(const RefinedOffset& refined, const std:
   while (!queue.empty()) {
     d.resize(queue.size());
     common::parallel_for(
-        queue.size(), [&](std::size_t q, unsigned) { d[q] = bins.nearest(vertex_point(refined, queue[q]), 2).first; });
+        queue.size(), [&](std::size_t q, unsigned) { d[q] = bins.nearest(vertex_point(refined, queue[q]), 2).first; },
+        32);  // a ring is a few hundred vertices
     std::vector<TriMesh::VertexHandle> next;
     for (std::size_t q = 0; q < queue.size(); ++q) {
       const auto v = queue[q];
