@@ -4,8 +4,6 @@
 #include <cmath>
 #include <limits>
 
-#include "common/parallel_for.h"
-
 namespace engine {
 namespace {
 
@@ -88,10 +86,8 @@ SpiralRing inherit_ring(const SpiralRing& outer, const std::vector<ContourPoint>
     bins.add(i, a.x, b.x, a.y, b.y);
   }
   std::vector<ContourPoint> loop = inner;
-  // Each point's foot is its own look-up: found on every core.
-  std::vector<Foot> found(loop.size());
-  common::parallel_for(
-      loop.size(), [&](std::size_t j, unsigned) { found[j] = foot_on(outer, bins, loop[j]); }, 16);
+  std::vector<Foot> found;
+  for (const ContourPoint& q : loop) found.push_back(foot_on(outer, bins, q));
   std::vector<double> param;
   for (const Foot& f : found) param.push_back(f.param);
   if (runs_against(param)) {
