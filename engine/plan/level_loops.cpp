@@ -2,7 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <unordered_map>
+#include <vector>
+
+#include "common/parallel_for.h"
 
 namespace engine {
 namespace {
@@ -19,18 +23,15 @@ class LevelSlicer {
               double spacing, std::uint32_t max_level)
       : mesh_(mesh), data_(data), field_(field), spacing_(spacing), max_level_(max_level) {}
 
+  /// True when some level crosses face f (what slice_face would add to); changes nothing.
+  bool crossed(TriMesh::FaceHandle f) const {
+    bool any = false;
+    for_levels_of(f, [&](long, double) { any = true; });
+    return any;
+  }
+
   void slice_face(TriMesh::FaceHandle f) {
-    double lo = INFINITY, hi = -INFINITY;
-    for (const auto v : mesh_.fv_range(f)) {
-      const double t = field_[v.idx()];
-      if (!std::isfinite(t)) return;
-      lo = std::min(lo, t), hi = std::max(hi, t);
-    }
-    // Levels c = k spacing with lo < c <= hi: some corner below (field < c), some at or above.
-    for (long k = std::max(1L, static_cast<long>(std::floor(lo / spacing_)) + 1);
-         static_cast<double>(k) * spacing_ <= hi && k <= static_cast<long>(max_level_); ++k) {
-      const double c = static_cast<double>(k) * spacing_;
-      if (!(lo < c)) continue;
+    for_levels_of(f, [&](long k, double c) {
       std::int64_t climb = -1, descend = -1;
       for (const auto h : mesh_.fh_range(f)) {
         const double from = field_[mesh_.from_vertex_handle(h).idx()], to = field_[mesh_.to_vertex_handle(h).idx()];
@@ -38,7 +39,7 @@ class LevelSlicer {
         if (from >= c && to < c) descend = crossing(h, static_cast<std::uint32_t>(k), c);
       }
       if (climb >= 0 && descend >= 0) next_[static_cast<std::size_t>(climb)] = descend;
-    }
+    });
   }
 
   std::vector<LevelLoop> chain() const {
@@ -66,6 +67,23 @@ class LevelSlicer {
   }
 
  private:
+  // visit(k, c) for the levels c = k spacing with lo < c <= hi over f's corners: some corner below (field < c),
+  // some at or above.
+  template <class Visit>
+  void for_levels_of(TriMesh::FaceHandle f, Visit&& visit) const {
+    double lo = INFINITY, hi = -INFINITY;
+    for (const auto v : mesh_.fv_range(f)) {
+      const double t = field_[v.idx()];
+      if (!std::isfinite(t)) return;
+      lo = std::min(lo, t), hi = std::max(hi, t);
+    }
+    for (long k = std::max(1L, static_cast<long>(std::floor(lo / spacing_)) + 1);
+         static_cast<double>(k) * spacing_ <= hi && k <= static_cast<long>(max_level_); ++k) {
+      const double c = static_cast<double>(k) * spacing_;
+      if (lo < c) visit(k, c);
+    }
+  }
+
   // The point where level k (value c) crosses the edge of h, made once per (level, edge).
   std::int64_t crossing(TriMesh::HalfedgeHandle h, std::uint32_t k, double c) {
     const auto e = static_cast<std::uint64_t>(mesh_.edge_handle(h).idx());
@@ -105,7 +123,14 @@ std::vector<LevelLoop> extract_level_loops(const TriMesh& cl_mesh, const std::ve
                                            const std::vector<double>& field, double spacing, std::uint32_t max_level) {
   if (!(spacing > 0)) return {};
   LevelSlicer slicer(cl_mesh, data, field, spacing, max_level);
-  for (const auto f : cl_mesh.faces()) slicer.slice_face(f);
+  // Most faces lie off every level (a band's field is far outside it): those are found on every core, and
+  // the faces a level crosses are sliced in order, so the points are numbered as one pass numbers them.
+  std::vector<std::uint8_t> crossed(cl_mesh.n_faces(), 0);
+  common::parallel_for(cl_mesh.n_faces(), [&](std::size_t f, unsigned) {
+    crossed[f] = slicer.crossed(TriMesh::FaceHandle(static_cast<int>(f)));
+  });
+  for (const auto f : cl_mesh.faces())
+    if (crossed[static_cast<std::size_t>(f.idx())]) slicer.slice_face(f);
   return slicer.chain();
 }
 
