@@ -43,7 +43,8 @@ struct MergeStats {
 
 class PathMerger : public MoveSink {
  public:
-  /// `downstream` receives the merged moves; it must outlive the merger.
+  /// `downstream` receives the merged moves, in order and one call at a time, though not always on the thread that
+  /// calls move() or end() (a worker of the pool may write a run it has merged); it must outlive the merger.
   PathMerger(MoveSink& downstream, MergeOptions options);
 
   void begin(const Vec3& start_tip_mm) override;
