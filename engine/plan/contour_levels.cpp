@@ -1,6 +1,8 @@
 #include "engine/plan/contour_levels.h"
 
+#include <algorithm>
 #include <cmath>
+#include <utility>
 
 #include <spdlog/fmt/fmt.h>
 
@@ -108,16 +110,36 @@ std::vector<double> distance_from_level(const RefinedOffset& refined, const std:
   return field;
 }
 
-// Ridge levels: a part of the inner side of the last level whose farthest point lies beyond `limit` but
-// within `spacing` gets no next level, only the strip along the ridge where two fronts met. Spurs would cover
-// it along its length (about 8 x its length on the two-areas strips); one loop at half its farthest distance
-// costs about twice its length and leaves every point of it within `limit`.
-std::vector<LevelLoop> ridge_loops(const RefinedOffset& refined, const std::vector<double>& field,
-                                   const std::vector<char>& inner, double spacing, double limit) {
+// A part whose farthest point lies less than this share of the coverage limit beyond the spacing would get a
+// last level that is a sliver along its ridge: where the ridge is flat (the long axis of a rectangle) the field
+// there varies by less than its own error, and the sliver broke into dozens of loops (28 spirals and 24 links
+// on the two-areas rectangles at a spacing of 0.94 instead of two spirals).
+constexpr double kSliverShare = 0.5;
+
+// The last loops of the parts of the inner side of the level just measured that need one loop and no level:
+//  - a part whose farthest point lies beyond `limit` but within `spacing` (the strip along the ridge where
+//    two fronts met) gets one loop at half its farthest distance. Spurs would cover it along its length (about
+//    8 x its length on the two-areas strips); the loop costs about twice its length and leaves every point of
+//    it within `limit`;
+//  - a part whose farthest point lies less than kSliverShare x `limit` beyond `spacing` gets its last loop at
+//    that farthest distance less `limit` (or half of it, if more), not at the spacing:
+//
+//      level k    ----------------------------------------   (field 0)
+//      at spacing   .  .  .  .  .  .  .  .  .  .  .  .  .     a sliver round the ridge: not cut
+//      this loop  ..........................................  farthest - limit: the ridge within limit
+//      ridge      ========================================   (field = farthest)
+//
+//    so every point of the part lies within `limit` of it or within `spacing` of level k, and no sliver is
+//    cut. Those parts' field is lowered below the spacing in *field, so the level at the spacing skips them.
+// Each loop comes with the distance it lies at, for settling (INFINITY for the ridge loops: nothing to settle
+// them to).
+std::vector<std::pair<LevelLoop, double>> last_loops(const RefinedOffset& refined, std::vector<double>& field,
+                                                     const std::vector<char>& inner, double spacing, double limit) {
   const TriMesh& mesh = refined.offset_mesh;
-  std::vector<LevelLoop> loops;
+  std::vector<std::pair<LevelLoop, double>> loops;
   std::vector<char> seen(mesh.n_vertices(), 0);
   auto inside = [&](TriMesh::VertexHandle v) { return inner[v.idx()] && field[v.idx()] > 0; };
+  std::vector<TriMesh::VertexHandle> lowered;
   for (const auto seed : mesh.vertices()) {
     if (seen[seed.idx()] || !inside(seed)) continue;
     // One part: the inner vertices joined to `seed`, and the farthest distance in it.
@@ -129,7 +151,9 @@ std::vector<LevelLoop> ridge_loops(const RefinedOffset& refined, const std::vect
       for (const auto w : mesh.vv_range(part[q]))
         if (!seen[w.idx()] && inside(w)) seen[w.idx()] = 1, part.push_back(w);
     }
-    if (!(farthest > limit && farthest < spacing)) continue;
+    const bool ridge = farthest > limit && farthest < spacing;
+    const bool sliver = farthest >= spacing && farthest < spacing + kSliverShare * limit;
+    if (!ridge && !sliver) continue;
     // The field of this part alone (its outer neighbours keep their negative values).
     std::vector<double> own(mesh.n_vertices(), -kFar);
     for (const auto v : part) {
@@ -137,9 +161,12 @@ std::vector<LevelLoop> ridge_loops(const RefinedOffset& refined, const std::vect
       for (const auto w : mesh.vv_range(v))
         if (!inside(w)) own[w.idx()] = field[w.idx()];
     }
-    for (LevelLoop& loop : extract_level_loops(mesh, refined.vertex_data, own, farthest / 2, 1))
-      loops.push_back(std::move(loop));
+    const double at = ridge ? farthest / 2 : std::max(farthest / 2, farthest - limit);
+    for (LevelLoop& loop : extract_level_loops(mesh, refined.vertex_data, own, at, 1))
+      loops.emplace_back(std::move(loop), ridge ? INFINITY : spacing);
+    if (sliver) lowered.insert(lowered.end(), part.begin(), part.end());
   }
+  for (const auto v : lowered) field[v.idx()] = std::min(field[v.idx()], spacing / 2);
   return loops;
 }
 
@@ -185,16 +212,15 @@ std::vector<ContourRow> level_rows(const RefinedOffset& refined, double spacing,
                       level - 1));
     CutStepBins level_before(cell_mm);
     add_loop_steps(level_before, rows, first);
-    const std::vector<double> field = distance_from_level(refined, rows, first, level_before, inner);
-    const std::vector<LevelLoop> ridges = ridge_loops(refined, field, inner, spacing, limit);
+    std::vector<double> field = distance_from_level(refined, rows, first, level_before, inner);
+    const auto last = last_loops(refined, field, inner, spacing, limit);
     for (const auto v : mesh.vertices())
       if (field[v.idx()] < spacing) inner[v.idx()] = 0;
     first = rows.size();
     for (const LevelLoop& loop : extract_level_loops(mesh, refined.vertex_data, field, spacing, 1))
       rows.push_back(row_of_level_loop(loop, level, level_before, spacing, probe, thinning));
-    // A ridge loop lies at half the farthest distance, not at the spacing: nothing to settle it to.
-    for (const LevelLoop& loop : ridges)
-      rows.push_back(row_of_level_loop(loop, level, level_before, INFINITY, probe, thinning));
+    for (const auto& [loop, settle] : last)
+      rows.push_back(row_of_level_loop(loop, level, level_before, settle, probe, thinning));
     if (thinning)
       for (std::size_t r = first; r < rows.size(); ++r) thin_path(rows[r], *thinning);
   }

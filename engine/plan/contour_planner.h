@@ -11,7 +11,7 @@
 //           back onto the spacing where the interpolated field put it farther (across the field's creases, as
 //           at a corner's diagonal). Each level is measured from the one before as cut, so the spacing does not
 //           drift across the part. A strip narrower than a level left where two fronts meet gets one ridge
-//           loop (contour_levels.h).
+//           loop, and a last level that would be a sliver round a ridge one loop off it (contour_levels.h).
 //   STEP 3  coverage (contour_coverage.h): every point of the design (faces sampled, finely where near the
 //           allowance) may keep at most residue_share x h of material, measured exactly from the balls swept
 //           along the steps, not by a scallop model. Where a level turns a corner the next is sqrt 2

@@ -111,3 +111,48 @@ TEST(ContourLevels, OnACylinderNoLevelStandsFartherThanItsSpacingsAndNoneComesCl
 }
 
 }  // namespace
+
+// A flat strip 3.72 intervals either side of its middle line: three levels 0.92 L apart leave 0.96 L to the
+// middle, just beyond a fourth level. That level would be a sliver 0.04 L either side of the flat ridge, where
+// the field varies by less than its own error (on the two-areas rectangles such slivers broke into dozens of
+// loops); the strip's last loop stands at 0.96 - 0.475 L from the third level instead: off the ridge by the
+// coverage limit, one loop.
+TEST(ContourLevels, ALastLevelThatWouldBeASliverAlongARidgeStandsTheCoverageLimitOffIt) {
+  const double interval = engine::path_interval_mm(kRadiusMm, kScallopMm, INFINITY, engine::IntervalModel::exact_eq2);
+  const double half_width_mm = 3.72 * interval, half_length_mm = 15;
+  engine::GridSpec spec;
+  spec.x_min_mm = -half_length_mm, spec.x_max_mm = half_length_mm;
+  spec.y_min_mm = -half_width_mm, spec.y_max_mm = half_width_mm;
+  spec.cells_x = 300, spec.cells_y = 94;
+  const auto design = engine::make_height_field_mesh([](double, double) { return 0.0; }, spec);
+  const engine::DropCutter drop_cutter(design, kRadiusMm);
+  engine::RefineOptions options;
+  options.radius_mm = kRadiusMm;
+  options.scallop_mm = kScallopMm;
+  options.coarsen = false;  // the vertices see the ridge's height (as in the planner's ridge-loop test)
+  const engine::RefinedOffset refined = engine::refine_offset_mesh(design, options, &drop_cutter);
+  const engine::DropCutterProbe probe(drop_cutter);
+  const engine::ContourOptions contour;
+  const double limit = contour.coverage_ratio * 0.5;
+  std::size_t areas = 0;
+  const auto rows = engine::level_rows(refined, contour.level_spacing, limit, probe, 1.1 * interval, &areas);
+  std::uint32_t levels = 0;
+  for (const auto& row : rows) levels = std::max(levels, row.level + 1);
+  ASSERT_EQ(levels, 5u) << "outline, three levels, the last loop";
+  std::size_t last_loops = 0;
+  double nearest_ridge = INFINITY, farthest_ridge = 0;  // |y| of the last loop, away from the strip's ends
+  for (const auto& row : rows) {
+    if (row.level != 4) continue;
+    ++last_loops;
+    for (const auto& p : row.points) {
+      if (std::abs(p.contact.x) > half_length_mm - half_width_mm - 1) continue;
+      nearest_ridge = std::min(nearest_ridge, std::abs(p.contact.y));
+      farthest_ridge = std::max(farthest_ridge, std::abs(p.contact.y));
+    }
+  }
+  EXPECT_EQ(last_loops, 1u);
+  EXPECT_GT(nearest_ridge, 0.4 * interval) << "not a sliver along the ridge";
+  EXPECT_LE(farthest_ridge, limit * interval * 1.02) << "the ridge within the coverage limit of it";
+  EXPECT_LE(half_width_mm - farthest_ridge, 3 * contour.level_spacing * interval + contour.level_spacing * interval)
+      << "within a spacing of the third level";
+}
