@@ -139,7 +139,6 @@ std::vector<std::pair<LevelLoop, double>> last_loops(const RefinedOffset& refine
   std::vector<std::pair<LevelLoop, double>> loops;
   std::vector<char> seen(mesh.n_vertices(), 0);
   auto inside = [&](TriMesh::VertexHandle v) { return inner[v.idx()] && field[v.idx()] > 0; };
-  std::vector<TriMesh::VertexHandle> lowered;
   for (const auto seed : mesh.vertices()) {
     if (seen[seed.idx()] || !inside(seed)) continue;
     // One part: the inner vertices joined to `seed`, and the farthest distance in it.
@@ -164,9 +163,9 @@ std::vector<std::pair<LevelLoop, double>> last_loops(const RefinedOffset& refine
     const double at = ridge ? farthest / 2 : std::max(farthest / 2, farthest - limit);
     for (LevelLoop& loop : extract_level_loops(mesh, refined.vertex_data, own, at, 1))
       loops.emplace_back(std::move(loop), ridge ? INFINITY : spacing);
-    if (sliver) lowered.insert(lowered.end(), part.begin(), part.end());
+    if (sliver)
+      for (const auto v : part) field[v.idx()] = std::min(field[v.idx()], spacing / 2);
   }
-  for (const auto v : lowered) field[v.idx()] = std::min(field[v.idx()], spacing / 2);
   return loops;
 }
 
